@@ -1,0 +1,100 @@
+# mvtools: one non-recursive GNU Makefile.  See README.
+# User-overridable: CC, CFLAGS, LDFLAGS, PREFIX, DESTDIR.  The project's own
+# required flags live in MV_CFLAGS so a user's CFLAGS cannot drop them.
+
+CC      ?= cc
+CFLAGS  ?= -O2 -g
+PREFIX  ?= /usr/local
+MANDIR  ?= $(PREFIX)/share/man
+OPENMP  ?= -fopenmp
+
+MV_CFLAGS = -std=c11 -D_XOPEN_SOURCE=700 -Wall -Wextra -Werror \
+            -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
+            -I/usr/include/suitesparse -Ilib $(OPENMP) \
+            -DMV_DATADIR=\"$(PREFIX)/share/mvtools\"
+MV_LIBS   = -lumfpack -lfftw3_omp -lfftw3 -lgsl -lgslcblas -lm $(OPENMP)
+
+ifeq ($(SANITIZE),1)
+O        = build/san
+BIN      = build/san/bin
+MV_CFLAGS += -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+MV_LIBS   += -fsanitize=address,undefined
+else
+O        = build/obj
+BIN      = bin
+endif
+
+LIB_SRC  = $(sort $(wildcard lib/*.c))
+LIB_OBJ  = $(LIB_SRC:lib/%.c=$(O)/lib/%.o)
+LIB_A    = $(if $(filter 1,$(SANITIZE)),$(O)/libmv.a,lib/libmv.a)
+CMD_SRC  = $(sort $(wildcard cmd/mv-*.c))
+PROGS    = $(CMD_SRC:cmd/%.c=$(BIN)/%)
+TEST_SRC = $(sort $(wildcard tests/unit/test_*.c))
+TESTS    = $(TEST_SRC:tests/unit/%.c=$(O)/tests/%)
+BENCH_SRC = $(sort $(wildcard bench/*.c))
+BENCHES  = $(BENCH_SRC:bench/%.c=$(O)/bench/%)
+HDRS     = $(wildcard lib/*.h) tests/unit/t.h
+MAN1     = $(wildcard man/*.1)
+MAN5     = $(wildcard man/*.5)
+MAN7     = $(wildcard man/*.7)
+
+all: $(LIB_A) $(PROGS)
+
+$(O)/lib/%.o: lib/%.c $(HDRS)
+	@mkdir -p $(@D)
+	$(CC) $(MV_CFLAGS) $(CFLAGS) -c -o $@ $<
+
+$(LIB_A): $(LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(BIN)/%: cmd/%.c $(LIB_A) $(HDRS)
+	@mkdir -p $(@D)
+	$(CC) $(MV_CFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB_A) $(MV_LIBS)
+
+$(O)/tests/%: tests/unit/%.c $(LIB_A) $(HDRS)
+	@mkdir -p $(@D)
+	$(CC) $(MV_CFLAGS) $(CFLAGS) $(LDFLAGS) -Itests/unit -o $@ $< $(LIB_A) $(MV_LIBS)
+
+$(O)/bench/%: bench/%.c $(LIB_A) $(HDRS)
+	@mkdir -p $(@D)
+	$(CC) $(MV_CFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB_A) $(MV_LIBS)
+
+deps:
+	@sh scripts/deps
+
+check: deps
+	@$(MAKE) --no-print-directory all-tests
+	@MVBIN=$(BIN) MVTESTBIN=$(O)/tests sh tests/run
+
+all-tests: all $(TESTS)
+
+bench: deps
+	@$(MAKE) --no-print-directory all $(BENCHES)
+	@MVBIN=$(BIN) MVBENCHBIN=$(O)/bench sh bench/run
+
+demo: deps
+	@$(MAKE) --no-print-directory all
+	@MVBIN=$(BIN) sh scripts/demo
+
+figures: all
+	@MVBIN=$(BIN) sh scripts/figures
+
+lint-man:
+	mandoc -Tlint -W warning $(MAN1) $(MAN5) $(MAN7)
+
+install: all
+	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(MANDIR)/man1 \
+	         $(DESTDIR)$(MANDIR)/man5 $(DESTDIR)$(MANDIR)/man7 \
+	         $(DESTDIR)$(PREFIX)/share/mvtools
+	cp $(PROGS) $(DESTDIR)$(PREFIX)/bin/
+	cp $(MAN1) $(DESTDIR)$(MANDIR)/man1/
+	cp $(MAN5) $(DESTDIR)$(MANDIR)/man5/
+	cp $(MAN7) $(DESTDIR)$(MANDIR)/man7/
+	cp -R data/. $(DESTDIR)$(PREFIX)/share/mvtools/
+
+clean:
+	rm -rf build bin lib/libmv.a demo-out
+
+.PHONY: all deps check all-tests bench demo figures lint-man install clean
+.SUFFIXES:

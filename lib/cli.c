@@ -1,0 +1,116 @@
+/* cli.c: program name, diagnostics and a checked stdout, shared by cmd/. */
+#include <errno.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "mv.h"
+
+static const char *prog = "mv";
+static char cmdline[4096];
+static int nopterr;
+
+void
+mv_cli_init(int argc, char **argv)
+{
+	const char *slash;
+	size_t len = 0;
+	int i;
+
+	if (argc > 0 && argv[0]) {
+		slash = strrchr(argv[0], '/');
+		prog = slash ? slash + 1 : argv[0];
+	}
+	cmdline[0] = 0;
+	for (i = 0; i < argc; i++) {
+		const char *a = i ? argv[i] : prog;
+		int n = snprintf(cmdline + len, sizeof cmdline - len, "%s%s", i ? " " : "", a);
+		if (n < 0 || (size_t)n >= sizeof cmdline - len)
+			break;
+		len += (size_t)n;
+	}
+}
+
+const char *
+mv_cli_name(void)
+{
+	return prog;
+}
+
+const char *
+mv_cli_cmdline(void)
+{
+	return cmdline;
+}
+
+static void
+vsay(const char *fmt, va_list ap)
+{
+	fprintf(stderr, "%s: ", prog);
+	vfprintf(stderr, fmt, ap);
+	fputc('\n', stderr);
+}
+
+int
+mv_cli_fail(const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsay(fmt, ap);
+	va_end(ap);
+	return 1;
+}
+
+void
+mv_cli_opterr(const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsay(fmt, ap);
+	va_end(ap);
+	nopterr++;
+}
+
+int
+mv_cli_opterrs(void)
+{
+	return nopterr;
+}
+
+int
+mv_cli_usage_status(void)
+{
+	if (!nopterr)
+		return 0;
+	fprintf(stderr, "Try '%s --help' for more information.\n", prog);
+	return 2;
+}
+
+int
+mv_cli_version(void)
+{
+	printf("%s (mvtools) %s\n", prog, MV_VERSION);
+	return 0;
+}
+
+void
+mv_cli_note(int quiet, const char *fmt, ...)
+{
+	va_list ap;
+
+	if (quiet)
+		return;
+	va_start(ap, fmt);
+	vsay(fmt, ap);
+	va_end(ap);
+}
+
+int
+mv_cli_close_stdout(void)
+{
+	if (fflush(stdout) || ferror(stdout) || fclose(stdout))
+		return mv_cli_fail("write error on standard output: %s", strerror(errno));
+	return 0;
+}

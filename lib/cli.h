@@ -1,0 +1,27 @@
+/* cli.h: what every program shares: its name, diagnostics in one shape,
+ * provenance for the stream, a checked close of stdout.  The functions
+ * print but never exit; programs return their results from main. */
+#ifndef MV_CLI_H
+#define MV_CLI_H
+
+/* Remembers the program name (basename of argv[0]) and its command line. */
+void mv_cli_init(int argc, char **argv);
+const char *mv_cli_name(void);
+/* The command line as one string, for the stream's provenance comment. */
+const char *mv_cli_cmdline(void);
+/* "prog: msg" on stderr; returns 1 (the input/numerical failure status). */
+int mv_cli_fail(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* Records one option error ("prog: msg"); all are reported, then
+ * mv_cli_usage_status() returns 2 if any were recorded. */
+void mv_cli_opterr(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+int mv_cli_opterrs(void);
+int mv_cli_usage_status(void);
+/* "prog (mvtools) VERSION" on stdout; returns 0. */
+int mv_cli_version(void);
+/* Informational line on stderr unless quiet: "prog: msg". */
+void mv_cli_note(int quiet, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Flush and close stdout, checking for write errors (a full disk in a
+ * pipeline is an error).  Returns 0 or 1 after a message. */
+int mv_cli_close_stdout(void);
+
+#endif

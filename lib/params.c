@@ -1,0 +1,114 @@
+/* params.c: parameter files, "key value [value ...]" lines. */
+#include <errno.h>
+#include <math.h>
+#include <string.h>
+
+#include "mv.h"
+
+const mv_param *
+mv_params_find(const mv_params *p, const char *key)
+{
+	int i;
+
+	for (i = 0; i < p->n; i++)
+		if (!strcmp(p->p[i].key, key))
+			return &p->p[i];
+	return NULL;
+}
+
+double
+mv_params_get(const mv_params *p, const char *key)
+{
+	const mv_param *q = mv_params_find(p, key);
+
+	return q ? q->v[0] : NAN;
+}
+
+/* Stores key with values vals[0..n-1]; where names the source for errors. */
+static int
+put(mv_params *p, const char *key, double *vals, int n, int define, const char *where, mv_err *e)
+{
+	mv_param *q = (mv_param *)mv_params_find(p, key);
+
+	if (!q && !define)
+		return mv_err_set(e, "%s: unknown parameter '%s'", where, key);
+	if (q && !define && q->n != n)
+		return mv_err_set(e, "%s: %s takes %d value%s, got %d", where, key, q->n,
+		                  q->n == 1 ? "" : "s", n);
+	if (!q) {
+		if (p->n == MV_PARAM_MAX || strlen(key) >= sizeof q->key)
+			return mv_err_set(e, "%s: too many parameters or key too long", where);
+		q = &p->p[p->n++];
+		strcpy(q->key, key);
+	}
+	memcpy(q->v, vals, (size_t)n * sizeof *vals);
+	q->n = n;
+	return 0;
+}
+
+int
+mv_params_read(mv_params *p, const char *path, int define, mv_err *e)
+{
+	char line[1024], where[600], *tok, *save;
+	FILE *f = fopen(path, "r");
+	long lineno = 0;
+
+	if (!f)
+		return mv_err_set(e, "%s: %s", path, strerror(errno));
+	while (fgets(line, sizeof line, f)) {
+		double vals[MV_PARAM_MAXVAL];
+		char *hash = strchr(line, '#'), *key;
+		int n = 0;
+
+		lineno++;
+		snprintf(where, sizeof where, "%s:%ld", path, lineno);
+		if (hash)
+			*hash = 0;
+		if (!(key = strtok_r(line, " \t\r\n", &save)))
+			continue;
+		while ((tok = strtok_r(NULL, " \t\r\n", &save))) {
+			if (n == MV_PARAM_MAXVAL || mv_opt_double(tok, &vals[n])) {
+				fclose(f);
+				return mv_err_set(e, "%s: %s: expected at most %d finite numbers, got '%s'",
+				                  where, key, MV_PARAM_MAXVAL, tok);
+			}
+			n++;
+		}
+		if (!n || put(p, key, vals, n, define, where, e)) {
+			fclose(f);
+			return n ? 1 : mv_err_set(e, "%s: %s has no value", where, key);
+		}
+	}
+	fclose(f);
+	return 0;
+}
+
+int
+mv_params_defaults(mv_params *p, mv_err *e)
+{
+	p->n = 0;
+	if (mv_data_path("params/default.txt", p->source, sizeof p->source, e))
+		return 1;
+	return mv_params_read(p, p->source, 1, e);
+}
+
+int
+mv_params_set(mv_params *p, const char *keyval, mv_err *e)
+{
+	char key[64], buf[512], *tok, *save;
+	double vals[MV_PARAM_MAXVAL];
+	const char *val;
+	int n = 0;
+
+	if (mv_opt_keyval(keyval, key, sizeof key, &val))
+		return mv_err_set(e, "--param %s: expected key=value", keyval);
+	snprintf(buf, sizeof buf, "%s", val);
+	for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+		if (n == MV_PARAM_MAXVAL || mv_opt_double(tok, &vals[n]))
+			return mv_err_set(e, "--param %s: expected numbers, got '%s'", keyval, tok);
+		n++;
+	}
+	if (!n)
+		return mv_err_set(e, "--param %s: no value", keyval);
+	return put(p, key, vals, n, 0, "--param", e);
+}
