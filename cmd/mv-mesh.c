@@ -69,7 +69,9 @@ main(int argc, char **argv)
 		return mv_cli_fail("%s", e.msg);
 	for (i = 0; i < nsets; i++)
 		if (mv_params_set(&p, sets[i], &e))
-			return mv_cli_fail("%s", e.msg);
+			mv_cli_opterr("%s", e.msg);
+	if (mv_cli_opterrs())
+		return mv_cli_usage_status();
 	if (mv_stream_read_path(&ring, input, &e))
 		return mv_cli_fail("%s", e.msg);
 	if (want_N && !mv_meta_long(ring, "N", &N, &e) && N != want_N) {

@@ -36,6 +36,17 @@ static const struct section {
  * their first row. */
 static const char *word_columns[] = {"region", "law", "kind"};
 
+static int
+is_required(const struct section *sec, const char *col)
+{
+	int i;
+
+	for (i = 0; sec->required[i]; i++)
+		if (!strcmp(sec->required[i], col))
+			return 1;
+	return 0;
+}
+
 static const struct section *
 find_section(const char *name)
 {
@@ -647,7 +658,8 @@ read_header(reader *r, mv_stream *s, char **tok, int ntok, const struct section 
 	for (i = 2; i < ntok; i++) {
 		mv_col *c = &t->col[t->ncol++];
 		c->name = mv_strdup(tok[i]);
-		c->is_word = is_word_column(tok[i]) ? 1 : -1;   /* -1: typed by row 0 */
+		c->is_word = is_word_column(tok[i]) ? 1 : is_required(sec, tok[i]) ? 0 : -1;
+		/* -1: an unknown column, typed by its first row */
 		if (!c->name)
 			return rd_err(r, "out of memory");
 	}
@@ -663,8 +675,9 @@ type_columns(reader *r, mv_table *t, char **tok)
 	for (i = 0; i < t->ncol; i++) {
 		mv_col *c = &t->col[i];
 		if (c->is_word < 0)
-			c->is_word = parse_number(tok[i], &v) && isalpha((unsigned char)tok[i][0]) &&
-			             mv_word_ok(tok[i]);
+			c->is_word = parse_number(tok[i], &v) && mv_word_ok(tok[i]) &&
+			             strcmp(tok[i], "nan") && strcmp(tok[i], "inf") &&
+			             strcmp(tok[i], "infinity");
 		if (col_alloc(c, t->n))
 			return rd_err(r, "out of memory");
 	}
@@ -734,6 +747,11 @@ read_rows(reader *r, mv_stream *s, mv_table *t, const struct section *sec)
 		if (blank(r->buf) || comment_text(r->buf))
 			continue;
 		n = split(r->buf, tok, t->ncol);
+		if (n >= 1 && n <= t->ncol && (!strcmp(tok[0], "end") || find_section(tok[0]))) {
+			rc = rd_err(r, "'%s' after %ld of %ld rows (wrong count, or stream cut short?)",
+			            tok[0], row, t->n);
+			break;
+		}
 		if (n != t->ncol) {
 			rc = rd_err(r, "expected %d fields, got %s%d (row %ld of %ld)", t->ncol,
 			            n > t->ncol ? "more than " : "", n > t->ncol ? t->ncol : n, row + 1, t->n);
