@@ -41,5 +41,6 @@ char *mv_strdup(const char *s);
 #include "mesh.h"
 #include "info.h"
 #include "law.h"
+#include "num.h"
 
 #endif

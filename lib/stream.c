@@ -588,8 +588,7 @@ parse_number(const char *tok, double *v)
 {
 	char *end;
 
-	errno = 0;
-	*v = strtod(tok, &end);
+	*v = mv_num_parse(tok, &end);
 	return end == tok || *end || !isfinite(*v);
 }
 
@@ -722,50 +721,207 @@ check_index(reader *r, const struct section *sec, mv_table *t, long row, long nv
 	return 0;
 }
 
-static int
-read_rows(reader *r, mv_stream *s, mv_table *t, const struct section *sec)
-{
-	char **tok = mv_alloc((size_t)t->ncol + 1, sizeof *tok);
-	mv_table *vt = mv_stream_table(s, "vertices");
-	long row = 0;
-	int i, n, rc = 0;
+/* Rows are gathered CHUNK lines at a time and their numbers parsed in
+ * parallel (strtod dominates reading); words, indices and messages are
+ * handled in order, so the first bad line is reported as if read serially. */
+#define CHUNK 16384
 
-	if (!tok)
-		return rd_err(r, "out of memory");
-	if (t->n == 0)   /* no row to type unknown columns by: numbers */
-		for (i = 0; i < t->ncol && !rc; i++) {
-			if (t->col[i].is_word < 0)
-				t->col[i].is_word = 0;
-			if (col_alloc(&t->col[i], 0))
-				rc = rd_err(r, "out of memory");
-		}
-	while (!rc && row < t->n) {
+typedef struct {
+	char *arena;          /* the chunk's lines, NUL-separated */
+	size_t len, cap;
+	size_t *off;          /* line i starts at arena + off[i] */
+	long *lineno;
+	int *nfield;          /* fields found (ncol + 1: more than ncol) */
+	int *badcol;          /* first column that is not a number, -1 none */
+	char **tok;           /* CHUNK x ncol token pointers */
+} chunk;
+
+static int
+chunk_init(chunk *c, int ncol)
+{
+	memset(c, 0, sizeof *c);
+	c->off = malloc(CHUNK * sizeof *c->off);
+	c->lineno = malloc(CHUNK * sizeof *c->lineno);
+	c->nfield = malloc(CHUNK * sizeof *c->nfield);
+	c->badcol = malloc(CHUNK * sizeof *c->badcol);
+	c->tok = malloc((size_t)CHUNK * (size_t)(ncol + 1) * sizeof *c->tok);
+	return !c->off || !c->lineno || !c->nfield || !c->badcol || !c->tok;
+}
+
+static void
+chunk_free(chunk *c)
+{
+	free(c->arena);
+	free(c->off);
+	free(c->lineno);
+	free(c->nfield);
+	free(c->badcol);
+	free(c->tok);
+}
+
+static int
+chunk_add(chunk *c, long i, const char *line, long lineno)
+{
+	size_t n = strlen(line) + 1;
+
+	if (c->len + n > c->cap) {
+		size_t cap = c->cap ? c->cap : 1 << 20;
+		char *p;
+		while (cap < c->len + n)
+			cap *= 2;
+		if (!(p = realloc(c->arena, cap)))
+			return 1;
+		c->arena = p;
+		c->cap = cap;
+	}
+	memcpy(c->arena + c->len, line, n);
+	c->off[i] = c->len;
+	c->lineno[i] = lineno;
+	c->len += n;
+	return 0;
+}
+
+/* Is the first word of s "end" or a section name (a row count too low)? */
+static const char *
+stray_header(const char *s, char *word, size_t size)
+{
+	size_t n = 0;
+
+	while (*s == ' ' || *s == '\t')
+		s++;
+	while (s[n] && s[n] != ' ' && s[n] != '\t' && n + 1 < size) {
+		word[n] = s[n];
+		n++;
+	}
+	word[n] = 0;
+	return !strcmp(word, "end") || find_section(word) ? word : NULL;
+}
+
+/* Up to CHUNK rows into c; returns the count, or -1 after an error. */
+static long
+gather(reader *r, mv_table *t, chunk *c, long row)
+{
+	long i = 0;
+	char word[64];
+
+	c->len = 0;
+	while (i < CHUNK && row + i < t->n) {
 		if (!next_line(r)) {
-			rc = rd_err(r, "end of input after %ld of %ld rows (stream cut short?)", row, t->n);
-			break;
+			rd_err(r, "end of input after %ld of %ld rows (stream cut short?)", row + i, t->n);
+			return -1;
 		}
 		if (blank(r->buf) || comment_text(r->buf))
 			continue;
-		n = split(r->buf, tok, t->ncol);
-		if (n >= 1 && n <= t->ncol && (!strcmp(tok[0], "end") || find_section(tok[0]))) {
-			rc = rd_err(r, "'%s' after %ld of %ld rows (wrong count, or stream cut short?)",
-			            tok[0], row, t->n);
-			break;
+		if (stray_header(r->buf, word, sizeof word)) {
+			rd_err(r, "'%s' after %ld of %ld rows (wrong count, or stream cut short?)", word,
+			       row + i, t->n);
+			return -1;
 		}
-		if (n != t->ncol) {
-			rc = rd_err(r, "expected %d fields, got %s%d (row %ld of %ld)", t->ncol,
-			            n > t->ncol ? "more than " : "", n > t->ncol ? t->ncol : n, row + 1, t->n);
-			break;
+		if (chunk_add(c, i, r->buf, r->line)) {
+			rd_err(r, "out of memory");
+			return -1;
 		}
-		if (row == 0 && (rc = type_columns(r, t, tok)))
-			break;
-		for (i = 0; i < t->ncol && !rc; i++)
-			rc = read_cell(r, &t->col[i], row, tok[i]);
-		if (!rc && sec->index[0])
-			rc = check_index(r, sec, t, row, vt->n);
-		row++;
+		i++;
 	}
-	free(tok);
+	return i;
+}
+
+/* Splits line i and parses its number cells into the table. */
+static void
+parse_line(chunk *c, mv_table *t, long i, long row)
+{
+	char **tok = c->tok + (size_t)i * (size_t)(t->ncol + 1);
+	int k;
+
+	c->nfield[i] = split(c->arena + c->off[i], tok, t->ncol);
+	c->badcol[i] = -1;
+	if (c->nfield[i] != t->ncol)
+		return;
+	for (k = 0; k < t->ncol; k++)
+		if (!t->col[k].is_word && parse_number(tok[k], &t->col[k].num[row + i])) {
+			c->badcol[i] = k;
+			return;
+		}
+}
+
+/* In order: field counts, numbers, words, indices of the chunk's lines. */
+static int
+finish_lines(reader *r, const struct section *sec, mv_table *t, chunk *c, long cnt, long row,
+             long nvert)
+{
+	long i;
+	int k;
+
+	for (i = 0; i < cnt; i++) {
+		char **tok = c->tok + (size_t)i * (size_t)(t->ncol + 1);
+		int n = c->nfield[i];
+		r->line = c->lineno[i];
+		if (n != t->ncol)
+			return rd_err(r, "expected %d fields, got %s%d (row %ld of %ld)", t->ncol,
+			              n > t->ncol ? "more than " : "", n > t->ncol ? t->ncol : n, row + i + 1,
+			              t->n);
+		for (k = 0; k < t->ncol; k++) {
+			if (k == c->badcol[i])
+				return rd_err(r, "column %s: expected a finite number, got '%s'", t->col[k].name,
+				              tok[k]);
+			if (t->col[k].is_word && read_cell(r, &t->col[k], row + i, tok[k]))
+				return 1;
+		}
+		if (sec->index[0] && check_index(r, sec, t, row + i, nvert))
+			return 1;
+	}
+	return 0;
+}
+
+static int
+read_rows(reader *r, mv_stream *s, mv_table *t, const struct section *sec)
+{
+	mv_table *vt = mv_stream_table(s, "vertices");
+	long row = 0, cnt, last = 0, i;
+	chunk c;
+	int k, rc = 0;
+
+	if (chunk_init(&c, t->ncol)) {
+		chunk_free(&c);
+		return rd_err(r, "out of memory");
+	}
+	if (t->n == 0)   /* no row to type unknown columns by: numbers */
+		for (k = 0; k < t->ncol && !rc; k++) {
+			if (t->col[k].is_word < 0)
+				t->col[k].is_word = 0;
+			if (col_alloc(&t->col[k], 0))
+				rc = rd_err(r, "out of memory");
+		}
+	while (!rc && row < t->n) {
+		if ((cnt = gather(r, t, &c, row)) < 0) {
+			rc = 1;
+			break;
+		}
+		last = r->line;
+		if (row == 0) {   /* type unknown columns by the first row */
+			char *copy = mv_strdup(c.arena), **tok = c.tok;
+			int n = copy ? split(copy, tok, t->ncol) : 0;
+			r->line = c.lineno[0];
+			rc = !copy ? rd_err(r, "out of memory")
+			           : n == t->ncol ? type_columns(r, t, tok) : 0;
+			free(copy);
+			if (rc)
+				break;
+			for (k = 0; k < t->ncol && n != t->ncol; k++) {   /* a bad first row: */
+				if (t->col[k].is_word < 0)                     /* reported below */
+					t->col[k].is_word = 0;
+				if (col_alloc(&t->col[k], t->n))
+					rc = rd_err(r, "out of memory");
+			}
+		}
+#pragma omp parallel for schedule(static) if (cnt > 1024)
+		for (i = 0; i < cnt; i++)
+			parse_line(&c, t, i, row);
+		rc = rc || finish_lines(r, sec, t, &c, cnt, row, vt->n);
+		r->line = last;
+		row += cnt;
+	}
+	chunk_free(&c);
 	return rc;
 }
 
@@ -901,45 +1057,43 @@ mv_stream_read_path(mv_stream **out, const char *path, mv_err *e)
 
 /* ---- writing -------------------------------------------------------------- */
 
+/* A growable text buffer; rows are formatted into one per chunk, chunks
+ * in parallel (printf's %.17g dominates writing), then written in order. */
 typedef struct {
-	FILE *f;
-	char buf[1 << 16];
-	size_t len;
+	char *p;
+	size_t len, cap;
 	int fail;
-} writer;
+} text;
 
 static void
-wflush(writer *w)
+tput(text *b, const char *s, size_t n)
 {
-	if (w->len && fwrite(w->buf, 1, w->len, w->f) != w->len)
-		w->fail = 1;
-	w->len = 0;
-}
-
-static void
-wput(writer *w, const char *s, size_t n)
-{
-	if (w->len + n > sizeof w->buf)
-		wflush(w);
-	if (n > sizeof w->buf) {
-		if (fwrite(s, 1, n, w->f) != n)
-			w->fail = 1;
-		return;
+	if (b->len + n > b->cap) {
+		size_t cap = b->cap ? 2 * b->cap : 1 << 16;
+		char *q;
+		while (cap < b->len + n)
+			cap *= 2;
+		if (!(q = realloc(b->p, cap))) {
+			b->fail = 1;
+			return;
+		}
+		b->p = q;
+		b->cap = cap;
 	}
-	memcpy(w->buf + w->len, s, n);
-	w->len += n;
+	memcpy(b->p + b->len, s, n);
+	b->len += n;
 }
 
 static void
-wstr(writer *w, const char *s)
+tstr(text *b, const char *s)
 {
-	wput(w, s, strlen(s));
+	tput(b, s, strlen(s));
 }
 
 /* %.17g, with a fast path for integers (indices, counts) that prints the
  * same digits. */
 static void
-wnum(writer *w, double v)
+tnum(text *b, double v)
 {
 	char tmp[40];
 	int n;
@@ -947,90 +1101,132 @@ wnum(writer *w, double v)
 	if (v == floor(v) && fabs(v) < 1e15 && !(v == 0 && signbit(v))) {
 		long long k = (long long)v;
 		unsigned long long u = k < 0 ? (unsigned long long)(-k) : (unsigned long long)k;
-		char *p = tmp + sizeof tmp;
+		char *q = tmp + sizeof tmp;
 		do
-			*--p = (char)('0' + u % 10);
+			*--q = (char)('0' + u % 10);
 		while (u /= 10);
 		if (k < 0)
-			*--p = '-';
-		wput(w, p, (size_t)(tmp + sizeof tmp - p));
+			*--q = '-';
+		tput(b, q, (size_t)(tmp + sizeof tmp - q));
 		return;
 	}
-	n = snprintf(tmp, sizeof tmp, "%.17g", v);
-	wput(w, tmp, (size_t)n);
+	n = mv_num_format(v, tmp);
+	tput(b, tmp, (size_t)n);
 }
 
 static int
-write_table(writer *w, const mv_table *t, mv_err *e)
+tflush(text *b, FILE *f)
 {
-	char tmp[32];
+	int bad = b->fail || (b->len && fwrite(b->p, 1, b->len, f) != b->len);
+
+	b->len = 0;
+	return bad;
+}
+
+static int
+check_cells(const mv_table *t, mv_err *e)
+{
 	long r;
 	int i;
 
-	wstr(w, t->name);
-	snprintf(tmp, sizeof tmp, " %ld", t->n);
-	wstr(w, tmp);
 	for (i = 0; i < t->ncol; i++) {
-		wput(w, " ", 1);
-		wstr(w, t->col[i].name);
+		const mv_col *c = &t->col[i];
+		for (r = 0; r < t->n; r++)
+			if (c->is_word ? c->code[r] < 0 : !isfinite(c->num[r]))
+				return mv_err_set(e, "%s: row %ld: column %s is %s", t->name, r, c->name,
+				                  c->is_word ? "unset" : "not finite");
 	}
-	wput(w, "\n", 1);
-	for (r = 0; r < t->n; r++) {
+	return 0;
+}
+
+static void
+format_rows(text *b, const mv_table *t, long r0, long r1)
+{
+	long r;
+	int i;
+
+	for (r = r0; r < r1; r++) {
 		for (i = 0; i < t->ncol; i++) {
 			const mv_col *c = &t->col[i];
 			if (i)
-				wput(w, " ", 1);
-			if (!c->is_word) {
-				if (!isfinite(c->num[r]))
-					return mv_err_set(e, "%s: row %ld: column %s is not finite", t->name, r, c->name);
-				wnum(w, c->num[r]);
-			} else if (c->code[r] < 0) {
-				return mv_err_set(e, "%s: row %ld: column %s is unset", t->name, r, c->name);
-			} else {
-				wstr(w, c->dict[c->code[r]]);
-			}
+				tput(b, " ", 1);
+			if (c->is_word)
+				tstr(b, c->dict[c->code[r]]);
+			else
+				tnum(b, c->num[r]);
 		}
-		wput(w, "\n", 1);
+		tput(b, "\n", 1);
 	}
-	return 0;
+}
+
+#define WCHUNK 8192
+#define WGROUP 16   /* chunks formatted at once */
+
+static int
+write_table(text *head, FILE *f, const mv_table *t, mv_err *e)
+{
+	text part[WGROUP];
+	char tmp[32];
+	long c0, nchunk = (t->n + WCHUNK - 1) / WCHUNK;
+	int i, bad = 0;
+
+	if (check_cells(t, e))
+		return 1;
+	tstr(head, t->name);
+	snprintf(tmp, sizeof tmp, " %ld", t->n);
+	tstr(head, tmp);
+	for (i = 0; i < t->ncol; i++) {
+		tput(head, " ", 1);
+		tstr(head, t->col[i].name);
+	}
+	tput(head, "\n", 1);
+	bad = tflush(head, f);
+	memset(part, 0, sizeof part);
+	for (c0 = 0; c0 < nchunk && !bad; c0 += WGROUP) {
+		long k, nk = nchunk - c0 < WGROUP ? nchunk - c0 : WGROUP;
+#pragma omp parallel for schedule(dynamic) if (nk > 1)
+		for (k = 0; k < nk; k++) {
+			long r0 = (c0 + k) * WCHUNK, r1 = r0 + WCHUNK < t->n ? r0 + WCHUNK : t->n;
+			format_rows(&part[k], t, r0, r1);
+		}
+		for (k = 0; k < nk; k++)
+			bad |= tflush(&part[k], f);
+	}
+	for (i = 0; i < WGROUP; i++)
+		free(part[i].p);
+	return bad ? mv_err_set(e, "write error: %s", strerror(errno)) : 0;
 }
 
 int
 mv_stream_write(const mv_stream *s, FILE *f, const char *provenance, mv_err *e)
 {
-	writer *w = malloc(sizeof *w);
+	text b = {NULL, 0, 0, 0};
 	int i, rc = 0;
 
-	if (!w)
-		return mv_err_set(e, "out of memory");
-	w->f = f;
-	w->len = 0;
-	w->fail = 0;
-	wstr(w, "mv 1\n");
+	tstr(&b, "mv 1\n");
 	for (i = 0; i < s->ncomment; i++) {
-		wstr(w, "# ");
-		wstr(w, s->comment[i]);
-		wput(w, "\n", 1);
+		tstr(&b, "# ");
+		tstr(&b, s->comment[i]);
+		tput(&b, "\n", 1);
 	}
 	if (provenance) {
-		wstr(w, "# ");
-		wstr(w, provenance);
-		wput(w, "\n", 1);
+		tstr(&b, "# ");
+		tstr(&b, provenance);
+		tput(&b, "\n", 1);
 	}
 	for (i = 0; i < s->nmeta; i++) {
-		wstr(w, s->meta[i].key);
-		wput(w, " ", 1);
-		wstr(w, s->meta[i].val);
-		wput(w, "\n", 1);
+		tstr(&b, s->meta[i].key);
+		tput(&b, " ", 1);
+		tstr(&b, s->meta[i].val);
+		tput(&b, "\n", 1);
 	}
 	for (i = 0; i < s->ntab && !rc; i++)
-		rc = write_table(w, s->tab[i], e);
+		rc = write_table(&b, f, s->tab[i], e);
 	if (!rc) {
-		wstr(w, "end\n");
-		wflush(w);
-		if (w->fail || fflush(f))
+		tstr(&b, "end\n");
+		if (tflush(&b, f) || fflush(f))
 			rc = mv_err_set(e, "write error: %s", strerror(errno));
 	}
-	free(w);
+	free(b.p);
 	return rc;
 }

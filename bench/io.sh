@@ -1,0 +1,19 @@
+# bench io: write and read streams of n vertices and n links.
+out=bench/results/io.txt
+{
+	echo "# mv stream I/O: write to /dev/null, read a file from the page cache:"
+	echo "# n vertices (x y z region), alone and with"
+	echo "# n links (a b region law tmax lscale); threads = OMP_NUM_THREADS"
+	echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+	echo "# date: $(date -u +%Y-%m-%dT%H:%MZ); command: make bench BENCH=io ($MVBENCHBIN/io N)"
+	echo "# what                 threads  n        write[s]  read[s]  size[MB]"
+	for what in vertices vertices+links; do
+		for th in 1 2; do
+			for n in 100000 1000000; do
+				OMP_NUM_THREADS=$th "$MVBENCHBIN/io" $n "${TMPDIR:-/tmp}/mv-bench-io.$$" $([ $what = vertices ] && echo vertices) |
+					awk -v w="$what" -v th=$th '{ printf "%-22s %7s  %-8s %8s %8s %9s\n", w, th, $1, $2, $3, $4 }'
+			done
+		done
+	done
+} >"$out"
+cat "$out"
