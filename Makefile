@@ -94,7 +94,7 @@ install: all
 	cp -R data/. $(DESTDIR)$(PREFIX)/share/mvtools/
 
 clean:
-	rm -rf build bin lib/libmv.a demo-out
+	rm -rf build bin lib/libmv.a demo-out figures
 
 .PHONY: all deps check all-tests bench demo figures lint-man install clean
 .SUFFIXES:

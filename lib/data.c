@@ -18,12 +18,13 @@ try_path(const char *dir, const char *rel, char *buf, size_t size)
 	return n > 0 && (size_t)n < size && access(buf, R_OK) == 0;
 }
 
-/* The build tree's data/: the program lives in <top>/bin or deeper
- * (sanitizer builds: <top>/build/san/bin); walk up to four levels. */
+/* The build tree's data/ (the program lives in <top>/bin, or deeper for
+ * sanitizer builds and tests: walk up four levels), or an installation's
+ * <prefix>/share/mvtools beside <prefix>/bin, wherever it was moved. */
 static int
 beside_program(const char *rel, char *buf, size_t size)
 {
-	char exe[PATH_MAX], dir[PATH_MAX + 8];
+	char exe[PATH_MAX], dir[PATH_MAX + 32];
 	ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
 	int up;
 
@@ -37,6 +38,9 @@ beside_program(const char *rel, char *buf, size_t size)
 		*slash = 0;
 		snprintf(dir, sizeof dir, "%s/data", exe);
 		if (try_path(dir, rel, buf, size))
+			return 1;
+		snprintf(dir, sizeof dir, "%s/share/mvtools", exe);
+		if (up == 1 && try_path(dir, rel, buf, size))
 			return 1;
 	}
 	return 0;
