@@ -42,5 +42,6 @@ char *mv_strdup(const char *s);
 #include "info.h"
 #include "law.h"
 #include "num.h"
+#include "kernel.h"
 
 #endif

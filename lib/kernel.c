@@ -1,0 +1,258 @@
+/* kernel.c: IB delta kernels, IB.md section 1.
+ *
+ * IB_3, IB_4 and IB_5 have closed forms (one square root gives all the
+ * weights of a point).  IB_6 is defined by its conditions: with d_j the
+ * distances to its six nodes, sum w = 1, sum w d = 0, sum w d^2 = K6,
+ * sum w d^3 = 0, the even-odd condition sum (-1)^j w_j = 0, and the
+ * constant sum of squares sum w^2 = C6.  The five linear conditions leave
+ * a line w = a + t v; the quadratic picks t (the root continuous with the
+ * reference values).
+ */
+#include <math.h>
+#include <string.h>
+
+#include "mv.h"
+
+static const char *names[MV_NKERNELS] = {"ib3", "ib4", "ib5", "ib6"};
+
+int
+mv_kernel_code(const char *name)
+{
+	int i;
+
+	for (i = 0; i < MV_NKERNELS; i++)
+		if (!strcmp(names[i], name))
+			return i;
+	return -1;
+}
+
+const char *
+mv_kernel_name(int kind)
+{
+	return kind >= 0 && kind < MV_NKERNELS ? names[kind] : "?";
+}
+
+int
+mv_kernel_support(int kind)
+{
+	return kind + 3;
+}
+
+static double
+k5(void)
+{
+	return (38 - sqrt(69.0)) / 60;
+}
+
+static double
+k6(void)
+{
+	return 59.0 / 60 - sqrt(29.0) / 20;
+}
+
+double
+mv_kernel_moment2(int kind)
+{
+	switch (kind) {
+	case MV_KERNEL_IB3:
+		return 1.0 / 3;   /* of the 3-point kernel; see tests */
+	case MV_KERNEL_IB4:
+		return 0.5;
+	case MV_KERNEL_IB5:
+		return k5();
+	default:
+		return k6();
+	}
+}
+
+double
+mv_kernel_sumsq(int kind)
+{
+	double K;
+
+	switch (kind) {
+	case MV_KERNEL_IB3:
+		return 0.5;
+	case MV_KERNEL_IB4:
+		return 3.0 / 8;
+	case MV_KERNEL_IB5:
+		K = k5();
+		return 41.0 / 64 - 5 * K / 8 + K * K / 4;
+	default:
+		K = k6();
+		return 67.0 / 128 - 11 * K / 32 + 3 * K * K / 32;
+	}
+}
+
+/* phi_0 of IB_5, |r| <= 1/2. */
+static double
+ib5_phi0(double r)
+{
+	double K = k5(), r2 = r * r;
+	double disc = 3123 - 6840 * K + 3600 * K * K - 12440 * r2 + 25680 * K * r2 -
+	              12600 * K * K * r2 + 8080 * r2 * r2 - 8400 * K * r2 * r2 - 1400 * r2 * r2 * r2;
+
+	return (136 - 40 * K - 40 * r2 + sqrt(2.0) * sqrt(disc)) / 280;
+}
+
+static void
+ib5_weights(double s, long *first, double *w)
+{
+	double n = floor(s + 0.5), r = s - n, K = k5(), p = ib5_phi0(r), r2 = r * r, r3 = r2 * r;
+
+	*first = (long)n - 2;
+	w[0] = (-2 + 2 * p + 2 * K + r - 3 * K * r + 2 * r2 - r3) / 12;
+	w[1] = (4 - 4 * p - K - 4 * r + 3 * K * r - r2 + r3) / 6;
+	w[2] = p;
+	w[3] = (4 - 4 * p - K + 4 * r - 3 * K * r - r2 - r3) / 6;
+	w[4] = (-2 + 2 * p + 2 * K - r + 3 * K * r + 2 * r2 + r3) / 12;
+}
+
+static double
+ib4_phi(double r)
+{
+	r = fabs(r);
+	if (r <= 1)
+		return (3 - 2 * r + sqrt(1 + 4 * r - 4 * r * r)) / 8;
+	if (r <= 2)
+		return (5 - 2 * r - sqrt(-7 + 12 * r - 4 * r * r)) / 8;
+	return 0;
+}
+
+static double
+ib3_phi(double r)
+{
+	r = fabs(r);
+	if (r < 0.5)
+		return (1 + sqrt(1 - 3 * r * r)) / 3;
+	if (r < 1.5)
+		return (5 - 3 * r - sqrt(1 - 3 * (1 - r) * (1 - r))) / 6;
+	return 0;
+}
+
+/* Solves the 5x5 system A x = b by Gaussian elimination with pivoting. */
+static void
+solve5(double A[5][5], double b[5], double x[5])
+{
+	int i, j, k;
+
+	for (k = 0; k < 5; k++) {
+		int p = k;
+		for (i = k + 1; i < 5; i++)
+			if (fabs(A[i][k]) > fabs(A[p][k]))
+				p = i;
+		for (j = 0; j < 5; j++) {
+			double t = A[k][j];
+			A[k][j] = A[p][j];
+			A[p][j] = t;
+		}
+		double t = b[k];
+		b[k] = b[p];
+		b[p] = t;
+		for (i = k + 1; i < 5; i++) {
+			double f = A[i][k] / A[k][k];
+			for (j = k; j < 5; j++)
+				A[i][j] -= f * A[k][j];
+			b[i] -= f * b[k];
+		}
+	}
+	for (i = 4; i >= 0; i--) {
+		double sum = b[i];
+		for (j = i + 1; j < 5; j++)
+			sum -= A[i][j] * x[j];
+		x[i] = sum / A[i][i];
+	}
+}
+
+/* IB_6 on nodes floor(s)-2 .. floor(s)+3; w = a + t v with v the null
+ * direction of the linear conditions (w_5 = 1 fixes its scale). */
+static void
+ib6_weights(double s, long *first, double *w)
+{
+	double f = floor(s), r = s - f, d[6], A[5][5], b[5], x[5], a[6], v[6];
+	double K = k6(), C = mv_kernel_sumsq(MV_KERNEL_IB6), qa = 0, qb = 0, qc = -C, t, disc;
+	int i, j;
+
+	*first = (long)f - 2;
+	for (j = 0; j < 6; j++)
+		d[j] = r + 2 - j;   /* s - node */
+	/* rows: moments 0..3, even-odd; unknowns w_0..w_4 with w_5 = z */
+	for (int pass = 0; pass < 2; pass++) {
+		double z = pass;   /* pass 0: particular (w_5 = 0), pass 1: + direction */
+		double rhs[5] = {1, 0, K, 0, 0};
+		for (j = 0; j < 5; j++) {
+			A[0][j] = 1;
+			A[1][j] = d[j];
+			A[2][j] = d[j] * d[j];
+			A[3][j] = d[j] * d[j] * d[j];
+			A[4][j] = j % 2 ? -1 : 1;
+		}
+		double last[5] = {1, d[5], d[5] * d[5], d[5] * d[5] * d[5], -1};
+		for (i = 0; i < 5; i++)
+			b[i] = (pass ? 0 : rhs[i]) - z * last[i];
+		solve5(A, b, x);
+		for (j = 0; j < 5; j++)
+			(pass ? v : a)[j] = x[j];
+		(pass ? v : a)[5] = z;
+	}
+	for (j = 0; j < 6; j++) {
+		qa += v[j] * v[j];
+		qb += 2 * a[j] * v[j];
+		qc += a[j] * a[j];
+	}
+	disc = sqrt(fmax(qb * qb - 4 * qa * qc, 0));
+	/* t is w_5, the weight of the farthest node (distance 3 - r): the
+	 * kernel is the smaller non-negative root (checked against the
+	 * reference values and moments in test_kernel) */
+	t = (-qb + disc) / (2 * qa);
+	if ((-qb - disc) / (2 * qa) >= 0)
+		t = (-qb - disc) / (2 * qa);
+	for (j = 0; j < 6; j++)
+		w[j] = a[j] + t * v[j];
+}
+
+void
+mv_kernel_weights(int kind, double s, long *first, double w[MV_KERNEL_MAXW])
+{
+	double f;
+	int j;
+
+	switch (kind) {
+	case MV_KERNEL_IB3:
+		f = floor(s + 0.5);
+		*first = (long)f - 1;
+		for (j = 0; j < 3; j++)
+			w[j] = ib3_phi(s - (f - 1 + j));
+		return;
+	case MV_KERNEL_IB4:
+		f = floor(s);
+		*first = (long)f - 1;
+		for (j = 0; j < 4; j++)
+			w[j] = ib4_phi(s - (f - 1 + j));
+		return;
+	case MV_KERNEL_IB5:
+		ib5_weights(s, first, w);
+		return;
+	default:
+		ib6_weights(s, first, w);
+	}
+}
+
+double
+mv_kernel_phi(int kind, double r)
+{
+	double w[MV_KERNEL_MAXW];
+	long first, node;
+	int n = mv_kernel_support(kind);
+
+	if (kind == MV_KERNEL_IB3)
+		return ib3_phi(r);
+	if (kind == MV_KERNEL_IB4)
+		return ib4_phi(r);
+	if (fabs(r) >= n / 2.0)
+		return 0;
+	/* phi(r) is the weight of node 0 for a point at s = r */
+	mv_kernel_weights(kind, r, &first, w);
+	node = -first;
+	return node >= 0 && node < n ? w[node] : 0;
+}
