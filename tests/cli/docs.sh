@@ -13,8 +13,8 @@ for src in cmd/mv-*.c; do
 	[ -f "$page" ] || continue
 	"$MVBIN/$p" --help >"$T/help" 2>&1
 	grep -o -- '--[a-z][a-z0-9-]*' "$T/help" | sort -u >"$T/hopts"
-	# options in the page: "Fl \-name" (mdoc), excluding the SEE ALSO etc.
-	grep -o 'Fl \\-[a-z][a-z0-9-]*' "$page" | sed 's/Fl \\/-/' | sort -u >"$T/mopts"
+	# options in the page: "Fl \-name" or "Fl -name" (mdoc)
+	grep -o 'Fl \\\{0,1\}-[a-z][a-z0-9-]*' "$page" | sed 's/Fl \\\{0,1\}/-/' | sort -u >"$T/mopts"
 	missing=$(comm -23 "$T/hopts" "$T/mopts" | tr '\n' ' ')
 	extra=$(comm -13 "$T/hopts" "$T/mopts" | tr '\n' ' ')
 	check "$p: every --help option is in $page (missing: $missing)" [ -z "$missing" ]
