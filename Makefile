@@ -33,7 +33,7 @@ TEST_SRC = $(sort $(wildcard tests/unit/test_*.c))
 TESTS    = $(TEST_SRC:tests/unit/%.c=$(O)/tests/%)
 BENCH_SRC = $(sort $(wildcard bench/*.c))
 BENCHES  = $(BENCH_SRC:bench/%.c=$(O)/bench/%)
-HDRS     = $(wildcard lib/*.h) tests/unit/t.h
+HDRS     = $(wildcard lib/*.h) $(wildcard tests/unit/*.h)
 MAN1     = $(wildcard man/*.1)
 MAN5     = $(wildcard man/*.5)
 MAN7     = $(wildcard man/*.7)
