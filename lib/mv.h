@@ -43,5 +43,8 @@ char *mv_strdup(const char *s);
 #include "law.h"
 #include "num.h"
 #include "kernel.h"
+#include "text.h"
+#include "fourier.h"
+#include "pressure.h"
 
 #endif
