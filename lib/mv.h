@@ -46,5 +46,8 @@ char *mv_strdup(const char *s);
 #include "text.h"
 #include "fourier.h"
 #include "pressure.h"
+#include "spline.h"
+#include "wav.h"
+#include "flux.h"
 
 #endif
