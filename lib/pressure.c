@@ -18,7 +18,7 @@ mv_pressure_defaults(mv_pressure_opts *o)
 
 /* ---- points files --------------------------------------------------- */
 
-/* Checks one curve: points increasing within [0, T]. */
+/* Checks one curve: points within [0, T] (increasing is checked on reading). */
 static int
 check_curve(const mv_pressure_curve *c, const char *what, double T, const char *path, mv_err *e)
 {
@@ -30,9 +30,6 @@ check_curve(const mv_pressure_curve *c, const char *what, double T, const char *
 		if (c->t[i] < 0 || c->t[i] > T)
 			return mv_err_set(e, "%s: %s point t = %g is outside [0, period = %g]", path, what,
 			                  c->t[i], T);
-		if (i && c->t[i] <= c->t[i - 1])
-			return mv_err_set(e, "%s: %s times must increase (%g after %g)", path, what,
-			                  c->t[i], c->t[i - 1]);
 	}
 	return 0;
 }
@@ -68,6 +65,9 @@ points_line(mv_pressure_points *w, mv_text *r, char *line, mv_pressure_curve **c
 		return mv_err_set(e, "%s:%ld: point before an 'atrial' or 'ventricular' line", r->name, r->line);
 	if ((*cur)->n == MV_PRESSURE_MAXPTS)
 		return mv_err_set(e, "%s:%ld: more than %d points", r->name, r->line, MV_PRESSURE_MAXPTS);
+	if ((*cur)->n && v[0] <= (*cur)->t[(*cur)->n - 1])
+		return mv_err_set(e, "%s:%ld: time %g does not follow %g: times must increase", r->name,
+		                  r->line, v[0], (*cur)->t[(*cur)->n - 1]);
 	(*cur)->t[(*cur)->n] = v[0];
 	(*cur)->p[(*cur)->n++] = v[1];
 	return 0;
