@@ -244,11 +244,29 @@ mv_flux_ring_exact(const mv_ring_opts *o, mv_flux_ring *g)
 	g->rbar = sum / (double)m;
 }
 
+/* Mean distance to the origin along the closed polygon, by arc length
+ * (trapezoid on each edge). */
+static double
+polygon_mean_distance(const double *x, const double *y, long n)
+{
+	double len = 0, sum = 0;
+	long i;
+
+	for (i = 0; i < n; i++) {
+		long k = (i + 1) % n;
+		double l = hypot(x[k] - x[i], y[k] - y[i]);
+
+		len += l;
+		sum += l * (hypot(x[i], y[i]) + hypot(x[k], y[k])) / 2;
+	}
+	return len > 0 ? sum / len : 0;
+}
+
 int
 mv_flux_ring_stream(const mv_stream *s, mv_flux_ring *g, mv_err *e)
 {
 	mv_table *v = mv_stream_table(s, "vertices");
-	double *x, *y, *px, *py, dist = 0;
+	double *x, *y, *px, *py;
 	mv_col *region;
 	long i, n = 0;
 
@@ -266,11 +284,10 @@ mv_flux_ring_stream(const mv_stream *s, mv_flux_ring *g, mv_err *e)
 		if (!strcmp(mv_col_str(region, i), "ring")) {
 			px[n] = x[i];
 			py[n++] = y[i];
-			dist += hypot(x[i], y[i]);
 		}
 	if (n >= 3) {
 		g->area = mv_polygon_area(px, py, n);
-		g->rbar = dist / (double)n;
+		g->rbar = polygon_mean_distance(px, py, n);
 	}
 	free(px);
 	free(py);

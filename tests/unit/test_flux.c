@@ -1,0 +1,259 @@
+/* test_flux: flow tables on flows with exact integrals, the paper's
+ * Reynolds numbers, ring geometry, reading errors and the sound. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mv.h"
+#include "t.h"
+
+/* Periodic piecewise-linear flow over 0.8 s: 0 -> 300 (0.2) -> -50 (0.5) -> 0. */
+static double
+q_pl(double t)
+{
+	t = fmod(t, 0.8);
+	if (t < 0.2)
+		return 1500 * t;
+	if (t < 0.5)
+		return 300 - 350 / 0.3 * (t - 0.2);
+	return -50 + 50 / 0.3 * (t - 0.5);
+}
+
+/* Periodic piecewise-linear dp: 5 until 0.4, -95 from 0.5 to 0.75. */
+static double
+dp_pl(double t)
+{
+	t = fmod(t, 0.8);
+	if (t < 0.4)
+		return 5;
+	if (t < 0.5)
+		return 5 - 1000 * (t - 0.4);
+	if (t < 0.75)
+		return -95;
+	return -95 + 2000 * (t - 0.75);
+}
+
+/* Writes n rows of (t, dp, q) at step dt to a temporary file. */
+static char *
+series_file(long n, double dt, double (*dp)(double), double (*q)(double))
+{
+	static char path[64];
+	FILE *f;
+	long i;
+	int fd;
+
+	strcpy(path, "/tmp/test_flux_XXXXXX");
+	if ((fd = mkstemp(path)) < 0 || !(f = fdopen(fd, "w")))
+		return NULL;
+	fprintf(f, "# t[s] dp[mmHg] Q[ml/s]\n");
+	for (i = 0; i < n; i++)
+		fprintf(f, "%.17g %.17g %.17g\n", i * dt, dp(i * dt), q(i * dt));
+	fclose(f);
+	return path;
+}
+
+static void
+test_piecewise_linear(void)
+{
+	/* Zeros of Q at 0.2 + 0.3 (300/350); dp < 0 on (0.405, 0.7975). */
+	double z = 0.2 + 0.3 * 300 / 350.0, pos = 30 + 300 * (z - 0.2) / 2;
+	double neg = -50 * (0.5 - z) / 2 - 7.5, sys = (q_pl(0.405) - 50) / 2 * 0.095 +
+	                                              (-50 + q_pl(0.7975)) / 2 * 0.2975;
+	mv_flux_series s;
+	mv_flux_beat *b, sum;
+	char *path = series_file(185, 0.01, dp_pl, q_pl);   /* 0 .. 1.84 s: 2.3 beats */
+	long nb, used;
+	mv_err e = {""};
+
+	if (!path || mv_flux_read(&s, path, &e) || mv_flux_beats(&s, 0.8, &b, &nb, &e)) {
+		CHECK(0, "piecewise-linear series: %s", e.msg);
+		return;
+	}
+	remove(path);
+	CHECK(nb == 3 && b[0].complete && b[1].complete && !b[2].complete, "2 whole beats and a partial one");
+	CHECK_NEAR(b[1].total, 60, 1e-10, "beat 2 total (ml)");
+	CHECK_NEAR(b[1].positive, pos, 1e-10, "beat 2 positive (ml)");
+	CHECK_NEAR(b[1].negative, neg, 1e-10, "beat 2 negative (ml)");
+	CHECK_NEAR(b[1].systolic, sys, 1e-10, "beat 2 systolic (ml)");
+	CHECK_NEAR(b[1].forward_time, z, 1e-10, "beat 2 time with Q > 0 (s)");
+	CHECK_NEAR(b[1].qmax, 300, 1e-10, "beat 2 Q_max");
+	CHECK_NEAR(mv_flux_mean_lpm(&b[1]), 60 / 0.8 * 0.06, 1e-10, "beat 2 mean flow (L/min)");
+	CHECK_NEAR(b[2].t1, 1.84, 1e-12, "partial beat ends with the series");
+	CHECK_NEAR(b[2].total, 30 + (300 + q_pl(1.84)) / 2 * 0.04, 1e-9, "partial beat total");
+	CHECK(!mv_flux_summary(b, nb, 1, &sum, &used, &e) && used == 1, "summary skips the first and the partial");
+	CHECK_NEAR(sum.total, 60, 1e-10, "summary total per beat");
+	CHECK_NEAR(mv_flux_forward_mean(&sum), pos / z, 1e-9, "summary mean forward flow");
+	free(b);
+	mv_flux_free(&s);
+}
+
+static double
+q_sin(double t)
+{
+	return 100 * sin(2 * M_PI * t / 0.8) + 50;
+}
+
+static double
+dp_cos(double t)
+{
+	return cos(2 * M_PI * t / 0.8);
+}
+
+static void
+test_sinusoid(void)
+{
+	/* Q < 0 for phase in (7 pi/6, 11 pi/6); dp < 0 for phase in (pi/2, 3 pi/2). */
+	double k = 0.8 / (2 * M_PI), neg = k * (-100 * sqrt(3) + 50 * 2 * M_PI / 3);
+	double sys = k * (100 * (cos(M_PI / 2) - cos(3 * M_PI / 2)) + 50 * M_PI);
+	mv_flux_series s;
+	mv_flux_beat *b;
+	char *path = series_file(16001, 1e-4, dp_cos, q_sin);
+	long nb;
+	mv_err e = {""};
+
+	if (!path || mv_flux_read(&s, path, &e) || mv_flux_beats(&s, 0.8, &b, &nb, &e)) {
+		CHECK(0, "sinusoid: %s", e.msg);
+		return;
+	}
+	remove(path);
+	CHECK(nb == 2 && b[1].complete, "two beats");
+	CHECK_NEAR(b[0].total, 40, 1e-9, "total: trapezoid exact over a period");
+	CHECK_REL(b[0].negative, neg, 1e-6, "negative part (O(dt^2) at the zeros)");
+	CHECK_REL(b[1].positive, 40 - neg, 1e-6, "positive part");
+	CHECK_REL(b[0].systolic, sys, 1e-6, "systolic (dp < 0)");
+	CHECK_REL(b[0].forward_time, 0.8 * 2 / 3, 1e-7, "forward time 2/3 of the beat");
+	CHECK_REL(b[0].qmax, 150, 1e-7, "Q_max");
+	free(b);
+	mv_flux_free(&s);
+}
+
+static void
+test_reynolds(void)
+{
+	mv_flux_ring g;
+	mv_ring_opts o;
+
+	mv_ring_defaults(&o);
+	mv_flux_ring_paper(o.radius, o.dip, &g);
+	g.rho = 1;
+	g.mu = 0.04;
+	CHECK_NEAR(g.area, 10.99, 0.005, "paper's ring area (cm^2)");
+	CHECK_NEAR(g.rbar, 1.78, 0.005, "paper's mean radius (cm)");
+	CHECK_NEAR(mv_flux_reynolds(&g, 334.5), 2706, 0.5, "paper's Re_max");
+	CHECK_NEAR(mv_flux_reynolds(&g, 122.2), 988, 1, "paper's Re_avg");
+	g.area = 10.99;
+	g.rbar = 1.78;
+	CHECK_REL(mv_flux_reynolds(&g, 334.5), 2706, 2e-3, "Re_max with the rounded A, rbar");
+	mv_flux_ring_exact(&o, &g);
+	CHECK_NEAR(g.area, 10.2575, 1e-4, "continuous ring area (MODEL.md 1)");
+	CHECK_NEAR(g.rbar, 1.8733, 1e-4, "continuous ring mean distance (MODEL.md 1)");
+}
+
+static void
+test_ring_stream(void)
+{
+	mv_ring_opts o;
+	mv_stream *s;
+	mv_flux_ring g, ex;
+	mv_err e = {""};
+
+	mv_ring_defaults(&o);
+	o.N = 256;
+	mv_flux_ring_exact(&o, &ex);
+	if (mv_ring_build(&o, &s, &e) || mv_flux_ring_stream(s, &g, &e)) {
+		CHECK(0, "ring stream: %s", e.msg);
+		return;
+	}
+	CHECK_REL(g.area, ex.area, 2e-3, "polygon area of 256 points ~ continuous area");
+	CHECK_NEAR(g.rbar, 1.8706, 2e-4, "mean distance by arc length (1.8706 cm)");
+	mv_stream_free(s);
+}
+
+/* Reads text as a flow series; returns the status, message in e. */
+static int
+read_text(const char *text, mv_err *e)
+{
+	char path[] = "/tmp/test_flux_XXXXXX";
+	mv_flux_series s;
+	int fd = mkstemp(path), rc;
+	FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
+
+	if (!f)
+		return -1;
+	fputs(text, f);
+	fclose(f);
+	rc = mv_flux_read(&s, path, e);
+	remove(path);
+	if (!rc)
+		mv_flux_free(&s);
+	return rc;
+}
+
+static void
+test_bad_input(void)
+{
+	mv_err e = {""};
+
+	CHECK(read_text("# t dp Q\n0 1 2\n0.1 1 2 99\n", &e) == 0, "good series, extra column: %s", e.msg);
+	CHECK(read_text("0 1 2\n0.2 1 2\n0.1 1 2\n", &e) == 1 && strstr(e.msg, ":3: time 0.1"),
+	      "non-monotone time: %s", e.msg);
+	CHECK(read_text("0 1 2\n0.1 1 2\n0.1 1 2\n", &e) == 1 && strstr(e.msg, "must increase"),
+	      "repeated time: %s", e.msg);
+	CHECK(read_text("0 1 2\n0.1 1\n", &e) == 1 && strstr(e.msg, ":2: expected 't[s] dp[mmHg] Q[ml/s]'"),
+	      "missing column: %s", e.msg);
+	CHECK(read_text("0 1 2\n0.1 nan 2\n", &e) == 1 && strstr(e.msg, ":2: expected a finite number, got 'nan'"),
+	      "NaN: %s", e.msg);
+	CHECK(read_text("# nothing\n0 1 2\n", &e) == 1 && strstr(e.msg, "at least two"), "one row: %s", e.msg);
+}
+
+static double
+q_tone(double t)
+{
+	return 3 * sin(2 * M_PI * 200 * t) + 7;
+}
+
+static double
+dp_half(double t)
+{
+	return 0.05 - t;
+}
+
+static void
+test_sound(void)
+{
+	mv_flux_series s;
+	char *path = series_file(1001, 1e-4, dp_half, q_tone);
+	double *x = NULL, err = 0, zero = 0;
+	long n = 0, k;
+	mv_err e = {""};
+
+	if (!path || mv_flux_read(&s, path, &e) || mv_flux_sound(&s, 44100, &x, &n, &e)) {
+		CHECK(0, "sound: %s", e.msg);
+		return;
+	}
+	remove(path);
+	CHECK(n == 4411, "0.1 s at 44.1 kHz: %ld samples", n);
+	for (k = 0; k < n; k++) {
+		double t = k / 44100.0;
+		if (t <= 0.05)
+			zero = fmax(zero, fabs(x[k]));
+		else if (t < 0.0999)
+			err = fmax(err, fabs(x[k] * 10 - q_tone(t)));
+	}
+	CHECK(zero == 0, "silent while dp >= 0");
+	CHECK(err < 1e-3, "systolic flow / peak (10 ml/s), spline error %.3g", err);
+	free(x);
+	mv_flux_free(&s);
+}
+
+int
+main(void)
+{
+	test_piecewise_linear();
+	test_sinusoid();
+	test_reynolds();
+	test_ring_stream();
+	test_bad_input();
+	test_sound();
+	return t_done();
+}
