@@ -310,12 +310,43 @@ phase(const mv_pressure_series *s, double t)
 	return 2 * M_PI * r / s->period;
 }
 
+/* sum_j a_j cos(jx) + b_j sin(jx) by four interleaved angle-addition
+ * recurrences (harmonics r + 1, r + 5, ... for r = 0..3, each rotated by
+ * 4x), so that the four chains run in parallel in the processor. */
+static double
+sum_fast(const mv_pressure_series *s, double x)
+{
+	double c[4], sn[4], p[4] = {0, 0, 0, 0}, c4 = cos(4 * x), s4 = sin(4 * x), tmp;
+	int j, r;
+
+	c[0] = cos(x);
+	sn[0] = sin(x);
+	for (r = 1; r < 4; r++) {
+		c[r] = c[r - 1] * c[0] - sn[r - 1] * sn[0];
+		sn[r] = sn[r - 1] * c[0] + c[r - 1] * sn[0];
+	}
+	for (j = 0; j + 4 <= s->n; j += 4)
+		for (r = 0; r < 4; r++) {
+			p[r] += s->a[j + r] * c[r] + s->b[j + r] * sn[r];
+			tmp = c[r] * c4 - sn[r] * s4;
+			sn[r] = sn[r] * c4 + c[r] * s4;
+			c[r] = tmp;
+		}
+	for (r = 0; j + r < s->n; r++)
+		p[r] += s->a[j + r] * c[r] + s->b[j + r] * sn[r];
+	return (p[0] + p[1]) + (p[2] + p[3]);
+}
+
 double
 mv_pressure_eval(const mv_pressure_series *s, double t, double *dPdt)
 {
-	double x = phase(s, t), c1 = cos(x), s1 = sin(x), c = c1, sn = s1, p = s->a0, d = 0, tmp;
+	double x = phase(s, t), c1, s1, c, sn, p = s->a0, d = 0, tmp;
 	int j;
 
+	if (!dPdt)
+		return s->a0 + sum_fast(s, x);
+	c = c1 = cos(x);
+	sn = s1 = sin(x);
 	for (j = 0; j < s->n; j++) {
 		p += s->a[j] * c + s->b[j] * sn;
 		d += (j + 1) * (s->b[j] * c - s->a[j] * sn);
@@ -324,8 +355,7 @@ mv_pressure_eval(const mv_pressure_series *s, double t, double *dPdt)
 		sn = sn * c1 + c * s1;
 		c = tmp;
 	}
-	if (dPdt)
-		*dPdt = d * 2 * M_PI / s->period;
+	*dPdt = d * 2 * M_PI / s->period;
 	return p;
 }
 

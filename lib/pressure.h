@@ -72,8 +72,9 @@ int mv_pressure_drive(const mv_pressure_points *w, const mv_pressure_opts *o,
                       mv_pressure_series *ventricular, mv_err *e);
 void mv_pressure_series_free(mv_pressure_series *s);
 
-/* P(t) at any t by the angle-addition recurrence: one sin and cos per call
- * and 4 multiplies per harmonic; *dPdt (if not NULL) gets P'(t). */
+/* P(t) at any t by the angle-addition recurrence: two sin/cos pairs per
+ * call and 6 multiplies per harmonic (four interleaved chains); with dPdt
+ * not NULL, one chain that also sums P'(t) into *dPdt. */
 double mv_pressure_eval(const mv_pressure_series *s, double t, double *dPdt);
 /* P(t) with a sin and a cos per harmonic (the reference for benchmarks). */
 double mv_pressure_eval_naive(const mv_pressure_series *s, double t);
