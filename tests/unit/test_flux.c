@@ -6,6 +6,7 @@
 
 #include "mv.h"
 #include "t.h"
+#include "tfile.h"
 
 /* Periodic piecewise-linear flow over 0.8 s: 0 -> 300 (0.2) -> -50 (0.5) -> 0. */
 static double
@@ -175,13 +176,10 @@ read_text(const char *text, mv_err *e)
 {
 	char path[] = "/tmp/test_flux_XXXXXX";
 	mv_flux_series s;
-	int fd = mkstemp(path), rc;
-	FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
+	int rc;
 
-	if (!f)
+	if (t_tmpfile(path, text))
 		return -1;
-	fputs(text, f);
-	fclose(f);
 	rc = mv_flux_read(&s, path, e);
 	remove(path);
 	if (!rc)

@@ -6,6 +6,7 @@
 
 #include "mv.h"
 #include "t.h"
+#include "tfile.h"
 
 /* Composite Simpson of p_lin(t - u) phi(u) over |u| < tau, 2n panels. */
 static double
@@ -219,13 +220,10 @@ read_points(const char *text, mv_err *e)
 {
 	char path[] = "/tmp/test_points_XXXXXX";
 	mv_pressure_points w;
-	int fd = mkstemp(path), rc;
-	FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
+	int rc;
 
-	if (!f)
+	if (t_tmpfile(path, text))
 		return -1;
-	fputs(text, f);
-	fclose(f);
 	rc = mv_pressure_read(&w, path, e);
 	remove(path);
 	return rc;
