@@ -355,12 +355,39 @@ mv_flux_sound(const mv_flux_series *s, long rate, double **x, long *n, mv_err *e
 	return 0;
 }
 
+/* Writes the rows "t Q cumulative" for the plot.  Long series are cut to
+ * 4096 buckets, each giving its lowest and highest Q in time order: the
+ * picture keeps every spike and gnuplot draws in a second. */
+static void
+plot_points(FILE *gp, const mv_flux_series *s, const double *cum)
+{
+	const long nb = 4096;
+	long b, i;
+
+	if (s->n <= 4 * nb) {
+		for (i = 0; i < s->n; i++)
+			fprintf(gp, "%.9g %.9g %.9g\n", s->t[i], s->q[i], cum[i]);
+		return;
+	}
+	for (b = 0; b < nb; b++) {
+		long lo = b * s->n / nb, hi = (b + 1) * s->n / nb, imin = lo, imax = lo, k;
+
+		for (i = lo; i < hi; i++) {
+			imin = s->q[i] < s->q[imin] ? i : imin;
+			imax = s->q[i] > s->q[imax] ? i : imax;
+		}
+		for (k = 0; k < 2; k++) {
+			i = (k == 0) == (imin < imax) ? imin : imax;
+			fprintf(gp, "%.9g %.9g %.9g\n", s->t[i], s->q[i], cum[i]);
+		}
+	}
+}
+
 int
 mv_flux_plot(const mv_flux_series *s, const char *png, mv_err *e)
 {
 	double *cum;
 	FILE *gp;
-	long i;
 	int st;
 
 	if (strpbrk(png, "\"\\\n"))
@@ -375,8 +402,7 @@ mv_flux_plot(const mv_flux_series *s, const char *png, mv_err *e)
 	fprintf(gp, "set terminal pngcairo size 1000,600\nset output \"%s\"\n"
 	            "set xlabel 't (s)'\nset ylabel 'flow (ml/s)'\nset y2label 'cumulative flow (ml)'\n"
 	            "set ytics nomirror\nset y2tics\nset grid\nset key top left\n$d << EOD\n", png);
-	for (i = 0; i < s->n; i++)
-		fprintf(gp, "%.9g %.9g %.9g\n", s->t[i], s->q[i], cum[i]);
+	plot_points(gp, s, cum);
 	fprintf(gp, "EOD\nplot $d using 1:2 with lines title 'flow', "
 	            "$d using 1:3 axes x1y2 with lines title 'cumulative flow'\n");
 	free(cum);
