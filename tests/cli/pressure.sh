@@ -20,6 +20,9 @@ p0=$(awk '!/^#/ && $1 == 0 { print $4 }' "$T/n3")
 p2=$(awk '!/^#/ && $1 == 2.4 { print $4 }' "$T/n3")
 check "periodic: dp(0) = dp(2.4) ($p0, $p2)" num_close "$p0" "$p2" 1e-8
 
+rows=$($P --beats 0.5 --dt 0.1 | grep -vc '^#')
+check "--beats 0.5 --dt 0.1: 5 rows ($rows)" test "$rows" -eq 5
+
 $P -c >"$T/c" 2>"$T/err"
 n=$(grep -v '^#' "$T/c" | awk 'NF == 2' | wc -l)
 check "--coefficients: 600 pairs ($n)" test "$n" -eq 600

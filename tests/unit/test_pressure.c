@@ -251,6 +251,43 @@ test_bad_points(void)
 	      "bad scenario name: %s", e.msg);
 }
 
+/* Reads text as a series file; returns the status, message in e. */
+static int
+read_series(const char *text, mv_pressure_series *s, mv_err *e)
+{
+	char path[] = "/tmp/test_series_XXXXXX";
+	int rc;
+
+	if (t_tmpfile(path, text))
+		return -1;
+	rc = mv_pressure_series_read(s, path, e);
+	remove(path);
+	return rc;
+}
+
+static void
+test_bad_series(void)
+{
+	mv_pressure_series s;
+	mv_err e = {""};
+
+	CHECK(read_series("# c\n0.5\n2\n1 0\n0 1\n", &s, &e) == 0 && s.n == 2 && s.period == 0.5,
+	      "hand-written series: %s", e.msg);
+	if (s.n == 2) {
+		/* 2 + cos(4 pi t) + sin(8 pi t) at t = 1/16: 2 + cos(pi/4) + sin(pi/2). */
+		CHECK_NEAR(mv_pressure_eval(&s, 1.0 / 16, NULL), 3 + sqrt(0.5), 1e-14, "evaluated");
+		mv_pressure_series_free(&s);
+	}
+	CHECK(read_series("0.5\n2\n1\n", &s, &e) == 1 && strstr(e.msg, ":3: expected a_j b_j"),
+	      "odd pair: %s", e.msg);
+	CHECK(read_series("-1\n2\n", &s, &e) == 1 && strstr(e.msg, ":1: expected the period"),
+	      "negative period: %s", e.msg);
+	CHECK(read_series("0.5\n", &s, &e) == 1 && strstr(e.msg, "expected the period and a0"),
+	      "no a0: %s", e.msg);
+	CHECK(read_series("0.5\n2\n1 inf\n", &s, &e) == 1 && strstr(e.msg, ":3: expected a finite"),
+	      "inf: %s", e.msg);
+}
+
 int
 main(void)
 {
@@ -263,5 +300,6 @@ main(void)
 	test_no_kick();
 	test_series();
 	test_bad_points();
+	test_bad_series();
 	return t_done();
 }
