@@ -43,5 +43,11 @@ char *mv_strdup(const char *s);
 #include "law.h"
 #include "num.h"
 #include "kernel.h"
+#include "text.h"
+#include "fourier.h"
+#include "pressure.h"
+#include "spline.h"
+#include "wav.h"
+#include "flux.h"
 
 #endif
