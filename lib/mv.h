@@ -41,5 +41,11 @@ char *mv_strdup(const char *s);
 #include "mesh.h"
 #include "info.h"
 #include "law.h"
+#include "fft.h"
+#include "grid.h"
+#include "stokes.h"
+#include "advect.h"
+#include "fluid.h"
+#include "flows.h"
 
 #endif

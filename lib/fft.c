@@ -1,0 +1,159 @@
+/* fft.c: FFTW behind one module: plan cache and threads.
+ *
+ * A plan is made once per (rank, sizes, strides, kinds, alignment,
+ * threads) on a scratch array of the same alignment, so planning never
+ * touches caller data (FFTW_MEASURE overwrites its arrays), and executed
+ * with fftw_execute_r2r on any array of that shape. */
+#include <fftw3.h>
+#include <string.h>
+
+#include "mv.h"
+
+#define MAXPLAN 64
+
+typedef struct {
+	int rank, n[3], kind[3], align, threads;
+	long stride[3];
+	fftw_plan plan;
+} entry;
+
+static entry cache[MAXPLAN];
+static int ncache, nthreads = 1, planner = FFTW_ESTIMATE, threads_ready;
+
+int
+mv_fft_setup(int threads, int measure, mv_err *e)
+{
+	if (threads < 1)
+		return mv_err_set(e, "fft: thread count %d < 1", threads);
+	if (!threads_ready) {
+		if (!fftw_init_threads())
+			return mv_err_set(e, "fft: fftw_init_threads failed");
+		threads_ready = 1;
+	}
+	nthreads = threads;
+	planner = measure ? FFTW_MEASURE : FFTW_ESTIMATE;
+	return 0;
+}
+
+int
+mv_fft_threads(void)
+{
+	return nthreads;
+}
+
+double *
+mv_fft_alloc(long n)
+{
+	double *p = fftw_alloc_real((size_t)(n > 0 ? n : 1));
+
+	if (p)
+		memset(p, 0, (size_t)(n > 0 ? n : 1) * sizeof *p);
+	return p;
+}
+
+void
+mv_fft_free(double *p)
+{
+	fftw_free(p);
+}
+
+static fftw_r2r_kind
+fftw_kind(int k)
+{
+	static const fftw_r2r_kind map[] = {FFTW_R2HC,    FFTW_HC2R,    FFTW_RODFT00, FFTW_RODFT10,
+	                                    FFTW_RODFT01, FFTW_REDFT10, FFTW_REDFT01};
+	return map[k];
+}
+
+double
+mv_fft_logical(int kind, int n)
+{
+	if (kind == MV_FFT_R2HC || kind == MV_FFT_HC2R)
+		return n;
+	if (kind == MV_FFT_DST1)
+		return 2.0 * (n + 1);
+	return 2.0 * n;
+}
+
+static int
+same(const entry *c, int rank, const int *n, const long *stride, const int *kind, int align)
+{
+	int a;
+
+	if (c->rank != rank || c->align != align || c->threads != nthreads)
+		return 0;
+	for (a = 0; a < rank; a++)
+		if (c->n[a] != n[a] || c->stride[a] != stride[a] || c->kind[a] != kind[a])
+			return 0;
+	return 1;
+}
+
+/* Plans on scratch memory spanning the block, offset to data's alignment. */
+static fftw_plan
+make_plan(int rank, const int *n, const long *stride, const int *kind, int align)
+{
+	fftw_iodim dims[3];
+	fftw_r2r_kind k[3];
+	fftw_plan plan;
+	long extent = 1, shift = align / (long)sizeof(double);
+	double *scratch;
+	int a;
+
+	for (a = 0; a < rank; a++) {
+		dims[a].n = n[a];
+		dims[a].is = dims[a].os = (int)stride[a];
+		k[a] = fftw_kind(kind[a]);
+		extent += (long)(n[a] - 1) * stride[a];
+	}
+	if (!(scratch = fftw_alloc_real((size_t)(extent + shift + 1))))
+		return NULL;
+	fftw_plan_with_nthreads(nthreads);
+	plan = fftw_plan_guru_r2r(rank, dims, 0, NULL, scratch + shift, scratch + shift, k,
+	                          (unsigned)planner | FFTW_DESTROY_INPUT);
+	fftw_free(scratch);
+	return plan;
+}
+
+int
+mv_fft_r2r(int rank, const int *n, const long *stride, const int *kind, double *data, mv_err *e)
+{
+	int align = fftw_alignment_of(data), i;
+	entry *c;
+
+	if (rank < 1 || rank > 3)
+		return mv_err_set(e, "fft: rank %d not in 1..3", rank);
+	if (!threads_ready && mv_fft_setup(1, 0, e))
+		return 1;
+	for (i = 0; i < ncache; i++)
+		if (same(&cache[i], rank, n, stride, kind, align))
+			break;
+	if (i == ncache) {
+		if (ncache == MAXPLAN)
+			return mv_err_set(e, "fft: more than %d plans", MAXPLAN);
+		c = &cache[ncache];
+		if (!(c->plan = make_plan(rank, n, stride, kind, align)))
+			return mv_err_set(e, "fft: FFTW could not plan a rank-%d transform", rank);
+		c->rank = rank;
+		c->align = align;
+		c->threads = nthreads;
+		memcpy(c->n, n, (size_t)rank * sizeof *n);
+		memcpy(c->stride, stride, (size_t)rank * sizeof *stride);
+		memcpy(c->kind, kind, (size_t)rank * sizeof *kind);
+		ncache++;
+	}
+	fftw_execute_r2r(cache[i].plan, data, data);
+	return 0;
+}
+
+void
+mv_fft_cleanup(void)
+{
+	int i;
+
+	for (i = 0; i < ncache; i++)
+		fftw_destroy_plan(cache[i].plan);
+	ncache = 0;
+	if (threads_ready)
+		fftw_cleanup_threads();
+	threads_ready = 0;
+}

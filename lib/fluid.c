@@ -1,0 +1,290 @@
+/* fluid.c: the Navier-Stokes step of fluid.h, its diagnostics and guard. */
+#include <math.h>
+
+#include "mv.h"
+
+static const char axis_name[] = "xyz";
+
+int
+mv_fluid_init(mv_fluid *fl, const mv_fluid_opts *o, mv_err *e)
+{
+	double hmin = INFINITY;
+	int c, d;
+
+	*fl = (mv_fluid){0};
+	if (!(o->rho > 0) || !(o->mu >= 0) || !(o->dt > 0) || !isfinite(o->rho + o->mu + o->dt))
+		return mv_err_set(e, "fluid: need rho > 0, mu >= 0, dt > 0 (got %g, %g, %g)", o->rho,
+		                  o->mu, o->dt);
+	if (mv_grid_init(&fl->g, o->dim, o->n, o->h, o->lo, o->bc, e))
+		return 1;
+	fl->rho = o->rho, fl->mu = o->mu, fl->dt = o->dt, fl->convect = o->convect;
+	for (d = 0; d < o->dim; d++)
+		hmin = fmin(hmin, o->h[d]);
+	fl->visc_number = o->mu * o->dt / (o->rho * hmin * hmin);
+	fl->visc = o->visc;
+	if (fl->visc == MV_VISC_AUTO)
+		fl->visc = fl->visc_number <= o->explicit_limit ? MV_VISC_EXPLICIT : MV_VISC_IMPLICIT;
+	for (c = 0; c < fl->g.dim; c++) {
+		const mv_stag *s = &fl->g.u[c];
+		if (!(fl->u[c] = mv_grid_alloc(s)) || !(fl->f[c] = mv_grid_alloc(s)) ||
+		    !(fl->eold[c] = mv_grid_alloc(s)) || !(fl->w[c] = mv_grid_alloc(s)) ||
+		    !(fl->enew[c] = mv_grid_alloc(s)))
+			return mv_err_set(e, "fluid: out of memory");
+	}
+	if (!(fl->p = mv_grid_alloc(&fl->g.p)) || !(fl->div = mv_grid_alloc(&fl->g.p)) ||
+	    !(fl->phi = mv_grid_alloc(&fl->g.p)))
+		return mv_err_set(e, "fluid: out of memory");
+	return 0;
+}
+
+void
+mv_fluid_free(mv_fluid *fl)
+{
+	int c;
+
+	for (c = 0; c < 3; c++) {
+		mv_fft_free(fl->u[c]);
+		mv_fft_free(fl->f[c]);
+		mv_fft_free(fl->eold[c]);
+		mv_fft_free(fl->w[c]);
+		mv_fft_free(fl->enew[c]);
+	}
+	mv_fft_free(fl->p);
+	mv_fft_free(fl->div);
+	mv_fft_free(fl->phi);
+	mv_grid_free(&fl->g);
+	*fl = (mv_fluid){0};
+}
+
+double
+mv_fluid_time(const mv_fluid *fl)
+{
+	return (double)fl->step * fl->dt;
+}
+
+/* enew = -rho (u . grad) u [+ mu L u when viscosity is explicit]. */
+static void
+explicit_terms(mv_fluid *fl)
+{
+	const mv_grid *g = &fl->g;
+	int c;
+
+	if (fl->convect)
+		mv_advect(g, fl->u, fl->enew);
+	for (c = 0; c < g->dim; c++) {
+		const mv_stag *s = &g->u[c];
+		double *en = fl->enew[c], *lap = fl->w[c], rho = fl->rho, mu = fl->mu;
+		int conv = fl->convect, expl = fl->visc == MV_VISC_EXPLICIT;
+		long r, rows = mv_grid_rows(s);
+		if (expl)
+			mv_grid_lap(g, s, fl->u[c], lap);
+#pragma omp parallel for schedule(static)
+		for (r = 0; r < rows; r++) {
+			int i, j, k;
+			long base = mv_grid_row(s, r, &j, &k);
+			for (i = s->lo[0]; i < s->lo[0] + s->cnt[0]; i++) {
+				long q = base + i;
+				en[q] = (conv ? -rho * en[q] : 0) + (expl ? mu * lap[q] : 0);
+			}
+		}
+	}
+}
+
+/* w_c = the right-hand side (implicit) or u* before the pressure term. */
+static void
+predictor_rhs(mv_fluid *fl, int c, int any_explicit)
+{
+	const mv_grid *g = &fl->g;
+	const mv_stag *s = &g->u[c];
+	const double *u = fl->u[c], *en = fl->enew[c], *eo = fl->eold[c], *f = fl->f[c];
+	double *w = fl->w[c], F = fl->force[c], rho = fl->rho, dt = fl->dt, mu = fl->mu;
+	double a = fl->have_old ? 1.5 : 1, b = fl->have_old ? -0.5 : 0;
+	int impl = fl->visc == MV_VISC_IMPLICIT;
+	long r, rows = mv_grid_rows(s);
+
+	if (impl)
+		mv_grid_lap(g, s, u, w);
+#pragma omp parallel for schedule(static)
+	for (r = 0; r < rows; r++) {
+		int i, j, k;
+		long base = mv_grid_row(s, r, &j, &k);
+		for (i = s->lo[0]; i < s->lo[0] + s->cnt[0]; i++) {
+			long q = base + i;
+			double ex = any_explicit ? a * en[q] + b * eo[q] : 0;
+			w[q] = impl ? rho / dt * u[q] + 0.5 * mu * w[q] + ex + f[q] + F
+			            : u[q] + dt / rho * (ex + f[q] + F);
+		}
+	}
+	mv_grid_grad_add(g, c, fl->p, impl ? -1 : -dt / rho, w);
+}
+
+/* u = u* - (dt/rho) G phi with L_p phi = (rho/dt) D u*; p updated. */
+static int
+project(mv_fluid *fl, mv_err *e)
+{
+	const mv_grid *g = &fl->g;
+	const mv_stag *ps = &g->p;
+	double *p = fl->p, *phi = fl->phi, *div = fl->div, mu2 = fl->visc == MV_VISC_IMPLICIT ? 0.5 * fl->mu : 0;
+	long q;
+	int c;
+
+	mv_grid_div(g, fl->w, div);
+#pragma omp parallel for schedule(static)
+	for (q = 0; q < ps->size; q++)
+		phi[q] = div[q];
+	if (mv_stokes_solve(g, ps, phi, 0, -fl->dt / fl->rho, e))
+		return 1;
+	for (c = 0; c < g->dim; c++)
+		mv_grid_grad_add(g, c, phi, -fl->dt / fl->rho, fl->w[c]);
+#pragma omp parallel for schedule(static)
+	for (q = 0; q < ps->size; q++)
+		p[q] += phi[q] - mu2 * div[q];
+	return 0;
+}
+
+int
+mv_fluid_step(mv_fluid *fl, mv_err *e)
+{
+	const mv_grid *g = &fl->g;
+	int c, any_explicit = fl->convect || fl->visc == MV_VISC_EXPLICIT;
+
+	if (any_explicit)
+		explicit_terms(fl);
+	for (c = 0; c < g->dim; c++) {
+		predictor_rhs(fl, c, any_explicit);
+		if (fl->visc == MV_VISC_IMPLICIT &&
+		    mv_stokes_solve(g, &g->u[c], fl->w[c], fl->rho / fl->dt, 0.5 * fl->mu, e))
+			return mv_err_prefix(e, "step %ld: velocity %c solve", fl->step + 1, axis_name[c]);
+	}
+	if (project(fl, e))
+		return mv_err_prefix(e, "step %ld: pressure solve", fl->step + 1);
+	for (c = 0; c < g->dim; c++) {
+		double *t = fl->u[c];
+		fl->u[c] = fl->w[c], fl->w[c] = t;
+		t = fl->eold[c], fl->eold[c] = fl->enew[c], fl->enew[c] = t;
+	}
+	fl->have_old = any_explicit;
+	fl->step++;
+	return 0;
+}
+
+/* Sum of squares (NaN propagates) and max |v| over the stored points. */
+static void
+norms(const mv_stag *s, const double *v, double *sumsq, double *amax)
+{
+	double ss = 0, am = 0;
+	long q;
+
+#pragma omp parallel for schedule(static) reduction(+ : ss) reduction(max : am)
+	for (q = 0; q < s->size; q++) {
+		ss += v[q] * v[q];
+		am = fmax(am, fabs(v[q]));
+	}
+	*sumsq = ss, *amax = am;
+}
+
+/* Tangential velocity the correction -(dt/rho) G_c phi leaves on the
+ * walls normal to axis d, extrapolated linearly from the first two
+ * layers of c-faces. */
+static double
+wall_slip(const mv_fluid *fl, int c, int d)
+{
+	const mv_grid *g = &fl->g;
+	const mv_stag *s = &g->u[c], *ps = &g->p;
+	double worst = 0, f = fl->dt / (fl->rho * g->h[c]);
+	long r, rows = mv_grid_rows(s);
+
+	for (r = 0; r < rows; r++) {
+		int i, ijk[3], side;
+		long base = mv_grid_row(s, r, &ijk[1], &ijk[2]);
+		for (i = s->lo[0]; i < s->lo[0] + s->cnt[0]; i++) {
+			ijk[0] = i;
+			for (side = 0; side < 2; side++) {
+				int at = side ? g->n[d] - 1 : 0, in = side ? g->n[d] - 2 : 1, layer;
+				double gr[2];
+				if (ijk[d] != at)
+					continue;
+				for (layer = 0; layer < 2; layer++) {
+					int idx[3] = {ijk[0], ijk[1], ijk[2]};
+					long pq;
+					idx[d] = layer ? in : at;
+					pq = idx[0] + idx[1] * ps->st[1] + idx[2] * ps->st[2];
+					gr[layer] = fl->phi[pq] - fl->phi[pq + ps->nb[c][1 * ps->m[c] + idx[c]]];
+				}
+				worst = fmax(worst, f * fabs(1.5 * gr[0] - 0.5 * gr[1]));
+			}
+		}
+		(void)base;
+	}
+	return worst;
+}
+
+void
+mv_fluid_diag_get(mv_fluid *fl, mv_fluid_diag *d)
+{
+	const mv_grid *g = &fl->g;
+	double vol = 1, ss, am, dummy;
+	int c, a;
+
+	*d = (mv_fluid_diag){.t = mv_fluid_time(fl)};
+	for (a = 0; a < g->dim; a++)
+		vol *= g->h[a];
+	for (c = 0; c < g->dim; c++) {
+		norms(&g->u[c], fl->u[c], &ss, &am);
+		d->ke += 0.5 * fl->rho * vol * ss;
+		d->umax = fmax(d->umax, am);
+		d->cfl += fl->dt * am / g->h[c];
+		for (a = 0; a < g->dim; a++)
+			if (a != c && g->bc[a] != MV_BC_PERIODIC)
+				d->slip = fmax(d->slip, wall_slip(fl, c, a));
+	}
+	mv_grid_div(g, fl->u, fl->div);
+	norms(&g->p, fl->div, &dummy, &d->divmax);
+}
+
+double
+mv_fluid_flux(const mv_fluid *fl, int c, int i)
+{
+	const mv_grid *g = &fl->g;
+	const mv_stag *s = &g->u[c];
+	double sum = 0, area = 1;
+	long q;
+	int a;
+
+	for (a = 0; a < g->dim; a++)
+		if (a != c)
+			area *= g->h[a];
+	for (q = 0; q < s->size; q++) {
+		int idx = (int)(q / s->st[c] % s->m[c]);
+		if (idx == i)
+			sum += fl->u[c][q];
+	}
+	return sum * area;
+}
+
+int
+mv_fluid_guard(const mv_fluid *fl, double cfl_max, mv_err *e)
+{
+	const mv_grid *g = &fl->g;
+	double cfl = 0, ss, am[3];
+	int c, at[3];
+
+	for (c = 0; c < g->dim; c++) {
+		norms(&g->u[c], fl->u[c], &ss, &am[c]);
+		if (!isfinite(ss)) {
+			mv_grid_absmax(&g->u[c], fl->u[c], at);
+			return mv_err_set(e, "step %ld, t = %.9g s: velocity %c is not finite at face (%d, %d, %d)",
+			                  fl->step, mv_fluid_time(fl), axis_name[c], at[0], at[1], at[2]);
+		}
+		cfl += fl->dt * am[c] / g->h[c];
+	}
+	if (cfl <= cfl_max)
+		return 0;
+	for (c = 1, at[0] = 0; c < g->dim; c++)
+		if (am[c] / g->h[c] > am[at[0]] / g->h[at[0]])
+			at[0] = c;
+	c = at[0];
+	mv_grid_absmax(&g->u[c], fl->u[c], at);
+	return mv_err_set(e, "step %ld, t = %.9g s: CFL %.3g > limit %g (|%c velocity| %.4g cm/s at face (%d, %d, %d))",
+	                  fl->step, mv_fluid_time(fl), cfl, cfl_max, axis_name[c], am[c], at[0], at[1], at[2]);
+}

@@ -1,0 +1,257 @@
+/* grid.c: MAC grid layout, boundary parities, stencils (D, G, L).
+ *
+ * L u = sum_d (u[i-1] - 2u[i] + u[i+1]) / h_d^2 with ghosts from the parity
+ * tables; D u = sum_c (u_c[i+1] - u_c[i]) / h_c at cells; G_c p =
+ * (p[i] - p[i-1]) / h_c at c-faces, so D G = L_p (the Neumann or periodic
+ * pressure Laplacian) exactly. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "mv.h"
+
+#define NB(s, d, o, i) ((s)->nb[d][((o) + 2) * (s)->m[d] + (i)])
+#define SG(s, d, o, i) ((s)->sg[d][((o) + 2) * (s)->m[d] + (i)])
+
+/* The stored index and parity of neighbour t = i + o along a boundary. */
+static void
+mirror(int wall, int face, int n, double par, int t, int *to, double *sign)
+{
+	*to = t;
+	*sign = 1;
+	if (!wall) {
+		*to = (t % n + n) % n;
+	} else if (face && (t < 0 || t > n)) {
+		*to = t < 0 ? -t : 2 * n - t;
+		*sign = -1;
+	} else if (!face && (t < 0 || t >= n)) {
+		*to = t < 0 ? -1 - t : 2 * n - 1 - t;
+		*sign = par;
+	}
+}
+
+static void
+axis_kinds(mv_stag *s, int d, int wall, int face, double par, int n, double h)
+{
+	int k, shift = 0;
+
+	if (!wall) {
+		s->kf[d] = MV_FFT_R2HC, s->kb[d] = MV_FFT_HC2R;
+	} else if (face) {
+		s->kf[d] = s->kb[d] = MV_FFT_DST1, shift = 1;
+	} else if (par < 0) {
+		s->kf[d] = MV_FFT_DST2, s->kb[d] = MV_FFT_DST3, shift = 1;
+	} else {
+		s->kf[d] = MV_FFT_DCT2, s->kb[d] = MV_FFT_DCT3;
+	}
+	for (k = 0; k < s->cnt[d]; k++) {
+		double a = wall ? M_PI * (k + shift) / (2.0 * n) : M_PI * k / n, sn = sin(a);
+		s->lam[d][k] = -4.0 / (h * h) * sn * sn;
+	}
+	s->norm *= mv_fft_logical(s->kf[d], s->cnt[d]);
+}
+
+/* Staggering on axis face (-1: cells, pressure).  Ghost parity across a
+ * wall: odd for the normal component, odd for tangential velocity at a
+ * no-slip wall, even at a free-slip wall and for pressure (Neumann). */
+static int
+stag_init(mv_stag *s, const mv_grid *g, int face, mv_err *e)
+{
+	int d, o, i;
+
+	s->face = face;
+	s->norm = 1;
+	for (d = 0; d < 3; d++) {
+		int wall = d < g->dim && g->bc[d] != MV_BC_PERIODIC, isface = d == face;
+		int n = d < g->dim ? g->n[d] : 1;
+		double par = face >= 0 && g->bc[d] == MV_BC_NOSLIP ? -1 : 1;
+
+		s->m[d] = n + (wall && isface);
+		s->lo[d] = wall && isface;
+		s->cnt[d] = n - (wall && isface);
+		s->nb[d] = malloc(5 * (size_t)s->m[d] * sizeof *s->nb[d]);
+		s->sg[d] = malloc(5 * (size_t)s->m[d] * sizeof *s->sg[d]);
+		s->lam[d] = calloc((size_t)s->cnt[d], sizeof *s->lam[d]);
+		if (!s->nb[d] || !s->sg[d] || !s->lam[d])
+			return mv_err_set(e, "grid: out of memory");
+		if (d < g->dim)
+			axis_kinds(s, d, wall, isface, isface ? -1 : par, n, g->h[d]);
+		for (o = -2; o <= 2; o++)
+			for (i = 0; i < s->m[d]; i++) {
+				int to = i;
+				double sign = 1;
+				if (d < g->dim)
+					mirror(wall, isface, n, par, i + o, &to, &sign);
+				s->nb[d][(o + 2) * s->m[d] + i] = (long)(to - i);
+				s->sg[d][(o + 2) * s->m[d] + i] = sign;
+			}
+	}
+	s->st[0] = 1, s->st[1] = s->m[0], s->st[2] = (long)s->m[0] * s->m[1];
+	for (d = 0; d < 3; d++)
+		for (i = 0; i < 5 * s->m[d]; i++)
+			s->nb[d][i] *= s->st[d];
+	s->size = s->st[2] * s->m[2];
+	return 0;
+}
+
+int
+mv_grid_init(mv_grid *g, int dim, const int *n, const double *h, const double *lo, const int *bc,
+             mv_err *e)
+{
+	int d;
+
+	*g = (mv_grid){.dim = dim};
+	if (dim != 2 && dim != 3)
+		return mv_err_set(e, "grid: dimension %d, expected 2 or 3", dim);
+	for (d = 0; d < dim; d++) {
+		if (n[d] < 4 || !(h[d] > 0) || !isfinite(h[d]) || !isfinite(lo[d]))
+			return mv_err_set(e, "grid: axis %d: need n >= 4 cells and h > 0, got n = %d, h = %g",
+			                  d, n[d], h[d]);
+		if (bc[d] < MV_BC_PERIODIC || bc[d] > MV_BC_FREESLIP)
+			return mv_err_set(e, "grid: axis %d: unknown boundary %d", d, bc[d]);
+		g->n[d] = n[d], g->h[d] = h[d], g->lo[d] = lo[d], g->bc[d] = bc[d];
+	}
+	for (; d < 3; d++)
+		g->n[d] = 1, g->h[d] = 1;
+	for (d = 0; d < dim; d++)
+		if (stag_init(&g->u[d], g, d, e))
+			return 1;
+	return stag_init(&g->p, g, -1, e);
+}
+
+void
+mv_grid_free(mv_grid *g)
+{
+	int c, d;
+
+	for (c = 0; c < 4; c++) {
+		mv_stag *s = c < 3 ? &g->u[c] : &g->p;
+		for (d = 0; d < 3; d++) {
+			free(s->nb[d]);
+			free(s->sg[d]);
+			free(s->lam[d]);
+		}
+	}
+	*g = (mv_grid){0};
+}
+
+double *
+mv_grid_alloc(const mv_stag *s)
+{
+	return mv_fft_alloc(s->size);
+}
+
+double
+mv_grid_coord(const mv_grid *g, const mv_stag *s, int d, int i)
+{
+	return g->lo[d] + (i + (d == s->face ? 0.0 : 0.5)) * g->h[d];
+}
+
+long
+mv_grid_rows(const mv_stag *s)
+{
+	return (long)s->cnt[1] * s->cnt[2];
+}
+
+long
+mv_grid_row(const mv_stag *s, long r, int *j, int *k)
+{
+	*j = s->lo[1] + (int)(r % s->cnt[1]);
+	*k = s->lo[2] + (int)(r / s->cnt[1]);
+	return *j * s->st[1] + *k * s->st[2];
+}
+
+/* Second difference along axis d at stored index q, axis index i. */
+static inline double
+d2(const mv_stag *s, int d, const double *u, long q, int i)
+{
+	return SG(s, d, -1, i) * u[q + NB(s, d, -1, i)] - 2 * u[q] + SG(s, d, 1, i) * u[q + NB(s, d, 1, i)];
+}
+
+void
+mv_grid_lap(const mv_grid *g, const mv_stag *s, const double *u, double *out)
+{
+	double ih2[3];
+	long r, rows = mv_grid_rows(s);
+	int d;
+
+	for (d = 0; d < 3; d++)
+		ih2[d] = d < g->dim ? 1 / (g->h[d] * g->h[d]) : 0;
+#pragma omp parallel for schedule(static)
+	for (r = 0; r < rows; r++) {
+		int i, j, k;
+		long base = mv_grid_row(s, r, &j, &k);
+		for (i = s->lo[0]; i < s->lo[0] + s->cnt[0]; i++) {
+			long q = base + i;
+			double v = ih2[0] * d2(s, 0, u, q, i) + ih2[1] * d2(s, 1, u, q, j);
+			if (g->dim == 3)
+				v += ih2[2] * d2(s, 2, u, q, k);
+			out[q] = v;
+		}
+	}
+}
+
+void
+mv_grid_div(const mv_grid *g, double *const *u, double *div)
+{
+	const mv_stag *p = &g->p;
+	long r, rows = mv_grid_rows(p);
+
+#pragma omp parallel for schedule(static)
+	for (r = 0; r < rows; r++) {
+		int i, j, k, c, ijk[3];
+		long base = mv_grid_row(p, r, &j, &k);
+		ijk[1] = j, ijk[2] = k;
+		for (i = 0; i < p->cnt[0]; i++) {
+			double v = 0;
+			ijk[0] = i;
+			for (c = 0; c < g->dim; c++) {
+				const mv_stag *s = &g->u[c];
+				long q = ijk[0] + ijk[1] * s->st[1] + ijk[2] * s->st[2];
+				v += (u[c][q + NB(s, c, 1, ijk[c])] - u[c][q]) / g->h[c];
+			}
+			div[base + i] = v;
+		}
+	}
+}
+
+void
+mv_grid_grad_add(const mv_grid *g, int c, const double *p, double scale, double *out)
+{
+	const mv_stag *s = &g->u[c], *ps = &g->p;
+	double f = scale / g->h[c];
+	long r, rows = mv_grid_rows(s);
+
+#pragma omp parallel for schedule(static)
+	for (r = 0; r < rows; r++) {
+		int i, j, k, ijk[3];
+		long base = mv_grid_row(s, r, &j, &k);
+		ijk[1] = j, ijk[2] = k;
+		for (i = s->lo[0]; i < s->lo[0] + s->cnt[0]; i++) {
+			long pq;
+			ijk[0] = i;
+			pq = i + j * ps->st[1] + k * ps->st[2];
+			out[base + i] += f * (p[pq] - p[pq + NB(ps, c, -1, ijk[c])]);
+		}
+	}
+}
+
+double
+mv_grid_absmax(const mv_stag *s, const double *v, int *where)
+{
+	double best = 0;
+	long q, at = 0;
+
+	for (q = 0; q < s->size; q++)
+		if (!(fabs(v[q]) <= best)) {   /* NaN wins, so it is located */
+			best = fabs(v[q]);
+			at = q;
+			if (isnan(best))
+				break;
+		}
+	if (where) {
+		where[0] = (int)(at % s->m[0]);
+		where[1] = (int)(at / s->m[0] % s->m[1]);
+		where[2] = (int)(at / s->st[2]);
+	}
+	return best;
+}
