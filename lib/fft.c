@@ -5,6 +5,7 @@
  * touches caller data (FFTW_MEASURE overwrites its arrays), and executed
  * with fftw_execute_r2r on any array of that shape. */
 #include <fftw3.h>
+#include <omp.h>
 #include <string.h>
 
 #include "mv.h"
@@ -31,6 +32,7 @@ mv_fft_setup(int threads, int measure, mv_err *e)
 		threads_ready = 1;
 	}
 	nthreads = threads;
+	omp_set_num_threads(threads);   /* the grid loops share the count */
 	planner = measure ? FFTW_MEASURE : FFTW_ESTIMATE;
 	return 0;
 }

@@ -15,7 +15,8 @@ enum {
 	MV_FFT_DCT3    /* REDFT01, inverse of DCT2 */
 };
 
-/* Sets FFTW's thread count (>= 1) and planner (measure = 0: FFTW_ESTIMATE,
+/* Sets the thread count (>= 1) of FFTW and of the OpenMP grid loops, and
+ * the planner (measure = 0: FFTW_ESTIMATE,
  * deterministic; 1: FFTW_MEASURE).  Plans made earlier stay cached. */
 int mv_fft_setup(int nthreads, int measure, mv_err *e);
 int mv_fft_threads(void);

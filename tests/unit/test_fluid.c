@@ -1,0 +1,283 @@
+/* test_fluid: the Navier-Stokes step against exact solutions:
+ * Taylor-Green decays by the exact discrete Crank-Nicolson factor with
+ * convection off, converges at second order in space and time with it on
+ * (2D, and 3D in each coordinate plane); D u stays at round-off; the
+ * square duct starts up as IB.md section 4 tabulates, at second order;
+ * walls leave O(dt^2) slip; explicit viscosity agrees with implicit. */
+#include <stdlib.h>
+
+#include "mv.h"
+#include "t.h"
+
+static int
+make(mv_fluid *fl, int dim, int n, const int *bc, double L, double mu, double dt, int convect,
+     int visc)
+{
+	mv_fluid_opts o = {.dim = dim, .rho = 1, .mu = mu, .dt = dt, .convect = convect, .visc = visc,
+	                   .explicit_limit = 0.01};
+	mv_err e;
+	int d;
+
+	for (d = 0; d < 3; d++) {
+		o.n[d] = n, o.h[d] = L / n, o.lo[d] = 0, o.bc[d] = bc[d];
+	}
+	if (mv_fluid_init(fl, &o, &e)) {
+		CHECK(0, "fluid init: %s", e.msg);
+		return 1;
+	}
+	return 0;
+}
+
+static const int periodic[3] = {MV_BC_PERIODIC, MV_BC_PERIODIC, MV_BC_PERIODIC};
+
+/* Steps to t with TG initial data in plane (a, b); returns the max error
+ * (or -1), and the largest |D u| seen after any step in *divmax. */
+static double
+tg_run(int dim, int a, int b, int n, double dt, double tend, int convect, int visc, double *divmax)
+{
+	double L = 2 * M_PI, k = 1, nu = 0.05, err;
+	long s, steps = lround(tend / dt);
+	mv_fluid fl;
+	mv_fluid_diag dg;
+	mv_err e;
+
+	if (make(&fl, dim, n, periodic, L, nu, dt, convect, visc))
+		return -1;
+	mv_flow_taylor_green(&fl.g, a, b, 1, k, nu, 0, fl.u);
+	*divmax = 0;
+	for (s = 0; s < steps; s++) {
+		if (mv_fluid_step(&fl, &e)) {
+			CHECK(0, "step: %s", e.msg);
+			mv_fluid_free(&fl);
+			return -1;
+		}
+		mv_fluid_diag_get(&fl, &dg);
+		*divmax = fmax(*divmax, dg.divmax);
+	}
+	err = mv_flow_taylor_green_error(&fl.g, a, b, 1, k, nu, mv_fluid_time(&fl), fl.u);
+	mv_fluid_free(&fl);
+	return err;
+}
+
+/* With convection off the discrete TG field is an eigenvector of L: each
+ * CN step multiplies it by (1 + dt nu lam / 2) / (1 - dt nu lam / 2). */
+static void
+cn_decay(int dim, int a, int b, const char *name)
+{
+	int n = 16, steps = 10;
+	double L = 2 * M_PI, h = L / n, nu = 0.05, dt = 0.2;
+	double lam = -8 / (h * h) * pow(sin(h / 2), 2), r = (1 + dt * nu * lam / 2) / (1 - dt * nu * lam / 2);
+	double worst = 0, *ref[3];
+	mv_fluid fl;
+	mv_err e;
+	int c, s;
+
+	if (make(&fl, dim, n, periodic, L, nu, dt, 0, MV_VISC_IMPLICIT))
+		return;
+	for (c = 0; c < dim; c++)
+		ref[c] = mv_grid_alloc(&fl.g.u[c]);
+	mv_flow_taylor_green(&fl.g, a, b, 1, 1, nu, 0, fl.u);
+	mv_flow_taylor_green(&fl.g, a, b, 1, 1, nu, 0, ref);
+	for (s = 0; s < steps && !mv_fluid_step(&fl, &e); s++)
+		;
+	for (c = 0; c < dim; c++) {
+		long q;
+		for (q = 0; q < fl.g.u[c].size; q++)
+			worst = fmax(worst, fabs(fl.u[c][q] - ref[c][q] * pow(r, steps)));
+		mv_fft_free(ref[c]);
+	}
+	CHECK(s == steps && worst < 1e-13, "%s: %d CN steps decay by the exact factor %.15f^%d (max dev %.2g)",
+	      name, steps, r, steps, worst);
+	mv_fluid_free(&fl);
+}
+
+/* Error ratio over n, 2n with dt ~ h (convection on): >= 3.4 is order 1.8. */
+static void
+tg_order(int dim, int a, int b, int n, int visc, const char *name)
+{
+	double div1, div2, dt = 0.8 * (2 * M_PI / n), tend = 1.6;
+	double e1 = tg_run(dim, a, b, n, dt, tend, 1, visc, &div1);
+	double e2 = tg_run(dim, a, b, 2 * n, dt / 2, tend, 1, visc, &div2);
+
+	CHECK(e1 > 0 && e2 > 0 && e1 / e2 > 3.4,
+	      "%s: TG error %.3g (n=%d) -> %.3g (n=%d): ratio %.2f (at least second order)", name, e1, n, e2, 2 * n,
+	      e1 / e2);
+	CHECK(div1 < 1e-12 && div2 < 1e-12, "%s: max |div u| after every step %.2g, %.2g (round-off)", name,
+	      div1, div2);
+}
+
+/* Time order alone: fine grid, dt and dt/2 against a dt/8 reference. */
+static void
+tg_time_order(void)
+{
+	double d, L = 2 * M_PI, nu = 0.05, tend = 1.6, errs[2];
+	int n = 32, lev, c;
+	mv_fluid ref, fl;
+	mv_err e;
+	long s;
+
+	if (make(&ref, 2, n, periodic, L, nu, 0.05, 1, MV_VISC_IMPLICIT))
+		return;
+	mv_flow_taylor_green(&ref.g, 0, 1, 1, 1, nu, 0, ref.u);
+	for (s = 0; s < lround(tend / 0.05); s++)
+		mv_fluid_step(&ref, &e);
+	for (lev = 0; lev < 2; lev++) {
+		double dt = lev ? 0.2 : 0.4;
+		if (make(&fl, 2, n, periodic, L, nu, dt, 1, MV_VISC_IMPLICIT))
+			return;
+		mv_flow_taylor_green(&fl.g, 0, 1, 1, 1, nu, 0, fl.u);
+		for (s = 0; s < lround(tend / dt); s++)
+			mv_fluid_step(&fl, &e);
+		errs[lev] = 0;
+		for (c = 0; c < 2; c++)
+			for (s = 0; s < fl.g.u[c].size; s++) {
+				d = fabs(fl.u[c][s] - ref.u[c][s]);
+				errs[lev] = fmax(errs[lev], d);
+			}
+		mv_fluid_free(&fl);
+	}
+	mv_fluid_free(&ref);
+	CHECK(errs[0] / errs[1] > 3.4 && errs[0] / errs[1] < 6,
+	      "TG time error %.3g (dt 0.4) -> %.3g (dt 0.2): ratio %.2f (second order)", errs[0], errs[1],
+	      errs[0] / errs[1]);
+}
+
+/* Square duct [-1, 1]^2 x periodic z, mu = rho = G = 1, from rest: the
+ * mean axial velocity at nu t / a^2 = 0.05 and 0.25 (IB.md section 4). */
+static void
+duct(int n, double *rel05, double *rel25)
+{
+	const int bc[3] = {MV_BC_NOSLIP, MV_BC_NOSLIP, MV_BC_PERIODIC};
+	mv_fluid fl;
+	mv_err e;
+	long s;
+
+	*rel05 = *rel25 = NAN;
+	if (make(&fl, 3, n, bc, 2, 1, 0.0025, 1, MV_VISC_AUTO))
+		return;
+	/* z need not be resolved: rebuild with 4 cells along z */
+	mv_fluid_free(&fl);
+	{
+		mv_fluid_opts o = {.dim = 3, .n = {n, n, 4}, .h = {2.0 / n, 2.0 / n, 2.0 / n},
+		                   .lo = {-1, -1, 0}, .bc = {bc[0], bc[1], bc[2]}, .rho = 1, .mu = 1,
+		                   .dt = 0.0025, .convect = 1, .visc = MV_VISC_AUTO, .explicit_limit = 0.01};
+		if (mv_fluid_init(&fl, &o, &e)) {
+			CHECK(0, "duct init: %s", e.msg);
+			return;
+		}
+	}
+	fl.force[2] = 1;
+	for (s = 1; s <= 100; s++) {
+		if (mv_fluid_step(&fl, &e))
+			break;
+		if (s == 20)
+			*rel05 = mv_fluid_flux(&fl, 2, 0) / 4 / 0.034771 - 1;
+	}
+	*rel25 = mv_fluid_flux(&fl, 2, 0) / 4 / 0.101792 - 1;
+	mv_fluid_free(&fl);
+}
+
+static void
+duct_startup(void)
+{
+	double a[3], b[3];
+	int lev;
+
+	for (lev = 0; lev < 3; lev++)
+		duct(16 << lev, &a[lev], &b[lev]);
+	CHECK(fabs(a[1]) < 0.01 && fabs(b[1]) < 0.01,
+	      "duct 32^2: mean w at nu t/a^2 = 0.05, 0.25 off the table by %+.3f%%, %+.3f%% (< 1%%)",
+	      100 * a[1], 100 * b[1]);
+	CHECK(a[0] / a[1] > 3.4 && a[1] / a[2] > 3.4 && b[0] / b[1] > 3.4 && b[1] / b[2] > 3.4,
+	      "duct: error ratios 16->32->64: %.2f %.2f (t 0.05), %.2f %.2f (t 0.25) (second order)",
+	      a[0] / a[1], a[1] / a[2], b[0] / b[1], b[1] / b[2]);
+}
+
+/* Closed 2D box driven by a rotational body force: the incremental
+ * pressure step leaves tangential slip (dt/rho) G phi at the walls that
+ * must be small and fall as dt^2. */
+static double
+box_slip(double dt)
+{
+	const int bc[3] = {MV_BC_NOSLIP, MV_BC_NOSLIP, MV_BC_NOSLIP};
+	double worst = 0;
+	mv_fluid fl;
+	mv_fluid_diag dg;
+	mv_err e;
+	long s, q;
+
+	if (make(&fl, 2, 32, bc, 1, 0.01, dt, 1, MV_VISC_IMPLICIT))
+		return NAN;
+	for (q = 0; q < fl.g.u[0].size; q++)
+		fl.f[0][q] = cos(M_PI * mv_grid_coord(&fl.g, &fl.g.u[0], 1, (int)(q / fl.g.u[0].st[1])));
+	for (s = 0; s < lround(0.2 / dt); s++) {
+		if (mv_fluid_step(&fl, &e))
+			return NAN;
+	}
+	mv_fluid_diag_get(&fl, &dg);
+	worst = dg.slip / dg.umax;
+	mv_fluid_free(&fl);
+	return worst;
+}
+
+/* The same 3D run on 1 and 2 threads: equal to round-off (the only
+ * order-dependent sums are inside FFTW; the grid loops are pointwise). */
+static void
+threads_agree(void)
+{
+	const int bc[3] = {MV_BC_NOSLIP, MV_BC_PERIODIC, MV_BC_PERIODIC};
+	mv_fluid fl[2];
+	mv_err e;
+	double worst = 0, umax = 0;
+	int t, c, s;
+
+	for (t = 0; t < 2; t++) {
+		if (mv_fft_setup(t + 1, 0, &e) || make(&fl[t], 3, 16, bc, 2 * M_PI, 0.05, 0.1, 1, MV_VISC_IMPLICIT))
+			return;
+		mv_flow_taylor_green(&fl[t].g, 1, 2, 1, 1, 0.05, 0, fl[t].u);
+		fl[t].force[1] = 0.3;
+		for (s = 0; s < 10; s++)
+			mv_fluid_step(&fl[t], &e);
+	}
+	for (c = 0; c < 3; c++) {
+		long q;
+		for (q = 0; q < fl[0].g.u[c].size; q++) {
+			worst = fmax(worst, fabs(fl[0].u[c][q] - fl[1].u[c][q]));
+			umax = fmax(umax, fabs(fl[0].u[c][q]));
+		}
+	}
+	CHECK(worst <= 1e-14 * umax, "1 vs 2 threads, 10 steps 16^3: max |du| %.2g <= 1e-14 max|u| (%.3g)",
+	      worst, umax);
+	mv_fluid_free(&fl[0]);
+	mv_fluid_free(&fl[1]);
+	mv_fft_setup(1, 0, &e);
+}
+
+int
+main(void)
+{
+	double div;
+	mv_err e;
+
+	if (mv_fft_setup(1, 0, &e))   /* single-threaded: the machine is shared */
+		CHECK(0, "fft setup: %s", e.msg);
+	cn_decay(2, 0, 1, "2D TG");
+	cn_decay(3, 0, 1, "3D TG xy");
+	cn_decay(3, 1, 2, "3D TG yz");
+	cn_decay(3, 2, 0, "3D TG zx");
+	tg_order(2, 0, 1, 16, MV_VISC_IMPLICIT, "2D TG implicit");
+	tg_order(2, 0, 1, 16, MV_VISC_EXPLICIT, "2D TG explicit viscosity");
+	tg_order(3, 1, 2, 16, MV_VISC_IMPLICIT, "3D TG yz");
+	tg_time_order();
+	CHECK(tg_run(2, 0, 1, 16, 0.1, 0.5, 1, MV_VISC_IMPLICIT, &div) > 0 && div < 1e-12,
+	      "2D TG: div stays at round-off (%.2g)", div);
+	duct_startup();
+	threads_agree();
+	{
+		double s1 = box_slip(0.02), s2 = box_slip(0.01);
+		CHECK(s1 < 1e-2 && s1 / s2 > 3, "walled box: slip/max|u| at t = 0.2: %.3g (dt 0.02) -> %.3g (dt 0.01), ratio %.2f (O(dt^2))",
+		      s1, s2, s1 / s2);
+	}
+	mv_fft_cleanup();
+	return t_done();
+}
