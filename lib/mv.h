@@ -47,5 +47,10 @@ char *mv_strdup(const char *s);
 #include "advect.h"
 #include "fluid.h"
 #include "flows.h"
+#include "scene.h"
+#include "series.h"
+#include "checkpoint.h"
+#include "vtk.h"
+#include "ibsim.h"
 
 #endif

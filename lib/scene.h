@@ -1,0 +1,40 @@
+/* scene.h: scene files, everything about a fluid run that is not the
+ * structure (mv-scene(5)): plain "key value ..." lines in data/scenes/,
+ * selected by name or path, with key=value overrides. */
+#ifndef MV_SCENE_H
+#define MV_SCENE_H
+
+enum { MV_INIT_REST, MV_INIT_TAYLOR_GREEN, MV_INIT_SHEAR_LAYER };
+
+typedef struct {
+	char source[512];        /* the file read */
+	int dim, n[3], bc[3];
+	double lo[3], size[3];   /* cm */
+	double rho, mu, dt, t_end;
+	int convection, viscosity;   /* on/off; MV_VISC_* */
+	double explicit_limit, cfl_max;
+	int init, plane[2];      /* initial field and its plane (axes) */
+	double init_u, init_waves, init_delta, init_eps;
+	double force[3];         /* uniform body force density, dyn/cm^3 */
+	char drive[512];         /* time series file "t dp_mmHg" ("" none) */
+	int drive_axis;          /* force along it is -dp / box length */
+	int meter_axis;          /* flux meter: plane normal to this axis */
+	double meter_at;         /* at this coordinate (nearest face plane) */
+	long diag_every, output_every, checkpoint_every;
+	char output[512], checkpoint[512];
+	int output_axis;         /* -1: full field; else a plane normal to it */
+	double output_at;
+} mv_scene;
+
+/* Defaults, then the scene name (data/scenes/NAME.scene) or path. */
+int mv_scene_load(mv_scene *sc, const char *name, mv_err *e);
+/* One "key=value" override (values separated by commas or blanks). */
+int mv_scene_set(mv_scene *sc, const char *keyval, mv_err *e);
+/* Cross-key checks (counts against dim, positive sizes, ...). */
+int mv_scene_check(const mv_scene *sc, mv_err *e);
+/* The fluid options the scene implies. */
+void mv_scene_fluid_opts(const mv_scene *sc, mv_fluid_opts *o);
+/* Writes every key and its value, one per line, prefixed by lead. */
+void mv_scene_print(const mv_scene *sc, FILE *f, const char *lead);
+
+#endif
