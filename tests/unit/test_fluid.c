@@ -253,6 +253,45 @@ threads_agree(void)
 	mv_fft_setup(1, 0, &e);
 }
 
+/* Taylor-Green in the box [pi/2, 3pi/2]^2 of its plane is an exact
+ * free-slip flow: wall parities, Neumann pressure and convection next to
+ * walls against the exact solution, at second order. */
+static double
+freeslip_tg(int dim, int n, double dt)
+{
+	mv_fluid_opts o = {.dim = dim, .rho = 1, .mu = 0.05, .dt = dt, .convect = 1,
+	                   .visc = MV_VISC_IMPLICIT};
+	double err = NAN;
+	mv_fluid fl;
+	mv_err e;
+	long s;
+	int d;
+
+	for (d = 0; d < 3; d++) {
+		o.n[d] = n, o.h[d] = M_PI / n, o.lo[d] = M_PI / 2;
+		o.bc[d] = d == 1 && dim == 3 ? MV_BC_PERIODIC : MV_BC_FREESLIP;
+	}
+	if (mv_fluid_init(&fl, &o, &e))
+		return NAN;
+	/* plane (x, z) in 3D with y periodic, (x, y) in 2D */
+	mv_flow_taylor_green(&fl.g, 0, dim == 3 ? 2 : 1, 1, 1, 0.05, 0, fl.u);
+	for (s = 0; s < lround(1.6 / dt) && !mv_fluid_step(&fl, &e); s++)
+		;
+	if (s == lround(1.6 / dt))
+		err = mv_flow_taylor_green_error(&fl.g, 0, dim == 3 ? 2 : 1, 1, 1, 0.05, 1.6, fl.u);
+	mv_fluid_free(&fl);
+	return err;
+}
+
+static void
+freeslip_order(int dim, const char *name)
+{
+	double e1 = freeslip_tg(dim, 16, 0.1), e2 = freeslip_tg(dim, 32, 0.05);
+
+	CHECK(e1 / e2 > 3.4 && e2 < 2e-3, "%s: free-slip box TG error %.3g (16) -> %.3g (32), ratio %.2f",
+	      name, e1, e2, e1 / e2);
+}
+
 int
 main(void)
 {
@@ -271,6 +310,8 @@ main(void)
 	tg_time_order();
 	CHECK(tg_run(2, 0, 1, 16, 0.1, 0.5, 1, MV_VISC_IMPLICIT, &div) > 0 && div < 1e-12,
 	      "2D TG: div stays at round-off (%.2g)", div);
+	freeslip_order(2, "2D");
+	freeslip_order(3, "3D x-z walls, y periodic");
 	duct_startup();
 	threads_agree();
 	{

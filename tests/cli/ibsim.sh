@@ -1,0 +1,87 @@
+# mv-ibsim: scenes run from a clean build and meet their exact answers;
+# drive series, checkpoint/restart bit for bit, guard, VTK, failures.
+. tests/cli/lib.sh
+S="$MVBIN/mv-ibsim -q -j1"
+# col FILE NAME: the column index of NAME in the "# step ..." header
+col() { awk -v n="$2" '/^# step/ { for (i = 2; i <= NF; i++) if ($i == n) print i - 1; exit }' "$1"; }
+# val FILE NAME STEP: that column at that step
+val() { c=$(col "$1" "$2"); awk -v c="$c" -v s="$3" '!/^#/ && $1 == s { print $c }' "$1"; }
+
+$MVBIN/mv-ibsim --help >$T/h 2>&1
+check "--help exits 0 and names the purpose" grep -q "staggered grid" $T/h
+
+# Taylor-Green 2D: error against the exact solution, div at round-off
+$S --scene taylor-green >$T/tg
+e=$(val $T/tg tg_error 100)
+check "taylor-green: max error at t = 0.5 is $e < 2e-4 cm/s" num_close "$e" 0 2e-4
+d=$(awk -v c="$(col $T/tg divmax)" '!/^#/ && $c > m { m = $c } END { print m + 0 }' $T/tg)
+check "taylor-green: max |div u| over the run $d < 1e-12" num_close "$d" 0 1e-12
+$S --scene taylor-green-3d --steps 20 >$T/tg3
+e=$(val $T/tg3 tg_error 20)
+check "taylor-green-3d: max error after 20 steps $e < 2e-4" num_close "$e" 0 2e-4
+
+# Threads: 1 and 2 give the same series to round-off
+$MVBIN/mv-ibsim -q -j2 --scene taylor-green >$T/tg2
+a=$(val $T/tg ke 100) b=$(val $T/tg2 ke 100)
+check "taylor-green: ke with -j1 $a, -j2 $b (rel 1e-12)" num_close "$a" "$b" "$(awk -v a="$a" 'BEGIN{print a*1e-12}')"
+
+# Duct start-up on a 32^2 cross-section: G a^2 / mu = 0.01 * 9 / 0.04 = 2.25 cm/s
+$S --scene duct --set n=32,32,4 >$T/duct
+m05=$(val $T/duct mean 225) m25=$(val $T/duct mean 1125)
+r05=$(awk -v m="$m05" 'BEGIN { print m / 2.25 / 0.034771 - 1 }')
+r25=$(awk -v m="$m25" 'BEGIN { print m / 2.25 / 0.101792 - 1 }')
+check "duct: mean w at nu t/a^2 = 0.05 off the table by $r05 (< 1%)" num_close "$r05" 0 0.01
+check "duct: mean w at nu t/a^2 = 0.25 off the table by $r25 (< 1%)" num_close "$r25" 0 0.01
+s=$(val $T/duct slip 1125)
+check "duct: wall slip $s (unidirectional flow: none)" num_close "$s" 0 1e-12
+
+# The same force from a drive series: -P / H = 0.01 with H = 12 cm
+p=$(awk 'BEGIN { printf "%.17g", -0.01 * 12 / 1333.22368 }')
+printf '# t dp(mmHg)\n0 %s\n100 %s\n' "$p" "$p" >$T/drive.txt
+$S --scene duct --set n=32,32,4 --set force=0,0,0 --set drive=$T/drive.txt --steps 225 >$T/duct2
+m2=$(val $T/duct2 mean 225)
+check "duct: drive series gives the same mean ($m2 vs $m05)" num_close "$m2" "$m05" 1e-12
+
+# Checkpoint and restart: bit for bit
+$S --scene taylor-green --steps 20 --checkpoint-every 10 --checkpoint $T/a.ckpt >$T/full
+$S --scene taylor-green --steps 10 --checkpoint-every 10 --checkpoint $T/b.ckpt >/dev/null
+$S --scene taylor-green --restart $T/b.ckpt --steps 10 --checkpoint-every 10 --checkpoint $T/b.ckpt >$T/rest
+check "restart: checkpoint at step 20 equals the uninterrupted run's" cmp -s $T/a.ckpt $T/b.ckpt
+check "restart: the step-20 row is identical" test "$(grep '^20 ' $T/full)" = "$(grep '^20 ' $T/rest)"
+expect_fail "restart: checkpoint of another grid is rejected" 1 "another fluid setup" \
+	$S --scene taylor-green --set n=16,16 --restart $T/b.ckpt
+printf 'mv-checkpoint 9\n' >$T/v9.ckpt
+expect_fail "restart: other checkpoint version is rejected" 1 "version 9" \
+	$S --scene taylor-green --restart $T/v9.ckpt
+head -c 300 $T/b.ckpt >$T/cut.ckpt
+expect_fail "restart: truncated checkpoint is rejected" 1 "truncated" \
+	$S --scene taylor-green --restart $T/cut.ckpt
+
+# Guard: CFL above the limit stops the run, the last good checkpoint stays
+$S --scene shear-layer --set n=32,32 --set dt=0.012 --set cfl_max=0.9 --checkpoint-every 1 \
+	--checkpoint $T/g.ckpt >$T/g.out 2>$T/g.err
+rc=$?
+check "guard: exit 1 ($rc) with step, time and where" \
+	sh -c "[ $rc -eq 1 ] && grep -Eq 'step [0-9]+, t = .*CFL .* > limit 0.9 .*at face' $T/g.err"
+check "guard: the last good checkpoint is kept" grep -q '^mv-checkpoint 1' $T/g.ckpt
+
+# Snapshots: VTK image data, full field and a plane
+(cd $T && $OLDPWD/$MVBIN/mv-ibsim -q -j1 --scene taylor-green-3d --steps 2 --output-every 2 \
+	--set output=snap >/dev/null && $OLDPWD/$MVBIN/mv-ibsim -q -j1 --scene taylor-green-3d \
+	--steps 2 --output-every 2 --set output=plane --set output_axis=x --set output_at=0.2 >/dev/null)
+check "vtk: full-field snapshot has the grid's dimensions" grep -q '^DIMENSIONS 16 32 32' $T/snap_000002.vtk
+check "vtk: plane snapshot is one cell thick" grep -q '^DIMENSIONS 1 32 32' $T/plane_000002.vtk
+n=$(awk '/^SCALARS pressure/ { getline; for (i = 0; i < 1024; i++) { getline; k++ } } END { print k }' $T/plane_000002.vtk)
+check "vtk: plane has 1024 pressure values ($n)" test "$n" = 1024
+
+# Failures: nothing on stdout, one line naming the problem
+expect_fail "unknown scene key" 1 "unknown scene key 'foo'" $S --scene taylor-green --set foo=1
+expect_fail "bad boundary word" 1 "bc: 'wall' is not one of periodic\\|noslip\\|freeslip" \
+	$S --scene duct --set bc=wall,noslip,periodic
+expect_fail "unknown scene name" 1 "scene 'nosuch'" $S --scene nosuch
+expect_fail "bad scene file line" 1 "bad.scene:2: dt: expected a finite number" \
+	sh -c "printf 'dim 2\ndt fast\n' >$T/bad.scene; $S --scene $T/bad.scene"
+expect_fail "init plane outside the box" 1 "init_plane" $S --scene taylor-green --set init_plane=yz
+expect_fail "missing --scene" 2 "--scene is required" $S
+expect_fail "bad thread count" 2 "threads 0" $S --scene taylor-green -j 0
+expect_fail "drive file missing" 1 "nofile" $S --scene duct --set drive=$T/nofile
