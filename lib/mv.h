@@ -41,6 +41,8 @@ char *mv_strdup(const char *s);
 #include "mesh.h"
 #include "info.h"
 #include "law.h"
+#include "num.h"
+#include "kernel.h"
 #include "fft.h"
 #include "grid.h"
 #include "stokes.h"
