@@ -6,11 +6,10 @@
  * with fftw_execute_r2r on any array of that shape. */
 #include <fftw3.h>
 #include <omp.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "mv.h"
-
-#define MAXPLAN 64
 
 typedef struct {
 	int rank, n[3], kind[3], align, threads;
@@ -18,8 +17,8 @@ typedef struct {
 	fftw_plan plan;
 } entry;
 
-static entry cache[MAXPLAN];
-static int ncache, nthreads = 1, planner = FFTW_ESTIMATE, threads_ready;
+static entry *cache;
+static int ncache, cachecap, nthreads = 1, planner = FFTW_ESTIMATE, threads_ready;
 
 int
 mv_fft_setup(int threads, int measure, mv_err *e)
@@ -130,8 +129,13 @@ mv_fft_r2r(int rank, const int *n, const long *stride, const int *kind, double *
 		if (same(&cache[i], rank, n, stride, kind, align))
 			break;
 	if (i == ncache) {
-		if (ncache == MAXPLAN)
-			return mv_err_set(e, "fft: more than %d plans", MAXPLAN);
+		if (ncache == cachecap) {
+			entry *grown = mv_grow(cache, (size_t)(cachecap ? 2 * cachecap : 16), sizeof *cache);
+			if (!grown)
+				return mv_err_set(e, "fft: out of memory for plans");
+			cache = grown;
+			cachecap = cachecap ? 2 * cachecap : 16;
+		}
 		c = &cache[ncache];
 		if (!(c->plan = make_plan(rank, n, stride, kind, align)))
 			return mv_err_set(e, "fft: FFTW could not plan a rank-%d transform", rank);
@@ -154,7 +158,9 @@ mv_fft_cleanup(void)
 
 	for (i = 0; i < ncache; i++)
 		fftw_destroy_plan(cache[i].plan);
-	ncache = 0;
+	free(cache);
+	cache = NULL;
+	ncache = cachecap = 0;
 	if (threads_ready)
 		fftw_cleanup_threads();
 	threads_ready = 0;

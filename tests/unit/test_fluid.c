@@ -237,7 +237,10 @@ threads_agree(void)
 		mv_flow_taylor_green(&fl[t].g, 1, 2, 1, 1, 0.05, 0, fl[t].u);
 		fl[t].force[1] = 0.3;
 		for (s = 0; s < 10; s++)
-			mv_fluid_step(&fl[t], &e);
+			if (mv_fluid_step(&fl[t], &e)) {
+				CHECK(0, "threads: step: %s", e.msg);
+				return;
+			}
 	}
 	for (c = 0; c < 3; c++) {
 		long q;
