@@ -67,27 +67,12 @@ static void
 explicit_terms(mv_fluid *fl)
 {
 	const mv_grid *g = &fl->g;
-	int c;
+	int c, expl = fl->visc == MV_VISC_EXPLICIT;
 
 	if (fl->convect)
-		mv_advect(g, fl->u, fl->enew);
-	for (c = 0; c < g->dim; c++) {
-		const mv_stag *s = &g->u[c];
-		double *en = fl->enew[c], *lap = fl->w[c], rho = fl->rho, mu = fl->mu;
-		int conv = fl->convect, expl = fl->visc == MV_VISC_EXPLICIT;
-		long r, rows = mv_grid_rows(s);
-		if (expl)
-			mv_grid_lap(g, s, fl->u[c], lap);
-#pragma omp parallel for schedule(static)
-		for (r = 0; r < rows; r++) {
-			int i, j, k;
-			long base = mv_grid_row(s, r, &j, &k);
-			for (i = s->lo[0]; i < s->lo[0] + s->cnt[0]; i++) {
-				long q = base + i;
-				en[q] = (conv ? -rho * en[q] : 0) + (expl ? mu * lap[q] : 0);
-			}
-		}
-	}
+		mv_advect(g, fl->u, -fl->rho, fl->enew);
+	for (c = 0; c < g->dim && expl; c++)
+		mv_grid_lap_axpy(g, &g->u[c], fl->u[c], fl->convect, fl->mu, fl->enew[c]);
 }
 
 /* w_c = the right-hand side (implicit) or u* before the pressure term. */
@@ -128,17 +113,19 @@ project(mv_fluid *fl, mv_err *e)
 	long q;
 	int c;
 
-	mv_grid_div(g, fl->w, div);
+	mv_grid_div(g, fl->w, mu2 != 0 ? div : phi);
+	if (mu2 != 0) {
 #pragma omp parallel for schedule(static)
-	for (q = 0; q < ps->size; q++)
-		phi[q] = div[q];
+		for (q = 0; q < ps->size; q++)
+			phi[q] = div[q];
+	}
 	if (mv_stokes_solve(g, ps, phi, 0, -fl->dt / fl->rho, e))
 		return 1;
 	for (c = 0; c < g->dim; c++)
 		mv_grid_grad_add(g, c, phi, -fl->dt / fl->rho, fl->w[c]);
 #pragma omp parallel for schedule(static)
 	for (q = 0; q < ps->size; q++)
-		p[q] += phi[q] - mu2 * div[q];
+		p[q] += mu2 != 0 ? phi[q] - mu2 * div[q] : phi[q];
 	return 0;
 }
 

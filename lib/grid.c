@@ -167,15 +167,17 @@ d2(const mv_stag *s, int d, const double *u, long q, int i)
 	return SG(s, d, -1, i) * u[q + NB(s, d, -1, i)] - 2 * u[q] + SG(s, d, 1, i) * u[q + NB(s, d, 1, i)];
 }
 
+/* out = a out + b L u; a = 0 overwrites (out may hold garbage then). */
 void
-mv_grid_lap(const mv_grid *g, const mv_stag *s, const double *u, double *out)
+mv_grid_lap_axpy(const mv_grid *g, const mv_stag *s, const double *u, double a, double b,
+                 double *out)
 {
 	double ih2[3];
 	long r, rows = mv_grid_rows(s);
 	int d;
 
 	for (d = 0; d < 3; d++)
-		ih2[d] = d < g->dim ? 1 / (g->h[d] * g->h[d]) : 0;
+		ih2[d] = d < g->dim ? b / (g->h[d] * g->h[d]) : 0;
 #pragma omp parallel for schedule(static)
 	for (r = 0; r < rows; r++) {
 		int i, j, k;
@@ -185,9 +187,15 @@ mv_grid_lap(const mv_grid *g, const mv_stag *s, const double *u, double *out)
 			double v = ih2[0] * d2(s, 0, u, q, i) + ih2[1] * d2(s, 1, u, q, j);
 			if (g->dim == 3)
 				v += ih2[2] * d2(s, 2, u, q, k);
-			out[q] = v;
+			out[q] = a != 0 ? a * out[q] + v : v;
 		}
 	}
+}
+
+void
+mv_grid_lap(const mv_grid *g, const mv_stag *s, const double *u, double *out)
+{
+	mv_grid_lap_axpy(g, s, u, 0, 1, out);
 }
 
 void

@@ -52,6 +52,9 @@ long mv_grid_row(const mv_stag *s, long r, int *j, int *k);
 /* out = L u (the 5- or 7-point Laplacian with the boundary parities) at
  * the unknowns of s; other points of out are untouched. */
 void mv_grid_lap(const mv_grid *g, const mv_stag *s, const double *u, double *out);
+/* out = a out + b L u at the unknowns of s (one pass). */
+void mv_grid_lap_axpy(const mv_grid *g, const mv_stag *s, const double *u, double a, double b,
+                      double *out);
 /* div = D u at cell centres (units of u per cm). */
 void mv_grid_div(const mv_grid *g, double *const *u, double *div);
 /* out_c += scale G_c p at the unknowns of component c. */
