@@ -7,18 +7,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "mv.h"
-
-static double
-now(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 static int
 fluid(mv_fluid *fl, const int *n, int visc, mv_err *e)
@@ -44,11 +34,11 @@ time_steps(mv_fluid *fl, int steps, mv_err *e)
 
 	if (mv_fluid_step(fl, e))
 		return -1;
-	t0 = now();
+	t0 = mv_clock_now();
 	for (s = 0; s < steps; s++)
 		if (mv_fluid_step(fl, e))
 			return -1;
-	return (now() - t0) / steps;
+	return (mv_clock_now() - t0) / steps;
 }
 
 /* Seconds for the transforms one implicit step does (forward and backward
@@ -60,7 +50,7 @@ time_transforms(mv_fluid *fl, int reps, double *fft, double *poisson, mv_err *e)
 	double t0;
 	int r, c;
 
-	t0 = now();
+	t0 = mv_clock_now();
 	for (r = 0; r < reps; r++)
 		for (c = 0; c <= 3; c++) {
 			const mv_stag *s = c < 3 ? &g->u[c] : &g->p;
@@ -68,12 +58,12 @@ time_transforms(mv_fluid *fl, int reps, double *fft, double *poisson, mv_err *e)
 			if (mv_stokes_transform(g, s, x, 1, e) || mv_stokes_transform(g, s, x, 0, e))
 				return 1;
 		}
-	*fft = (now() - t0) / reps;
-	t0 = now();
+	*fft = (mv_clock_now() - t0) / reps;
+	t0 = mv_clock_now();
 	for (r = 0; r < reps; r++)
 		if (mv_stokes_solve(g, &g->p, fl->phi, 0, -1, e))
 			return 1;
-	*poisson = (now() - t0) / reps;
+	*poisson = (mv_clock_now() - t0) / reps;
 	return 0;
 }
 
@@ -112,11 +102,11 @@ tg(char **argv, mv_err *e)
 	if (mv_fft_setup(1, 0, e) || mv_fluid_init(&fl, &o, e))
 		return 1;
 	mv_flow_taylor_green(&fl.g, 0, 1, 1, k, nu, 0, fl.u);
-	t0 = now();
+	t0 = mv_clock_now();
 	for (s = 0; s < steps; s++)
 		if (mv_fluid_step(&fl, e))
 			return 1;
-	wall = now() - t0;
+	wall = mv_clock_now() - t0;
 	printf("%d %g %ld %.4g %.4g %s\n", n, dt, steps, wall,
 	       mv_flow_taylor_green_error(&fl.g, 0, 1, 1, k, nu, mv_fluid_time(&fl), fl.u),
 	       fl.visc == MV_VISC_EXPLICIT ? "explicit" : "implicit");

@@ -3,7 +3,6 @@
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "mv.h"
@@ -141,21 +140,12 @@ row(mv_ibsim *s)
 	putchar('\n');
 }
 
-static double
-now(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
 /* Step, guard, write rows, snapshots and checkpoints up to step last. */
 static int
 run(mv_ibsim *s, long last, int quiet, mv_err *e)
 {
 	const mv_scene *sc = &s->sc;
-	double t0 = now(), tnote = t0;
+	double t0 = mv_clock_now(), tnote = t0;
 	long first = s->fl.step;
 	char path[600];
 
@@ -174,9 +164,9 @@ run(mv_ibsim *s, long last, int quiet, mv_err *e)
 		if (sc->checkpoint_every && n % sc->checkpoint_every == 0 &&
 		    mv_checkpoint_write(&s->fl, sc->checkpoint, e))
 			return 1;
-		if (!quiet && now() - tnote > 2) {
-			double rate = (n - first) / (now() - t0);
-			tnote = now();
+		if (!quiet && mv_clock_now() - tnote > 2) {
+			double rate = (n - first) / (mv_clock_now() - t0);
+			tnote = mv_clock_now();
 			mv_cli_note(quiet, "step %ld/%ld, t = %.6g s, %.3g steps/s, ETA %.0f s", n, last,
 			            mv_fluid_time(&s->fl), rate, (last - n) / rate);
 		}

@@ -85,20 +85,13 @@ predictor_rhs(mv_fluid *fl, int c, int any_explicit)
 	double *w = fl->w[c], F = fl->force[c], rho = fl->rho, dt = fl->dt, mu = fl->mu;
 	double a = fl->have_old ? 1.5 : 1, b = fl->have_old ? -0.5 : 0;
 	int impl = fl->visc == MV_VISC_IMPLICIT;
-	long r, rows = mv_grid_rows(s);
 
 	if (impl)
 		mv_grid_lap(g, s, u, w);
-#pragma omp parallel for schedule(static)
-	for (r = 0; r < rows; r++) {
-		int i, j, k;
-		long base = mv_grid_row(s, r, &j, &k);
-		for (i = s->lo[0]; i < s->lo[0] + s->cnt[0]; i++) {
-			long q = base + i;
-			double ex = any_explicit ? a * en[q] + b * eo[q] : 0;
-			w[q] = impl ? rho / dt * u[q] + 0.5 * mu * w[q] + ex + f[q] + F
-			            : u[q] + dt / rho * (ex + f[q] + F);
-		}
+	MV_GRID_FOR (s, q, i, j, k) {
+		double ex = any_explicit ? a * en[q] + b * eo[q] : 0;
+		w[q] = impl ? rho / dt * u[q] + 0.5 * mu * w[q] + ex + f[q] + F
+		            : u[q] + dt / rho * (ex + f[q] + F);
 	}
 	mv_grid_grad_add(g, c, fl->p, impl ? -1 : -dt / rho, w);
 }

@@ -173,22 +173,15 @@ mv_grid_lap_axpy(const mv_grid *g, const mv_stag *s, const double *u, double a, 
                  double *out)
 {
 	double ih2[3];
-	long r, rows = mv_grid_rows(s);
-	int d;
+	int d, three = g->dim == 3;
 
 	for (d = 0; d < 3; d++)
 		ih2[d] = d < g->dim ? b / (g->h[d] * g->h[d]) : 0;
-#pragma omp parallel for schedule(static)
-	for (r = 0; r < rows; r++) {
-		int i, j, k;
-		long base = mv_grid_row(s, r, &j, &k);
-		for (i = s->lo[0]; i < s->lo[0] + s->cnt[0]; i++) {
-			long q = base + i;
-			double v = ih2[0] * d2(s, 0, u, q, i) + ih2[1] * d2(s, 1, u, q, j);
-			if (g->dim == 3)
-				v += ih2[2] * d2(s, 2, u, q, k);
-			out[q] = a != 0 ? a * out[q] + v : v;
-		}
+	MV_GRID_FOR (s, q, i, j, k) {
+		double v = ih2[0] * d2(s, 0, u, q, (int)i) + ih2[1] * d2(s, 1, u, q, j);
+		if (three)
+			v += ih2[2] * d2(s, 2, u, q, k);
+		out[q] = a != 0 ? a * out[q] + v : v;
 	}
 }
 
@@ -227,19 +220,11 @@ mv_grid_grad_add(const mv_grid *g, int c, const double *p, double scale, double 
 {
 	const mv_stag *s = &g->u[c], *ps = &g->p;
 	double f = scale / g->h[c];
-	long r, rows = mv_grid_rows(s);
 
-#pragma omp parallel for schedule(static)
-	for (r = 0; r < rows; r++) {
-		int i, j, k, ijk[3];
-		long base = mv_grid_row(s, r, &j, &k);
-		ijk[1] = j, ijk[2] = k;
-		for (i = s->lo[0]; i < s->lo[0] + s->cnt[0]; i++) {
-			long pq;
-			ijk[0] = i;
-			pq = i + j * ps->st[1] + k * ps->st[2];
-			out[base + i] += f * (p[pq] - p[pq + NB(ps, c, -1, ijk[c])]);
-		}
+	MV_GRID_FOR (s, q, i, j, k) {
+		int ijk[3] = {(int)i, j, k};
+		long pq = i + j * ps->st[1] + k * ps->st[2];
+		out[q] += f * (p[pq] - p[pq + NB(ps, c, -1, ijk[c])]);
 	}
 }
 

@@ -49,6 +49,18 @@ double mv_grid_coord(const mv_grid *g, const mv_stag *s, int d, int i);
  * the unknown (j, k) pairs; base index and j, k of row r. */
 long mv_grid_rows(const mv_stag *s);
 long mv_grid_row(const mv_stag *s, long r, int *j, int *k);
+/* A parallel loop over the unknowns of s: stored index q (long), axis
+ * indices i (long), j, k (int), x fastest.  Usage:
+ *   MV_GRID_FOR (s, q, i, j, k) { out[q] = ...; } */
+#define MV_GRID_FOR(s, q, i, j, k)                                                    \
+	_Pragma("omp parallel for schedule(static)")                                      \
+	for (long q##_row = 0; q##_row < mv_grid_rows(s); q##_row++)                      \
+		for (int j = (s)->lo[1] + (int)(q##_row % (s)->cnt[1]),                       \
+		         k = (s)->lo[2] + (int)(q##_row / (s)->cnt[1]), q##_once = 1;         \
+		     q##_once; q##_once = 0)                                                  \
+			for (long i = (s)->lo[0], q = j * (s)->st[1] + k * (s)->st[2] + (s)->lo[0]; \
+			     i < (s)->lo[0] + (s)->cnt[0]; i++, q++)
+
 /* out = L u (the 5- or 7-point Laplacian with the boundary parities) at
  * the unknowns of s; other points of out are untouched. */
 void mv_grid_lap(const mv_grid *g, const mv_stag *s, const double *u, double *out);

@@ -54,5 +54,6 @@ char *mv_strdup(const char *s);
 #include "checkpoint.h"
 #include "vtk.h"
 #include "ibsim.h"
+#include "clock.h"
 
 #endif

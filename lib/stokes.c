@@ -24,20 +24,15 @@ mv_stokes_transform(const mv_grid *g, const mv_stag *s, double *x, int forward, 
 int
 mv_stokes_solve(const mv_grid *g, const mv_stag *s, double *x, double a, double b, mv_err *e)
 {
-	long r, rows = mv_grid_rows(s);
 	double scale = 1 / s->norm;
+	int three = g->dim == 3;
 
 	if (mv_stokes_transform(g, s, x, 1, e))
 		return 1;
-#pragma omp parallel for schedule(static)
-	for (r = 0; r < rows; r++) {
-		int i, j, k;
-		long base = mv_grid_row(s, r, &j, &k);
-		double lam = s->lam[1][j - s->lo[1]] + (g->dim == 3 ? s->lam[2][k - s->lo[2]] : 0);
-		for (i = 0; i < s->cnt[0]; i++) {
-			double den = a - b * (lam + s->lam[0][i]);
-			x[base + s->lo[0] + i] = den != 0 ? x[base + s->lo[0] + i] * scale / den : 0;
-		}
+	MV_GRID_FOR (s, q, i, j, k) {
+		double lam = s->lam[0][i - s->lo[0]] + s->lam[1][j - s->lo[1]] + (three ? s->lam[2][k - s->lo[2]] : 0);
+		double den = a - b * lam;
+		x[q] = den != 0 ? x[q] * scale / den : 0;
 	}
 	return mv_stokes_transform(g, s, x, 0, e);
 }
