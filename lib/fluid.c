@@ -242,6 +242,32 @@ mv_fluid_flux(const mv_fluid *fl, int c, int i)
 	return sum * area;
 }
 
+void
+mv_fluid_straightener(mv_fluid *fl, int axis, double at, double eta)
+{
+	const mv_grid *g = &fl->g;
+	const mv_stag *sa = &g->u[axis];
+	double h = g->h[axis], L = g->n[axis] * h, wbar = 0;
+	long q;
+	int c, periodic = g->bc[axis] == MV_BC_PERIODIC;
+
+	for (q = 0; q < sa->size; q++)
+		wbar += fl->u[axis][q];
+	wbar /= sa->size;
+	for (c = 0; c < g->dim; c++) {
+		const mv_stag *s = &g->u[c];
+		double *u = fl->u[c], *f = fl->f[c], ref = c == axis ? wbar : 0;
+		MV_GRID_FOR (s, q2, i, j, k) {
+			int ijk[3] = {(int)i, j, k};
+			double d = mv_grid_coord(g, s, axis, ijk[axis]) - at;
+			if (periodic)
+				d -= L * floor(d / L + 0.5);
+			if (fabs(d) < h)
+				f[q2] -= eta * 0.5 * (1 + cos(M_PI * d / h)) * (u[q2] - ref);
+		}
+	}
+}
+
 int
 mv_fluid_guard(const mv_fluid *fl, double cfl_max, mv_err *e)
 {

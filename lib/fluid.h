@@ -55,6 +55,11 @@ double mv_fluid_time(const mv_fluid *fl);
 void mv_fluid_diag_get(mv_fluid *fl, mv_fluid_diag *d);
 /* Volume flux (cm^3/s, cm^2/s in 2D) of component c through its face plane i. */
 double mv_fluid_flux(const mv_fluid *fl, int c, int i);
+/* Adds the paper's flow straightener to f: s = -eta (u - wbar e_axis)
+ * scaled by (1 + cos(pi (x_axis - at) / h)) / 2 where |x_axis - at| < h
+ * (h the spacing along axis, distances periodic on a periodic axis), wbar
+ * the mean of u_axis.  Uses the current u (explicit in the step). */
+void mv_fluid_straightener(mv_fluid *fl, int axis, double at, double eta);
 /* 0 if every velocity is finite and the CFL number is <= cfl_max; else 1
  * with e saying what, at which step, time and grid point. */
 int mv_fluid_guard(const mv_fluid *fl, double cfl_max, mv_err *e);

@@ -82,6 +82,13 @@ mv_ibsim_step(mv_ibsim *s, mv_err *e)
 		double th = (s->fl.step + 0.5) * sc->dt;
 		s->fl.force[sc->drive_axis] -= mv_series_eval(&s->drive, th) * MV_MMHG / sc->size[sc->drive_axis];
 	}
+	if (sc->straightener) {
+		int c;
+		for (c = 0; c < sc->dim; c++)
+			memset(s->fl.f[c], 0, (size_t)s->fl.g.u[c].size * sizeof *s->fl.f[c]);
+		mv_fluid_straightener(&s->fl, sc->drive_axis, sc->straightener_at,
+		                      sc->straightener_eta > 0 ? sc->straightener_eta : sc->rho / (4 * sc->dt));
+	}
 	return mv_fluid_step(&s->fl, e);
 }
 

@@ -39,6 +39,9 @@ static const scene_key keys[] = {
 	K("force", T_NUM, 3, force),
 	K("drive", T_STR, 1, drive),
 	K("drive_axis", T_AXIS, 1, drive_axis),
+	K("straightener", T_ONOFF, 1, straightener),
+	K("straightener_at", T_NUM, 1, straightener_at),
+	K("straightener_eta", T_NUM, 1, straightener_eta),
 	K("meter_axis", T_AXIS, 1, meter_axis),
 	K("meter_at", T_NUM, 1, meter_at),
 	K("diag_every", T_LONG, 1, diag_every),
@@ -260,7 +263,9 @@ mv_scene_check(const mv_scene *sc, mv_err *e)
 			return mv_err_set(e, "%s: init %s needs a periodic square in its plane", src,
 			                  init_words[sc->init]);
 	}
-	if ((*sc->drive && (sc->drive_axis < 0 || sc->drive_axis >= sc->dim)) ||
+	if (!(sc->straightener_eta >= 0))
+		return mv_err_set(e, "%s: straightener_eta must be >= 0", src);
+	if (((*sc->drive || sc->straightener) && (sc->drive_axis < 0 || sc->drive_axis >= sc->dim)) ||
 	    sc->meter_axis >= sc->dim || sc->output_axis >= sc->dim)
 		return mv_err_set(e, "%s: drive_axis, meter_axis and output_axis must be axes of the "
 		                  "%dD box", src, sc->dim);

@@ -18,6 +18,9 @@ typedef struct {
 	double force[3];         /* uniform body force density, dyn/cm^3 */
 	char drive[512];         /* time series file "t dp_mmHg" ("" none) */
 	int drive_axis;          /* force along it is -dp / box length */
+	int straightener;        /* on/off: the paper's flow straightener */
+	double straightener_at;  /* its slab centre along drive_axis, cm */
+	double straightener_eta; /* g/(cm^3 s); 0: rho / (4 dt) as in the paper */
 	int meter_axis;          /* flux meter: plane normal to this axis */
 	double meter_at;         /* at this coordinate (nearest face plane) */
 	long diag_every, output_every, checkpoint_every;

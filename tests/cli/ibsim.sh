@@ -85,3 +85,28 @@ expect_fail "init plane outside the box" 1 "init_plane" $S --scene taylor-green 
 expect_fail "missing --scene" 2 "--scene is required" $S
 expect_fail "bad thread count" 2 "threads 0" $S --scene taylor-green -j 0
 expect_fail "drive file missing" 1 "nofile" $S --scene duct --set drive=$T/nofile
+
+# Viscosity: the automatic choice is logged and can be overridden
+head -3 $T/duct | grep -q "viscosity implicit"
+check "duct: implicit viscosity chosen (mu dt/(rho h^2) > 0.01)" [ $? -eq 0 ]
+$S --scene shear-layer --set n=32,32 --set dt=0.008 --set diag_every=0 >$T/sl
+head -3 $T/sl | grep -q "viscosity explicit"
+check "shear-layer: explicit viscosity chosen (mu dt/(rho h^2) = 0.0027)" [ $? -eq 0 ]
+$S --scene shear-layer --set n=32,32 --set dt=0.008 --set viscosity=implicit --steps 1 | head -3 |
+	grep -q "viscosity implicit"
+check "shear-layer: --set viscosity=implicit overrides" [ $? -eq 0 ]
+
+# Shear layer at Re 3000, delta = h/2.5 on 32^2: bounded, energy decays, and
+# the final energy within 5% of a 128^2 run's (0.43226 at t = 1.2)
+k0=$(val $T/sl ke 0) k1=$(val $T/sl ke 150) um=$(val $T/sl umax 150)
+check "shear-layer 32^2: ke $k0 -> $k1 decays" awk -v a="$k0" -v b="$k1" 'BEGIN { exit !(b < a) }'
+check "shear-layer 32^2: final ke $k1 within 5% of 0.43226" num_close "$k1" 0.43226 0.0216
+check "shear-layer 32^2: max|u| $um stays below 1.6 (128^2: 1.31)" num_close "$um" 1 0.6
+
+# Straightener: its axial force has zero mean over the slab, so the duct's
+# mean flow stays close (it damps w - wbar there, so not equal)
+$S --scene duct --set n=16,16,8 --steps 100 >$T/st0
+$S --scene duct --set n=16,16,8 --set straightener=on --set straightener_at=-3 --steps 100 >$T/st
+a=$(val $T/st0 mean 100) b=$(val $T/st mean 100)
+check "straightener: mean flow $b within 5% of $a without, and changed" \
+	awk -v a="$a" -v b="$b" 'BEGIN { exit !(b != a && b < 1.05 * a && b > 0.95 * a) }'

@@ -295,6 +295,34 @@ freeslip_order(int dim, const char *name)
 	      name, e1, e2, e1 / e2);
 }
 
+/* The straightener on a uniform flow (1, 0, 3) in a periodic box, slab
+ * centred on a z face plane: w = wbar feels nothing; u faces sit h/2 off
+ * the centre in two planes of weight 1/2, so one step with eta = rho/(4 dt)
+ * lowers mean u by exactly 1/(4 nz); the mean survives projection. */
+static void
+straightener(void)
+{
+	mv_fluid fl;
+	mv_err e;
+	double mu = 0, mw = 0;
+	long q;
+	int nz = 8;
+
+	if (make(&fl, 3, nz, periodic, 1, 0.01, 0.01, 1, MV_VISC_IMPLICIT))
+		return;
+	for (q = 0; q < fl.g.u[0].size; q++)
+		fl.u[0][q] = 1, fl.u[2][q] = 3;
+	mv_fluid_straightener(&fl, 2, 0.5, fl.rho / (4 * fl.dt));
+	if (mv_fluid_step(&fl, &e))
+		return;
+	for (q = 0; q < fl.g.u[0].size; q++)
+		mu += fl.u[0][q] / fl.g.u[0].size, mw += fl.u[2][q] / fl.g.u[2].size;
+	CHECK(fabs(mu - (1 - 0.25 / nz)) < 1e-14 && fabs(mw - 3) < 1e-14,
+	      "straightener: mean u %.17g (want 1 - 1/(4 nz) = %.17g), mean w %.17g (want 3)", mu,
+	      1 - 0.25 / nz, mw);
+	mv_fluid_free(&fl);
+}
+
 int
 main(void)
 {
@@ -317,6 +345,7 @@ main(void)
 	freeslip_order(3, "3D x-z walls, y periodic");
 	duct_startup();
 	threads_agree();
+	straightener();
 	{
 		double s1 = box_slip(0.02), s2 = box_slip(0.01);
 		CHECK(s1 < 1e-2 && s1 / s2 > 3, "walled box: slip/max|u| at t = 0.2: %.3g (dt 0.02) -> %.3g (dt 0.01), ratio %.2f (O(dt^2))",
