@@ -49,5 +49,17 @@ char *mv_strdup(const char *s);
 #include "spline.h"
 #include "wav.h"
 #include "flux.h"
+#include "fft.h"
+#include "grid.h"
+#include "stokes.h"
+#include "advect.h"
+#include "fluid.h"
+#include "flows.h"
+#include "scene.h"
+#include "series.h"
+#include "checkpoint.h"
+#include "vtk.h"
+#include "ibsim.h"
+#include "clock.h"
 
 #endif
