@@ -158,7 +158,7 @@ run(mv_ibsim *s, long last, int quiet, mv_err *e)
 			row(s);
 		if (sc->output_every && n % sc->output_every == 0) {
 			snprintf(path, sizeof path, "%s_%06ld.vtk", sc->output, n);
-			if (mv_vtk_write(&s->fl, path, sc->output_axis, sc->output_at, e))
+			if (mv_snapshot_write(&s->fl, path, sc->output_axis, sc->output_at, e))
 				return 1;
 		}
 		if (sc->checkpoint_every && n % sc->checkpoint_every == 0 &&

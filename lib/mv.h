@@ -58,7 +58,7 @@ char *mv_strdup(const char *s);
 #include "scene.h"
 #include "series.h"
 #include "checkpoint.h"
-#include "vtk.h"
+#include "snapshot.h"
 #include "ibsim.h"
 #include "clock.h"
 

@@ -1,4 +1,4 @@
-/* vtk.c: legacy-format VTK snapshots at cell centres.  Velocity is the
+/* snapshot.c: legacy-format VTK snapshots at cell centres.  Velocity is the
  * average of a cell's two faces; the vorticity's d u_b / d x_a is the
  * central difference along a averaged over the cell's two b-faces, with
  * ghosts from the wall parities (second order). */
@@ -78,7 +78,7 @@ each_cell(const mv_fluid *fl, const int *from, const int *to, FILE *f, int what)
 }
 
 int
-mv_vtk_write(const mv_fluid *fl, const char *path, int axis, double at, mv_err *e)
+mv_snapshot_write(const mv_fluid *fl, const char *path, int axis, double at, mv_err *e)
 {
 	const mv_grid *g = &fl->g;
 	int from[3] = {0, 0, 0}, to[3], d;
