@@ -41,5 +41,8 @@ char *mv_strdup(const char *s);
 #include "mesh.h"
 #include "info.h"
 #include "law.h"
+#include "force.h"
+#include "remesh.h"
+#include "thicken.h"
 
 #endif

@@ -1,0 +1,109 @@
+/* mv-thicken: layered copies of the structure tied by linear springs, and
+ * its target points, for the fluid (see mv-thicken(1)). */
+#include <getopt.h>
+#include <stdio.h>
+
+#include "mv.h"
+
+static const char purpose[] = "stack tied layers of the structure and add its target points";
+
+static void
+usage(void)
+{
+	printf("usage: %s [--layers N] [--spacing CM] [--tie-rest CM] [--tie-stiffness K] [--run] [file]\n"
+	       "%s: %s.\n"
+	       "      --layers N           copies (default 3)\n"
+	       "      --spacing CM         layer c at z - c CM (default: metadata ds)\n"
+	       "      --tie-rest CM        tie rest length (default: the spacing)\n"
+	       "      --tie-stiffness K    tie stiffness before division by the layers,\n"
+	       "                           dyn/cm (default 2e4 tau/(256 N))\n"
+	       "      --run                the authors' run: spacing ds/2, tie rest ds,\n"
+	       "                           one extra tie at the first partition vertex\n"
+	       "  -h, --help               this help;  -V, --version  version\n"
+	       "Reads the file operand or stdin, writes stdout.  See mv-thicken(1).\n",
+	       mv_cli_name(), mv_cli_name(), purpose);
+}
+
+static void
+opt_positive(const char *name, const char *arg, double *v)
+{
+	if (mv_opt_double(arg, v) || !(*v > 0))
+		mv_cli_opterr("--%s %s: expected a number > 0", name, arg);
+}
+
+/* Spacing and tie rest from the metadata ds where not given. */
+static int
+resolve(const mv_stream *s, mv_thicken_opts *o, int run, mv_err *e)
+{
+	double ds = 0;
+
+	if ((o->spacing > 0 && (!run || o->tie_rest > 0)))
+		return 0;
+	if (mv_meta_double(s, "ds", &ds, e))
+		return mv_err_prefix(e, "no --spacing and no ds from mv-remesh");
+	if (!(ds > 0))
+		return mv_err_set(e, "metadata ds %g: expected > 0", ds);
+	if (!(o->spacing > 0))
+		o->spacing = run ? ds / 2 : ds;
+	if (run && !(o->tie_rest > 0))
+		o->tie_rest = ds;
+	return 0;
+}
+
+int
+main(int argc, char **argv)
+{
+	static const struct option longopts[] = {
+		{"layers", required_argument, NULL, 'l'},  {"spacing", required_argument, NULL, 's'},
+		{"tie-rest", required_argument, NULL, 'r'}, {"tie-stiffness", required_argument, NULL, 'k'},
+		{"run", no_argument, NULL, 'R'},           {"help", no_argument, NULL, 'h'},
+		{"version", no_argument, NULL, 'V'},       {NULL, 0, NULL, 0}};
+	mv_thicken_opts o;
+	mv_stream *in, *out = NULL;
+	mv_err e;
+	int c, run = 0, rc;
+
+	mv_cli_init(argc, argv);
+	mv_thicken_defaults(&o);
+	while ((c = getopt_long(argc, argv, "hV", longopts, NULL)) != -1) {
+		switch (c) {
+		case 'l':
+			if (mv_opt_long(optarg, &o.layers) || o.layers < 1 || o.layers > 1000)
+				mv_cli_opterr("--layers %s: expected an integer in 1..1000", optarg);
+			break;
+		case 's':
+			opt_positive("spacing", optarg, &o.spacing);
+			break;
+		case 'r':
+			opt_positive("tie-rest", optarg, &o.tie_rest);
+			break;
+		case 'k':
+			opt_positive("tie-stiffness", optarg, &o.tie_k);
+			break;
+		case 'R':
+			run = o.extra_tie = 1;
+			break;
+		case 'h':
+			usage();
+			return 0;
+		case 'V':
+			return mv_cli_version();
+		default:
+			mv_cli_opterr("bad option");
+		}
+	}
+	if (argc - optind > 1)
+		mv_cli_opterr("at most one input file");
+	if (mv_cli_opterrs())
+		return mv_cli_usage_status();
+
+	if (mv_stream_read_path(&in, optind < argc ? argv[optind] : NULL, &e))
+		return mv_cli_fail("%s", e.msg);
+	rc = resolve(in, &o, run, &e) || mv_thicken_build(in, &o, &out, &e) ||
+	     mv_stream_write(out, stdout, mv_cli_cmdline(), &e);
+	mv_stream_free(in);
+	mv_stream_free(out);
+	if (rc)
+		return mv_cli_fail("%s", e.msg);
+	return mv_cli_close_stdout();
+}

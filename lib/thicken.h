@@ -1,0 +1,29 @@
+/* thicken.h: the layered structure for the fluid (MODEL.md sections 7.3
+ * and 7.4; paper, appendix "Thickening the structure"). */
+#ifndef MV_THICKEN_H
+#define MV_THICKEN_H
+
+typedef struct {
+	long layers;        /* copies, >= 1 (3) */
+	double spacing;     /* s: layer c lies at z - c s (cm, > 0) */
+	double tie_rest;    /* rest length of the ties (cm; <= 0: the spacing) */
+	double tie_k;       /* tie stiffness before the division by layers
+	                       (dyn/cm; <= 0: 2e4 tau/(256 N)) */
+	int extra_tie;      /* the run's off-by-one: also tie the first
+	                       partition vertex (region net_*) of each layer pair */
+} mv_thicken_opts;
+
+void mv_thicken_defaults(mv_thicken_opts *o);
+
+/* Builds out from in: layers copies of every vertex (column layer added,
+ * z shifted), of every link (kappa, tmax divided by layers; valve links,
+ * then the ties to the layer above, then partition links, per layer) and
+ * of the targets (k, eta divided by layers).  Ties are linear links
+ * (region and kind tie) between vertex i of layers c - 1 and c for every
+ * valve vertex (regions other than net_*).  Without a targets section
+ * one is made (MODEL.md 7.4): ring and net_* vertices k = 2048 tau/N^2,
+ * eta = k/5000; papillary roots k = 40 tau/128, eta = k/500 (totals over
+ * the layers).  Metadata layers, spacing, tie_rest, tie_kappa. */
+int mv_thicken_build(const mv_stream *in, const mv_thicken_opts *o, mv_stream **out, mv_err *e);
+
+#endif
