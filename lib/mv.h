@@ -44,5 +44,6 @@ char *mv_strdup(const char *s);
 #include "force.h"
 #include "remesh.h"
 #include "thicken.h"
+#include "vtk.h"
 
 #endif
