@@ -45,5 +45,6 @@ char *mv_strdup(const char *s);
 #include "remesh.h"
 #include "thicken.h"
 #include "vtk.h"
+#include "intersect.h"
 
 #endif
