@@ -48,6 +48,8 @@ count_pieces(const mv_stream *s, double ds, long *np, mv_remesh_stats *st, mv_er
 		if (!is_collagen(mv_col_str(law, r)))
 			return mv_err_set(e, "links: row %ld: law %s, length %.6g cm >= 2 ds: only collagen "
 			                  "links can be split (run mv-constitute first)", r, mv_col_str(law, r), L);
+		if (!mv_table_num(l, "rest"))
+			return mv_err_set(e, "links: collagen links need a rest column");
 		st->split++;
 		st->added += np[r] - 1;
 		if (np[r] > st->maxpieces)
@@ -152,8 +154,8 @@ mv_remesh_split(mv_stream *s, double ds, mv_remesh_stats *stp, mv_err *e)
 		return mv_err_set(e, "expected vertices and links sections");
 	if (!(ds > 0))
 		return mv_err_set(e, "ds %g: expected > 0", ds);
-	if (!mv_table_word(v, "region") || !mv_table_word(l, "law") || !mv_table_num(l, "rest"))
-		return mv_err_set(e, "links: expected columns law and rest (a collagen stream)");
+	if (!mv_table_word(v, "region") || !mv_table_word(l, "law"))
+		return mv_err_set(e, "expected columns region (vertices) and law (links)");
 	if (!(np = mv_alloc((size_t)l->n + 1, sizeof *np)))
 		return mv_err_set(e, "out of memory");
 	nv0 = v->n;

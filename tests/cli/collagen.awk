@@ -4,7 +4,7 @@
 # L/(1 + E0), kappa such that tau(E0) = the link's design tension
 # T = tmax L^2/(lscale^2 + L^2); columns kappa rest strain, metadata
 # lambda estar strain.  Usage: awk -f collagen.awk [-v E0=0.16] < design.mv
-BEGIN { if (E0 == "") E0 = 0.16; lam = 49.9643; es = 0.145 }
+BEGIN { if (E0 == "") E0 = 0.16; lam = 49.9643; es = 0.145; n = 0 }
 function tauE(E) { return E < es ? exp(lam * E) - 1 : (exp(lam * es) - 1) + lam * exp(lam * es) * (E - es) }
 sec == "" && /^vertices / {
 	printf "lambda %.17g\nestar %.17g\nstrain %.17g\n", lam, es, E0
