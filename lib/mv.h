@@ -41,6 +41,7 @@ char *mv_strdup(const char *s);
 #include "mesh.h"
 #include "info.h"
 #include "law.h"
+#include "num.h"
 #include "force.h"
 #include "remesh.h"
 #include "thicken.h"
