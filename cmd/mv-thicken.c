@@ -2,6 +2,7 @@
  * its target points, for the fluid (see mv-thicken(1)). */
 #include <getopt.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "mv.h"
 
@@ -10,7 +11,8 @@ static const char purpose[] = "stack tied layers of the structure and add its ta
 static void
 usage(void)
 {
-	printf("usage: %s [--layers N] [--spacing CM] [--tie-rest CM] [--tie-stiffness K] [--run] [file]\n"
+	printf("usage: %s [--layers N] [--spacing CM] [--tie-rest CM] [--tie-stiffness K] [--run]\n"
+	       "       [--partition [--rays run|paper] [--box CM]] [file]\n"
 	       "%s: %s.\n"
 	       "      --layers N           copies (default 3)\n"
 	       "      --spacing CM         layer c at z - c CM (default: metadata ds)\n"
@@ -19,6 +21,10 @@ usage(void)
 	       "                           dyn/cm (default 2e4 tau/(256 N))\n"
 	       "      --run                the authors' run: spacing ds/2, tie rest ds,\n"
 	       "                           one extra tie at the first partition vertex\n"
+	       "      --partition          first add the chamber's partition springs in z = 0\n"
+	       "      --rays D             ray direction of the run (default) or the paper\n"
+	       "      --box CM             chamber half-width for the partition (default 3)\n"
+	       "  -q, --quiet              no partition summary on stderr\n"
 	       "  -h, --help               this help;  -V, --version  version\n"
 	       "Reads the file operand or stdin, writes stdout.  See mv-thicken(1).\n",
 	       mv_cli_name(), mv_cli_name(), purpose);
@@ -29,6 +35,23 @@ opt_positive(const char *name, const char *arg, double *v)
 {
 	if (mv_opt_double(arg, v) || !(*v > 0))
 		mv_cli_opterr("--%s %s: expected a number > 0", name, arg);
+}
+
+/* The partition, spaced by the remesh ds (else the layer spacing). */
+static int
+partition(mv_stream *s, mv_partition_opts *po, double spacing, int quiet, mv_err *e)
+{
+	mv_partition_stats st;
+	mv_err ignore;
+
+	if (mv_meta_double(s, "ds", &po->ds, &ignore))
+		po->ds = spacing;
+	if (mv_partition_add(s, po, &st, e))
+		return 1;
+	mv_cli_note(quiet, "partition: %ld rings, points %ld ring, %ld ray, %ld net; springs %ld, %ld, %ld",
+	            st.rings, st.ring_points, st.ray_points, st.net_points, st.ring_springs, st.ray_springs,
+	            st.net_springs);
+	return 0;
 }
 
 /* Spacing and tie rest from the metadata ds where not given. */
@@ -56,16 +79,19 @@ main(int argc, char **argv)
 	static const struct option longopts[] = {
 		{"layers", required_argument, NULL, 'l'},  {"spacing", required_argument, NULL, 's'},
 		{"tie-rest", required_argument, NULL, 'r'}, {"tie-stiffness", required_argument, NULL, 'k'},
-		{"run", no_argument, NULL, 'R'},           {"help", no_argument, NULL, 'h'},
+		{"run", no_argument, NULL, 'R'},           {"partition", no_argument, NULL, 'p'},
+		{"rays", required_argument, NULL, 'y'},    {"box", required_argument, NULL, 'b'},
+		{"quiet", no_argument, NULL, 'q'},         {"help", no_argument, NULL, 'h'},
 		{"version", no_argument, NULL, 'V'},       {NULL, 0, NULL, 0}};
+	mv_partition_opts po = {0, 3, 0};
 	mv_thicken_opts o;
 	mv_stream *in, *out = NULL;
 	mv_err e;
-	int c, run = 0, rc;
+	int c, run = 0, part = 0, quiet = 0, rc;
 
 	mv_cli_init(argc, argv);
 	mv_thicken_defaults(&o);
-	while ((c = getopt_long(argc, argv, "hV", longopts, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, "qhV", longopts, NULL)) != -1) {
 		switch (c) {
 		case 'l':
 			if (mv_opt_long(optarg, &o.layers) || o.layers < 1 || o.layers > 1000)
@@ -83,6 +109,20 @@ main(int argc, char **argv)
 		case 'R':
 			run = o.extra_tie = 1;
 			break;
+		case 'p':
+			part = 1;
+			break;
+		case 'y':
+			if (strcmp(optarg, "run") && strcmp(optarg, "paper"))
+				mv_cli_opterr("--rays %s: expected run or paper", optarg);
+			po.paper_rays = !strcmp(optarg, "paper");
+			break;
+		case 'b':
+			opt_positive("box", optarg, &po.box);
+			break;
+		case 'q':
+			quiet = 1;
+			break;
 		case 'h':
 			usage();
 			return 0;
@@ -99,7 +139,8 @@ main(int argc, char **argv)
 
 	if (mv_stream_read_path(&in, optind < argc ? argv[optind] : NULL, &e))
 		return mv_cli_fail("%s", e.msg);
-	rc = resolve(in, &o, run, &e) || mv_thicken_build(in, &o, &out, &e) ||
+	rc = resolve(in, &o, run, &e) || (part && partition(in, &po, o.spacing, quiet, &e)) ||
+	     mv_thicken_build(in, &o, &out, &e) ||
 	     mv_stream_write(out, stdout, mv_cli_cmdline(), &e);
 	mv_stream_free(in);
 	mv_stream_free(out);

@@ -47,5 +47,6 @@ char *mv_strdup(const char *s);
 #include "thicken.h"
 #include "vtk.h"
 #include "intersect.h"
+#include "partition.h"
 
 #endif

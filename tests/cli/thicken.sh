@@ -35,3 +35,34 @@ expect_fail "thickening twice" 1 'already thickened' "$MVBIN/mv-thicken"
 rm -f "$T/in"
 expect_fail "--layers 0" 2 'mv-thicken: --layers 0: expected an integer in 1..1000' "$MVBIN/mv-thicken" --layers 0
 expect_fail "--spacing x" 2 'mv-thicken: --spacing x: expected a number > 0' "$MVBIN/mv-thicken" --spacing x
+
+# --partition (MODEL.md 7.2): every partition point a target, the run's
+# extra tie at the first partition vertex
+"$MVBIN/mv-thicken" -q --partition "$T/r.mv" >"$T/p.mv"
+np=$(awk '/^vertices /{s=1; for (i = 3; i <= NF; i++) if ($i == "region") c = i - 2; next} /^links /{s=0} s && $c ~ /^net_/ {n++} END {print n / 3}' "$T/p.mv")
+set -- $(counts "$T/p.mv")
+check "--partition: targets 3 (N + 8 + $np partition points)" test "$3" -eq $((3 * (40 + np)))
+check "--partition: partition vertices not tied" test "$(grep -c ' tie linear ' "$T/p.mv")" -eq $((2 * nv))
+"$MVBIN/mv-thicken" -q --run --partition "$T/r.mv" >"$T/pr.mv"
+check "--run --partition: n_v + 1 ties per layer pair" test "$(grep -c ' tie linear ' "$T/pr.mv")" -eq $((2 * (nv + 1)))
+expect_fail "--rays bad" 2 'mv-thicken: --rays sideways: expected run or paper' "$MVBIN/mv-thicken" --rays sideways
+
+# MODEL.md 7.2-7.8 counts on the real unloaded valve, when it can be made
+if [ -x "$MVBIN/mv-constitute" ] && [ -x "$MVBIN/mv-equilibrium" ]; then
+	for case in "32 450 112 115 666 538 2398" "64 1905 496 469 3237 1798 9937"; do
+		set -- $case
+		"$MVBIN/mv-ring" -N "$1" | "$MVBIN/mv-mesh" | "$MVBIN/mv-equilibrium" | "$MVBIN/mv-constitute" |
+			"$MVBIN/mv-remesh" -q >"$T/u$1.mv"
+		"$MVBIN/mv-thicken" --run --partition "$T/u$1.mv" >"$T/v$1.mv" 2>"$T/n$1"
+		"$MVBIN/mv-thicken" --run --partition --rays paper "$T/u$1.mv" 2>"$T/m$1" >/dev/null
+		set -- "$@" $(counts "$T/v$1.mv")
+		check "N $1: $2 vertices per layer" test "$8" -eq $((3 * $2))
+		check "N $1: $3 ray points (run)" grep -q " $3 ray," "$T/n$1"
+		check "N $1: targets $5" test "${10}" -eq "$5"
+		check "N $1: $6 run ties, $7 springs" test "$(grep -c ' tie linear ' "$T/v$1.mv")" -eq "$6" -a "$9" -eq "$7"
+		check "N $1: $4 ray points (paper)" grep -q " $4 ray," "$T/m$1"
+	done
+	awk '/^vertices /{s=1; next} s && !/^#/ {if (n++ == 300) {print $1, $2, $3; exit}}' "$T/v32.mv" >"$T/first"
+	check "N 32: first ray point is vertex 300 at (0.83826468588632, -2.31117124577001, 0)" \
+		awk '{ exit !(($1 - 0.83826468588632)^2 + ($2 + 2.31117124577001)^2 < 1e-20 && $3 == 0) }' "$T/first"
+fi
