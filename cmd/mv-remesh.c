@@ -20,13 +20,6 @@ usage(void)
 	       mv_cli_name(), mv_cli_name(), purpose);
 }
 
-static void
-opt_length(const char *name, const char *arg, double *v)
-{
-	if (mv_opt_double(arg, v) || !(*v > 0))
-		mv_cli_opterr("--%s %s: expected a length > 0 (cm)", name, arg);
-}
-
 int
 main(int argc, char **argv)
 {
@@ -44,10 +37,10 @@ main(int argc, char **argv)
 	while ((c = getopt_long(argc, argv, "qhV", longopts, NULL)) != -1) {
 		switch (c) {
 		case 's':
-			opt_length("ds", optarg, &ds);
+			mv_cli_opt_positive("ds", optarg, "cm", &ds);
 			break;
 		case 'x':
-			opt_length("dx", optarg, &dx);
+			mv_cli_opt_positive("dx", optarg, "cm", &dx);
 			break;
 		case 'q':
 			quiet = 1;

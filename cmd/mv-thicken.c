@@ -30,13 +30,6 @@ usage(void)
 	       mv_cli_name(), mv_cli_name(), purpose);
 }
 
-static void
-opt_positive(const char *name, const char *arg, double *v)
-{
-	if (mv_opt_double(arg, v) || !(*v > 0))
-		mv_cli_opterr("--%s %s: expected a number > 0", name, arg);
-}
-
 /* The partition, spaced by the remesh ds (else the layer spacing). */
 static int
 partition(mv_stream *s, mv_partition_opts *po, double spacing, int quiet, mv_err *e)
@@ -98,13 +91,13 @@ main(int argc, char **argv)
 				mv_cli_opterr("--layers %s: expected an integer in 1..1000", optarg);
 			break;
 		case 's':
-			opt_positive("spacing", optarg, &o.spacing);
+			mv_cli_opt_positive("spacing", optarg, "cm", &o.spacing);
 			break;
 		case 'r':
-			opt_positive("tie-rest", optarg, &o.tie_rest);
+			mv_cli_opt_positive("tie-rest", optarg, "cm", &o.tie_rest);
 			break;
 		case 'k':
-			opt_positive("tie-stiffness", optarg, &o.tie_k);
+			mv_cli_opt_positive("tie-stiffness", optarg, "dyn/cm", &o.tie_k);
 			break;
 		case 'R':
 			run = o.extra_tie = 1;
@@ -118,7 +111,7 @@ main(int argc, char **argv)
 			po.paper_rays = !strcmp(optarg, "paper");
 			break;
 		case 'b':
-			opt_positive("box", optarg, &po.box);
+			mv_cli_opt_positive("box", optarg, "cm", &po.box);
 			break;
 		case 'q':
 			quiet = 1;

@@ -114,3 +114,10 @@ mv_cli_close_stdout(void)
 		return mv_cli_fail("write error on standard output: %s", strerror(errno));
 	return 0;
 }
+
+void
+mv_cli_opt_positive(const char *opt, const char *arg, const char *unit, double *v)
+{
+	if (mv_opt_double(arg, v) || !(*v > 0))
+		mv_cli_opterr("--%s %s: expected a number > 0 (%s)", opt, arg, unit);
+}

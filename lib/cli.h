@@ -23,5 +23,8 @@ void mv_cli_note(int quiet, const char *fmt, ...) __attribute__((format(printf, 
 /* Flush and close stdout, checking for write errors (a full disk in a
  * pipeline is an error).  Returns 0 or 1 after a message. */
 int mv_cli_close_stdout(void);
+/* Parses the value arg of option --opt into *v, recording an option error
+ * "--opt arg: expected a number > 0 (unit)" unless it is finite and > 0. */
+void mv_cli_opt_positive(const char *opt, const char *arg, const char *unit, double *v);
 
 #endif

@@ -22,19 +22,35 @@ typedef struct {
 	long base;       /* index of the first new vertex */
 } net;
 
+/* Makes room for one more entry in the two parallel arrays *a (of asize
+ * bytes) and *f (ints) holding n of cap. */
+static int
+reserve(void **a, size_t asize, int **f, long n, long *cap)
+{
+	long c = *cap ? 2 * *cap : 1024;
+	void *p;
+	int *q;
+
+	if (n < *cap)
+		return 0;
+	if (!(p = mv_grow(*a, (size_t)c, asize)))
+		return 1;
+	*a = p;
+	if (!(q = mv_grow(*f, (size_t)c, sizeof *q)))
+		return 1;
+	*f = q, *cap = c;
+	return 0;
+}
+
 static long
 add_point(net *w, double x, double y, int fam)
 {
-	if (w->n == w->cap) {
-		long cap = w->cap ? 2 * w->cap : 1024;
-		double (*p)[3] = mv_grow(w->p, (size_t)cap, sizeof *p);
-		int *f = p ? mv_grow(w->fam, (size_t)cap, sizeof *f) : NULL;
-		if (p)
-			w->p = p;
-		if (!f)
-			return -1;
-		w->fam = f, w->cap = cap;
-	}
+	void *p = w->p;
+	int fail = reserve(&p, sizeof *w->p, &w->fam, w->n, &w->cap);
+
+	w->p = p;
+	if (fail)
+		return -1;
 	w->p[w->n][0] = x, w->p[w->n][1] = y, w->p[w->n][2] = 0;
 	w->fam[w->n] = fam;
 	return w->base + w->n++;
@@ -43,16 +59,12 @@ add_point(net *w, double x, double y, int fam)
 static int
 add_spring(net *w, long a, long b, int fam)
 {
-	if (w->ns == w->scap) {
-		long cap = w->scap ? 2 * w->scap : 1024;
-		long (*s)[2] = mv_grow(w->sp, (size_t)cap, sizeof *s);
-		int *f = s ? mv_grow(w->sfam, (size_t)cap, sizeof *f) : NULL;
-		if (s)
-			w->sp = s;
-		if (!f)
-			return 1;
-		w->sfam = f, w->scap = cap;
-	}
+	void *p = w->sp;
+	int fail = reserve(&p, sizeof *w->sp, &w->sfam, w->ns, &w->scap);
+
+	w->sp = p;
+	if (fail)
+		return 1;
 	w->sp[w->ns][0] = a, w->sp[w->ns][1] = b;
 	w->sfam[w->ns++] = fam;
 	return 0;

@@ -40,7 +40,7 @@ set -- $(lengths <"$T/c.mv" | expected 0.046875)
 check "--ds 0.046875: $2 new vertices" test $(($(awk '/^vertices /{print $2}' "$T/ds") - $(awk '/^vertices /{print $2}' "$T/c.mv"))) -eq "$2"
 
 expect_fail "--ds and --dx together" 2 'mv-remesh: --ds and --dx exclude each other' "$MVBIN/mv-remesh" --ds 0.1 --dx 0.2
-expect_fail "negative ds" 2 'mv-remesh: --ds -1: expected a length > 0' "$MVBIN/mv-remesh" --ds -1
+expect_fail "negative ds" 2 'mv-remesh: --ds -1: expected a number > 0' "$MVBIN/mv-remesh" --ds -1
 "$MVBIN/mv-ring" -N 32 | "$MVBIN/mv-mesh" >"$T/in"
 expect_fail "design law refused" 1 '^mv-remesh: links: row [0-9]+: law decreasing.*only collagen links' "$MVBIN/mv-remesh"
 rm -f "$T/in"
