@@ -15,7 +15,7 @@ typedef struct {
 typedef struct {
 	const mv_stream *s;
 	const mv_table *v, *l;
-	vtk_array pt[32], cell[32];
+	vtk_array *pt, *cell;   /* one per column, plus 3 computed */
 	int npt, ncell;
 	double *len, *tension, *strain;   /* computed cell arrays (owned) */
 } vtk_data;
@@ -25,7 +25,7 @@ add_table_arrays(vtk_array *a, int *n, const mv_table *t, const char *const *ski
 {
 	int c, k;
 
-	for (c = 0; c < t->ncol && *n < 28; c++) {
+	for (c = 0; c < t->ncol; c++) {
 		for (k = 0; skip[k] && strcmp(skip[k], t->col[c].name); k++)
 			;
 		if (skip[k])
@@ -91,6 +91,10 @@ gather(vtk_data *d, const mv_stream *s, mv_err *e)
 	d->l = mv_stream_table(s, "links");
 	if (!d->v || !mv_table_num(d->v, "x"))
 		return mv_err_set(e, "expected a vertices section");
+	d->pt = mv_alloc((size_t)d->v->ncol + 1, sizeof *d->pt);
+	d->cell = mv_alloc((size_t)(d->l ? d->l->ncol : 0) + 4, sizeof *d->cell);
+	if (!d->pt || !d->cell)
+		return mv_err_set(e, "out of memory");
 	add_table_arrays(d->pt, &d->npt, d->v, vskip);
 	if (!d->l)
 		return 0;
@@ -106,6 +110,8 @@ gather(vtk_data *d, const mv_stream *s, mv_err *e)
 static void
 release(vtk_data *d)
 {
+	free(d->pt);
+	free(d->cell);
 	free(d->len);
 	free(d->tension);
 	free(d->strain);
