@@ -72,6 +72,54 @@ test_rays(void)
 	mv_stream_free(a), mv_stream_free(b);
 }
 
+static long
+vertex_at(const mv_table *v, long j, long k)
+{
+	long i;
+
+	for (i = 0; i < v->n; i++)
+		if (mv_table_num(v, "j")[i] == j && mv_table_num(v, "k")[i] == k)
+			return i;
+	return -1;
+}
+
+/* Tilt the last radial link of column 1: v = Q - P = a n + b t + c z.
+ * The first ray point is P + ds e/|e| with e = (rho - a) n - 2 b t (run)
+ * or rho n - b t (paper), rho = sqrt(a^2 + c^2). */
+static void
+test_ray_rule(int paper)
+{
+	mv_stream *s = fx_collagen(32);
+	mv_table *v = mv_stream_table(s, "vertices");
+	mv_partition_opts o = {0.2, 3, paper};
+	mv_err e;
+	double *x = mv_table_num(v, "x"), *y = mv_table_num(v, "y"), *z = mv_table_num(v, "z");
+	long P = vertex_at(v, 1, 18), Q = vertex_at(v, 1, 17), P2 = vertex_at(v, 2, 18), PN = vertex_at(v, 32, 18), i;
+	double tx, ty, tl, n[2], t[2], a = 0.03, b = 0.02, c = -0.1, rho = hypot(a, c);
+	double ea = paper ? rho : rho - a, eb = paper ? -b : -2 * b, ex, ey, el;
+
+	CHECK(P >= 0 && Q >= 0 && P2 >= 0 && PN >= 0 && !strcmp(mv_col_str(mv_table_word(v, "region"), P), "ring"),
+	      "ring row kR = 18 at N = 32");
+	if (P < 0 || Q < 0 || P2 < 0 || PN < 0) {
+		mv_stream_free(s);
+		return;
+	}
+	tx = x[P2] - x[PN], ty = y[P2] - y[PN], tl = hypot(tx, ty);
+	n[0] = ty / tl, n[1] = -tx / tl, t[0] = tx / tl, t[1] = ty / tl;
+	ex = ea * n[0] + eb * t[0], ey = ea * n[1] + eb * t[1], el = hypot(ex, ey);
+	x[Q] = x[P] + a * n[0] + b * t[0];
+	y[Q] = y[P] + a * n[1] + b * t[1];
+	z[Q] = z[P] + c;
+	mv_partition_add(s, &o, NULL, &e);
+	v = mv_stream_table(s, "vertices");
+	for (i = 0; i < v->n && strcmp(mv_col_str(mv_table_word(v, "region"), i), "net_ray"); i++)
+		;
+	CHECK_NEAR(mv_table_num(v, "x")[i], mv_table_num(v, "x")[P] + 0.2 * ex / el, 1e-14,
+	           paper ? "paper ray: x of the first point" : "run ray: x of the first point");
+	CHECK_NEAR(mv_table_num(v, "y")[i], mv_table_num(v, "y")[P] + 0.2 * ey / el, 1e-14, "  and y");
+	mv_stream_free(s);
+}
+
 int
 main(void)
 {
@@ -79,5 +127,7 @@ main(void)
 	test_counts(64, 192, 319, 557);
 	test_counts(128, 896, 1814, 3435);
 	test_rays();
+	test_ray_rule(0);
+	test_ray_rule(1);
 	return t_done();
 }
