@@ -61,5 +61,11 @@ char *mv_strdup(const char *s);
 #include "snapshot.h"
 #include "ibsim.h"
 #include "clock.h"
+#include "force.h"
+#include "remesh.h"
+#include "thicken.h"
+#include "vtk.h"
+#include "intersect.h"
+#include "partition.h"
 
 #endif

@@ -1,0 +1,68 @@
+# mv-thicken: counts, layer offsets, the default spacing from mv-remesh's
+# ds, the run's variant, targets, and failures.
+. tests/cli/lib.sh
+counts() { awk '/^(vertices|links|targets) /{printf "%s ", $2} END {print ""}' "$1"; }
+"$MVBIN/mv-ring" -N 32 | "$MVBIN/mv-mesh" | awk -f tests/cli/collagen.awk | "$MVBIN/mv-remesh" -q >"$T/r.mv"
+"$MVBIN/mv-thicken" "$T/r.mv" >"$T/t.mv"
+set -- $(counts "$T/r.mv") $(counts "$T/t.mv")
+nv=$1 nl=$2
+check "3 layers: vertices 3 x $nv" test "$3" -eq $((3 * nv))
+check "links 3 x $nl + 2 x $nv ties" test "$4" -eq $((3 * nl + 2 * nv))
+check "targets 3 (N + 8) = 120" test "$5" -eq 120
+check "spacing defaults to the remesh ds" grep -q '^spacing 0.42971570217276' "$T/t.mv"
+# vertex nv + 5 (layer 1) lies ds below vertex 5 (layer 0)
+z() { awk -v r="$2" '/^vertices /{s=1; for (i = 3; i <= NF; i++) if ($i == "z") c = i - 2; n = -1; next} s && !/^#/ {n++; if (n == r) {print $c; exit}}' "$1"; }
+check "layer 1 is shifted by -ds in z" num_close "$(z "$T/t.mv" $((nv + 5)))" "$(awk -v z="$(z "$T/t.mv" 5)" 'BEGIN {printf "%.17g", z - 0.42971570217276334}')" 1e-14
+check "layer 2 by -2 ds" num_close "$(z "$T/t.mv" $((2 * nv + 5)))" "$(awk -v z="$(z "$T/t.mv" 5)" 'BEGIN {printf "%.17g", z - 2 * 0.42971570217276334}')" 1e-14
+tie() { awk '/^links /{s=1; for (i = 3; i <= NF; i++) c[$i] = i - 2; next} s && $c["region"] == "tie" {print $c["kappa"], $c["rest"]; exit}' "$1"; }
+set -- $(tie "$T/t.mv")
+check "tie kappa 2e4 tau/(256 N)/3 = 1.9726912879e6 at N = 32 (MODEL.md 7.3)" num_close "$1" 1972691.2879 0.01
+check "tie rest = spacing" num_close "$2" 0.42971570217276334 1e-15
+"$MVBIN/mv-thicken" --run "$T/r.mv" >"$T/run.mv"
+set -- $(tie "$T/run.mv")
+check "--run: tie rest ds" num_close "$2" 0.42971570217276334 1e-15
+check "--run: spacing ds/2" grep -q '^spacing 0.214857851086' "$T/run.mv"
+"$MVBIN/mv-thicken" --layers 2 --spacing 0.05 --tie-rest 0.07 --tie-stiffness 1000 "$T/r.mv" >"$T/two.mv"
+set -- $(counts "$T/two.mv") $(tie "$T/two.mv")
+check "--layers 2: 2 nv vertices, nv ties" test "$1" -eq $((2 * nv)) -a "$2" -eq $((2 * nl + nv))
+check "--tie-stiffness 1000 over 2 layers: 500" num_close "$4" 500 1e-12
+check "--tie-rest 0.07" num_close "$5" 0.07 1e-15
+check "thickened stream: leaflets (layer 0) apart" sh -c "'$MVBIN/mv-info' --intersections '$T/t.mv' | grep -q '^intersections 0 '"
+"$MVBIN/mv-ring" -N 32 | "$MVBIN/mv-mesh" | awk -f tests/cli/collagen.awk >"$T/in"
+expect_fail "no ds and no --spacing" 1 '^mv-thicken: no --spacing and no ds from mv-remesh' "$MVBIN/mv-thicken"
+cp "$T/t.mv" "$T/in"
+expect_fail "thickening twice" 1 'already thickened' "$MVBIN/mv-thicken"
+rm -f "$T/in"
+expect_fail "--layers 0" 2 'mv-thicken: --layers 0: expected an integer in 1..1000' "$MVBIN/mv-thicken" --layers 0
+expect_fail "--spacing x" 2 'mv-thicken: --spacing x: expected a number > 0' "$MVBIN/mv-thicken" --spacing x
+
+# --partition (MODEL.md 7.2): every partition point a target, the run's
+# extra tie at the first partition vertex
+"$MVBIN/mv-thicken" -q --partition "$T/r.mv" >"$T/p.mv"
+np=$(awk '/^vertices /{s=1; for (i = 3; i <= NF; i++) if ($i == "region") c = i - 2; next} /^links /{s=0} s && $c ~ /^net_/ {n++} END {print n / 3}' "$T/p.mv")
+set -- $(counts "$T/p.mv")
+check "--partition: targets 3 (N + 8 + $np partition points)" test "$3" -eq $((3 * (40 + np)))
+check "--partition: partition vertices not tied" test "$(grep -c ' tie linear ' "$T/p.mv")" -eq $((2 * nv))
+"$MVBIN/mv-thicken" -q --run --partition "$T/r.mv" >"$T/pr.mv"
+check "--run --partition: n_v + 1 ties per layer pair" test "$(grep -c ' tie linear ' "$T/pr.mv")" -eq $((2 * (nv + 1)))
+expect_fail "--rays bad" 2 'mv-thicken: --rays sideways: expected run or paper' "$MVBIN/mv-thicken" --rays sideways
+
+# MODEL.md 7.2-7.8 counts on the real unloaded valve, when it can be made
+if [ -x "$MVBIN/mv-constitute" ] && [ -x "$MVBIN/mv-equilibrium" ]; then
+	for case in "32 450 112 115 666 538 2398" "64 1905 496 469 3237 1798 9937"; do
+		set -- $case
+		"$MVBIN/mv-ring" -N "$1" | "$MVBIN/mv-mesh" | "$MVBIN/mv-equilibrium" | "$MVBIN/mv-constitute" |
+			"$MVBIN/mv-remesh" -q >"$T/u$1.mv"
+		"$MVBIN/mv-thicken" --run --partition "$T/u$1.mv" >"$T/v$1.mv" 2>"$T/n$1"
+		"$MVBIN/mv-thicken" --run --partition --rays paper "$T/u$1.mv" 2>"$T/m$1" >/dev/null
+		set -- "$@" $(counts "$T/v$1.mv")
+		check "N $1: $2 vertices per layer" test "$8" -eq $((3 * $2))
+		check "N $1: $3 ray points (run)" grep -q " $3 ray," "$T/n$1"
+		check "N $1: targets $5" test "${10}" -eq "$5"
+		check "N $1: $6 run ties, $7 springs" test "$(grep -c ' tie linear ' "$T/v$1.mv")" -eq "$6" -a "$9" -eq "$7"
+		check "N $1: $4 ray points (paper)" grep -q " $4 ray," "$T/m$1"
+	done
+	awk '/^vertices /{s=1; next} s && !/^#/ {if (n++ == 300) {print $1, $2, $3; exit}}' "$T/v32.mv" >"$T/first"
+	check "N 32: first ray point is vertex 300 at (0.83826468588632, -2.31117124577001, 0)" \
+		awk '{ exit !(($1 - 0.83826468588632)^2 + ($2 + 2.31117124577001)^2 < 1e-20 && $3 == 0) }' "$T/first"
+fi
