@@ -41,5 +41,9 @@ char *mv_strdup(const char *s);
 #include "mesh.h"
 #include "info.h"
 #include "law.h"
+#include "clock.h"
+#include "sparse.h"
+#include "newton.h"
+#include "equil.h"
 
 #endif

@@ -1,0 +1,308 @@
+/* newton.c: Newton + line search + load continuation (newton.h).
+ *
+ * One load: x <- x + s d with J(x) d = -F(x), s from the line search, until
+ * |F|_2 < max(tol, rtol |F(x0)|_2) and then `polish` more steps (or until no
+ * s decreases |F|_2, the normal end near round-off).  Norms are summed in
+ * index order so the same input gives the same iterates bit for bit.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mv.h"
+
+typedef struct {
+	const mv_newton_fn *f;
+	const mv_newton_opts *o;
+	mv_sparse *J;
+	mv_newton_result *r;
+	long n;
+	double *F, *d, *xt, *Ft, *xs, *Fs;   /* n each */
+} work;
+
+void
+mv_newton_defaults(mv_newton_opts *o)
+{
+	memset(o, 0, sizeof *o);
+	o->tol = 1e-3;
+	o->rtol = 0;
+	o->polish = 10;
+	o->maxit = 100;
+	o->maxhalve = 20;
+	o->line = MV_LINE_FIRST;
+	o->maxcont = 20;
+	o->p_easy = 0;
+}
+
+double
+mv_newton_norm(const double *v, long n)
+{
+	double s = 0;
+	long i;
+
+	for (i = 0; i < n; i++)
+		s += v[i] * v[i];
+	return sqrt(s);
+}
+
+static void
+swap(double **a, double **b)
+{
+	double *t = *a;
+
+	*a = *b;
+	*b = t;
+}
+
+/* |F(x + s d)|_2 into *res, F and the point in w->Ft, w->xt. */
+static int
+trial(work *w, const double *x, double p, double s, double *res, mv_err *e)
+{
+	long i;
+
+	for (i = 0; i < w->n; i++)
+		w->xt[i] = x[i] + s * w->d[i];
+	if (w->f->residual(w->f->ctx, w->xt, p, w->Ft, e))
+		return 1;
+	*res = mv_newton_norm(w->Ft, w->n);
+	return 0;
+}
+
+/* The line search: s = 1, 1/2, ... until |F| < err (the recipe); with
+ * MV_LINE_BEST, keep halving while |F| keeps falling.  The accepted point
+ * is left in w->xs, w->Fs.  Returns 0 with *s = 0 when nothing decreases. */
+static int
+line_search(work *w, const double *x, double p, double err, double *s, double *res, mv_err *e)
+{
+	double t = 1, rt;
+	int h, found = 0;
+
+	*s = 0;
+	for (h = 0; h <= w->o->maxhalve; h++, t *= 0.5) {
+		if (trial(w, x, p, t, &rt, e))
+			return 1;
+		if (found && !(rt < *res))
+			break;
+		if (rt < (found ? *res : err)) {
+			found = 1;
+			*s = t;
+			*res = rt;
+			swap(&w->xs, &w->xt);
+			swap(&w->Fs, &w->Ft);
+			if (w->o->line == MV_LINE_FIRST)
+				break;
+		}
+	}
+	return 0;
+}
+
+/* d = -J(x)^-1 F. */
+static int
+newton_direction(work *w, const double *x, double p, mv_err *e)
+{
+	double t0 = mv_clock_now();
+	long i;
+
+	if (w->f->jacobian(w->f->ctx, x, p, w->J, e) || mv_sparse_finish(w->J, e))
+		return 1;
+	w->r->t_assemble += mv_clock_now() - t0;
+	if (mv_sparse_factor(w->J, e))
+		return 1;
+	for (i = 0; i < w->n; i++)
+		w->Ft[i] = -w->F[i];
+	return mv_sparse_solve(w->J, w->Ft, w->d, e);
+}
+
+/* Reports a step (t0 >= 0) or the start of a load (t0 < 0). */
+static void
+report(work *w, double p, double res, double s, double t0)
+{
+	mv_newton_step st;
+
+	if (t0 >= 0)
+		w->r->iterations++;
+	if (!w->o->report)
+		return;
+	st.iter = w->r->iterations;
+	st.p = p;
+	st.res = res;
+	st.s = s;
+	st.start = t0 < 0;
+	st.sec = st.start ? 0 : mv_clock_now() - t0;
+	w->o->report(w->o->rctx, &st);
+}
+
+/* One load p from x (overwritten).  0 converged; 1 with e. */
+static int
+solve_at(work *w, double *x, double p, mv_err *e)
+{
+	double err, thresh, s, res, t0, tl;
+	long it, extra = 0;
+	int converged = 0;
+
+	if (w->f->residual(w->f->ctx, x, p, w->F, e))
+		return 1;
+	err = mv_newton_norm(w->F, w->n);
+	if (!isfinite(err))
+		return mv_err_set(e, "p = %.6g: residual not finite at the start", p);
+	thresh = fmax(w->o->tol, w->o->rtol * err);
+	report(w, p, err, 0, -1);
+	for (it = 0;; it++) {
+		if (err < thresh) {
+			converged = 1;
+			if (extra++ == w->o->polish)
+				break;
+		}
+		if (it == w->o->maxit && converged)
+			break;
+		if (it == w->o->maxit)
+			return mv_err_set(e, "step %ld, p = %.6g: no convergence in %ld steps (|F| %.6e)",
+			                  w->r->iterations, p, w->o->maxit, err);
+		t0 = mv_clock_now();
+		if (newton_direction(w, x, p, e))
+			return mv_err_prefix(e, "step %ld, p = %.6g", w->r->iterations + 1, p);
+		res = err;
+		tl = mv_clock_now();
+		if (line_search(w, x, p, err, &s, &res, e))
+			return mv_err_prefix(e, "step %ld, p = %.6g", w->r->iterations + 1, p);
+		w->r->t_line += mv_clock_now() - tl;
+		if (s == 0) {
+			if (converged)
+				break;
+			return mv_err_set(e,
+			                  "step %ld, p = %.6g: line search failed: no s >= 2^-%d "
+			                  "decreases |F| = %.6e",
+			                  w->r->iterations + 1, p, w->o->maxhalve, err);
+		}
+		memcpy(x, w->xs, (size_t)w->n * sizeof *x);
+		memcpy(w->F, w->Fs, (size_t)w->n * sizeof *x);
+		report(w, p, res, s, t0);
+		if (converged && w->o->stall > 0 && res * w->o->stall > err) {
+			err = res;
+			break;
+		}
+		err = res;
+	}
+	w->r->res = err;
+	w->r->p = p;
+	return 0;
+}
+
+/* Continuation after a failure at the goal (newton.h). */
+static int
+continuation(work *w, double *x, const double *x0, double p_goal, mv_err *e)
+{
+	mv_err first = *e;
+	double p_last, inc, p_try;
+	double *xl = mv_alloc((size_t)w->n, sizeof *xl);
+	long c;
+	int rc = 1;
+
+	if (!xl)
+		return mv_err_set(e, "out of memory");
+	memcpy(x, x0, (size_t)w->n * sizeof *x);
+	w->r->continuations++;
+	if (solve_at(w, x, w->o->p_easy, e)) {
+		mv_err_prefix(e, "continuation: the start p = %.6g failed too", w->o->p_easy);
+		mv_err_prefix(e, "%s; then", first.msg);
+		goto done;
+	}
+	memcpy(xl, x, (size_t)w->n * sizeof *x);
+	p_last = w->o->p_easy;
+	inc = p_goal - p_last;
+	for (c = 0; c < w->o->maxcont; c++) {
+		p_try = (inc > 0 ? p_last + inc >= p_goal : p_last + inc <= p_goal) ? p_goal
+		                                                                    : p_last + inc;
+		w->r->continuations++;
+		if (!solve_at(w, x, p_try, e)) {
+			p_last = p_try;
+			memcpy(xl, x, (size_t)w->n * sizeof *x);
+			if (p_try == p_goal) {
+				rc = 0;
+				goto done;
+			}
+		} else {
+			inc /= 4;
+			memcpy(x, xl, (size_t)w->n * sizeof *x);
+		}
+	}
+	mv_err_prefix(e, "continuation: gave up after %ld solves (last passed p = %.6g)", c, p_last);
+done:
+	free(xl);
+	return rc;
+}
+
+int
+mv_newton_solve(const mv_newton_fn *f, double *x, double p_goal, const mv_newton_opts *o,
+                mv_sparse *J, mv_newton_result *r, mv_err *e)
+{
+	double t0 = mv_clock_now(), *buf, *x0;
+	work w;
+	long n = f->n;
+	int rc;
+
+	memset(r, 0, sizeof *r);
+	memset(&w, 0, sizeof w);
+	if (!(buf = mv_alloc(7 * (size_t)n, sizeof *buf)))
+		return mv_err_set(e, "out of memory");
+	w.f = f, w.o = o, w.J = J, w.r = r, w.n = n;
+	w.F = buf, w.d = buf + n, w.xt = buf + 2 * n, w.Ft = buf + 3 * n;
+	w.xs = buf + 4 * n, w.Fs = buf + 5 * n, x0 = buf + 6 * n;
+	memcpy(x0, x, (size_t)n * sizeof *x);
+	rc = f->residual(f->ctx, x, p_goal, w.F, e);
+	r->res0 = rc ? NAN : mv_newton_norm(w.F, n);
+	if (!rc && (rc = solve_at(&w, x, p_goal, e)))
+		rc = continuation(&w, x, x0, p_goal, e);
+	if (rc)
+		memcpy(x, x0, (size_t)n * sizeof *x);
+	r->t_total = mv_clock_now() - t0;
+	free(buf);
+	return rc;
+}
+
+void
+mv_newton_random(double *psi, long n, unsigned long seed)
+{
+	unsigned long long z = seed;
+	long i;
+
+	for (i = 0; i < n; i++) {
+		/* splitmix64: a fixed, portable sequence */
+		z += 0x9e3779b97f4a7c15ULL;
+		unsigned long long t = z;
+		t = (t ^ (t >> 30)) * 0xbf58476d1ce4e5b9ULL;
+		t = (t ^ (t >> 27)) * 0x94d049bb133111ebULL;
+		t ^= t >> 31;
+		psi[i] = 2.0 * (double)(t >> 11) / 9007199254740992.0 - 1.0;
+	}
+}
+
+int
+mv_newton_taylor(const mv_newton_fn *f, const double *x, double p, const double *psi,
+                 int neps, const double *eps, double *err, mv_sparse *J, mv_err *e)
+{
+	long n = f->n, k;
+	double *buf = mv_alloc(4 * (size_t)n, sizeof *buf), *F0, *Jp, *xt, *Ft;
+	int i, rc = 1;
+
+	if (!buf)
+		return mv_err_set(e, "out of memory");
+	F0 = buf, Jp = buf + n, xt = buf + 2 * n, Ft = buf + 3 * n;
+	if (f->residual(f->ctx, x, p, F0, e) || f->jacobian(f->ctx, x, p, J, e) ||
+	    mv_sparse_finish(J, e))
+		goto done;
+	mv_sparse_mul(J, psi, Jp);
+	for (i = 0; i < neps; i++) {
+		for (k = 0; k < n; k++)
+			xt[k] = x[k] + eps[i] * psi[k];
+		if (f->residual(f->ctx, xt, p, Ft, e))
+			goto done;
+		for (k = 0; k < n; k++)
+			Ft[k] -= F0[k] + eps[i] * Jp[k];
+		err[i] = mv_newton_norm(Ft, n);
+	}
+	rc = 0;
+done:
+	free(buf);
+	return rc;
+}

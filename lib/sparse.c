@@ -1,0 +1,335 @@
+/* sparse.c: the one UMFPACK wrapper (sparse.h).
+ *
+ * Triplets (Ti, Tj, Tx) are kept in assembly order.  umfpack_dl_triplet_to_col
+ * gives the compressed columns (Ap, Ai) and Map: triplet t lands in Ax[Map[t]]
+ * (duplicates summed), so refilling a known pattern is one scatter.  The
+ * symbolic object belongs to the pattern; a new pattern frees it.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
+#include <umfpack.h>
+
+#include "mv.h"
+
+typedef SuiteSparse_long sp_int;   /* UMFPACK's index type, hidden here */
+
+struct mv_sparse {
+	long n;
+	long nt, cap;         /* triplets of this assembly; capacity */
+	long npat;            /* triplets of the built pattern (0: none) */
+	int same;             /* this assembly follows the built pattern so far */
+	sp_int *Ti, *Tj, *Map;
+	double *Tx;
+	sp_int *Ap, *Ai;
+	double *Ax;
+	void *symbolic, *numeric;
+	double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
+	mv_sparse_stats st;
+};
+
+static const char *
+status_text(int status)
+{
+	switch (status) {
+	case UMFPACK_OK: return "ok";
+	case UMFPACK_WARNING_singular_matrix: return "singular matrix";
+	case UMFPACK_WARNING_determinant_underflow: return "determinant underflow";
+	case UMFPACK_WARNING_determinant_overflow: return "determinant overflow";
+	case UMFPACK_ERROR_out_of_memory: return "out of memory";
+	case UMFPACK_ERROR_invalid_Numeric_object: return "invalid numeric object";
+	case UMFPACK_ERROR_invalid_Symbolic_object: return "invalid symbolic object";
+	case UMFPACK_ERROR_argument_missing: return "argument missing";
+	case UMFPACK_ERROR_n_nonpositive: return "matrix order not positive";
+	case UMFPACK_ERROR_invalid_matrix: return "invalid matrix";
+	case UMFPACK_ERROR_different_pattern: return "pattern changed";
+	case UMFPACK_ERROR_invalid_system: return "invalid system";
+	case UMFPACK_ERROR_invalid_permutation: return "invalid permutation";
+	case UMFPACK_ERROR_ordering_failed: return "ordering failed";
+	case UMFPACK_ERROR_internal_error: return "internal error";
+	default: return "unknown UMFPACK status";
+	}
+}
+
+/* UMFPACK allocates a new numeric object (100s of MB at N = 512) for every
+ * factorization.  glibc serves such blocks by mmap and returns them on
+ * free, so each factorization page-faults all of it afresh: measured, that
+ * tripled the factorization time.  Keeping freed memory in the heap lets
+ * the next factorization reuse it. */
+static void
+keep_freed_memory(void)
+{
+#ifdef __GLIBC__
+	static int done;
+
+	if (!done) {
+		mallopt(M_MMAP_MAX, 0);
+		mallopt(M_TRIM_THRESHOLD, 1 << 30);
+		done = 1;
+	}
+#endif
+}
+
+mv_sparse *
+mv_sparse_new(long n, int ordering, int strategy)
+{
+	static const int ord[] = {UMFPACK_ORDERING_AMD, UMFPACK_ORDERING_METIS,
+	                          UMFPACK_ORDERING_CHOLMOD, UMFPACK_ORDERING_BEST,
+	                          UMFPACK_ORDERING_NONE};
+	static const int strat[] = {UMFPACK_STRATEGY_AUTO, UMFPACK_STRATEGY_SYMMETRIC,
+	                            UMFPACK_STRATEGY_UNSYMMETRIC};
+	mv_sparse *A;
+
+	if (n < 1 || ordering < 0 || ordering > MV_ORDER_NONE || strategy < 0 ||
+	    strategy > MV_STRAT_UNSYMMETRIC || !(A = mv_alloc(1, sizeof *A)))
+		return NULL;
+	keep_freed_memory();
+	A->n = n;
+	A->st.n = n;
+	if (!(A->Ap = mv_alloc((size_t)n + 1, sizeof *A->Ap))) {
+		free(A);
+		return NULL;
+	}
+	umfpack_dl_defaults(A->control);
+	A->control[UMFPACK_ORDERING] = ord[ordering];
+	A->control[UMFPACK_STRATEGY] = strat[strategy];
+	return A;
+}
+
+static void
+drop_factors(mv_sparse *A, int symbolic_too)
+{
+	if (A->numeric)
+		umfpack_dl_free_numeric(&A->numeric);
+	if (symbolic_too && A->symbolic)
+		umfpack_dl_free_symbolic(&A->symbolic);
+}
+
+void
+mv_sparse_free(mv_sparse *A)
+{
+	if (!A)
+		return;
+	drop_factors(A, 1);
+	free(A->Ti);
+	free(A->Tj);
+	free(A->Tx);
+	free(A->Map);
+	free(A->Ap);
+	free(A->Ai);
+	free(A->Ax);
+	free(A);
+}
+
+void
+mv_sparse_begin(mv_sparse *A)
+{
+	A->nt = 0;
+	A->same = A->npat > 0;
+}
+
+static int
+grow(mv_sparse *A)
+{
+	long cap = A->cap ? 2 * A->cap : 1024;
+	sp_int *ti, *tj;
+	double *tx;
+
+	if (!(ti = mv_grow(A->Ti, (size_t)cap, sizeof *ti)))
+		return 1;
+	A->Ti = ti;
+	if (!(tj = mv_grow(A->Tj, (size_t)cap, sizeof *tj)))
+		return 1;
+	A->Tj = tj;
+	if (!(tx = mv_grow(A->Tx, (size_t)cap, sizeof *tx)))
+		return 1;
+	A->Tx = tx;
+	A->cap = cap;
+	return 0;
+}
+
+int
+mv_sparse_add(mv_sparse *A, long i, long j, double v)
+{
+	long t = A->nt;
+
+	if (i < 0 || j < 0 || i >= A->n || j >= A->n || (t == A->cap && grow(A)))
+		return 1;
+	if (A->same && (t >= A->npat || A->Ti[t] != i || A->Tj[t] != j))
+		A->same = 0;
+	A->Ti[t] = i;
+	A->Tj[t] = j;
+	A->Tx[t] = v;
+	A->nt = t + 1;
+	return 0;
+}
+
+/* Compressed columns and Map from the triplets: a new pattern. */
+static int
+build_pattern(mv_sparse *A, mv_err *e)
+{
+	sp_int *ai, *map;
+	double *ax;
+	long nt = A->nt > 0 ? A->nt : 1;
+	int status;
+
+	drop_factors(A, 1);
+	A->npat = 0;
+	if (!(ai = mv_grow(A->Ai, (size_t)nt, sizeof *ai)))
+		return mv_err_set(e, "sparse matrix: out of memory");
+	A->Ai = ai;
+	if (!(ax = mv_grow(A->Ax, (size_t)nt, sizeof *ax)))
+		return mv_err_set(e, "sparse matrix: out of memory");
+	A->Ax = ax;
+	if (!(map = mv_grow(A->Map, (size_t)nt, sizeof *map)))
+		return mv_err_set(e, "sparse matrix: out of memory");
+	A->Map = map;
+	status = umfpack_dl_triplet_to_col(A->n, A->n, A->nt, A->Ti, A->Tj, A->Tx, A->Ap, A->Ai,
+	                                   A->Ax, A->Map);
+	if (status != UMFPACK_OK)
+		return mv_err_set(e, "sparse matrix: triplet conversion: %s", status_text(status));
+	A->npat = A->nt;
+	A->st.ntrip = A->nt;
+	A->st.nnz = (long)A->Ap[A->n];
+	return 0;
+}
+
+int
+mv_sparse_finish(mv_sparse *A, mv_err *e)
+{
+	long t, nnz;
+
+	if (!A->same || A->nt != A->npat)
+		return build_pattern(A, e);
+	nnz = (long)A->Ap[A->n];
+	memset(A->Ax, 0, (size_t)nnz * sizeof *A->Ax);
+	for (t = 0; t < A->nt; t++)
+		A->Ax[A->Map[t]] += A->Tx[t];
+	return 0;
+}
+
+void
+mv_sparse_mul(const mv_sparse *A, const double *x, double *y)
+{
+	long j;
+	sp_int p;
+
+	memset(y, 0, (size_t)A->n * sizeof *y);
+	for (j = 0; j < A->n; j++)
+		for (p = A->Ap[j]; p < A->Ap[j + 1]; p++)
+			y[A->Ai[p]] += A->Ax[p] * x[j];
+}
+
+static int
+finite_values(const mv_sparse *A)
+{
+	long p, nnz = (long)A->Ap[A->n];
+
+	for (p = 0; p < nnz; p++)
+		if (!isfinite(A->Ax[p]))
+			return 0;
+	return 1;
+}
+
+int
+mv_sparse_factor(mv_sparse *A, mv_err *e)
+{
+	double t0;
+	int status;
+
+	if (!A->npat)
+		return mv_err_set(e, "sparse matrix: factor before assembly");
+	if (!finite_values(A))
+		return mv_err_set(e, "Jacobian has non-finite entries");
+	drop_factors(A, 0);
+	if (!A->symbolic) {
+		t0 = mv_clock_now();
+		status = umfpack_dl_symbolic(A->n, A->n, A->Ap, A->Ai, A->Ax, &A->symbolic,
+		                             A->control, A->info);
+		A->st.t_symbolic += mv_clock_now() - t0;
+		if (status != UMFPACK_OK)
+			return mv_err_set(e, "symbolic analysis: %s", status_text(status));
+		A->st.nsymbolic++;
+		A->st.ordering_used = (int)A->info[UMFPACK_ORDERING_USED];
+		A->st.strategy_used = (int)A->info[UMFPACK_STRATEGY_USED];
+	}
+	t0 = mv_clock_now();
+	status = umfpack_dl_numeric(A->Ap, A->Ai, A->Ax, A->symbolic, &A->numeric, A->control,
+	                            A->info);
+	A->st.t_numeric += mv_clock_now() - t0;
+	A->st.nnumeric++;
+	A->st.rcond = A->info[UMFPACK_RCOND];
+	A->st.lu_nnz = A->info[UMFPACK_LNZ] + A->info[UMFPACK_UNZ] - (double)A->n;
+	A->st.flops = A->info[UMFPACK_FLOPS];
+	if (status != UMFPACK_OK)
+		return mv_err_set(e, "LU factorization: %s (rcond %.3g)", status_text(status),
+		                  A->st.rcond);
+	return 0;
+}
+
+int
+mv_sparse_solve(mv_sparse *A, const double *b, double *x, mv_err *e)
+{
+	double t0 = mv_clock_now();
+	int status;
+
+	if (!A->numeric)
+		return mv_err_set(e, "sparse matrix: solve before factorization");
+	status = umfpack_dl_solve(UMFPACK_A, A->Ap, A->Ai, A->Ax, x, b, A->numeric, A->control,
+	                          A->info);
+	A->st.t_solve += mv_clock_now() - t0;
+	if (status != UMFPACK_OK)
+		return mv_err_set(e, "LU solve: %s", status_text(status));
+	return 0;
+}
+
+void
+mv_sparse_get_stats(const mv_sparse *A, mv_sparse_stats *st)
+{
+	*st = A->st;
+}
+
+static int
+word_index(const char *const *names, int n, const char *w)
+{
+	int i;
+
+	for (i = 0; i < n; i++)
+		if (!strcmp(names[i], w))
+			return i;
+	return -1;
+}
+
+int
+mv_sparse_ordering_code(const char *name)
+{
+	static const char *const names[] = {"amd", "metis", "cholmod", "best", "none"};
+
+	return word_index(names, 5, name);
+}
+
+int
+mv_sparse_strategy_code(const char *name)
+{
+	static const char *const names[] = {"auto", "symmetric", "unsymmetric"};
+
+	return word_index(names, 3, name);
+}
+
+const char *
+mv_sparse_ordering_name(int umfpack_code)
+{
+	switch (umfpack_code) {
+	case UMFPACK_ORDERING_CHOLMOD: return "cholmod";
+	case UMFPACK_ORDERING_AMD: return "amd";
+	case UMFPACK_ORDERING_GIVEN: return "given";
+	case UMFPACK_ORDERING_METIS: return "metis";
+	case UMFPACK_ORDERING_BEST: return "best";
+	case UMFPACK_ORDERING_NONE: return "none";
+	default: return "?";
+	}
+}

@@ -1,0 +1,56 @@
+/* sparse.h: the one UMFPACK wrapper: a square sparse matrix assembled from
+ * triplets (duplicates summed), factored by LU, solved.
+ *
+ * The assembler calls mv_sparse_begin, then mv_sparse_add for every entry
+ * in the same order each time.  The first assembly (or one whose sequence
+ * of (row, column) differs) builds the compressed-column pattern and a
+ * triplet-to-column map; later assemblies only scatter values through the
+ * map.  The symbolic analysis is done once per pattern and reused by every
+ * numeric factorization.
+ */
+#ifndef MV_SPARSE_H
+#define MV_SPARSE_H
+
+enum { MV_ORDER_AMD, MV_ORDER_METIS, MV_ORDER_CHOLMOD, MV_ORDER_BEST, MV_ORDER_NONE };
+enum { MV_STRAT_AUTO, MV_STRAT_SYMMETRIC, MV_STRAT_UNSYMMETRIC };
+
+typedef struct mv_sparse mv_sparse;
+
+typedef struct {
+	long n;           /* order */
+	long ntrip;       /* triplets per assembly */
+	long nnz;         /* entries of the matrix (structural) */
+	double lu_nnz;    /* entries of L + U (last numeric factorization) */
+	double rcond;     /* reciprocal condition estimate (last numeric) */
+	double flops;     /* flops of the last numeric factorization */
+	long nsymbolic;   /* symbolic analyses so far */
+	long nnumeric;    /* numeric factorizations so far */
+	double t_symbolic, t_numeric, t_solve;   /* seconds, accumulated */
+	int ordering_used, strategy_used;        /* UMFPACK's codes */
+} mv_sparse_stats;
+
+/* A matrix of order n; ordering MV_ORDER_*, strategy MV_STRAT_*. */
+mv_sparse *mv_sparse_new(long n, int ordering, int strategy);
+void mv_sparse_free(mv_sparse *A);
+/* Starts an assembly. */
+void mv_sparse_begin(mv_sparse *A);
+/* Adds v at (i, j), 0-based.  0, or 1 when out of memory or range. */
+int mv_sparse_add(mv_sparse *A, long i, long j, double v);
+/* Ends an assembly: builds or refills the compressed columns. */
+int mv_sparse_finish(mv_sparse *A, mv_err *e);
+/* y = A x (after mv_sparse_finish). */
+void mv_sparse_mul(const mv_sparse *A, const double *x, double *y);
+/* LU factorization of the assembled matrix; a singular or non-finite
+ * matrix is a failure, with UMFPACK's status and rcond in e. */
+int mv_sparse_factor(mv_sparse *A, mv_err *e);
+/* Solves A x = b with the last factorization (iterative refinement as
+ * UMFPACK's defaults). */
+int mv_sparse_solve(mv_sparse *A, const double *b, double *x, mv_err *e);
+void mv_sparse_get_stats(const mv_sparse *A, mv_sparse_stats *st);
+/* Codes of option words: "amd" "metis" "cholmod" "best" "none"; "auto"
+ * "symmetric" "unsymmetric".  -1 if unknown. */
+int mv_sparse_ordering_code(const char *name);
+int mv_sparse_strategy_code(const char *name);
+const char *mv_sparse_ordering_name(int umfpack_code);
+
+#endif
