@@ -1,0 +1,70 @@
+# mv-equilibrium: the done-when pipeline, the solved stream's columns and
+# metadata, determinism, the Taylor test at the start and the solution, and
+# failures (exit status, empty stdout, a message naming step and pressure).
+. tests/cli/lib.sh
+M=$MVBIN
+"$M/mv-ring" -N 64 | "$M/mv-mesh" >"$T/m64" || nok "mesh N = 64"
+"$M/mv-equilibrium" "$T/m64" >"$T/e64" 2>"$T/log"
+check "N = 64 solves at the default 100 mmHg" [ $? -eq 0 ]
+res=$(awk '$1 == "residual" { print $2 }' "$T/e64")
+check "N = 64: residual $res <= 1e-6 dyn" num_close "$res" 0 1e-6
+check "metadata pressure is 100 mmHg in dyn/cm^2" \
+	num_close "$(awk '$1 == "pressure" { print $2 }' "$T/e64")" 133322.368 1e-9
+it=$(awk '$1 == "iterations" { print $2 }' "$T/e64")
+check "metadata iterations ($it) at least the reference's 12" [ "$it" -ge 12 ]
+"$M/mv-info" "$T/e64" >"$T/info"
+check "mv-info accepts the solved stream and shows length and tension" \
+	grep -q "^links.*length tension" "$T/info"
+# loaded leaflets span z = -2.0 .. +0.04 cm in the reference run
+zmin=$(awk '/^vertices/ { v = $2; next } v > 0 { v--; if ($4 == "anterior" || $4 == "posterior") { if (m == "" || $3 < m) m = $3; if (M == "" || $3 > M) M = $3 } } END { print m, M }' "$T/e64")
+check "leaflets span z = $zmin (reference: about -2.0 .. 0.04)" \
+	awk -v a="${zmin% *}" -v b="${zmin#* }" 'BEGIN { exit !(a > -2.2 && a < -1.8 && b > 0 && b < 0.1) }'
+# the log: one line per iteration "iteration |F| s seconds"
+check "log: 12th iteration line has |F| < 3e-9 and s = 1" \
+	awk '$2 == 12 && $3 + 0 < 3e-9 && $4 == 1 { f = 1 } END { exit !f }' "$T/log"
+check "log: a summary line" grep -q "converged: |F|" "$T/log"
+"$M/mv-equilibrium" -q "$T/m64" >"$T/e64b" 2>"$T/log2"
+grep -v '^#' "$T/e64" >"$T/e64.data"
+same() { grep -v '^#' "$1" | cmp -s - "$T/e64.data"; }
+check "deterministic: the same output bit for bit" same "$T/e64b"
+check "-q: nothing on stderr" [ ! -s "$T/log2" ]
+"$M/mv-equilibrium" -q --pressure-dyn 133322.368 "$T/m64" >"$T/e64c"
+# max |dX| over the vertices of two solved streams
+maxdx() { paste "$1" "$2" | awk '/^vertices/ { v = $2; next } v > 0 { v--; for (i = 1; i <= 3; i++) { d = $i - $(i + 8); if (d < 0) d = -d; if (d > m) m = d } } END { printf "%.3g", m }'; }
+dx=$(maxdx "$T/e64" "$T/e64c")
+check "--pressure-dyn 133322.368 gives the solution of -p 100 (|dX| $dx)" num_close "$dx" 0 1e-12
+"$M/mv-equilibrium" -q -p 100mmHg "$T/m64" >"$T/e64d"
+check "-p 100mmHg equals the default" same "$T/e64d"
+# Taylor test: eps^2 decrease; at the start and at the solution
+taylor() { # file: count decades with a ratio 100 (x/ 1.5)
+	awk 'NR > 1 { r = p / $2; if (r > 66.7 && r < 150) { run++; if (run > best) best = run } else run = 0 } { p = $2 } END { print best + 0 }' "$1"
+}
+"$M/mv-equilibrium" --check-jacobian "$T/m64" >"$T/tay0"
+check "--check-jacobian prints 8 lines eps err" [ "$(wc -l <"$T/tay0")" -eq 8 ]
+d=$(taylor "$T/tay0")
+check "Taylor test at the start: second order over $d >= 5 decades" [ "$d" -ge 5 ]
+"$M/mv-equilibrium" --check-jacobian "$T/e64" >"$T/tay1"
+d=$(taylor "$T/tay1")
+check "Taylor test at the solution: second order over $d >= 5 decades" [ "$d" -ge 5 ]
+"$M/mv-equilibrium" -h >"$T/help"
+check "-h: usage on stdout" grep -q "^usage: mv-equilibrium" "$T/help"
+"$M/mv-ring" -N 32 | "$M/mv-mesh" >"$T/m32"
+"$M/mv-equilibrium" -q --line-search best --stall 2 --ordering metis "$T/m32" >"$T/e32b"
+"$M/mv-equilibrium" -q "$T/m32" >"$T/e32"
+dx=$(maxdx "$T/e32" "$T/e32b")
+check "options best/stall/metis reach the same solution (max |dX| $dx cm)" num_close "$dx" 0 1e-9
+# failures: nothing on stdout, exit 1 with step and pressure, or 2 for usage
+expect_fail "bad option value" 2 "mv-equilibrium: --ordering foo" "$M/mv-equilibrium" --ordering foo "$T/m32"
+expect_fail "all option errors at once" 2 "--tol" "$M/mv-equilibrium" --tol -1 --max-iter 0 "$T/m32"
+expect_fail "no convergence: names step and pressure" 1 "step 3, p = 133322: no convergence in 3 steps" \
+	"$M/mv-equilibrium" --max-iter 3 --max-continuations 0 "$T/m32"
+expect_fail "line search failure" 1 "line search failed" \
+	"$M/mv-equilibrium" --max-halvings 2 --max-continuations 0 "$T/m32"
+awk '/^vertices/ { v = 1; print; next } v && $4 == "anterior" && !d { $1 = "1e200"; d = 1 } { print }' "$T/m32" >"$T/nan"
+expect_fail "overflow to NaN in the residual" 1 "p = 133322.*residual not finite" "$M/mv-equilibrium" "$T/nan"
+awk '/^links/ { $0 = $0; sub(/ law /, " law "); } { print }' "$T/m32" | sed 's/ decreasing / springy /' >"$T/badlaw"
+expect_fail "unknown law" 1 "unknown law 'springy'" "$M/mv-equilibrium" "$T/badlaw"
+head -20 "$T/m32" >"$T/cut"
+expect_fail "truncated stream" 1 "mv-equilibrium: " "$M/mv-equilibrium" "$T/cut"
+awk '{ if ($4 == "anterior" || $4 == "posterior" || $4 == "chordae") $4 = "ring"; print }' "$T/m32" >"$T/fixed"
+expect_fail "nothing free" 1 "no free vertex" "$M/mv-equilibrium" "$T/fixed"
