@@ -134,24 +134,6 @@ read_links(mv_equil *q, const mv_stream *s, mv_err *e)
 	return 0;
 }
 
-/* grid[(k - 1) N + j - 1]: vertex at mesh point (j, k), -1 if none. */
-static long *
-mesh_grid(const mv_layout *L, const double *j, const double *k, long nv)
-{
-	long n = L->N * L->kR, *g = mv_alloc((size_t)n, sizeof *g), i, c;
-
-	if (!g)
-		return NULL;
-	for (i = 0; i < n; i++)
-		g[i] = -1;
-	for (i = 0; i < nv; i++)
-		if (j[i] >= 1 && j[i] <= L->N && k[i] >= 1 && k[i] <= L->kR) {
-			c = ((long)k[i] - 1) * L->N + (long)j[i] - 1;
-			g[c] = i;
-		}
-	return g;
-}
-
 /* Stencil of the point v at (j, k); 0, or 1 when a neighbour is missing. */
 static int
 stencil(mv_equil *q, const mv_layout *L, const long *g, long v, long j, long k)
@@ -186,7 +168,7 @@ read_stencils(mv_equil *q, const mv_stream *s, mv_err *e)
 	if (N < 32 || !mv_opt_is_pow2(N))
 		return mv_err_set(e, "metadata N: %ld is not a power of two >= 32", N);
 	mv_layout_init(&L, N);
-	if (!(g = mesh_grid(&L, j, k, q->nv)) ||
+	if (!(g = mv_uv_grid(&L, j, k, q->nv)) ||
 	    !(q->st = mv_alloc((size_t)q->nu, sizeof *q->st)) ||
 	    !(q->m = mv_alloc((size_t)q->nu, sizeof *q->m))) {
 		free(g);

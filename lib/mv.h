@@ -45,5 +45,6 @@ char *mv_strdup(const char *s);
 #include "sparse.h"
 #include "newton.h"
 #include "equil.h"
+#include "uv.h"
 
 #endif

@@ -1,0 +1,140 @@
+/* uv.c: interpolation of leaflet positions between meshes (uv.h). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mv.h"
+
+long *
+mv_uv_grid(const mv_layout *L, const double *j, const double *k, long nv)
+{
+	long n = L->N * L->kR, *g = mv_alloc((size_t)n, sizeof *g), i;
+
+	if (!g)
+		return NULL;
+	for (i = 0; i < n; i++)
+		g[i] = -1;
+	for (i = 0; i < nv; i++)
+		if (j[i] >= 1 && j[i] <= L->N && k[i] >= 1 && k[i] <= L->kR)
+			g[((long)k[i] - 1) * L->N + (long)j[i] - 1] = i;
+	return g;
+}
+
+typedef struct {
+	mv_layout L;
+	mv_ring_opts ring;
+	const double *x, *y, *z, *j, *k;
+	long nv, *grid;
+} mesh;
+
+static int
+open_mesh(mesh *m, const mv_stream *s, mv_err *e)
+{
+	const mv_table *v = mv_stream_table(s, "vertices");
+	long N;
+
+	memset(m, 0, sizeof *m);
+	mv_ring_defaults(&m->ring);
+	if (!v || mv_meta_long(s, "N", &N, e) ||
+	    mv_meta_double(s, "anterior_angle", &m->ring.anterior, e))
+		return v ? 1 : mv_err_set(e, "no vertices section");
+	m->x = mv_table_num(v, "x"), m->y = mv_table_num(v, "y"), m->z = mv_table_num(v, "z");
+	m->j = mv_table_num(v, "j"), m->k = mv_table_num(v, "k");
+	if (!m->j || !m->k || N < 4 || N % 2)
+		return mv_err_set(e, "vertices: need mesh columns j and k and an even N");
+	m->ring.N = N;
+	m->nv = v->n;
+	mv_layout_init(&m->L, N);
+	if (!(m->grid = mv_uv_grid(&m->L, m->j, m->k, m->nv)))
+		return mv_err_set(e, "out of memory");
+	return 0;
+}
+
+/* Source column c (1-based) below which theta falls, and the weight of the
+ * next column (cyclic: theta_1 + 2 pi follows theta_N). */
+static long
+bracket(const mesh *m, double theta, double *w)
+{
+	long lo = 1, hi = m->L.N, mid, N = m->L.N;
+	double t0 = mv_ring_theta(&m->ring, 0), t1, t2;
+
+	while (theta < t0)
+		theta += 2 * M_PI;
+	while (theta >= t0 + 2 * M_PI)
+		theta -= 2 * M_PI;
+	while (lo < hi) {   /* largest c with theta_c <= theta */
+		mid = (lo + hi + 1) / 2;
+		if (mv_ring_theta(&m->ring, mid - 1) <= theta)
+			lo = mid;
+		else
+			hi = mid - 1;
+	}
+	t1 = mv_ring_theta(&m->ring, lo - 1);
+	t2 = lo == N ? t0 + 2 * M_PI : mv_ring_theta(&m->ring, lo);
+	*w = (theta - t1) / (t2 - t1);
+	return lo;
+}
+
+/* Position of column c of m at distance d below the ring, into P; 0 when
+ * not available (strict and a point is missing). */
+static int
+column_at(const mesh *m, long c, double d, int strict, double P[3])
+{
+	double kr = (double)m->L.kR - d * (double)m->L.N, f;
+	long k0 = (long)floor(kr), kmin = mv_layout_kmin(&m->L, c), v0, v1;
+
+	f = kr - (double)k0;
+	if (k0 < kmin || (k0 == m->L.kR && f > 0) || k0 > m->L.kR) {
+		if (strict)
+			return 0;
+		k0 = k0 < kmin ? kmin : m->L.kR;
+		f = 0;
+	}
+	if (k0 == m->L.kR)
+		f = 0;
+	v0 = m->grid[(k0 - 1) * m->L.N + c - 1];
+	v1 = f > 0 ? m->grid[k0 * m->L.N + c - 1] : v0;
+	if (v0 < 0 || v1 < 0)
+		return 0;
+	P[0] = (1 - f) * m->x[v0] + f * m->x[v1];
+	P[1] = (1 - f) * m->y[v0] + f * m->y[v1];
+	P[2] = (1 - f) * m->z[v0] + f * m->z[v1];
+	return 1;
+}
+
+int
+mv_uv_interp(const mv_stream *src, const mv_stream *dst, int strict, double *X, char *ok,
+             mv_err *e)
+{
+	mesh s, d;
+	double w, dist, P[3], Q[3];
+	long i, c;
+	int rc = 1;
+
+	if (open_mesh(&s, src, e) || open_mesh(&d, dst, e))
+		goto done;
+	for (i = 0; i < d.nv; i++) {
+		ok[i] = 0;
+		if (d.j[i] < 1 || d.k[i] < 1)
+			continue;
+		dist = ((double)d.L.kR - d.k[i]) / (double)d.L.N;
+		c = bracket(&s, mv_ring_theta(&d.ring, (long)d.j[i] - 1), &w);
+		/* a column of weight 0 is not needed (an exact match in theta) */
+		if ((w < 1 && !column_at(&s, c, dist, strict, P)) ||
+		    (w > 0 && !column_at(&s, c == s.L.N ? 1 : c + 1, dist, strict, Q)))
+			continue;
+		if (w == 0)
+			memcpy(Q, P, sizeof Q);
+		if (w == 1)
+			memcpy(P, Q, sizeof P);
+		X[3 * i] = (1 - w) * P[0] + w * Q[0];
+		X[3 * i + 1] = (1 - w) * P[1] + w * Q[1];
+		X[3 * i + 2] = (1 - w) * P[2] + w * Q[2];
+		ok[i] = 1;
+	}
+	rc = 0;
+done:
+	free(s.grid);
+	free(d.grid);
+	return rc;
+}
