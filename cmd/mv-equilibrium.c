@@ -14,7 +14,7 @@ typedef struct {
 	mv_newton_opts nw;
 	int ordering, strategy, quiet, check;
 	long seed;
-	const char *input;
+	const char *input, *guess;
 } options;
 
 static void
@@ -35,6 +35,7 @@ usage(void)
 	       "      --easy-pressure P       continuation start, mmHg (0)\n"
 	       "      --ordering amd|metis|cholmod|best|none   UMFPACK ordering (amd)\n"
 	       "      --strategy auto|symmetric|unsymmetric    UMFPACK strategy (auto)\n"
+	       "      --guess FILE            start from a solution at another N (interpolated)\n"
 	       "      --check-jacobian        print the Taylor test (eps, error), no solve\n"
 	       "      --seed N                random direction of the Taylor test (1)\n"
 	       "  -q, --quiet                 no progress on stderr\n"
@@ -69,7 +70,7 @@ opt_word(const char *name, const char *arg, int code, int *v)
 
 /* Long-only options: their codes. */
 enum { O_PDYN = 256, O_TOL, O_RTOL, O_POLISH, O_STALL, O_MAXIT, O_HALVE, O_LINE, O_CONT, O_EASY,
-       O_ORDER, O_STRAT, O_CHECK, O_SEED };
+       O_ORDER, O_STRAT, O_CHECK, O_SEED, O_GUESS };
 
 static void
 one_option(options *o, int c, const char *arg)
@@ -108,6 +109,7 @@ one_option(options *o, int c, const char *arg)
 	case O_ORDER: opt_word("ordering", arg, mv_sparse_ordering_code(arg), &o->ordering); break;
 	case O_STRAT: opt_word("strategy", arg, mv_sparse_strategy_code(arg), &o->strategy); break;
 	case O_CHECK: o->check = 1; break;
+	case O_GUESS: o->guess = arg; break;
 	case 'q': o->quiet = 1; break;
 	default: mv_cli_opterr("bad option");
 	}
@@ -133,6 +135,7 @@ parse(options *o, int argc, char **argv)
 		{"strategy", required_argument, NULL, O_STRAT},
 		{"check-jacobian", no_argument, NULL, O_CHECK},
 		{"seed", required_argument, NULL, O_SEED},
+		{"guess", required_argument, NULL, O_GUESS},
 		{"quiet", no_argument, NULL, 'q'},
 		{"help", no_argument, NULL, 'h'},
 		{"version", no_argument, NULL, 'V'},
@@ -227,6 +230,20 @@ solve(options *o, mv_equil *q, mv_newton_fn *f, double *x, mv_sparse *J, mv_stre
 	return 0;
 }
 
+/* The initial guess from another resolution's solution (--guess). */
+static int
+start_from(const char *path, mv_stream *s, mv_err *e)
+{
+	mv_stream *g = NULL;
+	int rc;
+
+	if (mv_stream_read_path(&g, path, e))
+		return 1;
+	rc = mv_uv_guess(g, s, e) && mv_err_prefix(e, "--guess %s", path);
+	mv_stream_free(g);
+	return rc;
+}
+
 int
 main(int argc, char **argv)
 {
@@ -242,7 +259,8 @@ main(int argc, char **argv)
 	mv_cli_init(argc, argv);
 	if ((rc = parse(&o, argc, argv)))
 		return rc == 1 ? 0 : mv_cli_usage_status();
-	if (mv_stream_read_path(&s, o.input, &e) || mv_equil_new(&q, s, &e)) {
+	if (mv_stream_read_path(&s, o.input, &e) || (o.guess && start_from(o.guess, s, &e)) ||
+	    mv_equil_new(&q, s, &e)) {
 		mv_stream_free(s);
 		return mv_cli_fail("%s", e.msg);
 	}

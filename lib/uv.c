@@ -138,3 +138,112 @@ done:
 	free(d.grid);
 	return rc;
 }
+
+static int
+is_free(const mv_col *reg, long i)
+{
+	const char *r = mv_col_str(reg, i);
+
+	return strcmp(r, "ring") && strcmp(r, "papillary");
+}
+
+/* Vertex of (tree t, node i) in a stream's chordae, per tree a table of
+ * node -> vertex over nodes 0..2N. */
+static long *
+tree_table(const mv_table *v, long N)
+{
+	const double *tr = mv_table_num(v, "tree"), *nd = mv_table_num(v, "node");
+	long *tab = mv_alloc((size_t)(MV_NTREES * 2 * N), sizeof *tab), i;
+
+	if (!tab || !tr || !nd) {
+		free(tab);
+		return NULL;
+	}
+	for (i = 0; i < MV_NTREES * 2 * N; i++)
+		tab[i] = -1;
+	for (i = 0; i < v->n; i++)
+		if (tr[i] >= 1 && tr[i] <= MV_NTREES && nd[i] >= 0 && nd[i] < 2 * N)
+			tab[((long)tr[i] - 1) * 2 * N + (long)nd[i]] = i;
+	return tab;
+}
+
+/* Leaflet vertex of the leftmost (right = 0) or rightmost descendant
+ * leaf of heap node i in tree t. */
+static long
+leaf_vertex(const mesh *m, const mv_tree_info *t, long i, int right)
+{
+	long slot = i, j;
+
+	while (slot < t->leaves)
+		slot = 2 * slot + right;
+	j = t->first + slot - t->leaves;
+	return m->grid[(mv_layout_katt(&m->L, j) - 1) * m->L.N + j - 1];
+}
+
+static int
+guess_trees(const mesh *s, const mv_table *sv, const mesh *d, mv_table *dv, mv_err *e)
+{
+	long *st = tree_table(sv, s->L.N), *dt = tree_table(dv, d->L.N), i, a, b, par, vl, vr;
+	double *x = mv_table_num(dv, "x"), *y = mv_table_num(dv, "y"), *z = mv_table_num(dv, "z");
+	mv_tree_info tr[MV_NTREES];
+	int t, rc = 0;
+
+	if (!st || !dt) {
+		free(st), free(dt);
+		return mv_err_set(e, "vertices: need columns tree and node");
+	}
+	mv_mesh_trees(d->L.N, tr);
+	for (t = 0; t < MV_NTREES && !rc; t++)
+		for (i = 1; i < tr[t].leaves && !rc; i++) {   /* parents before children */
+			b = dt[t * 2 * d->L.N + i];
+			a = i < 2 * s->L.N ? st[t * 2 * s->L.N + i] : -1;
+			par = dt[t * 2 * d->L.N + i / 2];
+			vl = leaf_vertex(d, &tr[t], i, 0), vr = leaf_vertex(d, &tr[t], i, 1);
+			if (b < 0 || par < 0 || vl < 0 || vr < 0) {
+				rc = mv_err_set(e, "tree %d: node %ld or its parent or leaves missing", t + 1, i);
+			} else if (a >= 0) {
+				x[b] = s->x[a], y[b] = s->y[a], z[b] = s->z[a];
+			} else {
+				x[b] = 0.5 * x[par] + 0.25 * (x[vl] + x[vr]);
+				y[b] = 0.5 * y[par] + 0.25 * (y[vl] + y[vr]);
+				z[b] = 0.5 * z[par] + 0.25 * (z[vl] + z[vr]);
+			}
+		}
+	free(st);
+	free(dt);
+	return rc;
+}
+
+int
+mv_uv_guess(const mv_stream *src, mv_stream *dst, mv_err *e)
+{
+	mv_table *dv = mv_stream_table(dst, "vertices");
+	const mv_table *sv = mv_stream_table(src, "vertices");
+	const mv_col *reg = dv ? mv_table_word(dv, "region") : NULL;
+	double *X = NULL, *x, *y, *z;
+	char *ok = NULL;
+	mesh s, d;
+	long i;
+	int rc = 1;
+
+	memset(&s, 0, sizeof s), memset(&d, 0, sizeof d);
+	if (!dv || !sv || !reg)
+		return mv_err_set(e, "guess: both streams need vertices with a region");
+	if (!(X = mv_alloc(3 * (size_t)dv->n, sizeof *X)) || !(ok = mv_alloc((size_t)dv->n, 1))) {
+		mv_err_set(e, "out of memory");
+		goto done;
+	}
+	if (mv_uv_interp(src, dst, 0, X, ok, e))
+		goto done;
+	x = mv_table_num(dv, "x"), y = mv_table_num(dv, "y"), z = mv_table_num(dv, "z");
+	for (i = 0; i < dv->n; i++)
+		if (ok[i] && is_free(reg, i))
+			x[i] = X[3 * i], y[i] = X[3 * i + 1], z[i] = X[3 * i + 2];
+	rc = open_mesh(&s, src, e) || open_mesh(&d, dst, e) || guess_trees(&s, sv, &d, dv, e);
+done:
+	free(X);
+	free(ok);
+	free(s.grid);
+	free(d.grid);
+	return rc;
+}

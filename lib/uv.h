@@ -25,4 +25,11 @@ long *mv_uv_grid(const mv_layout *L, const double *j, const double *k, long nv);
 int mv_uv_interp(const mv_stream *src, const mv_stream *dst, int strict, double *X, char *ok,
                  mv_err *e);
 
+/* An initial guess for dst from a solution src at another N (nested
+ * iteration): free leaflet vertices get src interpolated (clamped); tree
+ * node i of tree t takes src's node i of tree t where src has it, else
+ * the mesh's rule 1/2 parent + 1/4 (leftmost + rightmost leaf point).
+ * Both need columns j k tree node; fixed vertices are left alone. */
+int mv_uv_guess(const mv_stream *src, mv_stream *dst, mv_err *e);
+
 #endif

@@ -68,3 +68,13 @@ head -20 "$T/m32" >"$T/cut"
 expect_fail "truncated stream" 1 "mv-equilibrium: " "$M/mv-equilibrium" "$T/cut"
 awk '{ if ($4 == "anterior" || $4 == "posterior" || $4 == "chordae") $4 = "ring"; print }' "$T/m32" >"$T/fixed"
 expect_fail "nothing free" 1 "no free vertex" "$M/mv-equilibrium" "$T/fixed"
+# nested iteration: a start interpolated from the N = 32 solution reaches
+# the same N = 64 solution in fewer steps
+"$M/mv-equilibrium" -q --guess "$T/e32" "$T/m64" >"$T/e64g"
+check "--guess: converged" [ $? -eq 0 ]
+dx=$(maxdx "$T/e64" "$T/e64g")
+check "--guess: the same solution as the direct solve (|dX| $dx cm)" num_close "$dx" 0 1e-9
+itg=$(awk '$1 == "iterations" { print $2 }' "$T/e64g")
+check "--guess: fewer Newton steps ($itg) than from mv-mesh's start ($it)" [ "$itg" -lt "$it" ]
+"$M/mv-ring" -N 32 >"$T/ring"
+expect_fail "--guess with a stream without mesh columns" 1 "--guess .*ring: .*mesh columns" "$M/mv-equilibrium" --guess "$T/ring" "$T/m32"
