@@ -111,6 +111,7 @@ mv_uv_interp(const mv_stream *src, const mv_stream *dst, int strict, double *X, 
 	long i, c;
 	int rc = 1;
 
+	memset(&d, 0, sizeof d);
 	if (open_mesh(&s, src, e) || open_mesh(&d, dst, e))
 		goto done;
 	for (i = 0; i < d.nv; i++) {
