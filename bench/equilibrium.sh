@@ -67,6 +67,26 @@ for N in $sizes; do
 done
 echo "# goal: N = 512 < 5 s, N = 64 < 0.1 s on 2 cores; paper: 20-44 s per iteration at N = 512." >>"$out"
 
+# ---- nested iteration -------------------------------------------------------
+{
+echo
+echo "## Nested iteration: each N started from the N/2 solution (--guess, interpolated),"
+echo "# --polish 1 --ordering metis, OPENBLAS_NUM_THREADS=1; N = 32 from mv-mesh's start."
+echo "# |dX| = max distance to the direct (stall2) solution, cm."
+printf '%5s %4s %8s %10s %10s   %s\n' N it seconds cumulative '|dX|' 'direct: it seconds'
+} >>"$out"
+cum=0; prev=""
+for N in $sizes; do
+	g=""; [ -n "$prev" ] && g="--guess $prev"
+	OPENBLAS_NUM_THREADS=1 "$MVBIN/mv-equilibrium" --polish 1 --ordering metis $g "$W/m$N" \
+		>"$W/n$N" 2>"$W/nlog$N" || { echo "# N = $N FAILED: $(tail -1 "$W/nlog$N")" >>"$out"; break; }
+	t=$(field total "$W/nlog$N"); cum=$(awk -v a="$cum" -v b="$t" 'BEGIN { print a + b }')
+	dx=$(paste "$W/n$N" "$W/s$N.stall2" | awk '/^vertices/ { v = $2; next } v > 0 { v--; for (i = 1; i <= 3; i++) { d = $i - $(i + 8); if (d < 0) d = -d; if (d > m) m = d } } END { printf "%.2e", m }')
+	printf '%5s %4s %8s %10s %10s   %s %s\n' "$N" "$(field iterations "$W/nlog$N")" "$t" "$cum" "$dx" \
+		"$(field iterations "$W/log$N.stall2")" "$(field total "$W/log$N.stall2")" >>"$out"
+	prev="$W/n$N"
+done
+
 # ---- orderings and BLAS ----------------------------------------------------
 ob=$nmax; [ "$ob" -gt 512 ] && ob=512
 {

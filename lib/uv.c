@@ -76,7 +76,9 @@ bracket(const mesh *m, double theta, double *w)
 }
 
 /* Position of column c of m at distance d below the ring, into P; 0 when
- * not available (strict and a point is missing). */
+ * not available (strict and a point is missing).  Not strict, below the
+ * column's lowest row the last two rows are extrapolated linearly (so
+ * that extrapolated points keep their spacing). */
 static int
 column_at(const mesh *m, long c, double d, int strict, double P[3])
 {
@@ -84,16 +86,18 @@ column_at(const mesh *m, long c, double d, int strict, double P[3])
 	long k0 = (long)floor(kr), kmin = mv_layout_kmin(&m->L, c), v0, v1;
 
 	f = kr - (double)k0;
-	if (k0 < kmin || (k0 == m->L.kR && f > 0) || k0 > m->L.kR) {
-		if (strict)
+	if (k0 > m->L.kR || (k0 == m->L.kR && f > 0))
+		return 0;
+	if (k0 < kmin) {
+		if (strict || kmin >= m->L.kR)
 			return 0;
-		k0 = k0 < kmin ? kmin : m->L.kR;
-		f = 0;
+		k0 = kmin;
+		f = kr - (double)kmin;
 	}
 	if (k0 == m->L.kR)
 		f = 0;
 	v0 = m->grid[(k0 - 1) * m->L.N + c - 1];
-	v1 = f > 0 ? m->grid[k0 * m->L.N + c - 1] : v0;
+	v1 = f != 0 ? m->grid[k0 * m->L.N + c - 1] : v0;
 	if (v0 < 0 || v1 < 0)
 		return 0;
 	P[0] = (1 - f) * m->x[v0] + f * m->x[v1];

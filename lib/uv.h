@@ -19,8 +19,8 @@ long *mv_uv_grid(const mv_layout *L, const double *j, const double *k, long nv);
 /* For every leaflet vertex of dst (j, k >= 1), the position of src's
  * leaflet interpolated at its (theta, d) into X[3 i..3 i + 2], ok[i] = 1;
  * other vertices get ok[i] = 0.  strict: only where all the source points
- * used exist (else ok[i] = 0); otherwise d is clamped to each source
- * column's rows (constant extrapolation past the free edge).  Both streams
+ * used exist (else ok[i] = 0); otherwise each source column is
+ * extrapolated linearly past its lowest row.  Both streams
  * need metadata N, anterior_angle and vertex columns j, k. */
 int mv_uv_interp(const mv_stream *src, const mv_stream *dst, int strict, double *X, char *ok,
                  mv_err *e);
