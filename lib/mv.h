@@ -46,5 +46,7 @@ char *mv_strdup(const char *s);
 #include "newton.h"
 #include "equil.h"
 #include "uv.h"
+#include "clisolve.h"
+#include "constitute.h"
 
 #endif

@@ -7,7 +7,9 @@ M=$MVBIN
 "$M/mv-equilibrium" "$T/m64" >"$T/e64" 2>"$T/log"
 check "N = 64 solves at the default 100 mmHg" [ $? -eq 0 ]
 res=$(awk '$1 == "residual" { print $2 }' "$T/e64")
-check "N = 64: residual $res <= 1e-6 dyn" num_close "$res" 0 1e-6
+# small X TOL: X is a number and |X| <= TOL
+small() { [ -n "$1" ] && num_close "$1" 0 "$2"; }
+check "N = 64: residual $res <= 1e-6 dyn" small "$res" 1e-6
 check "metadata pressure is 100 mmHg in dyn/cm^2" \
 	num_close "$(awk '$1 == "pressure" { print $2 }' "$T/e64")" 133322.368 1e-9
 it=$(awk '$1 == "iterations" { print $2 }' "$T/e64")
@@ -32,7 +34,7 @@ check "-q: nothing on stderr" [ ! -s "$T/log2" ]
 # max |dX| over the vertices of two solved streams
 maxdx() { paste "$1" "$2" | awk '/^vertices/ { v = $2; next } v > 0 { v--; for (i = 1; i <= 3; i++) { d = $i - $(i + 8); if (d < 0) d = -d; if (d > m) m = d } } END { printf "%.3g", m }'; }
 dx=$(maxdx "$T/e64" "$T/e64c")
-check "--pressure-dyn 133322.368 gives the solution of -p 100 (|dX| $dx)" num_close "$dx" 0 1e-12
+check "--pressure-dyn 133322.368 gives the solution of -p 100 (|dX| $dx)" small "$dx" 1e-12
 "$M/mv-equilibrium" -q -p 100mmHg "$T/m64" >"$T/e64d"
 check "-p 100mmHg equals the default" same "$T/e64d"
 # Taylor test: eps^2 decrease; at the start and at the solution
@@ -52,7 +54,7 @@ check "-h: usage on stdout" grep -q "^usage: mv-equilibrium" "$T/help"
 "$M/mv-equilibrium" -q --line-search best --stall 2 --ordering metis "$T/m32" >"$T/e32b"
 "$M/mv-equilibrium" -q "$T/m32" >"$T/e32"
 dx=$(maxdx "$T/e32" "$T/e32b")
-check "options best/stall/metis reach the same solution (max |dX| $dx cm)" num_close "$dx" 0 1e-9
+check "options best/stall/metis reach the same solution (max |dX| $dx cm)" small "$dx" 1e-9
 # failures: nothing on stdout, exit 1 with step and pressure, or 2 for usage
 expect_fail "bad option value" 2 "mv-equilibrium: --ordering foo" "$M/mv-equilibrium" --ordering foo "$T/m32"
 expect_fail "all option errors at once" 2 "--tol" "$M/mv-equilibrium" --tol -1 --max-iter 0 "$T/m32"
@@ -73,7 +75,7 @@ expect_fail "nothing free" 1 "no free vertex" "$M/mv-equilibrium" "$T/fixed"
 "$M/mv-equilibrium" -q --guess "$T/e32" "$T/m64" >"$T/e64g"
 check "--guess: converged" [ $? -eq 0 ]
 dx=$(maxdx "$T/e64" "$T/e64g")
-check "--guess: the same solution as the direct solve (|dX| $dx cm)" num_close "$dx" 0 1e-9
+check "--guess: the same solution as the direct solve (|dX| $dx cm)" small "$dx" 1e-9
 itg=$(awk '$1 == "iterations" { print $2 }' "$T/e64g")
 check "--guess: fewer Newton steps ($itg) than from mv-mesh's start ($it)" [ "$itg" -lt "$it" ]
 "$M/mv-ring" -N 32 >"$T/ring"

@@ -1,0 +1,153 @@
+/* mv-constitute: the collagen law for a loaded valve and the unloaded
+ * (p = 0) configuration it implies (see mv-constitute(1)). */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mv.h"
+
+static const char purpose[] = "assign the collagen law to a loaded valve and solve for it unloaded";
+
+typedef struct {
+	mv_constitute_opts law;
+	mv_clisolve so;
+	double p;      /* the unloaded pressure, dyn/cm^2 (0) */
+	const char *input;
+} options;
+
+static void
+usage(const options *o)
+{
+	printf("usage: %s [-q] [--law collagen|collagen_run] [--strain E0] [options] [loaded.mv]\n"
+	       "%s: %s.\n"
+	       "      --law collagen|collagen_run  the paper's C^1 law (default) or the run's\n"
+	       "      --strain E0             design strain of every link (%g)\n"
+	       "      --lambda L              exponential rate of the collagen law (%g)\n"
+	       "      --estar E               strain where the law turns linear (%g)\n"
+	       "      --pressure-dyn P        pressure of the solve, dyn/cm^2 (0)\n",
+	       mv_cli_name(), mv_cli_name(), purpose, o->law.strain, o->law.lambda, o->law.estar);
+	mv_clisolve_usage(&o->so);
+	printf("  -h, --help                  this help;  -V, --version  version\n"
+	       "Reads the stream of mv-equilibrium from the file operand or stdin.  See "
+	       "mv-constitute(1).\n");
+}
+
+enum { O_LAW = 256, O_STRAIN, O_LAMBDA, O_ESTAR, O_PDYN };
+
+static void
+one_option(options *o, int c, const char *arg)
+{
+	if (mv_clisolve_option(&o->so, c, arg))
+		return;
+	switch (c) {
+	case O_LAW:
+		o->law.law = mv_law_code(arg);
+		if (o->law.law != MV_LAW_COLLAGEN && o->law.law != MV_LAW_COLLAGEN_RUN)
+			mv_cli_opterr("--law %s: expected collagen or collagen_run", arg);
+		break;
+	case O_STRAIN:
+		if (mv_opt_double(arg, &o->law.strain) || !(o->law.strain > 0))
+			mv_cli_opterr("--strain %s: expected a positive number", arg);
+		break;
+	case O_LAMBDA:
+		if (mv_opt_double(arg, &o->law.lambda) || !(o->law.lambda > 0))
+			mv_cli_opterr("--lambda %s: expected a positive number", arg);
+		break;
+	case O_ESTAR:
+		if (mv_opt_double(arg, &o->law.estar) || !(o->law.estar > 0))
+			mv_cli_opterr("--estar %s: expected a positive number", arg);
+		break;
+	case O_PDYN:
+		if (mv_opt_double(arg, &o->p))
+			mv_cli_opterr("--pressure-dyn %s: expected a number (dyn/cm^2)", arg);
+		break;
+	default: mv_cli_opterr("bad option");
+	}
+}
+
+/* 0 run, 1 stop with status 0 (help, version), 2 usage error. */
+static int
+parse(options *o, int argc, char **argv)
+{
+	static const struct option longopts[] = {
+		{"law", required_argument, NULL, O_LAW},
+		{"strain", required_argument, NULL, O_STRAIN},
+		{"lambda", required_argument, NULL, O_LAMBDA},
+		{"estar", required_argument, NULL, O_ESTAR},
+		{"pressure-dyn", required_argument, NULL, O_PDYN},
+		{"help", no_argument, NULL, 'h'},
+		{"version", no_argument, NULL, 'V'},
+		MV_CLISOLVE_LONGOPTS,
+		{NULL, 0, NULL, 0}};
+	int c;
+
+	memset(o, 0, sizeof *o);
+	mv_constitute_defaults(&o->law);
+	/* the unloaded solve's continuation: from 10 mmHg, at most 6 steps */
+	mv_clisolve_defaults(&o->so, 6, 10 * MV_MMHG);
+	while ((c = getopt_long(argc, argv, "qhV", longopts, NULL)) != -1) {
+		if (c == 'h') {
+			usage(o);
+			return 1;
+		}
+		if (c == 'V') {
+			mv_cli_version();
+			return 1;
+		}
+		one_option(o, c, optarg);
+	}
+	if (argc - optind > 1)
+		mv_cli_opterr("at most one input file");
+	o->input = optind < argc ? argv[optind] : NULL;
+	return mv_cli_opterrs() ? 2 : 0;
+}
+
+static int
+unloaded(options *o, mv_stream *s, mv_err *e)
+{
+	mv_equil *q = NULL;
+	mv_equil_sizes z;
+	mv_newton_result r;
+	double *x = NULL;
+	int rc = 1;
+
+	if (mv_constitute_assign(s, &o->law, e) || mv_equil_new(&q, s, e))
+		goto done;
+	mv_equil_get_sizes(q, &z);
+	if (!(x = mv_alloc((size_t)z.unknowns, sizeof *x))) {
+		mv_err_set(e, "out of memory");
+		goto done;
+	}
+	mv_equil_start(q, x);
+	if (mv_clisolve_run(&o->so, q, o->p, x, &r, e) || mv_equil_store(q, x, s, e) ||
+	    mv_constitute_strain(s, e))
+		goto done;
+	mv_meta_set_double(s, "pressure", o->p);
+	mv_meta_set(s, "residual", "%.6e", r.res);
+	mv_meta_set(s, "iterations", "%ld", r.iterations);
+	rc = 0;
+done:
+	free(x);
+	mv_equil_free(q);
+	return rc;
+}
+
+int
+main(int argc, char **argv)
+{
+	options o;
+	mv_stream *s = NULL;
+	mv_err e;
+	int rc;
+
+	mv_cli_init(argc, argv);
+	if ((rc = parse(&o, argc, argv)))
+		return rc == 1 ? 0 : mv_cli_usage_status();
+	rc = mv_stream_read_path(&s, o.input, &e) || unloaded(&o, s, &e) ||
+	     mv_stream_write(s, stdout, mv_cli_cmdline(), &e);
+	mv_stream_free(s);
+	if (rc)
+		return mv_cli_fail("%s", e.msg);
+	return mv_cli_close_stdout();
+}

@@ -1,0 +1,144 @@
+/* clisolve.c: shared solver options, log and summary (clisolve.h). */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mv.h"
+
+void
+mv_clisolve_defaults(mv_clisolve *c, long maxcont, double p_easy)
+{
+	memset(c, 0, sizeof *c);
+	mv_newton_defaults(&c->nw);
+	c->nw.maxcont = maxcont;
+	c->nw.p_easy = p_easy;
+	c->ordering = MV_ORDER_AMD;
+	c->strategy = MV_STRAT_AUTO;
+}
+
+static void
+opt_count(const char *name, const char *arg, long lo, long *v)
+{
+	if (mv_opt_long(arg, v) || *v < lo)
+		mv_cli_opterr("--%s %s: expected an integer >= %ld", name, arg, lo);
+}
+
+static void
+opt_nonneg(const char *name, const char *arg, int zero_ok, double *v)
+{
+	if (mv_opt_double(arg, v) || *v < 0 || (!zero_ok && *v == 0))
+		mv_cli_opterr("--%s %s: expected a %s number", name, arg,
+		              zero_ok ? "non-negative" : "positive");
+}
+
+static void
+opt_word(const char *name, const char *arg, int code, int *v)
+{
+	if (code < 0)
+		mv_cli_opterr("--%s %s: unknown value", name, arg);
+	else
+		*v = code;
+}
+
+int
+mv_clisolve_option(mv_clisolve *c, int code, const char *arg)
+{
+	long v = 0;
+
+	switch (code) {
+	case MV_SO_TOL: opt_nonneg("tol", arg, 0, &c->nw.tol); break;
+	case MV_SO_RTOL: opt_nonneg("rtol", arg, 1, &c->nw.rtol); break;
+	case MV_SO_POLISH: opt_count("polish", arg, 0, &c->nw.polish); break;
+	case MV_SO_STALL: opt_nonneg("stall", arg, 1, &c->nw.stall); break;
+	case MV_SO_MAXIT: opt_count("max-iter", arg, 1, &c->nw.maxit); break;
+	case MV_SO_CONT: opt_count("max-continuations", arg, 0, &c->nw.maxcont); break;
+	case MV_SO_HALVE:
+		opt_count("max-halvings", arg, 0, &v);
+		c->nw.maxhalve = v > 60 ? 60 : (int)v;
+		break;
+	case MV_SO_EASY:
+		if (mv_opt_pressure(arg, &c->nw.p_easy))
+			mv_cli_opterr("--easy-pressure %s: expected a pressure in mmHg", arg);
+		break;
+	case MV_SO_LINE:
+		opt_word("line-search", arg,
+		         !strcmp(arg, "first") ? MV_LINE_FIRST : !strcmp(arg, "best") ? MV_LINE_BEST : -1,
+		         &c->nw.line);
+		break;
+	case MV_SO_ORDER: opt_word("ordering", arg, mv_sparse_ordering_code(arg), &c->ordering); break;
+	case MV_SO_STRAT: opt_word("strategy", arg, mv_sparse_strategy_code(arg), &c->strategy); break;
+	case 'q': c->quiet = 1; break;
+	default: return 0;
+	}
+	return 1;
+}
+
+void
+mv_clisolve_usage(const mv_clisolve *c)
+{
+	printf("      --tol F                 converged when |F| < F dyn (%g)\n"
+	       "      --rtol R                or when |F| < R |F0| (0: off)\n"
+	       "      --polish N              steps after convergence, at most (%ld)\n"
+	       "      --stall F               once converged, stop when a step gains < F (0: off)\n"
+	       "      --max-iter N            Newton steps per pressure, at most (%ld)\n"
+	       "      --max-halvings N        line search down to s = 2^-N (%d)\n"
+	       "      --line-search first|best  first decrease (default) or best halving\n"
+	       "      --max-continuations N   continuation solves, at most (%ld)\n"
+	       "      --easy-pressure P       continuation start, mmHg (%g)\n"
+	       "      --ordering amd|metis|cholmod|best|none   UMFPACK ordering (amd)\n"
+	       "      --strategy auto|symmetric|unsymmetric    UMFPACK strategy (auto)\n"
+	       "  -q, --quiet                 no progress on stderr\n",
+	       c->nw.tol, c->nw.polish, c->nw.maxit, c->nw.maxhalve, c->nw.maxcont,
+	       c->nw.p_easy / MV_MMHG);
+}
+
+static void
+log_step(void *ctx, const mv_newton_step *st)
+{
+	const mv_clisolve *c = ctx;
+
+	if (st->start)
+		mv_cli_note(c->quiet, "p = %.9g dyn/cm^2 (%.6g mmHg): %4ld %.6e", st->p,
+		            st->p / MV_MMHG, st->iter, st->res);
+	else
+		mv_cli_note(c->quiet, "%4ld %.6e %-12.9g %.4f", st->iter, st->res, st->s, st->sec);
+}
+
+static void
+summary(const mv_clisolve *c, const mv_newton_result *r, const mv_sparse *J)
+{
+	mv_sparse_stats st;
+
+	mv_sparse_get_stats(J, &st);
+	mv_cli_note(c->quiet,
+	            "converged: |F| %.6e dyn in %ld iterations (%ld continuation solves); "
+	            "unknowns %ld nnz(J) %ld nnz(L+U) %.0f flops %.3g ordering %s",
+	            r->res, r->iterations, r->continuations, st.n, st.nnz, st.lu_nnz, st.flops,
+	            mv_sparse_ordering_name(st.ordering_used));
+	mv_cli_note(c->quiet,
+	            "seconds: assembly %.4f symbolic %.4f (x%ld) numeric %.4f (x%ld) solve %.4f "
+	            "line-search %.4f total %.4f",
+	            r->t_assemble, st.t_symbolic, st.nsymbolic, st.t_numeric, st.nnumeric, st.t_solve,
+	            r->t_line, r->t_total);
+}
+
+int
+mv_clisolve_run(mv_clisolve *c, mv_equil *q, double p, double *x, mv_newton_result *r,
+                mv_err *e)
+{
+	mv_newton_fn f;
+	mv_sparse *J;
+	int rc;
+
+	mv_equil_fn(q, &f);
+	if (!(J = mv_sparse_new(f.n, c->ordering, c->strategy)))
+		return mv_err_set(e, "out of memory");
+	c->nw.report = log_step;
+	c->nw.rctx = c;
+	rc = mv_newton_solve(&f, x, p, &c->nw, J, r, e);
+	if (!rc)
+		summary(c, r, J);
+	mv_sparse_free(J);
+	return rc;
+}

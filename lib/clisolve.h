@@ -1,0 +1,45 @@
+/* clisolve.h: what the solving programs (mv-equilibrium, mv-constitute)
+ * share on the command line: the Newton and UMFPACK options, their help
+ * lines, the progress log and the summary on stderr.  Part of the cli
+ * layer: it prints, it never exits. */
+#ifndef MV_CLISOLVE_H
+#define MV_CLISOLVE_H
+
+typedef struct {
+	mv_newton_opts nw;
+	int ordering, strategy;   /* MV_ORDER_*, MV_STRAT_* */
+	int quiet;
+} mv_clisolve;
+
+/* getopt_long codes of the shared long options. */
+enum { MV_SO_TOL = 300, MV_SO_RTOL, MV_SO_POLISH, MV_SO_STALL, MV_SO_MAXIT, MV_SO_HALVE,
+       MV_SO_LINE, MV_SO_CONT, MV_SO_EASY, MV_SO_ORDER, MV_SO_STRAT };
+
+/* Entries for a program's struct option table. */
+#define MV_CLISOLVE_LONGOPTS                                                         \
+	{"tol", required_argument, NULL, MV_SO_TOL},                                     \
+	{"rtol", required_argument, NULL, MV_SO_RTOL},                                   \
+	{"polish", required_argument, NULL, MV_SO_POLISH},                               \
+	{"stall", required_argument, NULL, MV_SO_STALL},                                 \
+	{"max-iter", required_argument, NULL, MV_SO_MAXIT},                              \
+	{"max-halvings", required_argument, NULL, MV_SO_HALVE},                          \
+	{"line-search", required_argument, NULL, MV_SO_LINE},                            \
+	{"max-continuations", required_argument, NULL, MV_SO_CONT},                      \
+	{"easy-pressure", required_argument, NULL, MV_SO_EASY},                          \
+	{"ordering", required_argument, NULL, MV_SO_ORDER},                              \
+	{"strategy", required_argument, NULL, MV_SO_STRAT},                              \
+	{"quiet", no_argument, NULL, 'q'}
+
+/* Defaults: the recipe of newton.h, with these continuation settings. */
+void mv_clisolve_defaults(mv_clisolve *c, long maxcont, double p_easy);
+/* Handles one shared option (getopt code c, its argument); errors go to
+ * mv_cli_opterr.  Returns 1 if c was a shared option. */
+int mv_clisolve_option(mv_clisolve *c, int code, const char *arg);
+/* Prints the shared options' help lines (defaults from c). */
+void mv_clisolve_usage(const mv_clisolve *c);
+/* Solves F(x; p) = 0 for the problem q with progress on stderr, then the
+ * summary lines; x in: start, out: solution. */
+int mv_clisolve_run(mv_clisolve *c, mv_equil *q, double p, double *x, mv_newton_result *r,
+                    mv_err *e);
+
+#endif

@@ -1,0 +1,37 @@
+# mv-constitute: the collagen law on the loaded valve and the p = 0 solve:
+# columns and metadata, the run's law and the rounded lambda against the
+# reference's displacements, failures.
+. tests/cli/lib.sh
+M=$MVBIN
+"$M/mv-ring" -N 32 | "$M/mv-mesh" | "$M/mv-equilibrium" -q >"$T/l32" || nok "loaded N = 32"
+"$M/mv-constitute" "$T/l32" >"$T/u32" 2>"$T/log"
+check "N = 32 unloaded solve succeeds" [ $? -eq 0 ]
+res=$(awk '$1 == "residual" { print $2 }' "$T/u32")
+# small X TOL: X is a number and |X| <= TOL
+small() { [ -n "$1" ] && num_close "$1" 0 "$2"; }
+check "residual $res <= 1e-6 dyn" small "$res" 1e-6
+check "metadata pressure 0, lambda, estar, strain" \
+	awk '$1 == "pressure" && $2 == 0 { a = 1 } $1 == "lambda" && $2 + 0 == 49.9643 { b = 1 }
+	     $1 == "estar" && $2 + 0 == 0.145 { c = 1 } $1 == "strain" && $2 + 0 == 0.16 { d = 1 }
+	     END { exit !(a && b && c && d) }' "$T/u32"
+check "links carry law collagen and columns kappa rest strain" \
+	awk '/^links/ { h = ($0 ~ / kappa / && $0 ~ / rest / && $0 ~ / strain/); n = $2; next }
+	     n > 0 { n--; if ($4 != "collagen") bad = 1 } END { exit !(h && !bad) }' "$T/u32"
+check "log: start |F| 2.104426e+05 (MODEL.md 6)" grep -q "0 2.104426e+05" "$T/log"
+"$M/mv-info" "$T/u32" >/dev/null
+check "mv-info accepts the unloaded stream" [ $? -eq 0 ]
+maxdx() { paste "$1" "$2" | awk '/^vertices/ { v = $2; next } v > 0 { v--; for (i = 1; i <= 3; i++) { d = $i - $(i + 8); if (d < 0) d = -d; if (d > m) m = d } } END { printf "%.3g", m }'; }
+"$M/mv-constitute" -q --law collagen_run "$T/l32" >"$T/r32"
+d=$(maxdx "$T/u32" "$T/r32")
+check "the run's law moves the unloaded valve by $d <= 7e-8 cm" \
+	awk -v d="$d" 'BEGIN { exit !(d > 0 && d <= 7e-8) }'
+"$M/mv-constitute" -q --lambda 49.96 "$T/l32" >"$T/x32"
+d=$(maxdx "$T/u32" "$T/x32")
+check "the rounded lambda 49.96 moves it by $d (reference: 9e-6 cm)" \
+	awk -v d="$d" 'BEGIN { exit !(d > 3e-6 && d < 2e-5) }'
+expect_fail "--law linear refused" 2 "--law linear: expected collagen" "$M/mv-constitute" --law linear "$T/l32"
+expect_fail "--strain 0 refused" 2 "--strain 0" "$M/mv-constitute" --strain 0 "$T/l32"
+expect_fail "no convergence: named step and pressure" 1 "step 2, p = 0: no convergence" \
+	"$M/mv-constitute" --max-iter 2 --max-continuations 0 "$T/l32"
+head -30 "$T/l32" >"$T/cut"
+expect_fail "truncated input" 1 "mv-constitute: " "$M/mv-constitute" "$T/cut"
