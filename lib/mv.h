@@ -67,5 +67,11 @@ char *mv_strdup(const char *s);
 #include "vtk.h"
 #include "intersect.h"
 #include "partition.h"
+#include "sparse.h"
+#include "newton.h"
+#include "equil.h"
+#include "uv.h"
+#include "clisolve.h"
+#include "constitute.h"
 
 #endif
