@@ -73,5 +73,6 @@ char *mv_strdup(const char *s);
 #include "uv.h"
 #include "clisolve.h"
 #include "constitute.h"
+#include "interact.h"
 
 #endif

@@ -1,0 +1,48 @@
+/* interact.h: immersed boundary spreading and interpolation on the MAC
+ * grid (IB.md section 1; the paper's section 5):
+ *   f_c(x) = sum_p F_pc delta_h(x - X_p)        (spread, S)
+ *   U_pc   = sum_x u_c(x) delta_h(x - X_p) h^d   (interpolate, J)
+ * each velocity component on the nodes of its own staggering, delta_h the
+ * product of 1D kernels divided by h^d.  Periodic axes wrap; across a wall
+ * nodes are odd images (S = E^T S0 with the ghost extension E: the normal
+ * component and no-slip tangential velocity flip sign, free-slip tangential
+ * keeps it, wall faces hold 0), so S and J are adjoint to round-off:
+ * <S F, u>_h = <F, J u>.  Weights are computed once per configuration
+ * (mv_interact_prepare) and shared by spread and interpolate.  Points are
+ * binned in slabs along the last axis at least 8 cells wide; spreading runs
+ * slabs of one parity in parallel, then the other, so no two threads touch
+ * a node and the sum order does not depend on the thread count. */
+#ifndef MV_INTERACT_H
+#define MV_INTERACT_H
+
+#define MV_INTERACT_PAD 8
+
+typedef struct {
+	const mv_grid *g;
+	int kind, sup[3];          /* kernel; nodes per axis (1 on unused axes) */
+	double margin;             /* cm a point must keep from a wall */
+	long np, cap;
+	int *first;                /* [(p dim + c) 3 + d]: first node along d */
+	double *w;                 /* [((p dim + c) 3 + d) MAXW + j]: weight / h_d, image sign */
+	long *order, *slab;        /* points by slab; slab b holds order[slab[b] .. slab[b+1]-1] */
+	int nslab;
+	int *map[3][3];            /* map[c][d][i + PAD]: stored offset of node i along d */
+	double *sgn[3][3];         /* its image sign: 1, -1, or 0 on a wall face */
+} mv_interact;
+
+/* Tables for grid g (kept by pointer) and kernel kind (MV_KERNEL_*). */
+int mv_interact_init(mv_interact *it, const mv_grid *g, int kind, mv_err *e);
+void mv_interact_free(mv_interact *it);
+/* Weights of np points X[3p + d] (cm; z unused in 2D).  1 with e naming
+ * the point when one is not finite, lies outside the box across a wall,
+ * or is closer than it->margin to a wall. */
+int mv_interact_prepare(mv_interact *it, long np, const double *X, mv_err *e);
+/* f[c] += S F_c (dyn/cm^3) for F[3p + c] (dyn), binned and parallel. */
+void mv_interact_spread(const mv_interact *it, const double *F, double *const *f);
+/* The same sum as a straight loop over the points (reference, bench). */
+void mv_interact_spread_serial(const mv_interact *it, const double *F, double *const *f);
+/* U[3p + c] = J u[c] (cm/s) at the prepared points (components >= dim
+ * untouched). */
+void mv_interact_interp(const mv_interact *it, double *const *u, double *U);
+
+#endif
