@@ -94,3 +94,45 @@ mv_law_tension(const mv_law *w, double L, double *dT)
 		return w->k * (L - w->len);
 	}
 }
+
+/* Energy of the exponential-linear law k (e^{l E} - 1) below e*, the
+ * tangent line above, E = L/r - 1: the integral over L from r. */
+static double
+exp_linear_energy(double k, double lam, double es, double slope_scale, double r, double L)
+{
+	double E = L / r - 1, Ee = fmin(E, es), u;
+
+	if (E <= 0)
+		return 0;
+	u = k * (r / lam * (exp(lam * Ee) - 1) - r * Ee);
+	if (E > es) {
+		double t0 = k * (exp(lam * es) - 1), s = slope_scale / r;
+		u += t0 * r * (E - es) + 0.5 * s * r * r * (E - es) * (E - es);
+	}
+	return u;
+}
+
+double
+mv_law_energy(const mv_law *w, double L)
+{
+	double s;
+
+	switch (w->law) {
+	case MV_LAW_DECREASING:
+		s = w->len;
+		return w->k * (L - s * atan(L / s));
+	case MV_LAW_COLLAGEN:
+		return exp_linear_energy(w->k, w->lambda, w->estar,
+		                         w->k * w->lambda * exp(w->lambda * w->estar), w->len, L);
+	case MV_LAW_COLLAGEN_RUN: {
+		/* below 0.145 the exponential; above, 3.25e8 k (E - 0.125) */
+		double E = L / w->len - 1, r = w->len, u;
+		u = exp_linear_energy(4643.4 * w->k, 49.9643, 0.145, 0, r, fmin(L, r * 1.145));
+		if (E > 0.145)
+			u += w->k * 3.25e8 * r * 0.5 * ((E - 0.125) * (E - 0.125) - 0.02 * 0.02);
+		return u;
+	}
+	default:
+		return 0.5 * w->k * (L - w->len) * (L - w->len);
+	}
+}

@@ -28,6 +28,9 @@ typedef struct {
 
 /* Tension at length L; *dT (if not NULL) gets dT/dL. */
 double mv_law_tension(const mv_law *w, double L, double *dT);
+/* Stored energy U(L) = integral of T from the law's zero-tension length
+ * (rest; 0 for decreasing) to L (erg), so T = dU/dL. */
+double mv_law_energy(const mv_law *w, double L);
 /* Law code of a name ("decreasing", ...), -1 if unknown. */
 int mv_law_code(const char *name);
 const char *mv_law_name(int law);
