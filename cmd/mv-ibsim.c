@@ -1,8 +1,10 @@
 /* mv-ibsim: the incompressible fluid solver of the valve simulation, run
  * as a scene file describes (see mv-ibsim(1), mv-scene(5)). */
+#include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 #include <unistd.h>
 
 #include "mv.h"
@@ -10,20 +12,22 @@
 static const char purpose[] = "simulate blood flow on a staggered grid as a scene describes";
 
 typedef struct {
-	const char *scene, *sets[64], *restart, *checkpoint;
-	int nsets, quiet, measure, print_scene;
+	const char *scene, *sets[64], *restart, *checkpoint, *input, *dt;
+	int nsets, quiet, measure, print_scene, dump;
 	long threads, steps, ckpt_every, out_every;
 } options;
 
 static void
 usage(void)
 {
-	printf("usage: %s --scene NAME|FILE [--set key=value ...] [-j N] [options]\n"
+	printf("usage: %s --scene NAME|FILE [--set key=value ...] [-j N] [options] [STRUCTURE]\n"
 	       "%s: %s.\n"
 	       "  -s, --scene NAME|FILE     scene (data/scenes/NAME.scene or a path)\n"
 	       "  -S, --set KEY=VALUE       override one scene key (repeatable)\n"
 	       "  -j, --threads N           threads (default: all cores)\n"
 	       "      --steps N             run N steps (default: to the scene's t_end)\n"
+	       "      --dt SECONDS|auto     time step (auto: dt_safety x the IB stability estimate)\n"
+	       "      --dump-structure      write the structure the run uses (mv stream) and exit\n"
 	       "      --checkpoint-every N  write a checkpoint every N steps\n"
 	       "      --checkpoint FILE     checkpoint file (default: the scene's)\n"
 	       "      --restart FILE        continue from a checkpoint\n"
@@ -32,6 +36,7 @@ usage(void)
 	       "      --print-scene         print the resolved scene and exit\n"
 	       "  -q, --quiet               no progress on stderr\n"
 	       "  -h, --help                this help;  -V, --version  version\n"
+	       "The structure (scene key structure stream) is read from STRUCTURE or stdin.\n"
 	       "Writes a diagnostics time series on stdout.  See mv-ibsim(1).\n",
 	       mv_cli_name(), mv_cli_name(), purpose);
 }
@@ -57,7 +62,8 @@ parse(int argc, char **argv, options *o)
 		{"restart", required_argument, NULL, 'r'},    {"output-every", required_argument, NULL, 'o'},
 		{"measure", no_argument, NULL, 'm'},          {"print-scene", no_argument, NULL, 'p'},
 		{"quiet", no_argument, NULL, 'q'},            {"help", no_argument, NULL, 'h'},
-		{"version", no_argument, NULL, 'V'},          {NULL, 0, NULL, 0}};
+		{"version", no_argument, NULL, 'V'},          {"dt", required_argument, NULL, 'd'},
+		{"dump-structure", no_argument, NULL, 'D'},   {NULL, 0, NULL, 0}};
 	int c;
 
 	*o = (options){.threads = sysconf(_SC_NPROCESSORS_ONLN), .steps = -1, .ckpt_every = -1,
@@ -80,6 +86,8 @@ parse(int argc, char **argv, options *o)
 		case 'C': o->checkpoint = optarg; break;
 		case 'r': o->restart = optarg; break;
 		case 'm': o->measure = 1; break;
+		case 'd': o->dt = optarg; break;
+		case 'D': o->dump = 1; break;
 		case 'p': o->print_scene = 1; break;
 		case 'q': o->quiet = 1; break;
 		case 'h': usage(); return 0;
@@ -88,7 +96,14 @@ parse(int argc, char **argv, options *o)
 		}
 	}
 	if (optind < argc)
-		mv_cli_opterr("unexpected operand '%s' (the structure comes in a later version)", argv[optind]);
+		o->input = argv[optind++];
+	if (optind < argc)
+		mv_cli_opterr("unexpected operand '%s' (one structure file at most)", argv[optind]);
+	if (o->dt) {
+		double v;
+		if (strcmp(o->dt, "auto") && (mv_opt_double(o->dt, &v) || !(v > 0)))
+			mv_cli_opterr("--dt %s: expected a time step > 0 (s) or auto", o->dt);
+	}
 	if (!o->scene)
 		mv_cli_opterr("--scene is required (e.g. --scene taylor-green)");
 	return mv_cli_opterrs() ? mv_cli_usage_status() : -1;
@@ -108,6 +123,10 @@ load_scene(const options *o, mv_scene *sc, mv_err *e)
 		sc->checkpoint_every = o->ckpt_every;
 	if (o->out_every >= 0)
 		sc->output_every = o->out_every;
+	if (o->dt && !strcmp(o->dt, "auto"))
+		sc->dt_auto = 1;
+	else if (o->dt)
+		mv_opt_double(o->dt, &sc->dt), sc->dt_auto = 0;
 	if (o->checkpoint && snprintf(sc->checkpoint, sizeof sc->checkpoint, "%s", o->checkpoint) >=
 	                         (int)sizeof sc->checkpoint)
 		return mv_err_set(e, "--checkpoint: path too long");
@@ -120,9 +139,13 @@ header(const mv_ibsim *s)
 	const mv_fluid *fl = &s->fl;
 	int i;
 
-	printf("# %s\n# scene %s\n# viscosity %s (mu dt / (rho h^2) = %.3g), convection %s\n#",
+	printf("# %s\n# scene %s\n# viscosity %s (mu dt / (rho h^2) = %.3g), convection %s\n",
 	       mv_cli_cmdline(), s->sc.source, fl->visc == MV_VISC_EXPLICIT ? "explicit" : "implicit",
 	       fl->visc_number, fl->convect ? "on" : "off");
+	if (s->ib)
+		printf("# structure: %ld points, kernel %s, dt %.6g s, IB stability estimate %.6g s\n",
+		       s->ib->n, mv_kernel_name(s->sc.kernel), fl->dt, s->dt_estimate);
+	putchar('#');
 	for (i = 0; i < s->ncol; i++)
 		printf(" %s", s->col[i]);
 	putchar('\n');
@@ -138,6 +161,43 @@ row(mv_ibsim *s)
 	for (i = 0; i < s->ncol; i++)
 		printf(i ? " %.10g" : "%.0f", v[i]);
 	putchar('\n');
+}
+
+/* The structure at step n as OUTPUT_n.mv (mv stream) and OUTPUT_n.vtk. */
+static int
+write_structure(mv_ibsim *s, long n, mv_err *e)
+{
+	char path[600];
+	int fmt, rc = 0;
+
+	if (mv_ib_sync(s->ib, e))
+		return 1;
+	mv_meta_set_double(s->ib->s, "time", s->ib->time);
+	for (fmt = 0; fmt < 2 && !rc; fmt++) {
+		FILE *f;
+		snprintf(path, sizeof path, "%s_%06ld.%s", s->sc.output, n, fmt ? "vtk" : "mv");
+		if (!(f = fopen(path, "w")))
+			return mv_err_set(e, "%s: %s", path, strerror(errno));
+		rc = fmt ? mv_vtk_write(s->ib->s, f, MV_VTK_LEGACY, e)
+		         : mv_stream_write(s->ib->s, f, mv_cli_cmdline(), e);
+		if (fclose(f) && !rc)
+			rc = mv_err_set(e, "%s: %s", path, strerror(errno));
+	}
+	return rc;
+}
+
+/* Reads the structure stream when the scene asks for one. */
+static int
+read_structure(const options *o, mv_scene *sc, mv_stream **st, mv_err *e)
+{
+	*st = NULL;
+	if (o->input)
+		sc->structure = MV_STRUCT_STREAM;
+	if (sc->structure != MV_STRUCT_STREAM)
+		return 0;
+	if (o->restart)
+		return mv_err_set(e, "--restart: a run with a structure cannot restart yet");
+	return mv_stream_read_path(st, o->input, e);
 }
 
 /* Step, guard, write rows, snapshots and checkpoints up to step last. */
@@ -161,6 +221,9 @@ run(mv_ibsim *s, long last, int quiet, mv_err *e)
 			if (mv_snapshot_write(&s->fl, path, sc->output_axis, sc->output_at, e))
 				return 1;
 		}
+		if (s->ib && sc->structure_every && n % sc->structure_every == 0 &&
+		    write_structure(s, n, e))
+			return 1;
 		if (sc->checkpoint_every && n % sc->checkpoint_every == 0 &&
 		    mv_checkpoint_write(&s->fl, sc->checkpoint, e))
 			return 1;
@@ -180,6 +243,7 @@ main(int argc, char **argv)
 	options o;
 	mv_scene sc;
 	mv_ibsim s = {0};
+	mv_stream *st;
 	mv_err e;
 	long last;
 	int rc;
@@ -193,11 +257,24 @@ main(int argc, char **argv)
 		mv_scene_print(&sc, stdout, "");
 		return mv_cli_close_stdout();
 	}
-	if (mv_fft_setup((int)o.threads, o.measure, &e) || mv_ibsim_init(&s, &sc, &e) ||
-	    (o.restart && mv_checkpoint_read(&s.fl, o.restart, &e))) {
+	if (read_structure(&o, &sc, &st, &e))
+		return mv_cli_fail("%s", e.msg);
+	if (mv_fft_setup((int)o.threads, o.measure, &e) || mv_ibsim_init_structure(&s, &sc, st, &e) ||
+	    (o.restart && mv_checkpoint_read(&s.fl, o.restart, &e)) ||
+	    (o.dump && s.ib && mv_ib_sync(s.ib, &e))) {
 		mv_ibsim_free(&s);
 		return mv_cli_fail("%s", e.msg);
 	}
+	if (o.dump) {
+		rc = s.ib ? mv_stream_write(s.ib->s, stdout, mv_cli_cmdline(), &e)
+		          : mv_err_set(&e, "--dump-structure: the scene has no structure");
+		mv_ibsim_free(&s);
+		return rc ? mv_cli_fail("%s", e.msg) : mv_cli_close_stdout();
+	}
+	sc.dt = s.sc.dt;
+	if (s.dt_estimate > 0 && sc.dt > s.dt_estimate)
+		mv_cli_note(0, "warning: dt %g s exceeds the explicit IB stability estimate %.3g s "
+		            "(--dt auto uses %g of it)", sc.dt, s.dt_estimate, sc.dt_safety);
 	last = o.steps >= 0 ? s.fl.step + o.steps : lround(sc.t_end / sc.dt);
 	mv_cli_note(o.quiet, "%s: %ld steps, viscosity %s (mu dt/(rho h^2) = %.3g), %ld threads",
 	            sc.source, last - s.fl.step, s.fl.visc == MV_VISC_EXPLICIT ? "explicit" : "implicit",

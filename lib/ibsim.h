@@ -4,7 +4,7 @@
 #ifndef MV_IBSIM_H
 #define MV_IBSIM_H
 
-#define MV_IBSIM_MAXCOL 12
+#define MV_IBSIM_MAXCOL 16
 
 typedef struct {
 	mv_scene sc;
@@ -12,12 +12,20 @@ typedef struct {
 	mv_series drive;
 	int have_drive, meter_index, ncol;
 	const char *col[MV_IBSIM_MAXCOL];
+	struct mv_ib *ib;          /* the immersed structure (ib.h), NULL: none */
+	long ncurves;              /* closed curves of a generated structure */
+	double dt_estimate;        /* explicit IB stability estimate (s), 0: none */
 } mv_ibsim;
 
 /* Builds the fluid and its initial field; reads the drive series. */
 int mv_ibsim_init(mv_ibsim *s, const mv_scene *sc, mv_err *e);
+/* The same with the structure: the scene's generated one, or st (taken;
+ * the scene's structure must be "stream" then).  With dt_auto the scene's
+ * dt becomes dt_safety x the estimate (s->sc.dt). */
+int mv_ibsim_init_structure(mv_ibsim *s, const mv_scene *sc, mv_stream *st, mv_err *e);
 void mv_ibsim_free(mv_ibsim *s);
-/* Sets the uniform force for t^{n+1/2} and takes one step. */
+/* Sets the uniform force for t^{n+1/2} and takes one step (the midpoint
+ * IB step of ib.h when there is a structure). */
 int mv_ibsim_step(mv_ibsim *s, mv_err *e);
 /* The diagnostics of the current state, in the order of s->col. */
 void mv_ibsim_row(mv_ibsim *s, double *vals);

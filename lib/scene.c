@@ -7,7 +7,8 @@
 
 #include "mv.h"
 
-enum { T_INT, T_LONG, T_NUM, T_STR, T_BC, T_ONOFF, T_VISC, T_INIT, T_AXIS, T_PLANE };
+enum { T_INT, T_LONG, T_NUM, T_STR, T_BC, T_ONOFF, T_VISC, T_INIT, T_AXIS, T_PLANE, T_STRUCT,
+       T_KERNEL };
 
 typedef struct {
 	const char *key;
@@ -51,6 +52,18 @@ static const scene_key keys[] = {
 	K("output_at", T_NUM, 1, output_at),
 	K("checkpoint_every", T_LONG, 1, checkpoint_every),
 	K("checkpoint", T_STR, 1, checkpoint),
+	K("structure", T_STRUCT, 1, structure),
+	K("kernel", T_KERNEL, 1, kernel),
+	K("layers", T_LONG, 1, layers),
+	K("spacing", T_NUM, 1, spacing),
+	K("ds", T_NUM, 1, ds),
+	K("radius", T_NUM, 2, radius),
+	K("centre", T_NUM, 3, centre),
+	K("stiffness", T_NUM, 1, stiffness),
+	K("wall_margin", T_NUM, 1, wall_margin),
+	K("dt_auto", T_ONOFF, 1, dt_auto),
+	K("dt_safety", T_NUM, 1, dt_safety),
+	K("structure_every", T_LONG, 1, structure_every),
 };
 #define NKEYS (sizeof keys / sizeof keys[0])
 
@@ -60,6 +73,8 @@ static const char *const visc_words[] = {"auto", "implicit", "explicit", NULL};
 static const char *const init_words[] = {"rest", "taylor-green", "shear-layer", NULL};
 static const char *const axis_words[] = {"x", "y", "z", NULL};
 static const char *const plane_words[] = {"xy", "yz", "zx", "none", NULL};
+static const char *const struct_words[] = {"none", "stream", "membrane", "ellipse", "cylinder", NULL};
+static const char *const kernel_words[] = {"ib3", "ib4", "ib5", "ib6", NULL};
 
 static const char *const *
 words_of(int type)
@@ -71,6 +86,8 @@ words_of(int type)
 	case T_INIT: return init_words;
 	case T_AXIS: return axis_words;
 	case T_PLANE: return plane_words;
+	case T_STRUCT: return struct_words;
+	case T_KERNEL: return kernel_words;
 	default: return NULL;
 	}
 }
@@ -84,7 +101,9 @@ defaults(mv_scene *sc)
 	                 .viscosity = MV_VISC_AUTO, .explicit_limit = 0.01, .cfl_max = 1,
 	                 .plane = {0, 1}, .init_u = 1, .init_waves = 1, .init_delta = 1.0 / 30,
 	                 .init_eps = 0.05, .drive_axis = 2, .meter_axis = -1, .diag_every = 1,
-	                 .output_axis = -1};
+	                 .output_axis = -1, .kernel = MV_KERNEL_IB5, .layers = 1, .spacing = 0.5,
+	                 .ds = 0.5, .radius = {0.25, 0}, .centre = {0.5, 0.5, 0.5}, .stiffness = 1e6,
+	                 .dt_safety = 0.5};
 	for (d = 0; d < 3; d++)
 		sc->n[d] = 32, sc->size[d] = 1;
 	strcpy(sc->output, "ibsim");
@@ -263,6 +282,15 @@ mv_scene_check(const mv_scene *sc, mv_err *e)
 			return mv_err_set(e, "%s: init %s needs a periodic square in its plane", src,
 			                  init_words[sc->init]);
 	}
+	if (sc->layers < 1 || sc->layers > 64 || !(sc->spacing > 0) || !(sc->ds > 0) ||
+	    !(sc->radius[0] > 0) || !(sc->radius[1] >= 0) || !(sc->stiffness >= 0) ||
+	    !(sc->wall_margin >= 0) || !(sc->dt_safety > 0))
+		return mv_err_set(e, "%s: need layers 1..64, spacing, ds, radius > 0, stiffness, "
+		                  "wall_margin >= 0, dt_safety > 0", src);
+	if (sc->structure == MV_STRUCT_CYLINDER ? sc->dim != 3
+	                                        : sc->structure >= MV_STRUCT_MEMBRANE && sc->dim != 2)
+		return mv_err_set(e, "%s: structure %s needs dim %d", src, struct_words[sc->structure],
+		                  sc->structure == MV_STRUCT_CYLINDER ? 3 : 2);
 	if (!(sc->straightener_eta >= 0))
 		return mv_err_set(e, "%s: straightener_eta must be >= 0", src);
 	if (((*sc->drive || sc->straightener) && (sc->drive_axis < 0 || sc->drive_axis >= sc->dim)) ||
@@ -296,7 +324,7 @@ mv_scene_print(const mv_scene *sc, FILE *f, const char *lead)
 	for (i = 0; i < NKEYS; i++) {
 		const scene_key *k = &keys[i];
 		const char *base = (const char *)sc + k->off, *const *w = words_of(k->type);
-		int j, n = k->max == 3 ? sc->dim : 1;
+		int j, n = k->max == 3 ? sc->dim : k->max;
 		fprintf(f, "%s%s", lead, k->key);
 		for (j = 0; j < n; j++) {
 			if (k->type == T_PLANE) {

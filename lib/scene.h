@@ -5,6 +5,9 @@
 #define MV_SCENE_H
 
 enum { MV_INIT_REST, MV_INIT_TAYLOR_GREEN, MV_INIT_SHEAR_LAYER };
+/* Where the immersed structure comes from: none, the input stream, or
+ * generated (ib.h; membrane.h). */
+enum { MV_STRUCT_NONE, MV_STRUCT_STREAM, MV_STRUCT_MEMBRANE, MV_STRUCT_ELLIPSE, MV_STRUCT_CYLINDER };
 
 typedef struct {
 	char source[512];        /* the file read */
@@ -27,6 +30,19 @@ typedef struct {
 	char output[512], checkpoint[512];
 	int output_axis;         /* -1: full field; else a plane normal to it */
 	double output_at;
+	/* the immersed structure */
+	int structure;           /* MV_STRUCT_* */
+	int kernel;              /* MV_KERNEL_* */
+	long layers;             /* concentric copies of a generated curve */
+	double spacing;          /* between layers, in grid cells */
+	double ds;               /* point spacing of a generated structure, grid cells */
+	double radius[2];        /* circle radius / ellipse semi-axes (x, y), cm */
+	double centre[3];        /* cm */
+	double stiffness;        /* total link kappa over the layers, dyn/cm */
+	double wall_margin;      /* cm a point must keep from walls */
+	int dt_auto;             /* on: dt = dt_safety x the IB stability estimate */
+	double dt_safety;
+	long structure_every;    /* Lagrangian snapshot (mv stream + VTK) every N steps */
 } mv_scene;
 
 /* Defaults, then the scene name (data/scenes/NAME.scene) or path. */

@@ -1,0 +1,219 @@
+/* ib.c: the immersed structure and the midpoint step of ib.h. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mv.h"
+
+static int
+alloc_arrays(mv_ib *ib, mv_err *e)
+{
+	size_t n3 = 3 * (size_t)ib->n + 1, nl = (ib->links ? (size_t)ib->links->n : 0) + 1;
+
+	ib->X = mv_alloc(n3, sizeof *ib->X), ib->U = mv_alloc(n3, sizeof *ib->U);
+	ib->Xh = mv_alloc(n3, sizeof *ib->Xh), ib->F = mv_alloc(n3, sizeof *ib->F);
+	ib->Ua = mv_alloc(n3, sizeof *ib->Ua);
+	ib->T = mv_alloc(nl, sizeof *ib->T), ib->L = mv_alloc(nl, sizeof *ib->L);
+	if (!ib->X || !ib->U || !ib->Xh || !ib->F || !ib->Ua || !ib->T || !ib->L)
+		return mv_err_set(e, "structure: out of memory for %ld vertices", ib->n);
+	return 0;
+}
+
+int
+mv_ib_init(mv_ib *ib, mv_stream *s, int dim, mv_err *e)
+{
+	const mv_table *v = mv_stream_table(s, "vertices");
+	const double *xyz[3];
+	long i;
+	int d;
+
+	*ib = (mv_ib){.s = s};
+	if (!v || !(xyz[0] = mv_table_num(v, "x")) || !(xyz[1] = mv_table_num(v, "y")) ||
+	    !(xyz[2] = mv_table_num(v, "z")))
+		return mv_err_set(e, "structure: no vertices with x y z");
+	ib->n = v->n;
+	ib->links = mv_stream_table(s, "links");
+	if (ib->links && ib->links->n && mv_force_laws(s, &ib->law, e))
+		return mv_err_prefix(e, "structure");
+	if (mv_force_targets_read(s, &ib->tg, e) || alloc_arrays(ib, e))
+		return mv_err_prefix(e, "structure");
+	for (i = 0; i < ib->n; i++)
+		for (d = 0; d < 3; d++)
+			ib->X[3 * i + d] = d < dim ? xyz[d][i] : 0;
+	return 0;
+}
+
+int
+mv_ib_attach(mv_ib *ib, const mv_grid *g, int kernel, double margin, mv_err *e)
+{
+	if (mv_interact_init(&ib->it, g, kernel, e))
+		return 1;
+	ib->it.margin = margin;
+	return 0;
+}
+
+void
+mv_ib_free(mv_ib *ib)
+{
+	mv_stream_free(ib->s);
+	free(ib->law);
+	mv_force_targets_free(&ib->tg);
+	mv_interact_free(&ib->it);
+	free(ib->X), free(ib->U), free(ib->Xh), free(ib->F), free(ib->Ua), free(ib->T), free(ib->L);
+	*ib = (mv_ib){0};
+}
+
+static int
+interp(mv_ib *ib, const double *X, double *const *u, double *U, double t, mv_err *e)
+{
+	if (mv_interact_prepare(&ib->it, ib->n, X, e))
+		return mv_err_prefix(e, "t = %.9g s: structure", t);
+	mv_interact_interp(&ib->it, u, U);
+	return 0;
+}
+
+int
+mv_ib_start(mv_ib *ib, mv_fluid *fl, mv_err *e)
+{
+	ib->time = mv_fluid_time(fl);
+	return interp(ib, ib->X, fl->u, ib->U, ib->time, e);
+}
+
+int
+mv_ib_force(mv_ib *ib, const double *X, const double *U, double t, double *F, mv_err *e)
+{
+	if (ib->law) {
+		if (mv_force_links_at(ib->links, ib->law, ib->n, X, F, ib->T, ib->L, e))
+			return mv_err_prefix(e, "t = %.9g s: structure", t);
+	} else {
+		memset(F, 0, 3 * (size_t)ib->n * sizeof *F);
+	}
+	mv_force_targets_add(&ib->tg, X, U, t, F);
+	return 0;
+}
+
+int
+mv_ib_step(mv_ib *ib, mv_fluid *fl, mv_err *e)
+{
+	double dt = fl->dt, th = ib->time + 0.5 * dt;
+	long i, n3 = 3 * ib->n;
+
+	for (i = 0; i < n3; i++)
+		ib->Xh[i] = ib->X[i] + 0.5 * dt * ib->U[i];
+	if (mv_ib_force(ib, ib->Xh, ib->U, th, ib->F, e))
+		return 1;
+	/* one set of weights at X^{n+1/2}: spread, then J u^n before the step
+	 * and J u^{n+1} after it (J is linear, so their mean is J of the mean) */
+	if (interp(ib, ib->Xh, fl->u, ib->Ua, th, e))
+		return 1;
+	mv_interact_spread(&ib->it, ib->F, fl->f);
+	if (mv_fluid_step(fl, e))
+		return 1;
+	mv_interact_interp(&ib->it, fl->u, ib->U);
+	for (i = 0; i < n3; i++)
+		ib->X[i] += dt * 0.5 * (ib->Ua[i] + ib->U[i]);
+	ib->time = mv_fluid_time(fl);
+	return interp(ib, ib->X, fl->u, ib->U, ib->time, e);
+}
+
+int
+mv_ib_sync(mv_ib *ib, mv_err *e)
+{
+	mv_table *v = mv_stream_table(ib->s, "vertices"), *l = (mv_table *)ib->links;
+	static const char *const names[3] = {"x", "y", "z"};
+	long i;
+	int d;
+
+	for (d = 0; d < 3; d++) {
+		double *c = mv_table_num(v, names[d]);
+		for (i = 0; i < ib->n; i++)
+			c[i] = ib->X[3 * i + d];
+	}
+	if (!l || !l->n)
+		return 0;
+	if (mv_ib_force(ib, ib->X, ib->U, ib->time, ib->F, e))
+		return 1;
+	if (mv_table_add_num(l, "tension") < 0 || mv_table_add_num(l, "length") < 0)
+		return mv_err_set(e, "structure: out of memory");
+	memcpy(mv_table_num(l, "tension"), ib->T, (size_t)l->n * sizeof *ib->T);
+	memcpy(mv_table_num(l, "length"), ib->L, (size_t)l->n * sizeof *ib->L);
+	return 0;
+}
+
+double
+mv_ib_area(const mv_ib *ib, int a, int b, int ncurves)
+{
+	const double *la, *lb;
+	double sum = 0;
+	long r;
+
+	if (!ib->links || !ncurves)
+		return 0;
+	la = mv_table_num(ib->links, "a"), lb = mv_table_num(ib->links, "b");
+	for (r = 0; r < ib->links->n; r++) {
+		const double *p = ib->X + 3 * (long)la[r], *q = ib->X + 3 * (long)lb[r];
+		sum += p[a] * q[b] - q[a] * p[b];
+	}
+	return 0.5 * sum / ncurves;
+}
+
+double
+mv_ib_pressure_jump(const mv_ib *ib, const mv_fluid *fl, double band)
+{
+	const mv_grid *g = &fl->g;
+	const mv_stag *ps = &g->p;
+	double c[2] = {0, 0}, rmin = INFINITY, rmax = 0, in = 0, out = 0;
+	long i, q, nin = 0, nout = 0;
+
+	for (i = 0; i < ib->n; i++)
+		c[0] += ib->X[3 * i] / ib->n, c[1] += ib->X[3 * i + 1] / ib->n;
+	for (i = 0; i < ib->n; i++) {
+		double r = hypot(ib->X[3 * i] - c[0], ib->X[3 * i + 1] - c[1]);
+		rmin = fmin(rmin, r), rmax = fmax(rmax, r);
+	}
+	for (q = 0; q < ps->size; q++) {
+		int ix = (int)(q % ps->m[0]), iy = (int)(q / ps->m[0] % ps->m[1]);
+		double r = hypot(mv_grid_coord(g, ps, 0, ix) - c[0], mv_grid_coord(g, ps, 1, iy) - c[1]);
+		if (r < rmin - band)
+			in += fl->p[q], nin++;
+		else if (r > rmax + band)
+			out += fl->p[q], nout++;
+	}
+	return nin && nout ? in / nin - out / nout : NAN;
+}
+
+double
+mv_ib_dt_estimate(const mv_ib *ib, double rho, double h, int dim)
+{
+	double *K = mv_alloc((size_t)ib->n + 1, sizeof *K), *ds = mv_alloc((size_t)ib->n + 1, sizeof *ds);
+	double best = INFINITY;
+	long *deg = mv_alloc((size_t)ib->n + 1, sizeof *deg), r, i;
+
+	if (!K || !ds || !deg) {
+		free(K), free(ds), free(deg);
+		return NAN;
+	}
+	if (ib->law) {
+		const double *la = mv_table_num(ib->links, "a"), *lb = mv_table_num(ib->links, "b");
+		for (r = 0; r < ib->links->n; r++) {
+			long ends[2] = {(long)la[r], (long)lb[r]};
+			const double *p = ib->X + 3 * ends[0], *q = ib->X + 3 * ends[1];
+			double L = sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) +
+			                (q[2] - p[2]) * (q[2] - p[2])), dT;
+			double t = mv_law_tension(&ib->law[r], L, &dT);
+			/* a stretched link is also stiff sideways: T/L */
+			double k = fmax(dT, L > 0 ? t / L : dT);
+			for (int j = 0; j < 2; j++)
+				K[ends[j]] += k, ds[ends[j]] += L, deg[ends[j]]++;
+		}
+	}
+	for (r = 0; r < ib->tg.n; r++)
+		K[ib->tg.v[r]] += ib->tg.k[r];
+	for (i = 0; i < ib->n; i++) {
+		double s = deg[i] ? fmin(ds[i] / deg[i], h) : h, m = rho * pow(h, dim) * pow(s / h, dim - 1);
+		if (K[i] > 0)
+			best = fmin(best, sqrt(m / (4 * K[i])));
+	}
+	free(K), free(ds), free(deg);
+	return best;
+}
