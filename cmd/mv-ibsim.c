@@ -272,9 +272,10 @@ main(int argc, char **argv)
 		return rc ? mv_cli_fail("%s", e.msg) : mv_cli_close_stdout();
 	}
 	sc.dt = s.sc.dt;
-	if (s.dt_estimate > 0 && sc.dt > s.dt_estimate)
-		mv_cli_note(0, "warning: dt %g s exceeds the explicit IB stability estimate %.3g s "
-		            "(--dt auto uses %g of it)", sc.dt, s.dt_estimate, sc.dt_safety);
+	if (s.dt_estimate > 0 && sc.dt > sc.dt_safety * s.dt_estimate)
+		mv_cli_note(0, "warning: dt %g s is beyond the suggested %.3g s (dt_safety %g x the "
+		            "explicit IB estimate %.3g s; see --dt auto)", sc.dt,
+		            sc.dt_safety * s.dt_estimate, sc.dt_safety, s.dt_estimate);
 	last = o.steps >= 0 ? s.fl.step + o.steps : lround(sc.t_end / sc.dt);
 	mv_cli_note(o.quiet, "%s: %ld steps, viscosity %s (mu dt/(rho h^2) = %.3g), %ld threads",
 	            sc.source, last - s.fl.step, s.fl.visc == MV_VISC_EXPLICIT ? "explicit" : "implicit",

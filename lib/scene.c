@@ -103,7 +103,7 @@ defaults(mv_scene *sc)
 	                 .init_eps = 0.05, .drive_axis = 2, .meter_axis = -1, .diag_every = 1,
 	                 .output_axis = -1, .kernel = MV_KERNEL_IB5, .layers = 1, .spacing = 0.5,
 	                 .ds = 0.5, .radius = {0.25, 0}, .centre = {0.5, 0.5, 0.5}, .stiffness = 1e6,
-	                 .dt_safety = 0.5};
+	                 .dt_safety = 10};
 	for (d = 0; d < 3; d++)
 		sc->n[d] = 32, sc->size[d] = 1;
 	strcpy(sc->output, "ibsim");

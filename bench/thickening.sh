@@ -1,0 +1,60 @@
+# bench thickening: the paper's thin-versus-thickened membrane study
+# (section "Thickening the structure", its table of max |u|; IB.md
+# section 4): membrane2d for layers 1..5 x spacing h/2, h, 2h.  Reports
+# max |u_c| at t = 0.05 s (umax, cm/s; the exact answer is 0), the
+# pressure jump (exact 31 250 dyn/cm^2) and the relative drift of the
+# enclosed area, then the area drift on a grid twice as fine.  Writes
+# bench/results/thickening.txt.  MV_BENCH_THICK_T=T changes the end time.
+out=bench/results/thickening.txt
+T=${MV_BENCH_THICK_T:-0.05}
+S="$MVBIN/mv-ibsim -q -j1 --scene membrane2d"
+: "${OMP_WAIT_POLICY:=passive}"; export OMP_WAIT_POLICY
+tmp=$(mktemp) || exit 1
+trap 'rm -f "$tmp"' EXIT
+# summary: umax at the end, max umax over the second half, dp, area drift
+summary() {
+	awk -v T="$T" '/^# step/ { for (i = 2; i <= NF; i++) c[$i] = i - 1; next } /^#/ { next }
+		{ if (a0 == "") a0 = $c["area"]; if ($c["t"] >= T / 2 - 1e-12 && $c["umax"] > m) m = $c["umax"];
+		  u = $c["umax"]; a = $c["area"]; dp = $c["dp"] }
+		END { printf "%.2f %.2f %.1f %.2e\n", u, m, dp, (a - a0) / a0 }'
+}
+{
+	echo "# membrane2d: 64^2 periodic 1 cm box, R = 0.25 cm, k = 1e6 dyn/cm (divided by the layers),"
+	echo "# ds = h/2, layers concentric about R; mu = 0.04, rho = 1, IB_5, convection on,"
+	echo "# dt = 2e-5 s, end time t = $T s (the paper states none of these)"
+	echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+	echo "# date: $(date -u +%Y-%m-%dT%H:%MZ); command: make bench BENCH=thickening"
+	echo "#"
+	echo "# max |u| (cm/s) at t = $T s, ours / the paper's"
+	printf "%-10s" "spacing"; for L in 1 2 3 4 5; do printf "%16s" "layers $L"; done; echo
+	for sp in 0.5 1 2; do
+		case $sp in 0.5) name="h/2"; paper="26.10 15.47 3.38 4.22 4.72";;
+			1) name="h"; paper="26.10 14.80 9.54 6.79 5.83";;
+			2) name="2h"; paper="26.10 13.81 9.87 7.85 6.93";; esac
+		printf "%-10s" "$name"
+		L=1
+		for p in $paper; do
+			$S --set layers=$L --set spacing=$sp --set t_end=$T | summary >"$tmp.$sp.$L"
+			printf "%16s" "$(cut -d' ' -f1 "$tmp.$sp.$L") / $p"
+			L=$((L + 1))
+		done
+		echo
+	done
+	echo "#"
+	echo "# spacing layers  umax(t)  max umax(t >= T/2)  dp[dyn/cm^2]  dp/31250-1  area drift"
+	for sp in 0.5 1 2; do
+		for L in 1 2 3 4 5; do
+			read u m dp ad <"$tmp.$sp.$L"
+			printf "%-8s %-7s %-8s %-19s %-13s %-11.2e %s\n" "$sp" "$L" "$u" "$m" "$dp" "$(awk -v d="$dp" 'BEGIN { print d / 31250 - 1 }')" "$ad"
+			rm -f "$tmp.$sp.$L"
+		done
+	done
+	echo "#"
+	echo "# area drift under refinement (t = 0.01 s; 128^2: dt = 1e-5, 402 points per layer)"
+	for L in 1 3; do
+		a=$($S --set layers=$L --set t_end=0.01 | summary | cut -d' ' -f4)
+		b=$($S --set layers=$L --set t_end=0.01 --set n=128,128 --set dt=1e-5 | summary | cut -d' ' -f4)
+		echo "layers $L: 64^2 $a, 128^2 $b"
+	done
+} >"$out"
+cat "$out"
