@@ -64,6 +64,13 @@ structure(mv_ibsim *s, mv_stream *st, mv_err *e)
 	}
 	if (mv_ib_init(s->ib, st, sc->dim, e))
 		return 1;
+	if (!s->ncurves && mv_meta_get(st, "curves")) {
+		/* a generated structure come back as a stream keeps its diagnostics */
+		double c;
+		if (mv_meta_double(st, "curves", &c, e) || !(c >= 1))
+			return mv_err_set(e, "structure: metadata curves: expected a count >= 1");
+		s->ncurves = (long)c;
+	}
 	for (d = 0; d < sc->dim; d++)
 		h = fmin(h, sc->size[d] / sc->n[d]);
 	s->dt_estimate = mv_ib_dt_estimate(s->ib, sc->rho, h, sc->dim);

@@ -82,5 +82,6 @@ mv_membrane_build(const mv_scene *sc, mv_stream **out, long *ncurves, mv_err *e)
 	mv_meta_set_double(*out, "spacing", sh.off);
 	mv_meta_set_double(*out, "points_per_curve", (double)sh.np);
 	*ncurves = sh.layers * sh.rings;
+	mv_meta_set_double(*out, "curves", (double)*ncurves);
 	return fill(*out, &sh, e);
 }

@@ -11,7 +11,8 @@
  * 2 stiffness sin(pi/np) ~ stiffness ds h / R whatever the layers.  The
  * cylinder stacks such circles along z (periodic) every ds h, with no
  * links between rings.  *ncurves gets the number of closed curves.
- * Vertex columns x y z region layer; links a b region law kappa rest. */
+ * Vertex columns x y z region layer; links a b region law kappa rest;
+ * metadata structure, layers, spacing, points_per_curve, curves. */
 int mv_membrane_build(const mv_scene *sc, mv_stream **out, long *ncurves, mv_err *e);
 
 #endif

@@ -1,0 +1,62 @@
+# mv-ibsim with an immersed structure: membrane2d (the paper's pressurised
+# circle), the structure round trip through a stream, dt auto and its
+# warning, Lagrangian snapshots, the walled 3D cylinder, the relaxing
+# ellipse, points outside a wall, restart refused.
+. tests/cli/lib.sh
+S="$MVBIN/mv-ibsim -q -j1"
+col() { awk -v n="$2" '/^# step/ { for (i = 2; i <= NF; i++) if ($i == n) print i - 1; exit }' "$1"; }
+val() { c=$(col "$1" "$2"); awk -v c="$c" -v s="$3" '!/^#/ && $1 == s { print $c }' "$1"; }
+rel() { awk -v a="$1" -v b="$2" 'BEGIN { d = a / b - 1; print d < 0 ? -d : d }'; }
+
+# membrane2d, 3 layers at h/2, to t = 0.01 s (500 steps)
+$S --scene membrane2d --set layers=3 --steps 500 >$T/m3 2>$T/m3.err
+dp=$(val $T/m3 dp 500) a0=$(val $T/m3 area 0) a=$(val $T/m3 area 500) u3=$(val $T/m3 umax 500)
+check "membrane2d layers=3: pressure jump $dp within 1 % of 31250" num_close "$(rel "$dp" 31250)" 0 0.01
+check "membrane2d layers=3: area drift $(rel "$a" "$a0") < 3e-3 over 0.01 s" num_close "$(rel "$a" "$a0")" 0 3e-3
+check "membrane2d: no dt warning at the scene's dt" test ! -s $T/m3.err
+$S --scene membrane2d --steps 500 >$T/m1
+u1=$(val $T/m1 umax 500)
+check "membrane2d: 1 layer max|u| $u1 > 4 x 3 layers $u3 (grid-aligned jets)" \
+	awk -v a="$u1" -v b="$u3" 'BEGIN { exit !(a > 4 * b) }'
+
+# the structure as a stream: dump, inspect, run from stdin = generated run
+$S --scene membrane2d --set layers=3 --dump-structure >$T/s.mv
+check "--dump-structure: 603 vertices for 3 layers" grep -q "^vertices 603 " $T/s.mv
+check "--dump-structure: mv-info reads it" sh -c "$MVBIN/mv-info <$T/s.mv >/dev/null"
+$S --scene membrane2d --set layers=3 --steps 50 >$T/g
+$S --scene membrane2d --set structure=stream --steps 50 <$T/s.mv >$T/r
+check "structure from stdin runs like the generated one (step 50 row)" \
+	test "$(grep '^50 ' $T/g)" = "$(grep '^50 ' $T/r)"
+$S --scene membrane2d --steps 50 $T/s.mv >$T/r2
+check "structure file operand = stdin" test "$(grep '^50 ' $T/r2)" = "$(grep '^50 ' $T/r)"
+
+# dt auto: dt_safety (10) times the estimate; a larger dt warns
+$S --scene membrane2d --dt auto --steps 1 >$T/auto
+check "--dt auto: dt = 10 x the estimate" awk '/^# structure/ { d = $8; e = $13 } END { exit !(d > 0 && d / e > 9.999 && d / e < 10.001) }' $T/auto
+$S --scene membrane2d --dt 1e-4 --steps 1 >/dev/null 2>$T/w
+check "--dt beyond the suggestion warns" grep -q "warning: dt 0.0001 s is beyond the suggested" $T/w
+
+# Lagrangian snapshots: an mv stream and a VTK file per frame
+(cd $T && $MVBIN/mv-ibsim -q -j1 --scene membrane2d --steps 20 --set structure_every=10 --set output=snap >/dev/null) 2>/dev/null ||
+	(cd $T && $OLDPWD/$MVBIN/mv-ibsim -q -j1 --scene membrane2d --steps 20 --set structure_every=10 --set output=snap >/dev/null)
+check "structure_every: snap_000010.mv and snap_000020.vtk written" test -s $T/snap_000010.mv -a -s $T/snap_000020.vtk
+check "snapshot stream has tensions and its time" sh -c "grep -q '^time 0.0002' $T/snap_000010.mv && grep -q 'tension' $T/snap_000010.mv"
+
+# 3D: the cylinder in the walled box
+$S --scene cylinder3d --steps 50 >$T/c
+dp=$(val $T/c dp 50)
+check "cylinder3d: pressure jump $dp within 1 % of k/R = 66667" num_close "$(rel "$dp" 66666.667)" 0 0.01
+
+# the relaxing ellipse: area kept, pressure jump -> kappa / R = 4
+$S --scene ellipse2d >$T/el
+a0=$(val $T/el area 0) a=$(val $T/el area 2000) dp=$(val $T/el dp 2000)
+check "ellipse2d: area drift $(rel "$a" "$a0") < 3e-3 over 1 s" num_close "$(rel "$a" "$a0")" 0 3e-3
+check "ellipse2d: pressure jump $dp within 5 % of 4" num_close "$dp" 4 0.2
+
+# failures
+expect_fail "cylinder beyond the walls: exit 1, names the point" 1 "mv-ibsim: .*point 0 at .* is outside the walls at x" \
+	$S --scene cylinder3d --set radius=3.5 --steps 1
+expect_fail "restart with a structure refused" 1 "cannot restart" \
+	$S --scene membrane2d --set structure=stream --restart x.ckpt $T/s.mv
+expect_fail "bad --dt" 2 "--dt fast: expected" $S --scene membrane2d --dt fast
+expect_fail "2D structure in 3D refused" 1 "structure membrane needs dim 2" $S --scene cylinder3d --set structure=membrane
