@@ -61,7 +61,7 @@ mv_interact_init(mv_interact *it, const mv_grid *g, int kind, mv_err *e)
 {
 	int c, d;
 
-	*it = (mv_interact){.g = g, .kind = kind};
+	*it = (mv_interact){.g = g, .kind = kind, .sorted = 1};
 	if (kind < 0 || kind >= MV_NKERNELS)
 		return mv_err_set(e, "interact: unknown kernel %d", kind);
 	for (d = 0; d < 3; d++) {
@@ -144,7 +144,8 @@ coordinate(const mv_interact *it, const double *X, long p, int d, double *x, mv_
 	return 0;
 }
 
-/* Weights of point p, all components, from its wrapped position x. */
+/* Weights of slot p (a point), all components, from its wrapped
+ * position x. */
 static void
 point_weights(mv_interact *it, long p, const double *x)
 {
@@ -167,29 +168,32 @@ point_weights(mv_interact *it, long p, const double *x)
 		}
 }
 
-/* Counting sort of the points by slab of their cell along the last axis. */
-static void
-bin(mv_interact *it, const long *cell)
+/* Counting sort of the points by their cell along the last axis (input
+ * order when it->sorted is 0), and the slab ranges of that order. */
+static int
+bin(mv_interact *it, const long *cell, mv_err *e)
 {
 	const mv_grid *g = it->g;
 	int n = g->n[g->dim - 1], ns = n / 8, b;
-	long p;
+	long p, *count = calloc((size_t)n + 1, sizeof *count);
 
+	if (!count)
+		return mv_err_set(e, "interact: out of memory");
 	if (ns % 2 && g->bc[g->dim - 1] == MV_BC_PERIODIC)
 		ns--;   /* even count: the slabs on both sides of the seam differ in parity */
-	if (ns < 2)
+	if (ns < 2 || !it->sorted)
 		ns = 1;
 	it->nslab = ns;
-	memset(it->slab, 0, (size_t)(ns + 1) * sizeof *it->slab);
 	for (p = 0; p < it->np; p++)
-		it->slab[cell[p] * ns / n + 1]++;
-	for (b = 0; b < ns; b++)
-		it->slab[b + 1] += it->slab[b];
+		count[it->sorted ? cell[p] + 1 : 1]++;
+	for (b = 0; b < n; b++)
+		count[b + 1] += count[b];
+	for (b = 0; b <= ns; b++)   /* slab b starts at cell b n / ns */
+		it->slab[b] = count[(long)b * n / ns];
 	for (p = 0; p < it->np; p++)
-		it->order[it->slab[cell[p] * ns / n]++] = p;
-	for (b = ns; b > 0; b--)
-		it->slab[b] = it->slab[b - 1];
-	it->slab[0] = 0;
+		it->order[count[it->sorted ? cell[p] : 0]++] = p;
+	free(count);
+	return 0;
 }
 
 int
@@ -197,31 +201,38 @@ mv_interact_prepare(mv_interact *it, long np, const double *X, mv_err *e)
 {
 	const mv_grid *g = it->g;
 	int last = g->dim - 1, bad = 0;
-	long p, *cell;
+	long p, i, *cell;
+	double *x;
 
 	if (reserve(it, np, e))
 		return 1;
-	if (!(cell = malloc(((size_t)np + 1) * sizeof *cell)))
+	cell = malloc(((size_t)np + 1) * sizeof *cell);
+	x = malloc((3 * (size_t)np + 1) * sizeof *x);
+	if (!cell || !x) {
+		free(cell), free(x);
 		return mv_err_set(e, "interact: out of memory");
+	}
 	it->np = np;
 	for (p = 0; p < np && !bad; p++) {
-		double x[3] = {0, 0, 0};
 		int d;
+		x[3 * p + 2] = 0;
 		for (d = 0; d < g->dim && !bad; d++)
-			bad = coordinate(it, X, p, d, &x[d], e);
+			bad = coordinate(it, X, p, d, &x[3 * p + d], e);
 		if (bad)
 			break;
-		point_weights(it, p, x);
-		cell[p] = (long)floor((x[last] - g->lo[last]) / g->h[last]);
+		cell[p] = (long)floor((x[3 * p + last] - g->lo[last]) / g->h[last]);
 		cell[p] = cell[p] < 0 ? 0 : cell[p] >= g->n[last] ? g->n[last] - 1 : cell[p];
 	}
 	if (!bad)
-		bin(it, cell);
-	free(cell);
+		bad = bin(it, cell, e);
+	/* weights in slot order, so the loops read them sequentially */
+	for (i = 0; i < np && !bad; i++)
+		point_weights(it, i, x + 3 * it->order[i]);
+	free(cell), free(x);
 	return bad;
 }
 
-/* f_c += F w over the support of point p, component c. */
+/* f_c += F w over the support of slot p, component c. */
 static inline void
 spread_point(const mv_interact *it, long p, int c, double F, double *f)
 {
@@ -250,7 +261,7 @@ spread_range(const mv_interact *it, long from, long to, const double *F, double 
 		long p = it->order[i];
 		for (c = 0; c < it->g->dim; c++)
 			if (F[3 * p + c] != 0)
-				spread_point(it, p, c, F[3 * p + c], f[c]);
+				spread_point(it, i, c, F[3 * p + c], f[c]);
 	}
 }
 
@@ -273,12 +284,7 @@ mv_interact_spread(const mv_interact *it, const double *F, double *const *f)
 void
 mv_interact_spread_serial(const mv_interact *it, const double *F, double *const *f)
 {
-	long p;
-	int c;
-
-	for (p = 0; p < it->np; p++)
-		for (c = 0; c < it->g->dim; c++)
-			spread_point(it, p, c, F[3 * p + c], f[c]);
+	spread_range(it, 0, it->np, F, f);
 }
 
 void
@@ -293,6 +299,7 @@ mv_interact_interp(const mv_interact *it, double *const *u, double *U)
 		vol *= g->h[d];
 #pragma omp parallel for schedule(static)
 	for (p = 0; p < it->np; p++) {
+		long pt = it->order[p];
 		int c, a, b, k;
 		for (c = 0; c < g->dim; c++) {
 			long at = ((long)p * g->dim + c) * 3;
@@ -308,7 +315,7 @@ mv_interact_interp(const mv_interact *it, double *const *u, double *U)
 						part += w[a] * row[m0[a]];
 					sum += w[2 * MAXW + k] * w[MAXW + b] * part;
 				}
-			U[3 * p + c] = sum * vol;
+			U[3 * pt + c] = sum * vol;
 		}
 	}
 }

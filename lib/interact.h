@@ -9,9 +9,10 @@
  * keeps it, wall faces hold 0), so S and J are adjoint to round-off:
  * <S F, u>_h = <F, J u>.  Weights are computed once per configuration
  * (mv_interact_prepare) and shared by spread and interpolate.  Points are
- * binned in slabs along the last axis at least 8 cells wide; spreading runs
- * slabs of one parity in parallel, then the other, so no two threads touch
- * a node and the sum order does not depend on the thread count. */
+ * sorted by their cell along the last axis (weights stored in that order)
+ * and binned in slabs at least 8 cells wide; spreading runs slabs of one
+ * parity in parallel, then the other, so no two threads touch a node and
+ * the sum order does not depend on the thread count. */
 #ifndef MV_INTERACT_H
 #define MV_INTERACT_H
 
@@ -21,10 +22,11 @@ typedef struct {
 	const mv_grid *g;
 	int kind, sup[3];          /* kernel; nodes per axis (1 on unused axes) */
 	double margin;             /* cm a point must keep from a wall */
+	int sorted;                /* 1 (default): sort and bin; 0: input order, serial */
 	long np, cap;
-	int *first;                /* [(p dim + c) 3 + d]: first node along d */
-	double *w;                 /* [((p dim + c) 3 + d) MAXW + j]: weight / h_d, image sign */
-	long *order, *slab;        /* points by slab; slab b holds order[slab[b] .. slab[b+1]-1] */
+	int *first;                /* [(i dim + c) 3 + d]: first node along d, slot i */
+	double *w;                 /* [((i dim + c) 3 + d) MAXW + j]: weight / h_d, image sign */
+	long *order, *slab;        /* slot i is point order[i]; slab b: slots slab[b] .. slab[b+1]-1 */
 	int nslab;
 	int *map[3][3];            /* map[c][d][i + PAD]: stored offset of node i along d */
 	double *sgn[3][3];         /* its image sign: 1, -1, or 0 on a wall face */
@@ -39,7 +41,8 @@ void mv_interact_free(mv_interact *it);
 int mv_interact_prepare(mv_interact *it, long np, const double *X, mv_err *e);
 /* f[c] += S F_c (dyn/cm^3) for F[3p + c] (dyn), binned and parallel. */
 void mv_interact_spread(const mv_interact *it, const double *F, double *const *f);
-/* The same sum as a straight loop over the points (reference, bench). */
+/* The same sum in one serial loop over the slots (the input order when
+ * it->sorted is 0: the straight loop of the cost bench). */
 void mv_interact_spread_serial(const mv_interact *it, const double *F, double *const *f);
 /* U[3p + c] = J u[c] (cm/s) at the prepared points (components >= dim
  * untouched). */
