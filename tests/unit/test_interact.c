@@ -19,7 +19,7 @@ rnd(void)
 	return (double)(seed >> 11) / 9007199254740992.0;
 }
 
-/* sum over the unknowns of s of a b */
+/* sum over the unknowns of s of a b (b NULL: of a) */
 static double
 dot(const mv_stag *s, const double *a, const double *b)
 {
@@ -30,22 +30,7 @@ dot(const mv_stag *s, const double *a, const double *b)
 	for (r = 0; r < mv_grid_rows(s); r++) {
 		long q = mv_grid_row(s, r, &j, &k) + s->lo[0];
 		for (i = 0; i < s->cnt[0]; i++)
-			sum += a[q + i] * b[q + i];
-	}
-	return sum;
-}
-
-static double
-sum_unknowns(const mv_stag *s, const double *a)
-{
-	double sum = 0;
-	long r;
-	int i, j, k;
-
-	for (r = 0; r < mv_grid_rows(s); r++) {
-		long q = mv_grid_row(s, r, &j, &k) + s->lo[0];
-		for (i = 0; i < s->cnt[0]; i++)
-			sum += a[q + i];
+			sum += a[q + i] * (b ? b[q + i] : 1);
 	}
 	return sum;
 }
@@ -164,7 +149,7 @@ moments_case(int kind)
 	mv_interact_spread(&it, F, fd.f);
 	for (c = 0; c < 2; c++) {
 		const mv_stag *s = &fd.g.u[c];
-		tot[c] = fd.vol * sum_unknowns(s, fd.f[c]);
+		tot[c] = fd.vol * dot(s, fd.f[c], NULL);
 		for (r = 0; r < s->size; r++) {
 			int i = (int)(r % s->m[0]), j = (int)(r / s->m[0]);
 			double x = mv_grid_coord(&fd.g, s, 0, i), y = mv_grid_coord(&fd.g, s, 1, j);
@@ -209,7 +194,7 @@ walls_3d(void)
 	mv_interact_spread(&it, F, fd.f);
 	mv_interact_spread_serial(&it, F, ref.f);
 	for (c = 0; c < 3; c++) {
-		tot[c] = fd.vol * sum_unknowns(&fd.g.u[c], fd.f[c]);
+		tot[c] = fd.vol * dot(&fd.g.u[c], fd.f[c], NULL);
 		for (q = 0; q < fd.g.u[c].size; q++) {
 			worst = fmax(worst, fabs(fd.f[c][q] - ref.f[c][q]));
 			fd.u[c][q] = c + 1.5;
