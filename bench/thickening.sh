@@ -50,6 +50,17 @@ summary() {
 		done
 	done
 	echo "#"
+	echo "# how the unstated choices move it: max |u| at the end time, 1 layer / 3 layers at h/2"
+	echo "# choice                      1 layer  3 layers  ratio"
+	for v in "mu=0.04 kernel=ib5 t_end=$T" "mu=0.01 kernel=ib5 t_end=$T" "mu=0.1 kernel=ib5 t_end=$T" \
+		"mu=0.04 kernel=ib4 t_end=$T" "mu=0.04 kernel=ib6 t_end=$T" "mu=0.04 kernel=ib5 t_end=0.02" \
+		"mu=0.04 kernel=ib5 t_end=0.1"; do
+		sets=$(for kv in $v; do printf -- "--set %s " "$kv"; done)
+		u1=$($S $sets --set layers=1 | summary | cut -d' ' -f1)
+		u3=$($S $sets --set layers=3 | summary | cut -d' ' -f1)
+		printf "%-29s %-8s %-9s %.1f\n" "$v" "$u1" "$u3" "$(awk -v a="$u1" -v b="$u3" 'BEGIN { print a / b }')"
+	done
+	echo "#"
 	echo "# area drift under refinement (t = 0.01 s; 128^2: dt = 1e-5, 402 points per layer)"
 	for L in 1 3; do
 		a=$($S --set layers=$L --set t_end=0.01 | summary | cut -d' ' -f4)
