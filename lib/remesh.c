@@ -111,14 +111,17 @@ static void
 split_link(mv_table *v, mv_table *l, long src, long dst, long n, long nv, int region)
 {
 	double *a = mv_table_num(l, "a"), *b = mv_table_num(l, "b"), *rest = mv_table_num(l, "rest");
+	double *len = mv_table_num(l, "length");
 	long va = (long)a[src], vb = (long)b[src], i;
-	double R = rest[src];
+	double R = rest[src], L = len ? len[src] : 0;
 
 	for (i = 0; i < n; i++) {
 		copy_row(l, dst + i, src);
 		a[dst + i] = i == 0 ? (double)va : (double)(nv + i - 1);
 		b[dst + i] = i == n - 1 ? (double)vb : (double)(nv + i);
 		rest[dst + i] = R / (double)n;
+		if (len)
+			len[dst + i] = L / (double)n;
 	}
 	for (i = 1; i < n; i++)
 		new_vertex(v, nv + i - 1, va, vb, (double)i / (double)n, region);

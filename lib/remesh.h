@@ -13,7 +13,8 @@ typedef struct {
  * sub-links in series, in place and in order, with n - 1 new vertices
  * X_a + (i/n)(X_b - X_a) appended to the vertices in link order.  Links
  * must carry the collagen law (collagen or collagen_run: a sub-link keeps
- * kappa and the strain, rest R/n) or be shorter than 2 ds.  New vertices:
+ * kappa, the strain and a tension column, rest and a length column
+ * become R/n and L/n) or be shorter than 2 ds.  New vertices:
  * region chordae for links of kind leaf or tree, else the region of a;
  * numeric columns interpolated, except j k tree node (0).  Records the
  * metadata ds.  st may be NULL. */

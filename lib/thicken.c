@@ -144,7 +144,7 @@ add_ties(mv_table *to, long *row, const mv_table *v, long c, long first_net, con
 static int
 add_links(mv_table *to, long *row, const mv_stream *in, long c, int partition, long layers)
 {
-	static const char *const stiff[] = {"kappa", "tmax", NULL};
+	static const char *const stiff[] = {"kappa", "tmax", "tension", NULL};
 	const mv_table *l = mv_stream_table(in, "links"), *v = mv_stream_table(in, "vertices");
 	const mv_col *region = mv_table_word(v, "region");
 	const double *a = mv_table_num(l, "a");

@@ -16,7 +16,8 @@ typedef struct {
 void mv_thicken_defaults(mv_thicken_opts *o);
 
 /* Builds out from in: layers copies of every vertex (column layer added,
- * z shifted), of every link (kappa, tmax divided by layers; valve links,
+ * z shifted), of every link (kappa, tmax and a tension column divided
+ * by layers; valve links,
  * then the ties to the layer above, then partition links, per layer) and
  * of the targets (k, eta divided by layers).  Ties are linear links
  * (region and kind tie) between vertex i of layers c - 1 and c for every

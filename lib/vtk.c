@@ -40,7 +40,7 @@ add_table_arrays(vtk_array *a, int *n, const mv_table *t, const char *const *ski
 static void
 add_computed(vtk_data *d, const char *name, const double *v)
 {
-	if (v && mv_table_col(d->l, name) < 0) {
+	if (v) {
 		d->cell[d->ncell].name = name;
 		d->cell[d->ncell].num = v;
 		d->cell[d->ncell++].code = NULL;
@@ -73,8 +73,7 @@ compute_cells(vtk_data *d, mv_err *e)
 	}
 	free(w);
 	free(F);
-	if (rest && !mv_table_num(d->l, "strain") &&
-	    (d->strain = mv_alloc((size_t)d->l->n + 1, sizeof *d->strain)))
+	if (rest && (d->strain = mv_alloc((size_t)d->l->n + 1, sizeof *d->strain)))
 		for (r = 0; r < d->l->n; r++)
 			d->strain[r] = rest[r] > 0 ? d->len[r] / rest[r] - 1 : 0;
 	return 0;
@@ -83,7 +82,8 @@ compute_cells(vtk_data *d, mv_err *e)
 static int
 gather(vtk_data *d, const mv_stream *s, mv_err *e)
 {
-	static const char *const vskip[] = {"x", "y", "z", NULL}, *const lskip[] = {"a", "b", NULL};
+	static const char *const vskip[] = {"x", "y", "z", NULL};
+	const char *lskip[6] = {"a", "b", "length", NULL, NULL, NULL};
 
 	memset(d, 0, sizeof *d);
 	d->s = s;
@@ -98,9 +98,12 @@ gather(vtk_data *d, const mv_stream *s, mv_err *e)
 	add_table_arrays(d->pt, &d->npt, d->v, vskip);
 	if (!d->l)
 		return 0;
-	add_table_arrays(d->cell, &d->ncell, d->l, lskip);
 	if (compute_cells(d, e))
 		return 1;
+	/* the current values replace stream columns of the same names */
+	lskip[3] = d->tension ? "tension" : NULL;
+	lskip[d->tension ? 4 : 3] = d->strain ? "strain" : NULL;
+	add_table_arrays(d->cell, &d->ncell, d->l, lskip);
 	add_computed(d, "length", d->len);
 	add_computed(d, "tension", d->tension);
 	add_computed(d, "strain", d->strain);

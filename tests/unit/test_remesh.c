@@ -134,7 +134,9 @@ test_direction(void)
 	mv_col_set(mv_table_word(v, "region"), 1, "posterior");
 	mv_table_add_num(l, "a"), mv_table_add_num(l, "b"), mv_table_add_word(l, "region");
 	mv_table_add_word(l, "law"), mv_table_add_num(l, "kappa"), mv_table_add_num(l, "rest");
+	mv_table_add_num(l, "length");
 	mv_table_resize(l, 1);
+	mv_table_num(l, "length")[0] = 1;
 	mv_table_num(l, "a")[0] = 0, mv_table_num(l, "b")[0] = 1;
 	mv_table_num(l, "kappa")[0] = 5, mv_table_num(l, "rest")[0] = 0.9;
 	mv_col_set(mv_table_word(l, "region"), 0, "ant_circ");
@@ -146,6 +148,7 @@ test_direction(void)
 	      mv_table_num(l, "b")[1] == 3 && mv_table_num(l, "a")[2] == 3 && mv_table_num(l, "b")[2] == 1,
 	      "sub-links in series from a: 0-2, 2-3, 3-1");
 	CHECK_NEAR(mv_table_num(l, "rest")[1], 0.3, 1e-15, "sub-link rest R/n");
+	CHECK_NEAR(mv_table_num(l, "length")[2], 1.0 / 3, 1e-15, "sub-link length column L/n");
 	CHECK(mv_table_num(l, "kappa")[2] == 5, "sub-link kappa unchanged");
 	CHECK(!strcmp(mv_col_str(mv_table_word(v, "region"), 3), "anterior") && mv_table_num(v, "j")[3] == 0,
 	      "new vertices: region of a, index columns 0");

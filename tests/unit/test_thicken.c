@@ -51,7 +51,8 @@ test_counts_and_forces(long N)
 	mv_remesh_split(s, ds, NULL, &e);
 	nv = mv_stream_table(s, "vertices")->n;
 	nl = mv_stream_table(s, "links")->n;
-	F0 = fx_forces(s, NULL);
+	mv_table_add_num(mv_stream_table(s, "links"), "tension");
+	F0 = fx_forces(s, mv_table_num(mv_stream_table(s, "links"), "tension"));
 	t = thick(s, 3, 0, ds);
 	l = mv_stream_table(t, "links");
 	tg = mv_stream_table(t, "targets");
@@ -63,6 +64,8 @@ test_counts_and_forces(long N)
 	for (r = 0; r < l->n; r++)
 		k1 += strcmp(mv_col_str(mv_table_word(l, "region"), r), "tie") ? mv_table_num(l, "kappa")[r] : 0;
 	CHECK_REL(k1, k0, 1e-13, "total collagen stiffness over the layers preserved");
+	CHECK_REL(mv_table_num(l, "tension")[nl + 1], mv_table_num(mv_stream_table(s, "links"), "tension")[1] / 3, 1e-15,
+	          "a tension column is divided by the layers");
 	T = calloc((size_t)l->n, sizeof *T);
 	F1 = fx_forces(t, T);
 	for (r = 0; r < l->n; r++)
