@@ -34,6 +34,12 @@ mv_fluid_init(mv_fluid *fl, const mv_fluid_opts *o, mv_err *e)
 	if (!(fl->p = mv_grid_alloc(&fl->g.p)) || !(fl->div = mv_grid_alloc(&fl->g.p)) ||
 	    !(fl->phi = mv_grid_alloc(&fl->g.p)))
 		return mv_err_set(e, "fluid: out of memory");
+	for (d = 0; d < o->dim; d++)
+		fl->exact |= o->exact && o->bc[d] != MV_BC_PERIODIC && fl->visc == MV_VISC_IMPLICIT;
+	for (c = 0; c < 6 && fl->exact; c++)
+		if ((c < 3 && !(fl->cgp[c] = mv_grid_alloc(&fl->g.p))) ||
+		    (c % 3 < fl->g.dim && !(fl->cgu[c] = mv_grid_alloc(&fl->g.u[c % 3]))))
+			return mv_err_set(e, "fluid: out of memory");
 	return 0;
 }
 
@@ -48,6 +54,11 @@ mv_fluid_free(mv_fluid *fl)
 		mv_fft_free(fl->eold[c]);
 		mv_fft_free(fl->w[c]);
 		mv_fft_free(fl->enew[c]);
+	}
+	for (c = 0; c < 6; c++) {
+		if (c < 3)
+			mv_fft_free(fl->cgp[c]);
+		mv_fft_free(fl->cgu[c]);
 	}
 	mv_fft_free(fl->p);
 	mv_fft_free(fl->div);
@@ -136,7 +147,7 @@ mv_fluid_step(mv_fluid *fl, mv_err *e)
 		    mv_stokes_solve(g, &g->u[c], fl->w[c], fl->rho / fl->dt, 0.5 * fl->mu, e))
 			return mv_err_prefix(e, "step %ld: velocity %c solve", fl->step + 1, axis_name[c]);
 	}
-	if (project(fl, e))
+	if (fl->exact ? mv_coupled_solve(fl, e) : project(fl, e))
 		return mv_err_prefix(e, "step %ld: pressure solve", fl->step + 1);
 	for (c = 0; c < g->dim; c++) {
 		double *t = fl->u[c];
@@ -214,7 +225,7 @@ mv_fluid_diag_get(mv_fluid *fl, mv_fluid_diag *d)
 		d->ke += 0.5 * fl->rho * vol * ss;
 		d->umax = fmax(d->umax, am);
 		d->cfl += fl->dt * am / g->h[c];
-		for (a = 0; a < g->dim; a++)
+		for (a = 0; a < g->dim && fl->visc == MV_VISC_IMPLICIT && !fl->exact; a++)
 			if (a != c && g->bc[a] != MV_BC_PERIODIC)
 				d->slip = fmax(d->slip, wall_slip(fl, c, a));
 	}

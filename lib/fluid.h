@@ -8,8 +8,10 @@
  * force density.  Implicit viscosity is Crank-Nicolson by three fast
  * Helmholtz solves; explicit viscosity moves mu L u^n into E and saves
  * them.  The pressure step is incremental in rotational form: exact (the
- * coupled Stokes solve) when every axis is periodic, O(dt^2) tangential
- * slip at walls (mv_fluid_diag reports it).  Units cgs.
+ * coupled Stokes solve) when every axis is periodic or viscosity is
+ * explicit, O(dt^2) tangential slip at walls with implicit viscosity
+ * (mv_fluid_diag reports it), or, with opts.exact, the coupled solve of
+ * coupled.h (no slip, a few more Helmholtz solves).  Units cgs.
  */
 #ifndef MV_FLUID_H
 #define MV_FLUID_H
@@ -23,6 +25,7 @@ typedef struct {
 	int convect;               /* 0: Stokes (no convection work) */
 	int visc;                  /* MV_VISC_* */
 	double explicit_limit;     /* auto: explicit when mu dt / (rho h^2) <= this */
+	int exact;                 /* walls, implicit viscosity: coupled solve (coupled.h) */
 } mv_fluid_opts;
 
 typedef struct {
@@ -38,12 +41,16 @@ typedef struct {
 	int have_old;
 	long step;
 	double *w[3], *enew[3], *div, *phi;   /* work; phi: last pressure increment */
+	int exact;                 /* coupled solve in use (walls, implicit viscosity) */
+	int cg_iters;              /* its iterations in the last step */
+	double *cgp[3], *cgu[6];   /* its work: pressure-space and velocity-space */
 } mv_fluid;
 
 typedef struct {
 	double t, ke;              /* s; kinetic energy (erg, per cm in 2D) */
 	double umax, divmax, cfl;  /* max |u_c|; max |D u| (1/s); dt sum_c max|u_c|/h_c */
-	double slip;               /* max tangential wall velocity left by the last step */
+	double slip;               /* max tangential wall velocity left by the last step
+	                              (0 where the pressure step is exact) */
 } mv_fluid_diag;
 
 int mv_fluid_init(mv_fluid *fl, const mv_fluid_opts *o, mv_err *e);

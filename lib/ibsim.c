@@ -23,6 +23,8 @@ columns(mv_ibsim *s)
 	s->col[s->ncol++] = "cfl";
 	if (walls)
 		s->col[s->ncol++] = "slip";
+	if (s->fl.exact)
+		s->col[s->ncol++] = "cg_iters";
 	if (sc->init == MV_INIT_TAYLOR_GREEN)
 		s->col[s->ncol++] = "tg_error";
 	if (sc->meter_axis >= 0) {
@@ -108,6 +110,8 @@ mv_ibsim_row(mv_ibsim *s, double *vals)
 	vals[n++] = dg.cfl;
 	if (n < s->ncol && !strcmp(s->col[n], "slip"))
 		vals[n++] = dg.slip;
+	if (s->fl.exact)
+		vals[n++] = s->fl.cg_iters;
 	if (sc->init == MV_INIT_TAYLOR_GREEN) {
 		int a = sc->plane[0], b = sc->plane[1];
 		vals[n++] = mv_flow_taylor_green_error(&s->fl.g, a, b, sc->init_u,

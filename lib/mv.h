@@ -55,5 +55,6 @@ char *mv_strdup(const char *s);
 #include "vtk.h"
 #include "ibsim.h"
 #include "clock.h"
+#include "coupled.h"
 
 #endif

@@ -7,7 +7,7 @@
 
 #include "mv.h"
 
-enum { T_INT, T_LONG, T_NUM, T_STR, T_BC, T_ONOFF, T_VISC, T_INIT, T_AXIS, T_PLANE };
+enum { T_INT, T_LONG, T_NUM, T_STR, T_BC, T_ONOFF, T_VISC, T_INIT, T_AXIS, T_PLANE, T_PRES };
 
 typedef struct {
 	const char *key;
@@ -28,6 +28,7 @@ static const scene_key keys[] = {
 	K("t_end", T_NUM, 1, t_end),
 	K("convection", T_ONOFF, 1, convection),
 	K("viscosity", T_VISC, 1, viscosity),
+	K("pressure", T_PRES, 1, pressure),
 	K("explicit_limit", T_NUM, 1, explicit_limit),
 	K("cfl_max", T_NUM, 1, cfl_max),
 	K("init", T_INIT, 1, init),
@@ -60,6 +61,7 @@ static const char *const visc_words[] = {"auto", "implicit", "explicit", NULL};
 static const char *const init_words[] = {"rest", "taylor-green", "shear-layer", NULL};
 static const char *const axis_words[] = {"x", "y", "z", NULL};
 static const char *const plane_words[] = {"xy", "yz", "zx", "none", NULL};
+static const char *const pressure_words[] = {"projection", "exact", NULL};
 
 static const char *const *
 words_of(int type)
@@ -71,6 +73,7 @@ words_of(int type)
 	case T_INIT: return init_words;
 	case T_AXIS: return axis_words;
 	case T_PLANE: return plane_words;
+	case T_PRES: return pressure_words;
 	default: return NULL;
 	}
 }
@@ -279,7 +282,7 @@ mv_scene_fluid_opts(const mv_scene *sc, mv_fluid_opts *o)
 
 	*o = (mv_fluid_opts){.dim = sc->dim, .rho = sc->rho, .mu = sc->mu, .dt = sc->dt,
 	                     .convect = sc->convection, .visc = sc->viscosity,
-	                     .explicit_limit = sc->explicit_limit};
+	                     .explicit_limit = sc->explicit_limit, .exact = sc->pressure};
 	for (d = 0; d < sc->dim; d++) {
 		o->n[d] = sc->n[d];
 		o->h[d] = sc->size[d] / sc->n[d];

@@ -12,6 +12,7 @@ typedef struct {
 	double lo[3], size[3];   /* cm */
 	double rho, mu, dt, t_end;
 	int convection, viscosity;   /* on/off; MV_VISC_* */
+	int pressure;            /* 0 projection, 1 exact (coupled solve at walls) */
 	double explicit_limit, cfl_max;
 	int init, plane[2];      /* initial field and its plane (axes) */
 	double init_u, init_waves, init_delta, init_eps;

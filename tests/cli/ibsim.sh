@@ -2,6 +2,8 @@
 # drive series, checkpoint/restart bit for bit, guard, VTK, failures.
 . tests/cli/lib.sh
 S="$MVBIN/mv-ibsim -q -j1"
+# shared machine: idle OpenMP threads sleep rather than spin (the -j2 run)
+: "${OMP_WAIT_POLICY:=passive}"; export OMP_WAIT_POLICY
 # col FILE NAME: the column index of NAME in the "# step ..." header
 col() { awk -v n="$2" '/^# step/ { for (i = 2; i <= NF; i++) if ($i == n) print i - 1; exit }' "$1"; }
 # val FILE NAME STEP: that column at that step
@@ -110,3 +112,13 @@ $S --scene duct --set n=16,16,8 --set straightener=on --set straightener_at=-3 -
 a=$(val $T/st0 mean 100) b=$(val $T/st mean 100)
 check "straightener: mean flow $b within 5% of $a without, and changed" \
 	awk -v a="$a" -v b="$b" 'BEGIN { exit !(b != a && b < 1.05 * a && b > 0.95 * a) }'
+
+# The exact coupled pressure solve: a closed box under a uniform force is
+# hydrostatic, u = 0 exactly; the projection leaves spurious flow
+printf 'dim 2\nn 16 16\nsize 1 1\nbc noslip noslip\nmu 0.01\ndt 0.01\nt_end 0.1\nforce 0 1\npressure exact\n' >$T/box.scene
+$S --scene $T/box.scene >$T/box
+$S --scene $T/box.scene --set pressure=projection >$T/boxp
+i=$(val $T/box cg_iters 10) ux=$(val $T/box umax 10) up=$(val $T/boxp umax 10)
+check "pressure exact: hydrostatic box max|u| $ux < 1e-12 (projection: $up)" num_close "$ux" 0 1e-12
+check "pressure exact: $i CG iterations (1..10)" test "$i" -ge 1 -a "$i" -le 10
+check "pressure projection: spurious max|u| $up > 1e-9 (it is not exact)" awk -v u="$up" 'BEGIN { exit !(u > 1e-9) }'

@@ -5,6 +5,7 @@
  * square duct starts up as IB.md section 4 tabulates, at second order;
  * walls leave O(dt^2) slip; explicit viscosity agrees with implicit. */
 #include <stdlib.h>
+#include <string.h>
 
 #include "mv.h"
 #include "t.h"
@@ -193,31 +194,74 @@ duct_startup(void)
 	      a[0] / a[1], a[1] / a[2], b[0] / b[1], b[1] / b[2]);
 }
 
-/* Closed 2D box driven by a rotational body force: the incremental
- * pressure step leaves tangential slip (dt/rho) G phi at the walls that
- * must be small and fall as dt^2. */
+/* Closed 2D box driven by a rotational body force to t = 0.2: the
+ * incremental pressure step leaves tangential slip (dt/rho) G phi at the
+ * walls that must be small and fall as dt^2; the exact coupled solve
+ * (exact = 1) leaves none.  Returns slip / max|u|; the velocity in u. */
 static double
-box_slip(double dt)
+box_run(double dt, int exact, double **u, int *iters, double *divmax)
 {
-	const int bc[3] = {MV_BC_NOSLIP, MV_BC_NOSLIP, MV_BC_NOSLIP};
-	double worst = 0;
+	mv_fluid_opts o = {.dim = 2, .n = {32, 32}, .h = {1.0 / 32, 1.0 / 32},
+	                   .bc = {MV_BC_NOSLIP, MV_BC_NOSLIP}, .rho = 1, .mu = 0.01, .dt = dt,
+	                   .convect = 1, .visc = MV_VISC_IMPLICIT, .exact = exact};
+	double worst;
 	mv_fluid fl;
 	mv_fluid_diag dg;
 	mv_err e;
 	long s, q;
+	int c;
 
-	if (make(&fl, 2, 32, bc, 1, 0.01, dt, 1, MV_VISC_IMPLICIT))
+	if (mv_fluid_init(&fl, &o, &e))
 		return NAN;
 	for (q = 0; q < fl.g.u[0].size; q++)
 		fl.f[0][q] = cos(M_PI * mv_grid_coord(&fl.g, &fl.g.u[0], 1, (int)(q / fl.g.u[0].st[1])));
+	*iters = 0, *divmax = 0;
 	for (s = 0; s < lround(0.2 / dt); s++) {
-		if (mv_fluid_step(&fl, &e))
+		if (mv_fluid_step(&fl, &e)) {
+			CHECK(0, "box: %s", e.msg);
 			return NAN;
+		}
+		*iters = fl.cg_iters > *iters ? fl.cg_iters : *iters;
+		mv_fluid_diag_get(&fl, &dg);
+		*divmax = fmax(*divmax, dg.divmax);
 	}
 	mv_fluid_diag_get(&fl, &dg);
 	worst = dg.slip / dg.umax;
+	for (c = 0; c < 2; c++) {
+		u[c] = mv_grid_alloc(&fl.g.u[c]);
+		memcpy(u[c], fl.u[c], (size_t)fl.g.u[c].size * sizeof *u[c]);
+	}
 	mv_fluid_free(&fl);
 	return worst;
+}
+
+static void
+box_walls(void)
+{
+	double *up[2][2], *ux[2][2], dev[2] = {0, 0}, s[2], dv[2], dvx[2];
+	int it[2], itx[2], lev, c;
+	long q;
+
+	for (lev = 0; lev < 2; lev++) {
+		double dt = lev ? 0.01 : 0.02;
+		s[lev] = box_run(dt, 0, up[lev], &it[lev], &dv[lev]);
+		box_run(dt, 1, ux[lev], &itx[lev], &dvx[lev]);
+		for (c = 0; c < 2; c++) {
+			for (q = 0; q < (c ? 33 * 32 : 32 * 33); q++)
+				dev[lev] = fmax(dev[lev], fabs(up[lev][c][q] - ux[lev][c][q]));
+			mv_fft_free(up[lev][c]);
+			mv_fft_free(ux[lev][c]);
+		}
+	}
+	CHECK(s[0] < 1e-2 && s[0] / s[1] > 3,
+	      "walled box: slip/max|u| at t = 0.2: %.3g (dt 0.02) -> %.3g (dt 0.01), ratio %.2f (O(dt^2))",
+	      s[0], s[1], s[0] / s[1]);
+	CHECK(dev[0] / dev[1] > 3, "walled box: projection - exact coupled solve %.3g -> %.3g, ratio %.2f (O(dt^2))",
+	      dev[0], dev[1], dev[0] / dev[1]);
+	CHECK(itx[0] >= 1 && itx[0] <= 8 && itx[1] <= 8, "walled box: coupled CG took at most %d, %d iterations",
+	      itx[0], itx[1]);
+	CHECK(fmax(dv[0], dvx[0]) < 1e-11, "walled box: max |div u| after every step %.2g (projection), %.2g (exact)",
+	      dv[0], dvx[0]);
 }
 
 /* The same 3D run on 1 and 2 threads: equal to round-off (the only
@@ -346,11 +390,7 @@ main(void)
 	duct_startup();
 	threads_agree();
 	straightener();
-	{
-		double s1 = box_slip(0.02), s2 = box_slip(0.01);
-		CHECK(s1 < 1e-2 && s1 / s2 > 3, "walled box: slip/max|u| at t = 0.2: %.3g (dt 0.02) -> %.3g (dt 0.01), ratio %.2f (O(dt^2))",
-		      s1, s2, s1 / s2);
-	}
+	box_walls();
 	mv_fft_cleanup();
 	return t_done();
 }
