@@ -18,8 +18,8 @@ fingerprint(const mv_fluid *fl, char *buf, size_t size)
 		len += (size_t)snprintf(buf + len, size - len, " n%d %d h%d %.17g lo%d %.17g bc%d %d", d,
 		                        g->n[d], d, g->h[d], d, g->lo[d], d, g->bc[d]);
 	if (len < size)
-		snprintf(buf + len, size - len, " rho %.17g mu %.17g dt %.17g convect %d visc %d", fl->rho,
-		         fl->mu, fl->dt, fl->convect, fl->visc);
+		snprintf(buf + len, size - len, " rho %.17g mu %.17g dt %.17g convect %d visc %d exact %d",
+		         fl->rho, fl->mu, fl->dt, fl->convect, fl->visc, fl->exact);
 }
 
 /* The state arrays in file order; returns their count. */

@@ -1,7 +1,7 @@
 /* checkpoint.h: the fluid's complete state in one file, so a restarted run
  * reproduces the uninterrupted one bit for bit.  A text header (format
  * version, the fluid's fingerprint: grid, boundaries, rho, mu, dt,
- * convection, viscosity treatment; step), the raw doubles of u, p^{n-1/2}
+ * convection, viscosity treatment, exact pressure; step), the raw doubles of u, p^{n-1/2}
  * and the previous step's explicit terms, and an "end" line. */
 #ifndef MV_CHECKPOINT_H
 #define MV_CHECKPOINT_H
