@@ -3,7 +3,7 @@
  *   fluid speed NX NY NZ THREADS STEPS   one row: ns/cell/step of the
  *       implicit and explicit-viscosity steps (paper's box: walls in x, y,
  *       periodic z, convection on), of their transforms, of one Poisson solve
- *   fluid tg N DT                          one row: wall time, max error */
+ *   fluid tg N DT CONVECT                  one row: wall time, max error */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -92,10 +92,10 @@ speed(char **argv, mv_err *e)
 static int
 tg(char **argv, mv_err *e)
 {
-	int n = atoi(argv[0]);
+	int n = atoi(argv[0]), convect = atoi(argv[2]);
 	double dt = atof(argv[1]), L = 1, nu = 0.01, k = 2 * M_PI, t0, wall;
 	mv_fluid_opts o = {.dim = 2, .n = {n, n}, .h = {L / n, L / n}, .rho = 1, .mu = nu, .dt = dt,
-	                   .convect = 1, .visc = MV_VISC_AUTO, .explicit_limit = 0.01};
+	                   .convect = convect, .visc = MV_VISC_AUTO, .explicit_limit = 0.01};
 	mv_fluid fl;
 	long s, steps = lround(0.5 / dt);
 
@@ -107,9 +107,9 @@ tg(char **argv, mv_err *e)
 		if (mv_fluid_step(&fl, e))
 			return 1;
 	wall = mv_clock_now() - t0;
-	printf("%d %g %ld %.4g %.4g %s\n", n, dt, steps, wall,
+	printf("%d %g %ld %.4g %.4g %s %s\n", n, dt, steps, wall,
 	       mv_flow_taylor_green_error(&fl.g, 0, 1, 1, k, nu, mv_fluid_time(&fl), fl.u),
-	       fl.visc == MV_VISC_EXPLICIT ? "explicit" : "implicit");
+	       fl.visc == MV_VISC_EXPLICIT ? "explicit" : "implicit", convect ? "on" : "off");
 	mv_fluid_free(&fl);
 	return 0;
 }
@@ -122,10 +122,10 @@ main(int argc, char **argv)
 
 	if (argc == 7 && !strcmp(argv[1], "speed"))
 		rc = speed(argv + 2, &e);
-	else if (argc == 4 && !strcmp(argv[1], "tg"))
+	else if (argc == 5 && !strcmp(argv[1], "tg"))
 		rc = tg(argv + 2, &e);
 	else {
-		fprintf(stderr, "usage: fluid speed NX NY NZ THREADS STEPS | fluid tg N DT\n");
+		fprintf(stderr, "usage: fluid speed NX NY NZ THREADS STEPS | fluid tg N DT CONVECT\n");
 		return 2;
 	}
 	if (rc)

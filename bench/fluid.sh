@@ -31,14 +31,19 @@ trap 'rm -f "$wp"' EXIT
 	echo
 	echo "# Taylor-Green work-precision: 2D periodic, 1 cm box, nu = 0.01, U = 1, t = 0.5 s, 1 thread"
 	echo "# viscosity auto (explicit when nu dt/h^2 <= 0.01); error = max |u - exact| (cm/s)"
-	echo "# n      dt        steps  wall[s]    error      viscosity"
-	for n in 16 32 64 128 256; do
-		"$B" tg $n "$(awk -v n=$n 'BEGIN { print 0.16 / n }')"
-	done | tee -a "$wp" | awk '{ printf "%-6s %-9s %6s %9s %10s  %s\n", $1, $2, $3, $4, $5, $6 }'
-	echo "# dt series at n = 128"
+	echo "# (with convection the second-order viscous and third-order upwind errors partly cancel"
+	echo "# on coarse grids; without it the error is the pure second-order one)"
+	echo "# n      dt        steps  wall[s]    error      viscosity convection  error ratio"
+	for c in 1 0; do
+		for n in 16 32 64 128 256; do
+			"$B" tg $n "$(awk -v n=$n 'BEGIN { print 0.16 / n }')" $c
+		done | tee -a "$wp.$c"
+	done | awk '{ r = $1 == 16 ? "" : sprintf("%.2f", p / $5); p = $5
+		printf "%-6s %-9s %6s %9s %10s  %-9s %-10s %s\n", $1, $2, $3, $4, $5, $6, $7, r }'
+	echo "# dt series at n = 128, convection on"
 	for dt in 0.01 0.005 0.0025 0.00125; do
-		"$B" tg 128 $dt
-	done | tee "$wp.dt" | awk '{ printf "%-6s %-9s %6s %9s %10s  %s\n", $1, $2, $3, $4, $5, $6 }'
+		"$B" tg 128 $dt 1
+	done | tee "$wp.dt" | awk '{ printf "%-6s %-9s %6s %9s %10s  %-9s %s\n", $1, $2, $3, $4, $5, $6, $7 }'
 	echo
 	echo "# shear layer (data/scenes/shear-layer.scene, Re 3000, delta = 1/80) to t = 1.2 s:"
 	echo "# largest stable dt (bisection, 6 halvings of [0.002, 0.1]; stable = finite and final"
@@ -58,10 +63,11 @@ trap 'rm -f "$wp"' EXIT
 		awk -v n=$n -v dt=$lo 'BEGIN { printf "%-5s %-10.5g %-10.4g %.3g\n", n, 1 / n, dt, dt * n }'
 	done
 } >"$out"
-cat "$wp.dt" >>"$wp"; rm -f "$wp.dt"
 gnuplot -e "set terminal pngcairo size 800,560; set output '$png'; set logscale xy; set grid; \
 	set xlabel 'wall time [s], 1 thread'; set ylabel 'max |u - exact| [cm/s]'; \
 	set title 'Taylor-Green work-precision (2D, t = 0.5 s)'; \
-	plot '$wp' every ::0::4 using 4:5 with linespoints title 'grids 16..256, dt = 0.16 h', \
-	'' every ::5 using 4:5 with linespoints title 'n = 128, dt 0.01..0.00125'" 2>/dev/null
+	plot '$wp.1' using 4:5 with linespoints title 'convection on, n = 16..256, dt = 0.16 h', \
+	'$wp.0' using 4:5 with linespoints title 'convection off, n = 16..256, dt = 0.16 h', \
+	'$wp.dt' using 4:5 with linespoints title 'convection on, n = 128, dt 0.01..0.00125'" 2>/dev/null
+rm -f "$wp.0" "$wp.1" "$wp.dt"
 cat "$out"

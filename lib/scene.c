@@ -3,6 +3,7 @@
 #include <errno.h>
 #include <math.h>
 #include <stddef.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "mv.h"
@@ -309,7 +310,13 @@ mv_scene_print(const mv_scene *sc, FILE *f, const char *lead)
 				int v = ((const int *)base)[j];
 				fprintf(f, " %s", v < 0 ? "none" : w[v]);
 			} else if (k->type == T_NUM) {
-				fprintf(f, " %.17g", ((const double *)base)[j]);
+				/* the shortest of %.15g, %.17g that reads back exactly */
+				double v = ((const double *)base)[j];
+				char buf[40];
+				snprintf(buf, sizeof buf, "%.15g", v);
+				if (strtod(buf, NULL) != v)
+					snprintf(buf, sizeof buf, "%.17g", v);
+				fprintf(f, " %s", buf);
 			} else if (k->type == T_INT) {
 				fprintf(f, " %d", ((const int *)base)[j]);
 			} else if (k->type == T_LONG) {

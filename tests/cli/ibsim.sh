@@ -122,3 +122,9 @@ i=$(val $T/box cg_iters 10) ux=$(val $T/box umax 10) up=$(val $T/boxp umax 10)
 check "pressure exact: hydrostatic box max|u| $ux < 1e-12 (projection: $up)" num_close "$ux" 0 1e-12
 check "pressure exact: $i CG iterations (1..10)" test "$i" -ge 1 -a "$i" -le 10
 check "pressure projection: spurious max|u| $up > 1e-9 (it is not exact)" awk -v u="$up" 'BEGIN { exit !(u > 1e-9) }'
+
+# --print-scene writes a scene file that reads back to itself
+$S --scene duct --set n=16,16,8 --set drive=$T/drive.txt --print-scene >$T/p1.scene
+$S --scene $T/p1.scene --print-scene >$T/p2.scene
+check "--print-scene round-trips" cmp -s $T/p1.scene $T/p2.scene
+check "--print-scene shows overrides" grep -q '^n 16 16 8$' $T/p1.scene
