@@ -3,7 +3,8 @@
  * convection off, converges at second order in space and time with it on
  * (2D, and 3D in each coordinate plane); D u stays at round-off; the
  * square duct starts up as IB.md section 4 tabulates, at second order;
- * walls leave O(dt^2) slip; explicit viscosity agrees with implicit. */
+ * walls leave O(dt^2) slip and the coupled solve none; a no-slip box with
+ * convection self-converges; the straightener acts as specified. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -235,6 +236,89 @@ box_run(double dt, int exact, double **u, int *iters, double *divmax)
 	return worst;
 }
 
+/* No-slip box with convection (the odd two-deep ghosts of the upwind
+ * stencil), driven by a rotational force: u at t = 1 on an n^2 grid, dt ~ h,
+ * copied to u[0..1] (x faces (n+1) x n, y faces n x (n+1)). */
+static int
+noslip_run(int n, double **u)
+{
+	mv_fluid_opts o = {.dim = 2, .n = {n, n}, .h = {1.0 / n, 1.0 / n},
+	                   .bc = {MV_BC_NOSLIP, MV_BC_NOSLIP}, .rho = 1, .mu = 0.02, .dt = 0.4 / n,
+	                   .convect = 1, .visc = MV_VISC_IMPLICIT};
+	mv_fluid fl;
+	mv_err e;
+	long s, q;
+	int c;
+
+	if (mv_fluid_init(&fl, &o, &e))
+		return 1;
+	for (q = 0; q < fl.g.u[0].size; q++) {
+		int i = (int)(q % fl.g.u[0].m[0]), j = (int)(q / fl.g.u[0].st[1]);
+		double x = mv_grid_coord(&fl.g, &fl.g.u[0], 0, i), y = mv_grid_coord(&fl.g, &fl.g.u[0], 1, j);
+		fl.f[0][q] = cos(M_PI * y) * (1 + x);
+	}
+	for (s = 0; s < lround(1.0 / o.dt); s++)
+		if (mv_fluid_step(&fl, &e)) {
+			mv_fluid_free(&fl);
+			return 1;
+		}
+	for (c = 0; c < 2; c++) {
+		u[c] = malloc((size_t)fl.g.u[c].size * sizeof *u[c]);
+		memcpy(u[c], fl.u[c], (size_t)fl.g.u[c].size * sizeof *u[c]);
+	}
+	mv_fluid_free(&fl);
+	return 0;
+}
+
+/* max |u - R uf| over the faces of the n grid; R keeps the face plane
+ * and averages the r = nf/n fine cells across it. */
+static double
+restricted_error(int n, double *const *u, int nf, double *const *uf)
+{
+	double worst = 0;
+	int c, i, j, t, r = nf / n;
+
+	for (c = 0; c < 2; c++) {
+		int m0 = c ? n : n + 1, m1 = c ? n + 1 : n, fm0 = c ? nf : nf + 1;
+		for (j = 0; j < m1; j++)
+			for (i = 0; i < m0; i++) {
+				double sum = 0;
+				for (t = 0; t < r; t++) {
+					int fi = c ? i * r + t : i * r, fj = c ? j * r : j * r + t;
+					sum += uf[c][fi + (long)fj * fm0];
+				}
+				worst = fmax(worst, fabs(u[c][i + (long)j * m0] - sum / r));
+			}
+	}
+	return worst;
+}
+
+static void
+noslip_convergence(void)
+{
+	double *u16[2], *u32[2], *u64[2], e16, e32, umax = 0;
+	int c;
+	long q;
+
+	if (noslip_run(16, u16) || noslip_run(32, u32) || noslip_run(64, u64)) {
+		CHECK(0, "no-slip box: a step failed");
+		return;
+	}
+	e16 = restricted_error(16, u16, 64, u64);
+	e32 = restricted_error(32, u32, 64, u64);
+	for (q = 0; q < 65 * 64; q++)
+		umax = fmax(umax, fmax(fabs(u64[0][q]), fabs(u64[1][q])));
+	/* order p: (16^-p - 64^-p) / (32^-p - 64^-p) = 5 (p = 2), 3.8 (p = 1.5) */
+	CHECK(e16 / e32 > 3.8 && e32 < 0.03 * umax,
+	      "no-slip box with convection: |u - u_64| %.3g (16) -> %.3g (32) of max|u| %.3g, ratio %.2f (p = 2: 5)",
+	      e16, e32, umax, e16 / e32);
+	for (c = 0; c < 2; c++) {
+		free(u16[c]);
+		free(u32[c]);
+		free(u64[c]);
+	}
+}
+
 static void
 box_walls(void)
 {
@@ -391,6 +475,7 @@ main(void)
 	threads_agree();
 	straightener();
 	box_walls();
+	noslip_convergence();
 	mv_fft_cleanup();
 	return t_done();
 }
