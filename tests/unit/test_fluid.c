@@ -3,8 +3,10 @@
  * convection off, converges at second order in space and time with it on
  * (2D, and 3D in each coordinate plane); D u stays at round-off; the
  * square duct starts up as IB.md section 4 tabulates, at second order;
- * walls leave O(dt^2) slip; explicit viscosity agrees with implicit. */
+ * walls leave O(dt^2) slip and the coupled solve none; a no-slip box with
+ * convection self-converges; the straightener acts as specified. */
 #include <stdlib.h>
+#include <string.h>
 
 #include "mv.h"
 #include "t.h"
@@ -193,31 +195,157 @@ duct_startup(void)
 	      a[0] / a[1], a[1] / a[2], b[0] / b[1], b[1] / b[2]);
 }
 
-/* Closed 2D box driven by a rotational body force: the incremental
- * pressure step leaves tangential slip (dt/rho) G phi at the walls that
- * must be small and fall as dt^2. */
+/* Closed 2D box driven by a rotational body force to t = 0.2: the
+ * incremental pressure step leaves tangential slip (dt/rho) G phi at the
+ * walls that must be small and fall as dt^2; the exact coupled solve
+ * (exact = 1) leaves none.  Returns slip / max|u|; the velocity in u. */
 static double
-box_slip(double dt)
+box_run(double dt, int exact, double **u, int *iters, double *divmax)
 {
-	const int bc[3] = {MV_BC_NOSLIP, MV_BC_NOSLIP, MV_BC_NOSLIP};
-	double worst = 0;
+	mv_fluid_opts o = {.dim = 2, .n = {32, 32}, .h = {1.0 / 32, 1.0 / 32},
+	                   .bc = {MV_BC_NOSLIP, MV_BC_NOSLIP}, .rho = 1, .mu = 0.01, .dt = dt,
+	                   .convect = 1, .visc = MV_VISC_IMPLICIT, .exact = exact};
+	double worst;
 	mv_fluid fl;
 	mv_fluid_diag dg;
 	mv_err e;
 	long s, q;
+	int c;
 
-	if (make(&fl, 2, 32, bc, 1, 0.01, dt, 1, MV_VISC_IMPLICIT))
+	if (mv_fluid_init(&fl, &o, &e))
 		return NAN;
 	for (q = 0; q < fl.g.u[0].size; q++)
 		fl.f[0][q] = cos(M_PI * mv_grid_coord(&fl.g, &fl.g.u[0], 1, (int)(q / fl.g.u[0].st[1])));
+	*iters = 0, *divmax = 0;
 	for (s = 0; s < lround(0.2 / dt); s++) {
-		if (mv_fluid_step(&fl, &e))
+		if (mv_fluid_step(&fl, &e)) {
+			CHECK(0, "box: %s", e.msg);
 			return NAN;
+		}
+		*iters = fl.cg_iters > *iters ? fl.cg_iters : *iters;
+		mv_fluid_diag_get(&fl, &dg);
+		*divmax = fmax(*divmax, dg.divmax);
 	}
 	mv_fluid_diag_get(&fl, &dg);
 	worst = dg.slip / dg.umax;
+	for (c = 0; c < 2; c++) {
+		u[c] = mv_grid_alloc(&fl.g.u[c]);
+		memcpy(u[c], fl.u[c], (size_t)fl.g.u[c].size * sizeof *u[c]);
+	}
 	mv_fluid_free(&fl);
 	return worst;
+}
+
+/* No-slip box with convection (the odd two-deep ghosts of the upwind
+ * stencil), driven by a rotational force: u at t = 1 on an n^2 grid, dt ~ h,
+ * copied to u[0..1] (x faces (n+1) x n, y faces n x (n+1)). */
+static int
+noslip_run(int n, double **u)
+{
+	mv_fluid_opts o = {.dim = 2, .n = {n, n}, .h = {1.0 / n, 1.0 / n},
+	                   .bc = {MV_BC_NOSLIP, MV_BC_NOSLIP}, .rho = 1, .mu = 0.02, .dt = 0.4 / n,
+	                   .convect = 1, .visc = MV_VISC_IMPLICIT};
+	mv_fluid fl;
+	mv_err e;
+	long s, q;
+	int c;
+
+	if (mv_fluid_init(&fl, &o, &e))
+		return 1;
+	for (q = 0; q < fl.g.u[0].size; q++) {
+		int i = (int)(q % fl.g.u[0].m[0]), j = (int)(q / fl.g.u[0].st[1]);
+		double x = mv_grid_coord(&fl.g, &fl.g.u[0], 0, i), y = mv_grid_coord(&fl.g, &fl.g.u[0], 1, j);
+		fl.f[0][q] = cos(M_PI * y) * (1 + x);
+	}
+	for (s = 0; s < lround(1.0 / o.dt); s++)
+		if (mv_fluid_step(&fl, &e)) {
+			mv_fluid_free(&fl);
+			return 1;
+		}
+	for (c = 0; c < 2; c++) {
+		u[c] = malloc((size_t)fl.g.u[c].size * sizeof *u[c]);
+		memcpy(u[c], fl.u[c], (size_t)fl.g.u[c].size * sizeof *u[c]);
+	}
+	mv_fluid_free(&fl);
+	return 0;
+}
+
+/* max |u - R uf| over the faces of the n grid; R keeps the face plane
+ * and averages the r = nf/n fine cells across it. */
+static double
+restricted_error(int n, double *const *u, int nf, double *const *uf)
+{
+	double worst = 0;
+	int c, i, j, t, r = nf / n;
+
+	for (c = 0; c < 2; c++) {
+		int m0 = c ? n : n + 1, m1 = c ? n + 1 : n, fm0 = c ? nf : nf + 1;
+		for (j = 0; j < m1; j++)
+			for (i = 0; i < m0; i++) {
+				double sum = 0;
+				for (t = 0; t < r; t++) {
+					int fi = c ? i * r + t : i * r, fj = c ? j * r : j * r + t;
+					sum += uf[c][fi + (long)fj * fm0];
+				}
+				worst = fmax(worst, fabs(u[c][i + (long)j * m0] - sum / r));
+			}
+	}
+	return worst;
+}
+
+static void
+noslip_convergence(void)
+{
+	double *u16[2], *u32[2], *u64[2], e16, e32, umax = 0;
+	int c;
+	long q;
+
+	if (noslip_run(16, u16) || noslip_run(32, u32) || noslip_run(64, u64)) {
+		CHECK(0, "no-slip box: a step failed");
+		return;
+	}
+	e16 = restricted_error(16, u16, 64, u64);
+	e32 = restricted_error(32, u32, 64, u64);
+	for (q = 0; q < 65 * 64; q++)
+		umax = fmax(umax, fmax(fabs(u64[0][q]), fabs(u64[1][q])));
+	/* order p: (16^-p - 64^-p) / (32^-p - 64^-p) = 5 (p = 2), 3.8 (p = 1.5) */
+	CHECK(e16 / e32 > 3.8 && e32 < 0.03 * umax,
+	      "no-slip box with convection: |u - u_64| %.3g (16) -> %.3g (32) of max|u| %.3g, ratio %.2f (p = 2: 5)",
+	      e16, e32, umax, e16 / e32);
+	for (c = 0; c < 2; c++) {
+		free(u16[c]);
+		free(u32[c]);
+		free(u64[c]);
+	}
+}
+
+static void
+box_walls(void)
+{
+	double *up[2][2], *ux[2][2], dev[2] = {0, 0}, s[2], dv[2], dvx[2];
+	int it[2], itx[2], lev, c;
+	long q;
+
+	for (lev = 0; lev < 2; lev++) {
+		double dt = lev ? 0.01 : 0.02;
+		s[lev] = box_run(dt, 0, up[lev], &it[lev], &dv[lev]);
+		box_run(dt, 1, ux[lev], &itx[lev], &dvx[lev]);
+		for (c = 0; c < 2; c++) {
+			for (q = 0; q < (c ? 33 * 32 : 32 * 33); q++)
+				dev[lev] = fmax(dev[lev], fabs(up[lev][c][q] - ux[lev][c][q]));
+			mv_fft_free(up[lev][c]);
+			mv_fft_free(ux[lev][c]);
+		}
+	}
+	CHECK(s[0] < 1e-2 && s[0] / s[1] > 3,
+	      "walled box: slip/max|u| at t = 0.2: %.3g (dt 0.02) -> %.3g (dt 0.01), ratio %.2f (O(dt^2))",
+	      s[0], s[1], s[0] / s[1]);
+	CHECK(dev[0] / dev[1] > 3, "walled box: projection - exact coupled solve %.3g -> %.3g, ratio %.2f (O(dt^2))",
+	      dev[0], dev[1], dev[0] / dev[1]);
+	CHECK(itx[0] >= 1 && itx[0] <= 8 && itx[1] <= 8, "walled box: coupled CG took at most %d, %d iterations",
+	      itx[0], itx[1]);
+	CHECK(fmax(dv[0], dvx[0]) < 1e-11, "walled box: max |div u| after every step %.2g (projection), %.2g (exact)",
+	      dv[0], dvx[0]);
 }
 
 /* The same 3D run on 1 and 2 threads: equal to round-off (the only
@@ -346,11 +474,8 @@ main(void)
 	duct_startup();
 	threads_agree();
 	straightener();
-	{
-		double s1 = box_slip(0.02), s2 = box_slip(0.01);
-		CHECK(s1 < 1e-2 && s1 / s2 > 3, "walled box: slip/max|u| at t = 0.2: %.3g (dt 0.02) -> %.3g (dt 0.01), ratio %.2f (O(dt^2))",
-		      s1, s2, s1 / s2);
-	}
+	box_walls();
+	noslip_convergence();
 	mv_fft_cleanup();
 	return t_done();
 }
