@@ -17,3 +17,10 @@ out=bench/results/io.txt
 	done
 } >"$out"
 cat "$out"
+{
+	echo
+	echo "# number conversion, ns per number over 10^6 doubles (one run):"
+	echo "# printf(%.17g)  mv_num_format  strtod  mv_num_parse  format-speedup  parse-speedup"
+	"$MVBENCHBIN/num" | awk '{ printf "%15s %14s %7s %13s %15sx %13sx\n", $1, $2, $3, $4, $5, $6 }'
+} >>"$out"
+tail -3 "$out"
