@@ -128,3 +128,20 @@ $S --scene duct --set n=16,16,8 --set drive=$T/drive.txt --print-scene >$T/p1.sc
 $S --scene $T/p1.scene --print-scene >$T/p2.scene
 check "--print-scene round-trips" cmp -s $T/p1.scene $T/p2.scene
 check "--print-scene shows overrides" grep -q '^n 16 16 8$' $T/p1.scene
+
+# The drive from mv-pressure: its Fourier series (-c) and its own table of
+# the same series at the half steps give the same flow (table: 10 digits)
+printf 'dim 3\nn 8 8 8\nsize 1 1 12\nbc periodic periodic periodic\nmu 0.04\ndt 0.001\ninit rest\nmeter_axis z\ndiag_every 0\n' >$T/per.scene
+$MVBIN/mv-pressure -c >$T/dp.series
+$MVBIN/mv-pressure --dt 0.0005 >$T/dp.table.full
+awk '!/^#/ { print $1, $4 }' $T/dp.table.full >$T/dp.table
+$S --scene $T/per.scene --drive $T/dp.series --steps 100 >$T/df
+$S --scene $T/per.scene --drive $T/dp.table --steps 100 >$T/dt
+a=$(val $T/df mean 100) b=$(val $T/dt mean 100)
+check "drive: Fourier series and table give mean w $a, $b (rel 1e-8)" \
+	num_close "$a" "$b" "$(awk -v a="$a" 'BEGIN { print (a < 0 ? -a : a) * 1e-8 }')"
+check "drive: the flow moves ($a cm/s)" awk -v a="$a" 'BEGIN { exit !(a * a > 0) }'
+# ... and in a periodic box the mean velocity is exactly sum dt (-P(t + dt/2) / H) / rho
+w=$(awk '!/^#/ { k = int($1 / 0.0005 + 0.5); if (k % 2 == 1 && k < 200) s += -$4 * 1333.22368 / 12 * 0.001 } END { printf "%.12g", s }' $T/dp.table.full)
+check "drive: mean w $a equals the integrated force $w" \
+	num_close "$a" "$w" "$(awk -v a="$a" 'BEGIN { print (a < 0 ? -a : a) * 1e-8 }')"

@@ -1,0 +1,187 @@
+/* mv-equilibrium: the design solve: the closed, pressure-loaded valve from
+ * the stream of mv-mesh, by Newton's method (see mv-equilibrium(1)). */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mv.h"
+
+static const char purpose[] = "solve the valve's equations of equilibrium under a pressure load";
+
+typedef struct {
+	double p;              /* dyn/cm^2 */
+	mv_clisolve so;
+	int check;
+	long seed;
+	const char *input, *guess;
+} options;
+
+static void
+usage(const options *o)
+{
+	printf("usage: %s [-q] [-p mmHg | --pressure-dyn P] [options] [mesh.mv]\n"
+	       "%s: %s.\n"
+	       "  -p, --pressure P            load, mmHg (suffix dyn: dyn/cm^2); default 100\n"
+	       "      --pressure-dyn P        load in dyn/cm^2\n",
+	       mv_cli_name(), mv_cli_name(), purpose);
+	mv_clisolve_usage(&o->so);
+	printf("      --guess FILE            start from a solution at another N (interpolated)\n"
+	       "      --check-jacobian        print the Taylor test (eps, error), no solve\n"
+	       "      --seed N                random direction of the Taylor test (1)\n"
+	       "  -h, --help                  this help;  -V, --version  version\n"
+	       "Reads the mesh stream from the file operand or stdin.  See mv-equilibrium(1).\n");
+}
+
+enum { O_PDYN = 256, O_CHECK, O_SEED, O_GUESS };
+
+static void
+one_option(options *o, int c, const char *arg)
+{
+	if (mv_clisolve_option(&o->so, c, arg))
+		return;
+	switch (c) {
+	case 'p':
+		if (mv_opt_pressure(arg, &o->p))
+			mv_cli_opterr("-p %s: expected a pressure in mmHg (or with suffix dyn)", arg);
+		break;
+	case O_PDYN:
+		if (mv_opt_double(arg, &o->p))
+			mv_cli_opterr("--pressure-dyn %s: expected a number (dyn/cm^2)", arg);
+		break;
+	case O_SEED:
+		if (mv_opt_long(arg, &o->seed) || o->seed < 0)
+			mv_cli_opterr("--seed %s: expected an integer >= 0", arg);
+		break;
+	case O_CHECK: o->check = 1; break;
+	case O_GUESS: o->guess = arg; break;
+	default: mv_cli_opterr("bad option");
+	}
+}
+
+/* 0 run, 1 stop with status 0 (help, version), 2 usage error. */
+static int
+parse(options *o, int argc, char **argv)
+{
+	static const struct option longopts[] = {
+		{"pressure", required_argument, NULL, 'p'},
+		{"pressure-dyn", required_argument, NULL, O_PDYN},
+		{"check-jacobian", no_argument, NULL, O_CHECK},
+		{"seed", required_argument, NULL, O_SEED},
+		{"guess", required_argument, NULL, O_GUESS},
+		{"help", no_argument, NULL, 'h'},
+		{"version", no_argument, NULL, 'V'},
+		MV_CLISOLVE_LONGOPTS,
+		{NULL, 0, NULL, 0}};
+	int c;
+
+	memset(o, 0, sizeof *o);
+	o->p = 100 * MV_MMHG;
+	o->seed = 1;
+	mv_clisolve_defaults(&o->so, 20, 0);
+	while ((c = getopt_long(argc, argv, "p:qhV", longopts, NULL)) != -1) {
+		if (c == 'h') {
+			usage(o);
+			return 1;
+		}
+		if (c == 'V') {
+			mv_cli_version();
+			return 1;
+		}
+		one_option(o, c, optarg);
+	}
+	if (argc - optind > 1)
+		mv_cli_opterr("at most one input file");
+	o->input = optind < argc ? argv[optind] : NULL;
+	return mv_cli_opterrs() ? 2 : 0;
+}
+
+/* The Taylor test table on stdout. */
+static int
+check_jacobian(const options *o, mv_equil *q, const double *x, mv_err *e)
+{
+	double eps[8], err[8], *psi;
+	mv_newton_fn f;
+	mv_sparse *J;
+	int i, rc = 1;
+
+	mv_equil_fn(q, &f);
+	psi = mv_alloc((size_t)f.n, sizeof *psi);
+	J = mv_sparse_new(f.n, o->so.ordering, o->so.strategy);
+	if (psi && J) {
+		for (i = 0; i < 8; i++)
+			eps[i] = i == 0 ? 0.1 : eps[i - 1] / 10;
+		mv_newton_random(psi, f.n, (unsigned long)o->seed);
+		rc = mv_newton_taylor(&f, x, o->p, psi, 8, eps, err, J, e);
+		for (i = 0; !rc && i < 8; i++)
+			printf("%.0e %.6e\n", eps[i], err[i]);
+	} else
+		mv_err_set(e, "out of memory");
+	free(psi);
+	mv_sparse_free(J);
+	return rc;
+}
+
+/* Solves and stores the result into s. */
+static int
+solve(options *o, mv_equil *q, double *x, mv_stream *s, mv_err *e)
+{
+	mv_newton_result r;
+
+	if (mv_clisolve_run(&o->so, q, o->p, x, &r, e) || mv_equil_store(q, x, s, e))
+		return 1;
+	mv_meta_set_double(s, "pressure", o->p);
+	mv_meta_set(s, "residual", "%.6e", r.res);
+	mv_meta_set(s, "iterations", "%ld", r.iterations);
+	return 0;
+}
+
+/* The initial guess from another resolution's solution (--guess). */
+static int
+start_from(const char *path, mv_stream *s, mv_err *e)
+{
+	mv_stream *g = NULL;
+	int rc;
+
+	if (mv_stream_read_path(&g, path, e))
+		return 1;
+	rc = mv_uv_guess(g, s, e) && mv_err_prefix(e, "--guess %s", path);
+	mv_stream_free(g);
+	return rc;
+}
+
+int
+main(int argc, char **argv)
+{
+	options o;
+	mv_stream *s = NULL;
+	mv_equil *q = NULL;
+	mv_equil_sizes z;
+	mv_err e;
+	double *x = NULL;
+	int rc;
+
+	mv_cli_init(argc, argv);
+	if ((rc = parse(&o, argc, argv)))
+		return rc == 1 ? 0 : mv_cli_usage_status();
+	if (mv_stream_read_path(&s, o.input, &e) || (o.guess && start_from(o.guess, s, &e)) ||
+	    mv_equil_new(&q, s, &e)) {
+		mv_stream_free(s);
+		return mv_cli_fail("%s", e.msg);
+	}
+	mv_equil_get_sizes(q, &z);
+	if (!(x = mv_alloc((size_t)z.unknowns, sizeof *x)))
+		rc = mv_err_set(&e, "out of memory");
+	else {
+		mv_equil_start(q, x);
+		rc = o.check ? check_jacobian(&o, q, x, &e)
+		             : solve(&o, q, x, s, &e) ||
+		                   mv_stream_write(s, stdout, mv_cli_cmdline(), &e);
+	}
+	free(x);
+	mv_equil_free(q);
+	mv_stream_free(s);
+	if (rc)
+		return mv_cli_fail("%s", e.msg);
+	return mv_cli_close_stdout();
+}
