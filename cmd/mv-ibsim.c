@@ -10,7 +10,7 @@
 static const char purpose[] = "simulate blood flow on a staggered grid as a scene describes";
 
 typedef struct {
-	const char *scene, *sets[64], *restart, *checkpoint;
+	const char *scene, *sets[64], *restart, *checkpoint, *drive;
 	int nsets, quiet, measure, print_scene;
 	long threads, steps, ckpt_every, out_every;
 } options;
@@ -23,6 +23,7 @@ usage(void)
 	       "  -s, --scene NAME|FILE     scene (data/scenes/NAME.scene or a path)\n"
 	       "  -S, --set KEY=VALUE       override one scene key (repeatable)\n"
 	       "  -j, --threads N           threads (default: all cores)\n"
+	       "      --drive FILE          driving pressure: mv-pressure -c series or 't dp' table\n"
 	       "      --steps N             run N steps (default: to the scene's t_end)\n"
 	       "      --checkpoint-every N  write a checkpoint every N steps\n"
 	       "      --checkpoint FILE     checkpoint file (default: the scene's)\n"
@@ -55,6 +56,7 @@ parse(int argc, char **argv, options *o)
 		{"threads", required_argument, NULL, 'j'},    {"steps", required_argument, NULL, 'n'},
 		{"checkpoint-every", required_argument, NULL, 'c'}, {"checkpoint", required_argument, NULL, 'C'},
 		{"restart", required_argument, NULL, 'r'},    {"output-every", required_argument, NULL, 'o'},
+		{"drive", required_argument, NULL, 'd'},
 		{"measure", no_argument, NULL, 'm'},          {"print-scene", no_argument, NULL, 'p'},
 		{"quiet", no_argument, NULL, 'q'},            {"help", no_argument, NULL, 'h'},
 		{"version", no_argument, NULL, 'V'},          {NULL, 0, NULL, 0}};
@@ -79,6 +81,7 @@ parse(int argc, char **argv, options *o)
 		case 'o': count_opt("output-every", optarg, 0, &o->out_every); break;
 		case 'C': o->checkpoint = optarg; break;
 		case 'r': o->restart = optarg; break;
+		case 'd': o->drive = optarg; break;
 		case 'm': o->measure = 1; break;
 		case 'p': o->print_scene = 1; break;
 		case 'q': o->quiet = 1; break;
@@ -111,6 +114,8 @@ load_scene(const options *o, mv_scene *sc, mv_err *e)
 	if (o->checkpoint && snprintf(sc->checkpoint, sizeof sc->checkpoint, "%s", o->checkpoint) >=
 	                         (int)sizeof sc->checkpoint)
 		return mv_err_set(e, "--checkpoint: path too long");
+	if (o->drive && snprintf(sc->drive, sizeof sc->drive, "%s", o->drive) >= (int)sizeof sc->drive)
+		return mv_err_set(e, "--drive: path too long");
 	return mv_scene_check(sc, e);
 }
 
