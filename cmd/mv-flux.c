@@ -12,6 +12,7 @@ typedef struct {
 	double period, area, rbar, rho, mu;
 	const char *ring, *wav, *plot;
 	int skip_first, paper;
+	const char *input;
 } opts;
 
 static void
@@ -54,7 +55,7 @@ parse(int argc, char **argv, opts *o)
 		{"wav", required_argument, NULL, 'w'},         {"plot", required_argument, NULL, 'p'},
 		{"help", no_argument, NULL, 'h'},              {"version", no_argument, NULL, 'V'},
 		{NULL, 0, NULL, 0}};
-	int c;
+	int c, status;
 
 	while ((c = getopt_long(argc, argv, "hV", longopts, NULL)) != -1) {
 		switch (c) {
@@ -68,13 +69,12 @@ parse(int argc, char **argv, opts *o)
 		case 'm': positive("mu", optarg, &o->mu, "Poise"); break;
 		case 'w': o->wav = optarg; break;
 		case 'p': o->plot = optarg; break;
-		case 'h': usage(); return 0;
-		case 'V': return mv_cli_version();
-		default: mv_cli_opterr("bad option");
+		default:
+			if (mv_cli_standard(c, usage, &status))
+				return status;
 		}
 	}
-	if (argc - optind > 1)
-		mv_cli_opterr("at most one input file");
+	o->input = mv_cli_operand(argc, argv, 1);
 	return mv_cli_opterrs() ? mv_cli_usage_status() : -1;
 }
 
@@ -165,7 +165,7 @@ extras(const opts *o, const mv_flux_series *s, mv_err *e)
 int
 main(int argc, char **argv)
 {
-	opts o = {0.8, 0, 0, 1, 0.04, NULL, NULL, NULL, 0, 0};
+	opts o = {0.8, 0, 0, 1, 0.04, NULL, NULL, NULL, 0, 0, NULL};
 	mv_flux_series s;
 	mv_flux_beat *b = NULL, sum;
 	mv_flux_ring g;
@@ -176,7 +176,7 @@ main(int argc, char **argv)
 	mv_cli_init(argc, argv);
 	if ((rc = parse(argc, argv, &o)) >= 0)
 		return rc;
-	if (geometry(&o, &g, &e) || mv_flux_read(&s, optind < argc ? argv[optind] : NULL, &e))
+	if (geometry(&o, &g, &e) || mv_flux_read(&s, o.input, &e))
 		return mv_cli_fail("%s", e.msg);
 	rc = mv_flux_beats(&s, o.period, &b, &nb, &e) ||
 	     mv_flux_summary(b, nb, o.skip_first, &sum, &used, &e) || extras(&o, &s, &e);

@@ -38,8 +38,9 @@ main(int argc, char **argv)
 	                                         {NULL, 0, NULL, 0}};
 	mv_stream *s;
 	mv_err e;
+	const char *input;
 	mv_intersect x;
-	int c, quiet = 0, cross = 0, rc;
+	int c, quiet = 0, cross = 0, rc, status;
 
 	mv_cli_init(argc, argv);
 	while ((c = getopt_long(argc, argv, "qhV", longopts, NULL)) != -1) {
@@ -50,20 +51,15 @@ main(int argc, char **argv)
 		case 'I':
 			cross = 1;
 			break;
-		case 'h':
-			usage();
-			return 0;
-		case 'V':
-			return mv_cli_version();
 		default:
-			mv_cli_opterr("bad option");
+			if (mv_cli_standard(c, usage, &status))
+				return status;
 		}
 	}
-	if (argc - optind > 1)
-		mv_cli_opterr("at most one input file");
+	input = mv_cli_operand(argc, argv, 1);
 	if (mv_cli_opterrs())
 		return mv_cli_usage_status();
-	if (mv_stream_read_path(&s, optind < argc ? argv[optind] : NULL, &e))
+	if (mv_stream_read_path(&s, input, &e))
 		return mv_cli_fail("%s", e.msg);
 	if (cross)
 		rc = mv_intersect_leaflets(s, &x, &e);

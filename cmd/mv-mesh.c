@@ -32,7 +32,7 @@ main(int argc, char **argv)
 	mv_params p;
 	mv_err e;
 	long want_N = 0, N;
-	int c, nsets = 0, i, rc;
+	int c, nsets = 0, i, rc, status;
 
 	mv_cli_init(argc, argv);
 	while ((c = getopt_long(argc, argv, "N:P:hV", longopts, NULL)) != -1) {
@@ -50,20 +50,14 @@ main(int argc, char **argv)
 			else
 				sets[nsets++] = optarg;
 			break;
-		case 'h':
-			usage();
-			return 0;
-		case 'V':
-			return mv_cli_version();
 		default:
-			mv_cli_opterr("bad option");
+			if (mv_cli_standard(c, usage, &status))
+				return status;
 		}
 	}
-	if (argc - optind > 1)
-		mv_cli_opterr("at most one input file");
+	input = mv_cli_operand(argc, argv, 1);
 	if (mv_cli_opterrs())
 		return mv_cli_usage_status();
-	input = optind < argc ? argv[optind] : NULL;
 
 	if (mv_params_defaults(&p, &e) || (file && mv_params_read(&p, file, 0, &e)))
 		return mv_cli_fail("%s", e.msg);

@@ -47,7 +47,7 @@ parse(int argc, char **argv, opts *o)
 		{"exact", no_argument, NULL, 'x'},          {"help", no_argument, NULL, 'h'},
 		{"version", no_argument, NULL, 'V'},        {NULL, 0, NULL, 0}};
 	long v;
-	int c;
+	int c, status;
 
 	while ((c = getopt_long(argc, argv, "s:p:n:chV", longopts, NULL)) != -1) {
 		switch (c) {
@@ -77,17 +77,16 @@ parse(int argc, char **argv, opts *o)
 				mv_cli_opterr("--beats %s: expected a number of periods > 0", optarg);
 			break;
 		case 'x': o->exact = 1; break;
-		case 'h': usage(); return 0;
-		case 'V': return mv_cli_version();
-		default: mv_cli_opterr("bad option");
+		default:
+			if (mv_cli_standard(c, usage, &status))
+				return status;
 		}
 	}
 	if (o->scenario && o->points)
 		mv_cli_opterr("--scenario and --points exclude each other");
 	if (o->coefficients && o->exact)
 		mv_cli_opterr("--coefficients and --exact exclude each other");
-	if (optind < argc)
-		mv_cli_opterr("unexpected operand '%s'", argv[optind]);
+	mv_cli_operand(argc, argv, 0);
 	return mv_cli_opterrs() ? mv_cli_usage_status() : -1;
 }
 

@@ -30,8 +30,9 @@ main(int argc, char **argv)
 	mv_remesh_stats st;
 	mv_stream *s;
 	mv_err e;
+	const char *input;
 	double ds = 0, dx = 0;
-	int c, quiet = 0, rc;
+	int c, quiet = 0, rc, status;
 
 	mv_cli_init(argc, argv);
 	while ((c = getopt_long(argc, argv, "qhV", longopts, NULL)) != -1) {
@@ -45,25 +46,20 @@ main(int argc, char **argv)
 		case 'q':
 			quiet = 1;
 			break;
-		case 'h':
-			usage();
-			return 0;
-		case 'V':
-			return mv_cli_version();
 		default:
-			mv_cli_opterr("bad option");
+			if (mv_cli_standard(c, usage, &status))
+				return status;
 		}
 	}
 	if (ds > 0 && dx > 0)
 		mv_cli_opterr("--ds and --dx exclude each other");
-	if (argc - optind > 1)
-		mv_cli_opterr("at most one input file");
+	input = mv_cli_operand(argc, argv, 1);
 	if (mv_cli_opterrs())
 		return mv_cli_usage_status();
 	if (dx > 0)
 		ds = dx / 2;
 
-	if (mv_stream_read_path(&s, optind < argc ? argv[optind] : NULL, &e))
+	if (mv_stream_read_path(&s, input, &e))
 		return mv_cli_fail("%s", e.msg);
 	rc = (!(ds > 0) && mv_remesh_default_ds(s, &ds, &e)) || mv_remesh_split(s, ds, &st, &e) ||
 	     mv_stream_write(s, stdout, mv_cli_cmdline(), &e);

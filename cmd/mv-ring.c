@@ -33,7 +33,7 @@ main(int argc, char **argv)
 	mv_stream *s;
 	mv_err e;
 	double deg = 150;
-	int c;
+	int c, status;
 
 	mv_cli_init(argc, argv);
 	mv_ring_defaults(&o);
@@ -55,17 +55,12 @@ main(int argc, char **argv)
 			if (mv_opt_double(optarg, &deg) || deg <= 0 || deg >= 360)
 				mv_cli_opterr("--anterior-angle %s: expected degrees in (0, 360)", optarg);
 			break;
-		case 'h':
-			usage();
-			return 0;
-		case 'V':
-			return mv_cli_version();
 		default:
-			mv_cli_opterr("bad option");
+			if (mv_cli_standard(c, usage, &status))
+				return status;
 		}
 	}
-	if (optind < argc)
-		mv_cli_opterr("unexpected operand '%s'", argv[optind]);
+	mv_cli_operand(argc, argv, 0);
 	if (mv_cli_opterrs())
 		return mv_cli_usage_status();
 	o.anterior = deg * M_PI / 180;

@@ -80,7 +80,8 @@ main(int argc, char **argv)
 	mv_thicken_opts o;
 	mv_stream *in, *out = NULL;
 	mv_err e;
-	int c, run = 0, part = 0, quiet = 0, rc;
+	const char *input;
+	int c, run = 0, part = 0, quiet = 0, rc, status;
 
 	mv_cli_init(argc, argv);
 	mv_thicken_defaults(&o);
@@ -116,21 +117,16 @@ main(int argc, char **argv)
 		case 'q':
 			quiet = 1;
 			break;
-		case 'h':
-			usage();
-			return 0;
-		case 'V':
-			return mv_cli_version();
 		default:
-			mv_cli_opterr("bad option");
+			if (mv_cli_standard(c, usage, &status))
+				return status;
 		}
 	}
-	if (argc - optind > 1)
-		mv_cli_opterr("at most one input file");
+	input = mv_cli_operand(argc, argv, 1);
 	if (mv_cli_opterrs())
 		return mv_cli_usage_status();
 
-	if (mv_stream_read_path(&in, optind < argc ? argv[optind] : NULL, &e))
+	if (mv_stream_read_path(&in, input, &e))
 		return mv_cli_fail("%s", e.msg);
 	rc = resolve(in, &o, run, &e) || (part && partition(in, &po, o.spacing, quiet, &e)) ||
 	     mv_thicken_build(in, &o, &out, &e) ||

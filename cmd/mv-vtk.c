@@ -30,7 +30,8 @@ main(int argc, char **argv)
 	static const char *formats[] = {"legacy", "xml", "segments"};
 	mv_stream *s;
 	mv_err e;
-	int c, fmt = MV_VTK_LEGACY, rc;
+	const char *input;
+	int c, fmt = MV_VTK_LEGACY, rc, status;
 
 	mv_cli_init(argc, argv);
 	while ((c = getopt_long(argc, argv, "f:hV", longopts, NULL)) != -1) {
@@ -41,20 +42,15 @@ main(int argc, char **argv)
 			if (fmt == 3)
 				mv_cli_opterr("--format %s: expected legacy, xml or segments", optarg);
 			break;
-		case 'h':
-			usage();
-			return 0;
-		case 'V':
-			return mv_cli_version();
 		default:
-			mv_cli_opterr("bad option");
+			if (mv_cli_standard(c, usage, &status))
+				return status;
 		}
 	}
-	if (argc - optind > 1)
-		mv_cli_opterr("at most one input file");
+	input = mv_cli_operand(argc, argv, 1);
 	if (mv_cli_opterrs())
 		return mv_cli_usage_status();
-	if (mv_stream_read_path(&s, optind < argc ? argv[optind] : NULL, &e))
+	if (mv_stream_read_path(&s, input, &e))
 		return mv_cli_fail("%s", e.msg);
 	rc = mv_vtk_write(s, stdout, fmt, &e);
 	mv_stream_free(s);

@@ -1,5 +1,6 @@
 /* cli.c: program name, diagnostics and a checked stdout, shared by cmd/. */
 #include <errno.h>
+#include <getopt.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
@@ -86,6 +87,31 @@ mv_cli_usage_status(void)
 		return 0;
 	fprintf(stderr, "Try '%s --help' for more information.\n", prog);
 	return 2;
+}
+
+int
+mv_cli_standard(int c, void (*usage)(void), int *status)
+{
+	*status = 0;
+	if (c == 'h')
+		usage();
+	else if (c == 'V')
+		mv_cli_version();
+	else
+		mv_cli_opterr("bad option");
+	return c == 'h' || c == 'V';
+}
+
+const char *
+mv_cli_operand(int argc, char **argv, int max)
+{
+	if (argc - optind > max) {
+		if (max)
+			mv_cli_opterr("at most one input file");
+		else
+			mv_cli_opterr("unexpected operand '%s'", argv[optind]);
+	}
+	return optind < argc ? argv[optind] : NULL;
 }
 
 int

@@ -16,6 +16,14 @@ int mv_cli_fail(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 void mv_cli_opterr(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 int mv_cli_opterrs(void);
 int mv_cli_usage_status(void);
+/* The end of every program's option switch (its default: case): -h
+ * prints usage and -V the version, both ending the program with status 0;
+ * anything else is an option error.  Returns 1 when main should return
+ * *status now. */
+int mv_cli_standard(int c, void (*usage)(void), int *status);
+/* The optional input operand after the options (NULL: stdin); more than
+ * max operands (0 or 1) is an option error. */
+const char *mv_cli_operand(int argc, char **argv, int max);
 /* "prog (mvtools) VERSION" on stdout; returns 0. */
 int mv_cli_version(void);
 /* Informational line on stderr unless quiet: "prog: msg". */

@@ -103,8 +103,9 @@ case_N(long N, double res0)
 	J = mv_sparse_new(f.n, MV_ORDER_AMD, MV_STRAT_AUTO);
 	mv_newton_defaults(&no);
 	no.p_easy = 10 * MV_MMHG, no.maxcont = 6;
-	CHECK(!mv_newton_solve(&f, x, 0, &no, J, &r, &e) && r.res < 1e-6,
-	      "N = %ld: unloaded solve converges (|F| %.2e, %ld steps)", N, r.res, r.iterations);
+	CHECK(!mv_newton_solve(&f, x, 0, &no, J, &r, &e) && r.res < 1e-6 && r.continuations == 0,
+	      "N = %ld: unloaded solve converges directly (|F| %.2e, %ld steps, %ld continuations)", N,
+	      r.res, r.iterations, r.continuations);
 	if (N == 64 && !mv_equil_store(q, x, s, &e) && !mv_constitute_strain(s, &e)) {
 		strain_range(s, "radial", &lo, &hi);
 		CHECK(lo > 0.07 && lo < 0.09 && hi > 0.15 && hi < 0.17,
