@@ -12,7 +12,7 @@
 static const char purpose[] = "simulate blood flow on a staggered grid as a scene describes";
 
 typedef struct {
-	const char *scene, *sets[64], *restart, *checkpoint, *input, *dt;
+	const char *scene, *sets[64], *restart, *checkpoint, *drive, *input, *dt;
 	int nsets, quiet, measure, print_scene, dump;
 	long threads, steps, ckpt_every, out_every;
 } options;
@@ -25,6 +25,7 @@ usage(void)
 	       "  -s, --scene NAME|FILE     scene (data/scenes/NAME.scene or a path)\n"
 	       "  -S, --set KEY=VALUE       override one scene key (repeatable)\n"
 	       "  -j, --threads N           threads (default: all cores)\n"
+	       "      --drive FILE          driving pressure: mv-pressure -c series or 't dp' table\n"
 	       "      --steps N             run N steps (default: to the scene's t_end)\n"
 	       "      --dt SECONDS|auto     time step (auto: dt_safety x the IB stability estimate)\n"
 	       "      --dump-structure      write the structure the run uses (mv stream) and exit\n"
@@ -60,9 +61,10 @@ parse(int argc, char **argv, options *o)
 		{"threads", required_argument, NULL, 'j'},    {"steps", required_argument, NULL, 'n'},
 		{"checkpoint-every", required_argument, NULL, 'c'}, {"checkpoint", required_argument, NULL, 'C'},
 		{"restart", required_argument, NULL, 'r'},    {"output-every", required_argument, NULL, 'o'},
+		{"drive", required_argument, NULL, 'd'},
 		{"measure", no_argument, NULL, 'm'},          {"print-scene", no_argument, NULL, 'p'},
 		{"quiet", no_argument, NULL, 'q'},            {"help", no_argument, NULL, 'h'},
-		{"version", no_argument, NULL, 'V'},          {"dt", required_argument, NULL, 'd'},
+		{"version", no_argument, NULL, 'V'},          {"dt", required_argument, NULL, 'T'},
 		{"dump-structure", no_argument, NULL, 'D'},   {NULL, 0, NULL, 0}};
 	int c;
 
@@ -86,7 +88,8 @@ parse(int argc, char **argv, options *o)
 		case 'C': o->checkpoint = optarg; break;
 		case 'r': o->restart = optarg; break;
 		case 'm': o->measure = 1; break;
-		case 'd': o->dt = optarg; break;
+		case 'd': o->drive = optarg; break;
+		case 'T': o->dt = optarg; break;
 		case 'D': o->dump = 1; break;
 		case 'p': o->print_scene = 1; break;
 		case 'q': o->quiet = 1; break;
@@ -123,6 +126,8 @@ load_scene(const options *o, mv_scene *sc, mv_err *e)
 		sc->checkpoint_every = o->ckpt_every;
 	if (o->out_every >= 0)
 		sc->output_every = o->out_every;
+	if (o->drive && snprintf(sc->drive, sizeof sc->drive, "%s", o->drive) >= (int)sizeof sc->drive)
+		return mv_err_set(e, "--drive: path too long");
 	if (o->dt && !strcmp(o->dt, "auto"))
 		sc->dt_auto = 1;
 	else if (o->dt)

@@ -76,5 +76,6 @@ char *mv_strdup(const char *s);
 #include "interact.h"
 #include "ib.h"
 #include "membrane.h"
+#include "coupled.h"
 
 #endif

@@ -3,12 +3,13 @@
 #include <errno.h>
 #include <math.h>
 #include <stddef.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "mv.h"
 
-enum { T_INT, T_LONG, T_NUM, T_STR, T_BC, T_ONOFF, T_VISC, T_INIT, T_AXIS, T_PLANE, T_STRUCT,
-       T_KERNEL };
+enum { T_INT, T_LONG, T_NUM, T_STR, T_BC, T_ONOFF, T_VISC, T_INIT, T_AXIS, T_PLANE, T_PRES,
+       T_STRUCT, T_KERNEL };
 
 typedef struct {
 	const char *key;
@@ -29,6 +30,7 @@ static const scene_key keys[] = {
 	K("t_end", T_NUM, 1, t_end),
 	K("convection", T_ONOFF, 1, convection),
 	K("viscosity", T_VISC, 1, viscosity),
+	K("pressure", T_PRES, 1, pressure),
 	K("explicit_limit", T_NUM, 1, explicit_limit),
 	K("cfl_max", T_NUM, 1, cfl_max),
 	K("init", T_INIT, 1, init),
@@ -73,6 +75,7 @@ static const char *const visc_words[] = {"auto", "implicit", "explicit", NULL};
 static const char *const init_words[] = {"rest", "taylor-green", "shear-layer", NULL};
 static const char *const axis_words[] = {"x", "y", "z", NULL};
 static const char *const plane_words[] = {"xy", "yz", "zx", "none", NULL};
+static const char *const pressure_words[] = {"projection", "exact", NULL};
 static const char *const struct_words[] = {"none", "stream", "membrane", "ellipse", "cylinder", NULL};
 static const char *const kernel_words[] = {"ib3", "ib4", "ib5", "ib6", NULL};
 
@@ -86,6 +89,7 @@ words_of(int type)
 	case T_INIT: return init_words;
 	case T_AXIS: return axis_words;
 	case T_PLANE: return plane_words;
+	case T_PRES: return pressure_words;
 	case T_STRUCT: return struct_words;
 	case T_KERNEL: return kernel_words;
 	default: return NULL;
@@ -307,7 +311,7 @@ mv_scene_fluid_opts(const mv_scene *sc, mv_fluid_opts *o)
 
 	*o = (mv_fluid_opts){.dim = sc->dim, .rho = sc->rho, .mu = sc->mu, .dt = sc->dt,
 	                     .convect = sc->convection, .visc = sc->viscosity,
-	                     .explicit_limit = sc->explicit_limit};
+	                     .explicit_limit = sc->explicit_limit, .exact = sc->pressure};
 	for (d = 0; d < sc->dim; d++) {
 		o->n[d] = sc->n[d];
 		o->h[d] = sc->size[d] / sc->n[d];
@@ -334,7 +338,13 @@ mv_scene_print(const mv_scene *sc, FILE *f, const char *lead)
 				int v = ((const int *)base)[j];
 				fprintf(f, " %s", v < 0 ? "none" : w[v]);
 			} else if (k->type == T_NUM) {
-				fprintf(f, " %.17g", ((const double *)base)[j]);
+				/* the shortest of %.15g, %.17g that reads back exactly */
+				double v = ((const double *)base)[j];
+				char buf[40];
+				snprintf(buf, sizeof buf, "%.15g", v);
+				if (strtod(buf, NULL) != v)
+					snprintf(buf, sizeof buf, "%.17g", v);
+				fprintf(f, " %s", buf);
 			} else if (k->type == T_INT) {
 				fprintf(f, " %d", ((const int *)base)[j]);
 			} else if (k->type == T_LONG) {

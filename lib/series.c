@@ -1,9 +1,28 @@
-/* series.c: two-column time series with linear interpolation. */
+/* series.c: the drive P(t): a Fourier series (pressure.h) or a
+ * two-column table with linear interpolation. */
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "mv.h"
+
+/* Tokens on the first data line of f (0 if none); rewinds f. */
+static int
+first_line_tokens(FILE *f)
+{
+	char line[512], *tok, *save;
+	int n = 0;
+
+	while (!n && fgets(line, sizeof line, f)) {
+		char *hash = strchr(line, '#');
+		if (hash)
+			*hash = 0;
+		for (tok = strtok_r(line, " \t\r\n", &save); tok; tok = strtok_r(NULL, " \t\r\n", &save))
+			n++;
+	}
+	rewind(f);
+	return n;
+}
 
 int
 mv_series_read(mv_series *s, const char *path, mv_err *e)
@@ -15,6 +34,11 @@ mv_series_read(mv_series *s, const char *path, mv_err *e)
 	*s = (mv_series){0};
 	if (!f)
 		return mv_err_set(e, "%s: %s", path, strerror(errno));
+	if (first_line_tokens(f) == 1) {
+		fclose(f);
+		s->fourier = 1;
+		return mv_pressure_series_read(&s->fs, path, e);
+	}
 	while (fgets(line, sizeof line, f)) {
 		char *hash = strchr(line, '#'), *a, *b, *extra, *save;
 		lineno++;
@@ -49,6 +73,8 @@ mv_series_eval(const mv_series *s, double t)
 {
 	long lo = 0, hi = s->n - 1;
 
+	if (s->fourier)
+		return mv_pressure_eval(&s->fs, t, NULL);
 	if (t <= s->t[0])
 		return s->v[0];
 	if (t >= s->t[hi])
@@ -68,5 +94,7 @@ mv_series_free(mv_series *s)
 {
 	free(s->t);
 	free(s->v);
+	if (s->fourier)
+		mv_pressure_series_free(&s->fs);
 	*s = (mv_series){0};
 }

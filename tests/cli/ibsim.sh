@@ -2,6 +2,8 @@
 # drive series, checkpoint/restart bit for bit, guard, VTK, failures.
 . tests/cli/lib.sh
 S="$MVBIN/mv-ibsim -q -j1"
+# shared machine: idle OpenMP threads sleep rather than spin (the -j2 run)
+: "${OMP_WAIT_POLICY:=passive}"; export OMP_WAIT_POLICY
 # col FILE NAME: the column index of NAME in the "# step ..." header
 col() { awk -v n="$2" '/^# step/ { for (i = 2; i <= NF; i++) if ($i == n) print i - 1; exit }' "$1"; }
 # val FILE NAME STEP: that column at that step
@@ -110,3 +112,36 @@ $S --scene duct --set n=16,16,8 --set straightener=on --set straightener_at=-3 -
 a=$(val $T/st0 mean 100) b=$(val $T/st mean 100)
 check "straightener: mean flow $b within 5% of $a without, and changed" \
 	awk -v a="$a" -v b="$b" 'BEGIN { exit !(b != a && b < 1.05 * a && b > 0.95 * a) }'
+
+# The exact coupled pressure solve: a closed box under a uniform force is
+# hydrostatic, u = 0 exactly; the projection leaves spurious flow
+printf 'dim 2\nn 16 16\nsize 1 1\nbc noslip noslip\nmu 0.01\ndt 0.01\nt_end 0.1\nforce 0 1\npressure exact\n' >$T/box.scene
+$S --scene $T/box.scene >$T/box
+$S --scene $T/box.scene --set pressure=projection >$T/boxp
+i=$(val $T/box cg_iters 10) ux=$(val $T/box umax 10) up=$(val $T/boxp umax 10)
+check "pressure exact: hydrostatic box max|u| $ux < 1e-12 (projection: $up)" num_close "$ux" 0 1e-12
+check "pressure exact: $i CG iterations (1..10)" test "$i" -ge 1 -a "$i" -le 10
+check "pressure projection: spurious max|u| $up > 1e-9 (it is not exact)" awk -v u="$up" 'BEGIN { exit !(u > 1e-9) }'
+
+# --print-scene writes a scene file that reads back to itself
+$S --scene duct --set n=16,16,8 --set drive=$T/drive.txt --print-scene >$T/p1.scene
+$S --scene $T/p1.scene --print-scene >$T/p2.scene
+check "--print-scene round-trips" cmp -s $T/p1.scene $T/p2.scene
+check "--print-scene shows overrides" grep -q '^n 16 16 8$' $T/p1.scene
+
+# The drive from mv-pressure: its Fourier series (-c) and its own table of
+# the same series at the half steps give the same flow (table: 10 digits)
+printf 'dim 3\nn 8 8 8\nsize 1 1 12\nbc periodic periodic periodic\nmu 0.04\ndt 0.001\ninit rest\nmeter_axis z\ndiag_every 0\n' >$T/per.scene
+$MVBIN/mv-pressure -c >$T/dp.series
+$MVBIN/mv-pressure --dt 0.0005 >$T/dp.table.full
+awk '!/^#/ { print $1, $4 }' $T/dp.table.full >$T/dp.table
+$S --scene $T/per.scene --drive $T/dp.series --steps 100 >$T/df
+$S --scene $T/per.scene --drive $T/dp.table --steps 100 >$T/dt
+a=$(val $T/df mean 100) b=$(val $T/dt mean 100)
+check "drive: Fourier series and table give mean w $a, $b (rel 1e-8)" \
+	num_close "$a" "$b" "$(awk -v a="$a" 'BEGIN { print (a < 0 ? -a : a) * 1e-8 }')"
+check "drive: the flow moves ($a cm/s)" awk -v a="$a" 'BEGIN { exit !(a * a > 0) }'
+# ... and in a periodic box the mean velocity is exactly sum dt (-P(t + dt/2) / H) / rho
+w=$(awk '!/^#/ { k = int($1 / 0.0005 + 0.5); if (k % 2 == 1 && k < 200) s += -$4 * 1333.22368 / 12 * 0.001 } END { printf "%.12g", s }' $T/dp.table.full)
+check "drive: mean w $a equals the integrated force $w" \
+	num_close "$a" "$w" "$(awk -v a="$a" 'BEGIN { print (a < 0 ? -a : a) * 1e-8 }')"
