@@ -60,3 +60,7 @@ expect_fail "restart with a structure refused" 1 "cannot restart" \
 	$S --scene membrane2d --set structure=stream --restart x.ckpt $T/s.mv
 expect_fail "bad --dt" 2 "--dt fast: expected" $S --scene membrane2d --dt fast
 expect_fail "2D structure in 3D refused" 1 "structure membrane needs dim 2" $S --scene cylinder3d --set structure=membrane
+
+# threads: the binned spread sums in an order independent of the thread count
+$MVBIN/mv-ibsim -q -j2 --scene membrane2d --set layers=3 --steps 50 >$T/g2
+check "membrane2d: -j2 gives the -j1 rows bit for bit" test "$(grep -v '^#' $T/g)" = "$(grep -v '^#' $T/g2)"
