@@ -177,7 +177,6 @@ write_structure(mv_ibsim *s, long n, mv_err *e)
 
 	if (mv_ib_sync(s->ib, e))
 		return 1;
-	mv_meta_set_double(s->ib->s, "time", s->ib->time);
 	for (fmt = 0; fmt < 2 && !rc; fmt++) {
 		FILE *f;
 		snprintf(path, sizeof path, "%s_%06ld.%s", s->sc.output, n, fmt ? "vtk" : "mv");
@@ -191,18 +190,57 @@ write_structure(mv_ibsim *s, long n, mv_err *e)
 	return rc;
 }
 
-/* Reads the structure stream when the scene asks for one. */
+/* The structure's restart state beside the checkpoint, CHECKPOINT.mv,
+ * written atomically like the checkpoint. */
+static int
+checkpoint_structure(mv_ibsim *s, mv_err *e)
+{
+	char path[600], tmp[610];
+	FILE *f;
+	int rc;
+
+	if (!s->ib)
+		return 0;
+	snprintf(path, sizeof path, "%s.mv", s->sc.checkpoint);
+	snprintf(tmp, sizeof tmp, "%s.tmp", path);
+	if (mv_ib_sync(s->ib, e) || mv_meta_set(s->ib->s, "dt", "%.17g", s->fl.dt))
+		return 1;
+	if (!(f = fopen(tmp, "w")))
+		return mv_err_set(e, "%s: %s", tmp, strerror(errno));
+	rc = mv_stream_write(s->ib->s, f, mv_cli_cmdline(), e);
+	if (fclose(f) && !rc)
+		rc = mv_err_set(e, "%s: %s", tmp, strerror(errno));
+	if (!rc && rename(tmp, path))
+		rc = mv_err_set(e, "%s: %s", path, strerror(errno));
+	if (rc)
+		remove(tmp);
+	return rc;
+}
+
+/* Reads the structure stream when the scene asks for one (a restart: the
+ * one its checkpoint left). */
 static int
 read_structure(const options *o, mv_scene *sc, mv_stream **st, mv_err *e)
 {
+	char path[600];
+
 	*st = NULL;
 	if (o->input)
 		sc->structure = MV_STRUCT_STREAM;
-	if (sc->structure != MV_STRUCT_STREAM)
+	if (sc->structure == MV_STRUCT_NONE)
 		return 0;
-	if (o->restart)
-		return mv_err_set(e, "--restart: a run with a structure cannot restart yet");
-	return mv_stream_read_path(st, o->input, e);
+	if (!o->restart)
+		return sc->structure == MV_STRUCT_STREAM ? mv_stream_read_path(st, o->input, e) : 0;
+	/* a restart takes the structure (and dt) its checkpoint left */
+	snprintf(path, sizeof path, "%s.mv", o->restart);
+	if (mv_stream_read_path(st, path, e) || mv_meta_double(*st, "dt", &sc->dt, e)) {
+		mv_stream_free(*st);
+		*st = NULL;
+		return mv_err_prefix(e, "--restart: structure");
+	}
+	sc->structure = MV_STRUCT_STREAM;
+	sc->dt_auto = 0;
+	return 0;
 }
 
 /* Step, guard, write rows, snapshots and checkpoints up to step last. */
@@ -230,7 +268,7 @@ run(mv_ibsim *s, long last, int quiet, mv_err *e)
 		    write_structure(s, n, e))
 			return 1;
 		if (sc->checkpoint_every && n % sc->checkpoint_every == 0 &&
-		    mv_checkpoint_write(&s->fl, sc->checkpoint, e))
+		    (mv_checkpoint_write(&s->fl, sc->checkpoint, e) || checkpoint_structure(s, e)))
 			return 1;
 		if (!quiet && mv_clock_now() - tnote > 2) {
 			double rate = (n - first) / (mv_clock_now() - t0);
@@ -266,6 +304,7 @@ main(int argc, char **argv)
 		return mv_cli_fail("%s", e.msg);
 	if (mv_fft_setup((int)o.threads, o.measure, &e) || mv_ibsim_init_structure(&s, &sc, st, &e) ||
 	    (o.restart && mv_checkpoint_read(&s.fl, o.restart, &e)) ||
+	    (o.restart && s.ib && mv_ib_restore(s.ib, &e)) ||
 	    (o.dump && s.ib && mv_ib_sync(s.ib, &e))) {
 		mv_ibsim_free(&s);
 		return mv_cli_fail("%s", e.msg);

@@ -120,15 +120,20 @@ int
 mv_ib_sync(mv_ib *ib, mv_err *e)
 {
 	mv_table *v = mv_stream_table(ib->s, "vertices"), *l = (mv_table *)ib->links;
-	static const char *const names[3] = {"x", "y", "z"};
+	static const char *const names[3] = {"x", "y", "z"}, *const vel[3] = {"ux", "uy", "uz"};
 	long i;
 	int d;
 
 	for (d = 0; d < 3; d++) {
-		double *c = mv_table_num(v, names[d]);
+		double *c = mv_table_num(v, names[d]), *u;
+		if (mv_table_add_num(v, vel[d]) < 0)
+			return mv_err_set(e, "structure: out of memory");
+		u = mv_table_num(v, vel[d]);
 		for (i = 0; i < ib->n; i++)
-			c[i] = ib->X[3 * i + d];
+			c[i] = ib->X[3 * i + d], u[i] = ib->U[3 * i + d];
 	}
+	if (mv_meta_set(ib->s, "time", "%.17g", ib->time))
+		return mv_err_set(e, "structure: out of memory");
 	if (!l || !l->n)
 		return 0;
 	if (mv_ib_force(ib, ib->X, ib->U, ib->time, ib->F, e))
@@ -137,6 +142,26 @@ mv_ib_sync(mv_ib *ib, mv_err *e)
 		return mv_err_set(e, "structure: out of memory");
 	memcpy(mv_table_num(l, "tension"), ib->T, (size_t)l->n * sizeof *ib->T);
 	memcpy(mv_table_num(l, "length"), ib->L, (size_t)l->n * sizeof *ib->L);
+	return 0;
+}
+
+int
+mv_ib_restore(mv_ib *ib, mv_err *e)
+{
+	static const char *const vel[3] = {"ux", "uy", "uz"};
+	const mv_table *v = mv_stream_table(ib->s, "vertices");
+	long i;
+	int d;
+
+	if (mv_meta_double(ib->s, "time", &ib->time, e))
+		return mv_err_prefix(e, "structure restart");
+	for (d = 0; d < 3; d++) {
+		const double *u = mv_table_num(v, vel[d]);
+		if (!u)
+			return mv_err_set(e, "structure restart: no vertex column %s", vel[d]);
+		for (i = 0; i < ib->n; i++)
+			ib->U[3 * i + d] = u[i];
+	}
 	return 0;
 }
 

@@ -36,9 +36,15 @@ int mv_ib_force(mv_ib *ib, const double *X, const double *U, double t, double *F
 /* One step of the structure and the fluid; fl->f must hold the other
  * body forces of the step (S F is added to it). */
 int mv_ib_step(mv_ib *ib, mv_fluid *fl, mv_err *e);
-/* Copies X into the stream's x y z and adds columns tension (dyn) and
- * length (cm) to the links, for output. */
+/* Copies X into the stream's x y z, U into vertex columns ux uy uz
+ * (cm/s) and the time into metadata time, and adds columns tension (dyn)
+ * and length (cm) to the links: for output, and as restart state (%.17g
+ * numbers read back exactly). */
 int mv_ib_sync(mv_ib *ib, mv_err *e);
+/* Takes U and the time back from the stream's ux uy uz and time (X came
+ * from x y z at mv_ib_init): a run restarted from a synced structure
+ * continues bit for bit. */
+int mv_ib_restore(mv_ib *ib, mv_err *e);
 /* Enclosed area (cm^2) of the closed curves the links trace in the
  * plane (a, b), divided by ncurves: 1/2 sum (x_a y_b - x_b y_a). */
 double mv_ib_area(const mv_ib *ib, int a, int b, int ncurves);

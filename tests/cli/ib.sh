@@ -1,7 +1,7 @@
 # mv-ibsim with an immersed structure: membrane2d (the paper's pressurised
 # circle), the structure round trip through a stream, dt auto and its
 # warning, Lagrangian snapshots, the walled 3D cylinder, the relaxing
-# ellipse, points outside a wall, restart refused.
+# ellipse, restart bit for bit, points outside a wall.
 . tests/cli/lib.sh
 S="$MVBIN/mv-ibsim -q -j1"
 col() { awk -v n="$2" '/^# step/ { for (i = 2; i <= NF; i++) if ($i == n) print i - 1; exit }' "$1"; }
@@ -56,11 +56,19 @@ check "ellipse2d: pressure jump $dp within 5 % of 4" num_close "$dp" 4 0.2
 # failures
 expect_fail "cylinder beyond the walls: exit 1, names the point" 1 "mv-ibsim: .*point 0 at .* is outside the walls at x" \
 	$S --scene cylinder3d --set radius=3.5 --steps 1
-expect_fail "restart with a structure refused" 1 "cannot restart" \
-	$S --scene membrane2d --set structure=stream --restart x.ckpt $T/s.mv
+expect_fail "restart without the structure's CHECKPOINT.mv: exit 1" 1 "--restart: structure: .*x.ckpt.mv" \
+	$S --scene membrane2d --restart $T/x.ckpt
 expect_fail "bad --dt" 2 "--dt fast: expected" $S --scene membrane2d --dt fast
 expect_fail "2D structure in 3D refused" 1 "structure membrane needs dim 2" $S --scene cylinder3d --set structure=membrane
 
 # threads: the binned spread sums in an order independent of the thread count
 $MVBIN/mv-ibsim -q -j2 --scene membrane2d --set layers=3 --steps 50 >$T/g2
 check "membrane2d: -j2 gives the -j1 rows bit for bit" test "$(grep -v '^#' $T/g)" = "$(grep -v '^#' $T/g2)"
+
+# restart: the structure's state rides in CHECKPOINT.mv; the rows continue bit for bit
+$S --scene membrane2d --set layers=3 --steps 100 --checkpoint-every 50 --checkpoint $T/a.ckpt >$T/full
+$S --scene membrane2d --set layers=3 --steps 50 --checkpoint-every 50 --checkpoint $T/b.ckpt >/dev/null
+$S --scene membrane2d --set layers=3 --restart $T/b.ckpt --steps 50 --checkpoint-every 50 --checkpoint $T/b.ckpt >$T/rest
+check "restart with a structure: the step-100 row is identical" test "$(grep '^100 ' $T/full)" = "$(grep '^100 ' $T/rest)"
+check "restart with a structure: checkpoint and structure state identical" \
+	sh -c "cmp -s $T/a.ckpt $T/b.ckpt && test \"\$(grep -v '^#' $T/a.ckpt.mv)\" = \"\$(grep -v '^#' $T/b.ckpt.mv)\""
