@@ -72,3 +72,11 @@ $S --scene membrane2d --set layers=3 --restart $T/b.ckpt --steps 50 --checkpoint
 check "restart with a structure: the step-100 row is identical" test "$(grep '^100 ' $T/full)" = "$(grep '^100 ' $T/rest)"
 check "restart with a structure: checkpoint and structure state identical" \
 	sh -c "cmp -s $T/a.ckpt $T/b.ckpt && test \"\$(grep -v '^#' $T/a.ckpt.mv)\" = \"\$(grep -v '^#' $T/b.ckpt.mv)\""
+
+# the valve of the pipeline (collagen links, ties, targets) in the paper's walled box
+$MVBIN/mv-ring -N 32 | $MVBIN/mv-mesh | $MVBIN/mv-equilibrium -q | $MVBIN/mv-constitute -q |
+	$MVBIN/mv-remesh 2>/dev/null | $MVBIN/mv-thicken >$T/valve.mv
+$S --scene duct --set n=16,16,32 --set force=0,0,0 --set dt=1e-5 --steps 10 $T/valve.mv >$T/v 2>$T/v.err
+check "valve stream in the duct: 10 steps, finite structure velocity" \
+	awk '!/^#/ && $1 == 10 { ok = $NF > 0 && $NF < 1e3 } END { exit !ok }' $T/v
+check "valve stream: header names its 804 points (3 layers of 268)" grep -q "^# structure: 804 points" $T/v
