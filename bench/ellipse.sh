@@ -16,7 +16,6 @@ out=bench/results/ellipse.txt
 				{ if (a0 == "") a0 = $c["area"]; a = $c["area"]; dp = $c["dp"] }
 				END { printf "%-5d %-12.3e %-13.4f %.2e\n", n, (a - a0) / a0, dp, dp / 4 - 1 }'
 	done
-	echo "# The drift halves with h (first order); staggered IB keeps it near 1e-3 where a collocated"
-	echo "# scheme loses percents."
+	echo "# The drift halves with h (first order in h)."
 } >"$out"
 cat "$out"
