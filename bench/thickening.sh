@@ -40,6 +40,22 @@ summary() {
 		done
 		echo
 	done
+	r=$(awk -v a="$(cut -d' ' -f1 "$tmp.0.5.1")" -v b="$(cut -d' ' -f1 "$tmp.0.5.3")" 'BEGIN { printf "%.1f", a / b }')
+	echo "# 1 layer / 3 layers at h/2: $r (the paper: 7.7; the issue asks >= 5)"
+	for sp in 0.5 1 2; do
+		case $sp in 0.5) paper="26.10 15.47 3.38 4.22 4.72";; 1) paper="26.10 14.80 9.54 6.79 5.83";;
+			2) paper="26.10 13.81 9.87 7.85 6.93";; esac
+		ours=$(for L in 1 2 3 4 5; do cut -d' ' -f1 "$tmp.$sp.$L"; done | tr '\n' ' ')
+		# the order of layers 2..5 by max |u|, ours and the paper's
+		echo "$ours" "$paper" | awk -v sp=$sp '{ o = ""; p = "";
+			for (i = 2; i <= 5; i++) { ro = 1; rp = 1; for (j = 2; j <= 5; j++) { if ($j < $i) ro++; if ($(j + 5) < $(i + 5)) rp++ }
+				o = o ro; p = p rp }
+			printf "# spacing %s x h: rank of layers 2..5 by max |u| (1 = smallest): ours %s, the paper %s%s\n", sp, o, p, o == p ? " (same)" : " (differs)" }'
+	done
+	echo "# Where the ranks differ, see the max over the second half below: values within about 1 %"
+	echo "# of each other swap with the output time (they oscillate by more than that)."
+	echo "# Start-up: the force is switched on at t = 0, so max |u| peaks in the first ~5 ms"
+	echo "# (e.g. 8.4 cm/s for 3 layers at h/2 on 64^2) and then settles; the table is at the end time."
 	echo "#"
 	echo "# spacing layers  umax(t)  max umax(t >= T/2)  dp[dyn/cm^2]  dp/31250-1  area drift"
 	for sp in 0.5 1 2; do
