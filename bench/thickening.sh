@@ -52,6 +52,14 @@ summary() {
 				o = o ro; p = p rp }
 			printf "# spacing %s x h: rank of layers 2..5 by max |u| (1 = smallest): ours %s, the paper %s%s\n", sp, o, p, o == p ? " (same)" : " (differs)" }'
 	done
+	for L in 1 3; do
+		$S --set layers=$L --set t_end=$T --set output_every=$(awk -v t="$T" 'BEGIN { printf "%d", t / 2e-5 + 0.5 }') \
+			--set output="$tmp.jet$L" >/dev/null
+	done
+	echo "# grid-aligned jets: share of the kinetic energy within 10 deg of an axis (seen from the"
+	echo "# centre; uniform 0.222): 1 layer $(awk -v cx=0.5 -v cy=0.5 -f tests/cli/axis.awk "$tmp".jet1_*.vtk)," \
+		"3 layers at h/2 $(awk -v cx=0.5 -v cy=0.5 -f tests/cli/axis.awk "$tmp".jet3_*.vtk)"
+	rm -f "$tmp".jet*
 	echo "# Where the ranks differ, see the max over the second half below: values within about 1 %"
 	echo "# of each other swap with the output time (they oscillate by more than that)."
 	echo "# Start-up: the force is switched on at t = 0, so max |u| peaks in the first ~5 ms"

@@ -37,8 +37,7 @@ $S --scene membrane2d --dt 1e-4 --steps 1 >/dev/null 2>$T/w
 check "--dt beyond the suggestion warns" grep -q "warning: dt 0.0001 s is beyond the suggested" $T/w
 
 # Lagrangian snapshots: an mv stream and a VTK file per frame
-(cd $T && $MVBIN/mv-ibsim -q -j1 --scene membrane2d --steps 20 --set structure_every=10 --set output=snap >/dev/null) 2>/dev/null ||
-	(cd $T && $OLDPWD/$MVBIN/mv-ibsim -q -j1 --scene membrane2d --steps 20 --set structure_every=10 --set output=snap >/dev/null)
+$S --scene membrane2d --steps 20 --set structure_every=10 --set output=$T/snap >/dev/null
 check "structure_every: snap_000010.mv and snap_000020.vtk written" test -s $T/snap_000010.mv -a -s $T/snap_000020.vtk
 check "snapshot stream has tensions and its time" sh -c "grep -q '^time 0.0002' $T/snap_000010.mv && grep -q 'tension' $T/snap_000010.mv"
 
@@ -80,3 +79,9 @@ $S --scene duct --set n=16,16,32 --set force=0,0,0 --set dt=1e-5 --steps 10 $T/v
 check "valve stream in the duct: 10 steps, finite structure velocity" \
 	awk '!/^#/ && $1 == 10 { ok = $NF > 0 && $NF < 1e3 } END { exit !ok }' $T/v
 check "valve stream: header names its 804 points (3 layers of 268)" grep -q "^# structure: 804 points" $T/v
+
+# grid-aligned jets: with one layer the flow's energy gathers near the axes
+$S --scene membrane2d --steps 500 --set output_every=500 --set output=$T/jet >/dev/null
+fr=$(awk -v cx=0.5 -v cy=0.5 -f tests/cli/axis.awk $T/jet_000500.vtk)
+check "membrane2d 1 layer: $fr of the kinetic energy within 10 deg of an axis (> 0.3; uniform 0.222)" \
+	awk -v f="$fr" 'BEGIN { exit !(f > 0.3) }'
