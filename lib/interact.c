@@ -136,10 +136,10 @@ coordinate(const mv_interact *it, const double *X, long p, int d, double *x, mv_
 		return 0;
 	}
 	if (v < lo + it->margin || v > lo + L - it->margin)
-		return mv_err_set(e, "point %ld at (%.6g, %.6g, %.6g) %s the wall%s at %c = %g and %g (margin %g cm)",
+		return mv_err_set(e, "point %ld at (%.6g, %.6g, %.6g) %s the walls at %c = %g and %g (margin %g cm)",
 		                  p, X[3 * p], X[3 * p + 1], X[3 * p + 2],
-		                  v < lo || v > lo + L ? "is outside" : "is too near", "s", "xyz"[d], lo,
-		                  lo + L, it->margin);
+		                  v < lo || v > lo + L ? "is outside" : "is too near", "xyz"[d], lo, lo + L,
+		                  it->margin);
 	*x = v;
 	return 0;
 }
