@@ -17,8 +17,10 @@ typedef struct {
 } options;
 
 static void
-usage(const options *o)
+usage(const void *ctx)
 {
+	const options *o = ctx;
+
 	printf("usage: %s [-q] [--law collagen|collagen_run] [--strain E0] [options] [loaded.mv]\n"
 	       "%s: %s.\n"
 	       "      --law collagen|collagen_run  the paper's C^1 law (default) or the run's\n"
@@ -36,8 +38,10 @@ usage(const options *o)
 enum { O_LAW = 256, O_STRAIN, O_LAMBDA, O_ESTAR, O_PDYN };
 
 static void
-one_option(options *o, int c, const char *arg)
+one_option(void *ctx, int c, const char *arg)
 {
+	options *o = ctx;
+
 	if (mv_clisolve_option(&o->so, c, arg))
 		return;
 	switch (c) {
@@ -80,57 +84,19 @@ parse(options *o, int argc, char **argv)
 		{"version", no_argument, NULL, 'V'},
 		MV_CLISOLVE_LONGOPTS,
 		{NULL, 0, NULL, 0}};
-	int c;
 
 	memset(o, 0, sizeof *o);
 	mv_constitute_defaults(&o->law);
 	/* the unloaded solve's continuation: from 10 mmHg, at most 6 steps */
 	mv_clisolve_defaults(&o->so, 6, 10 * MV_MMHG);
-	while ((c = getopt_long(argc, argv, "qhV", longopts, NULL)) != -1) {
-		if (c == 'h') {
-			usage(o);
-			return 1;
-		}
-		if (c == 'V') {
-			mv_cli_version();
-			return 1;
-		}
-		one_option(o, c, optarg);
-	}
-	if (argc - optind > 1)
-		mv_cli_opterr("at most one input file");
-	o->input = optind < argc ? argv[optind] : NULL;
-	return mv_cli_opterrs() ? 2 : 0;
+	return mv_clisolve_parse(argc, argv, "qhV", longopts, one_option, usage, o, &o->input);
 }
 
 static int
 unloaded(options *o, mv_stream *s, mv_err *e)
 {
-	mv_equil *q = NULL;
-	mv_equil_sizes z;
-	mv_newton_result r;
-	double *x = NULL;
-	int rc = 1;
-
-	if (mv_constitute_assign(s, &o->law, e) || mv_equil_new(&q, s, e))
-		goto done;
-	mv_equil_get_sizes(q, &z);
-	if (!(x = mv_alloc((size_t)z.unknowns, sizeof *x))) {
-		mv_err_set(e, "out of memory");
-		goto done;
-	}
-	mv_equil_start(q, x);
-	if (mv_clisolve_run(&o->so, q, o->p, x, &r, e) || mv_equil_store(q, x, s, e) ||
-	    mv_constitute_strain(s, e))
-		goto done;
-	mv_meta_set_double(s, "pressure", o->p);
-	mv_meta_set(s, "residual", "%.6e", r.res);
-	mv_meta_set(s, "iterations", "%ld", r.iterations);
-	rc = 0;
-done:
-	free(x);
-	mv_equil_free(q);
-	return rc;
+	return mv_constitute_assign(s, &o->law, e) || mv_clisolve_stream(&o->so, s, o->p, e) ||
+	       mv_constitute_strain(s, e);
 }
 
 int

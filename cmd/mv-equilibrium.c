@@ -18,8 +18,10 @@ typedef struct {
 } options;
 
 static void
-usage(const options *o)
+usage(const void *ctx)
 {
+	const options *o = ctx;
+
 	printf("usage: %s [-q] [-p mmHg | --pressure-dyn P] [options] [mesh.mv]\n"
 	       "%s: %s.\n"
 	       "  -p, --pressure P            load, mmHg (suffix dyn: dyn/cm^2); default 100\n"
@@ -36,8 +38,10 @@ usage(const options *o)
 enum { O_PDYN = 256, O_CHECK, O_SEED, O_GUESS };
 
 static void
-one_option(options *o, int c, const char *arg)
+one_option(void *ctx, int c, const char *arg)
 {
+	options *o = ctx;
+
 	if (mv_clisolve_option(&o->so, c, arg))
 		return;
 	switch (c) {
@@ -73,67 +77,45 @@ parse(options *o, int argc, char **argv)
 		{"version", no_argument, NULL, 'V'},
 		MV_CLISOLVE_LONGOPTS,
 		{NULL, 0, NULL, 0}};
-	int c;
 
 	memset(o, 0, sizeof *o);
 	o->p = 100 * MV_MMHG;
 	o->seed = 1;
 	mv_clisolve_defaults(&o->so, 20, 0);
-	while ((c = getopt_long(argc, argv, "p:qhV", longopts, NULL)) != -1) {
-		if (c == 'h') {
-			usage(o);
-			return 1;
-		}
-		if (c == 'V') {
-			mv_cli_version();
-			return 1;
-		}
-		one_option(o, c, optarg);
-	}
-	if (argc - optind > 1)
-		mv_cli_opterr("at most one input file");
-	o->input = optind < argc ? argv[optind] : NULL;
-	return mv_cli_opterrs() ? 2 : 0;
+	return mv_clisolve_parse(argc, argv, "p:qhV", longopts, one_option, usage, o, &o->input);
 }
 
-/* The Taylor test table on stdout. */
+/* The Taylor test table on stdout, at the stream's positions. */
 static int
-check_jacobian(const options *o, mv_equil *q, const double *x, mv_err *e)
+check_jacobian(const options *o, const mv_stream *s, mv_err *e)
 {
-	double eps[8], err[8], *psi;
+	double eps[8], err[8], *psi = NULL, *x = NULL;
+	mv_equil *q = NULL;
 	mv_newton_fn f;
-	mv_sparse *J;
+	mv_sparse *J = NULL;
 	int i, rc = 1;
 
-	mv_equil_fn(q, &f);
-	psi = mv_alloc((size_t)f.n, sizeof *psi);
-	J = mv_sparse_new(f.n, o->so.ordering, o->so.strategy);
-	if (psi && J) {
-		for (i = 0; i < 8; i++)
-			eps[i] = i == 0 ? 0.1 : eps[i - 1] / 10;
-		mv_newton_random(psi, f.n, (unsigned long)o->seed);
-		rc = mv_newton_taylor(&f, x, o->p, psi, 8, eps, err, J, e);
-		for (i = 0; !rc && i < 8; i++)
-			printf("%.0e %.6e\n", eps[i], err[i]);
-	} else
-		mv_err_set(e, "out of memory");
-	free(psi);
-	mv_sparse_free(J);
-	return rc;
-}
-
-/* Solves and stores the result into s. */
-static int
-solve(options *o, mv_equil *q, double *x, mv_stream *s, mv_err *e)
-{
-	mv_newton_result r;
-
-	if (mv_clisolve_run(&o->so, q, o->p, x, &r, e) || mv_equil_store(q, x, s, e))
+	if (mv_equil_new(&q, s, e))
 		return 1;
-	mv_meta_set_double(s, "pressure", o->p);
-	mv_meta_set(s, "residual", "%.6e", r.res);
-	mv_meta_set(s, "iterations", "%ld", r.iterations);
-	return 0;
+	mv_equil_fn(q, &f);
+	if (!(psi = mv_alloc((size_t)f.n, sizeof *psi)) || !(x = mv_alloc((size_t)f.n, sizeof *x)) ||
+	    !(J = mv_sparse_new(f.n, o->so.ordering, o->so.strategy))) {
+		mv_err_set(e, "out of memory");
+		goto done;
+	}
+	mv_equil_start(q, x);
+	for (i = 0; i < 8; i++)
+		eps[i] = i == 0 ? 0.1 : eps[i - 1] / 10;
+	mv_newton_random(psi, f.n, (unsigned long)o->seed);
+	rc = mv_newton_taylor(&f, x, o->p, psi, 8, eps, err, J, e);
+	for (i = 0; !rc && i < 8; i++)
+		printf("%.0e %.6e\n", eps[i], err[i]);
+done:
+	free(psi);
+	free(x);
+	mv_sparse_free(J);
+	mv_equil_free(q);
+	return rc;
 }
 
 /* The initial guess from another resolution's solution (--guess). */
@@ -155,31 +137,16 @@ main(int argc, char **argv)
 {
 	options o;
 	mv_stream *s = NULL;
-	mv_equil *q = NULL;
-	mv_equil_sizes z;
 	mv_err e;
-	double *x = NULL;
 	int rc;
 
 	mv_cli_init(argc, argv);
 	if ((rc = parse(&o, argc, argv)))
 		return rc == 1 ? 0 : mv_cli_usage_status();
-	if (mv_stream_read_path(&s, o.input, &e) || (o.guess && start_from(o.guess, s, &e)) ||
-	    mv_equil_new(&q, s, &e)) {
-		mv_stream_free(s);
-		return mv_cli_fail("%s", e.msg);
-	}
-	mv_equil_get_sizes(q, &z);
-	if (!(x = mv_alloc((size_t)z.unknowns, sizeof *x)))
-		rc = mv_err_set(&e, "out of memory");
-	else {
-		mv_equil_start(q, x);
-		rc = o.check ? check_jacobian(&o, q, x, &e)
-		             : solve(&o, q, x, s, &e) ||
-		                   mv_stream_write(s, stdout, mv_cli_cmdline(), &e);
-	}
-	free(x);
-	mv_equil_free(q);
+	rc = mv_stream_read_path(&s, o.input, &e) || (o.guess && start_from(o.guess, s, &e)) ||
+	     (o.check ? check_jacobian(&o, s, &e)
+	              : mv_clisolve_stream(&o.so, s, o.p, &e) ||
+	                    mv_stream_write(s, stdout, mv_cli_cmdline(), &e));
 	mv_stream_free(s);
 	if (rc)
 		return mv_cli_fail("%s", e.msg);

@@ -142,3 +142,56 @@ mv_clisolve_run(mv_clisolve *c, mv_equil *q, double p, double *x, mv_newton_resu
 	mv_sparse_free(J);
 	return rc;
 }
+
+int
+mv_clisolve_parse(int argc, char **argv, const char *shortopts, const struct option *longopts,
+                  void (*one)(void *ctx, int code, const char *arg),
+                  void (*usage)(const void *ctx), void *ctx, const char **input)
+{
+	int c;
+
+	while ((c = getopt_long(argc, argv, shortopts, longopts, NULL)) != -1) {
+		if (c == 'h') {
+			usage(ctx);
+			return 1;
+		}
+		if (c == 'V') {
+			mv_cli_version();
+			return 1;
+		}
+		one(ctx, c, optarg);
+	}
+	if (argc - optind > 1)
+		mv_cli_opterr("at most one input file");
+	*input = optind < argc ? argv[optind] : NULL;
+	return mv_cli_opterrs() ? 2 : 0;
+}
+
+int
+mv_clisolve_stream(mv_clisolve *c, mv_stream *s, double p, mv_err *e)
+{
+	mv_equil *q = NULL;
+	mv_equil_sizes z;
+	mv_newton_result r;
+	double *x = NULL;
+	int rc = 1;
+
+	if (mv_equil_new(&q, s, e))
+		return 1;
+	mv_equil_get_sizes(q, &z);
+	if (!(x = mv_alloc((size_t)z.unknowns, sizeof *x))) {
+		mv_err_set(e, "out of memory");
+		goto done;
+	}
+	mv_equil_start(q, x);
+	if (mv_clisolve_run(c, q, p, x, &r, e) || mv_equil_store(q, x, s, e))
+		goto done;
+	mv_meta_set_double(s, "pressure", p);
+	mv_meta_set(s, "residual", "%.6e", r.res);
+	mv_meta_set(s, "iterations", "%ld", r.iterations);
+	rc = 0;
+done:
+	free(x);
+	mv_equil_free(q);
+	return rc;
+}

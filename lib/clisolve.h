@@ -5,6 +5,8 @@
 #ifndef MV_CLISOLVE_H
 #define MV_CLISOLVE_H
 
+struct option;   /* <getopt.h> */
+
 typedef struct {
 	mv_newton_opts nw;
 	int ordering, strategy;   /* MV_ORDER_*, MV_STRAT_* */
@@ -41,5 +43,17 @@ void mv_clisolve_usage(const mv_clisolve *c);
  * summary lines; x in: start, out: solution. */
 int mv_clisolve_run(mv_clisolve *c, mv_equil *q, double p, double *x, mv_newton_result *r,
                     mv_err *e);
+
+/* The skeleton's option loop: getopt_long over argv, -h (usage(ctx),
+ * then 1), -V (version, then 1), every other option to one(ctx, code,
+ * arg); then at most one operand into *input.  0 run, 1 stop with status 0,
+ * 2 usage error (messages already out). */
+int mv_clisolve_parse(int argc, char **argv, const char *shortopts, const struct option *longopts,
+                      void (*one)(void *ctx, int code, const char *arg),
+                      void (*usage)(const void *ctx), void *ctx, const char **input);
+/* Builds the problem from s, solves at p (progress on stderr) and stores
+ * the solution into s: positions, link columns length and tension,
+ * metadata pressure, residual, iterations. */
+int mv_clisolve_stream(mv_clisolve *c, mv_stream *s, double p, mv_err *e);
 
 #endif

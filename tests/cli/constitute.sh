@@ -2,13 +2,12 @@
 # columns and metadata, the run's law and the rounded lambda against the
 # reference's displacements, failures.
 . tests/cli/lib.sh
+. tests/cli/solve.inc
 M=$MVBIN
 "$M/mv-ring" -N 32 | "$M/mv-mesh" | "$M/mv-equilibrium" -q >"$T/l32" || nok "loaded N = 32"
 "$M/mv-constitute" "$T/l32" >"$T/u32" 2>"$T/log"
 check "N = 32 unloaded solve succeeds" [ $? -eq 0 ]
 res=$(awk '$1 == "residual" { print $2 }' "$T/u32")
-# small X TOL: X is a number and |X| <= TOL
-small() { [ -n "$1" ] && num_close "$1" 0 "$2"; }
 check "residual $res <= 1e-6 dyn" small "$res" 1e-6
 check "metadata pressure 0, lambda, estar, strain" \
 	awk '$1 == "pressure" && $2 == 0 { a = 1 } $1 == "lambda" && $2 + 0 == 49.9643 { b = 1 }
@@ -20,7 +19,6 @@ check "links carry law collagen and columns kappa rest strain" \
 check "log: start |F| 2.104426e+05 (MODEL.md 6)" grep -q "0 2.104426e+05" "$T/log"
 "$M/mv-info" "$T/u32" >/dev/null
 check "mv-info accepts the unloaded stream" [ $? -eq 0 ]
-maxdx() { paste "$1" "$2" | awk '/^vertices/ { v = $2; next } v > 0 { v--; for (i = 1; i <= 3; i++) { d = $i - $(i + 8); if (d < 0) d = -d; if (d > m) m = d } } END { printf "%.3g", m }'; }
 "$M/mv-constitute" -q --law collagen_run "$T/l32" >"$T/r32"
 d=$(maxdx "$T/u32" "$T/r32")
 check "the run's law moves the unloaded valve by $d <= 7e-8 cm" \

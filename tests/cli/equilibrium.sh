@@ -2,13 +2,12 @@
 # metadata, determinism, the Taylor test at the start and the solution, and
 # failures (exit status, empty stdout, a message naming step and pressure).
 . tests/cli/lib.sh
+. tests/cli/solve.inc
 M=$MVBIN
 "$M/mv-ring" -N 64 | "$M/mv-mesh" >"$T/m64" || nok "mesh N = 64"
 "$M/mv-equilibrium" "$T/m64" >"$T/e64" 2>"$T/log"
 check "N = 64 solves at the default 100 mmHg" [ $? -eq 0 ]
 res=$(awk '$1 == "residual" { print $2 }' "$T/e64")
-# small X TOL: X is a number and |X| <= TOL
-small() { [ -n "$1" ] && num_close "$1" 0 "$2"; }
 check "N = 64: residual $res <= 1e-6 dyn" small "$res" 1e-6
 check "metadata pressure is 100 mmHg in dyn/cm^2" \
 	num_close "$(awk '$1 == "pressure" { print $2 }' "$T/e64")" 133322.368 1e-9
@@ -31,8 +30,6 @@ same() { grep -v '^#' "$1" | cmp -s - "$T/e64.data"; }
 check "deterministic: the same output bit for bit" same "$T/e64b"
 check "-q: nothing on stderr" [ ! -s "$T/log2" ]
 "$M/mv-equilibrium" -q --pressure-dyn 133322.368 "$T/m64" >"$T/e64c"
-# max |dX| over the vertices of two solved streams
-maxdx() { paste "$1" "$2" | awk '/^vertices/ { v = $2; next } v > 0 { v--; for (i = 1; i <= 3; i++) { d = $i - $(i + 8); if (d < 0) d = -d; if (d > m) m = d } } END { printf "%.3g", m }'; }
 dx=$(maxdx "$T/e64" "$T/e64c")
 check "--pressure-dyn 133322.368 gives the solution of -p 100 (|dX| $dx)" small "$dx" 1e-12
 "$M/mv-equilibrium" -q -p 100mmHg "$T/m64" >"$T/e64d"

@@ -7,14 +7,13 @@
 
 #include "mv.h"
 #include "t.h"
+#include "tmesh.h"
 
 /* The loaded valve at N (the design solve). */
 static mv_stream *
 loaded(long N)
 {
-	mv_ring_opts ro;
-	mv_stream *ring = NULL, *s = NULL;
-	mv_params p;
+	mv_stream *s = t_mesh(N);
 	mv_equil *q = NULL;
 	mv_newton_fn f;
 	mv_newton_opts o;
@@ -24,10 +23,7 @@ loaded(long N)
 	double *x = NULL;
 	int bad;
 
-	mv_ring_defaults(&ro);
-	ro.N = N;
-	bad = mv_ring_build(&ro, &ring, &e) || mv_params_defaults(&p, &e) ||
-	      mv_mesh_build(ring, &p, &s, &e) || mv_equil_new(&q, s, &e);
+	bad = !s || mv_equil_new(&q, s, &e);
 	if (!bad) {
 		mv_equil_fn(q, &f);
 		x = malloc((size_t)f.n * sizeof *x);
@@ -42,7 +38,6 @@ loaded(long N)
 	free(x);
 	mv_sparse_free(J);
 	mv_equil_free(q);
-	mv_stream_free(ring);
 	return s;
 }
 

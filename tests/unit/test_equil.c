@@ -7,23 +7,7 @@
 
 #include "mv.h"
 #include "t.h"
-
-static mv_stream *
-mesh(long N)
-{
-	mv_ring_opts ro;
-	mv_stream *ring = NULL, *s = NULL;
-	mv_params p;
-	mv_err e;
-
-	mv_ring_defaults(&ro);
-	ro.N = N;
-	if (mv_ring_build(&ro, &ring, &e) || mv_params_defaults(&p, &e) ||
-	    mv_mesh_build(ring, &p, &s, &e))
-		printf("# mesh N = %ld: %s\n", N, e.msg);
-	mv_stream_free(ring);
-	return s;
-}
+#include "tmesh.h"
 
 static long
 count_region(const mv_stream *s, const char *region)
@@ -42,7 +26,7 @@ static void
 sizes_and_residual(long N, long leaflet, long ring, long tree, long unknowns, long nnz,
                    double res0)
 {
-	mv_stream *s = mesh(N);
+	mv_stream *s = t_mesh(N);
 	mv_equil *q = NULL;
 	mv_equil_sizes z;
 	mv_newton_fn f;
@@ -140,7 +124,7 @@ record(void *ctx, const mv_newton_step *st)
 static void
 newton_history(long N, const double *s_head, int nhead, int steps, double final)
 {
-	mv_stream *s = mesh(N);
+	mv_stream *s = t_mesh(N);
 	mv_equil *q = NULL;
 	mv_newton_fn f;
 	mv_newton_opts o;

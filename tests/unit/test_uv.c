@@ -5,23 +5,7 @@
 
 #include "mv.h"
 #include "t.h"
-
-static mv_stream *
-mesh(long N)
-{
-	mv_ring_opts ro;
-	mv_stream *ring = NULL, *s = NULL;
-	mv_params p;
-	mv_err e;
-
-	mv_ring_defaults(&ro);
-	ro.N = N;
-	if (mv_ring_build(&ro, &ring, &e) || mv_params_defaults(&p, &e) ||
-	    mv_mesh_build(ring, &p, &s, &e))
-		printf("# mesh N = %ld: %s\n", N, e.msg);
-	mv_stream_free(ring);
-	return s;
-}
+#include "tmesh.h"
 
 /* x = theta of the column (unwrapped from -anterior/2), y = d, z = theta d. */
 static void
@@ -48,7 +32,7 @@ linear_field(mv_stream *s, long N)
 int
 main(void)
 {
-	mv_stream *c = mesh(32), *f = mesh(64);
+	mv_stream *c = t_mesh(32), *f = t_mesh(64);
 	const mv_table *cv = mv_stream_table(c, "vertices");
 	double *X = malloc(3 * (size_t)cv->n * sizeof *X), ex = 0, ey = 0;
 	char *ok = malloc((size_t)cv->n);
