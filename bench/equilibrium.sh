@@ -51,7 +51,7 @@ speed_row() { # N label log
 }
 {
 echo
-echo "## Speed (seconds; OPENBLAS_NUM_THREADS=1, ordering amd)"
+echo "## Speed (seconds; OPENBLAS_NUM_THREADS=1, ordering metis: the default)"
 echo "# recipe = the default (the reference run's Newton method, --polish 10);"
 echo "# stall2 = --stall 2 (stop once converged and a step gains < 2x)."
 echo "# ratio = total / (iterations x one numeric factorization)."
@@ -71,14 +71,14 @@ echo "# goal: N = 512 < 5 s, N = 64 < 0.1 s on 2 cores; paper: 20-44 s per itera
 {
 echo
 echo "## Nested iteration: each N started from the N/2 solution (--guess, interpolated),"
-echo "# --polish 1 --ordering metis, OPENBLAS_NUM_THREADS=1; N = 32 from mv-mesh's start."
+echo "# --polish 1, OPENBLAS_NUM_THREADS=1; N = 32 from mv-mesh's start."
 echo "# |dX| = max distance to the direct (stall2) solution, cm."
 printf '%5s %4s %8s %10s %10s   %s\n' N it seconds cumulative '|dX|' 'direct: it seconds'
 } >>"$out"
 cum=0; prev=""
 for N in $sizes; do
 	g=""; [ -n "$prev" ] && g="--guess $prev"
-	OPENBLAS_NUM_THREADS=1 "$MVBIN/mv-equilibrium" --polish 1 --ordering metis $g "$W/m$N" \
+	OPENBLAS_NUM_THREADS=1 "$MVBIN/mv-equilibrium" --polish 1 $g "$W/m$N" \
 		>"$W/n$N" 2>"$W/nlog$N" || { echo "# N = $N FAILED: $(tail -1 "$W/nlog$N")" >>"$out"; break; }
 	t=$(field total "$W/nlog$N"); cum=$(awk -v a="$cum" -v b="$t" 'BEGIN { print a + b }')
 	dx=$(paste "$W/n$N" "$W/s$N.stall2" | awk '/^vertices/ { v = $2; next } v > 0 { v--; for (i = 1; i <= 3; i++) { d = $i - $(i + 8); if (d < 0) d = -d; if (d > m) m = d } } END { printf "%.2e", m }')
@@ -92,20 +92,22 @@ ob=$nmax; [ "$ob" -gt 512 ] && ob=512
 {
 echo
 echo "## UMFPACK ordering and strategy at N = $ob (--stall 2, OPENBLAS_NUM_THREADS=1)"
-printf '%-8s %-12s %10s %10s %8s %8s %8s\n' ordering strategy 'nnz(L+U)' flops symbolic numeric total
+printf '%-8s %-12s %-12s %4s %10s %10s %8s %8s %8s\n' ordering strategy used it 'nnz(L+U)' flops symbolic numeric total
 } >>"$out"
 for o in amd metis cholmod best; do
 	for st in auto unsymmetric; do
 		OPENBLAS_NUM_THREADS=1 "$MVBIN/mv-equilibrium" --stall 2 --ordering $o --strategy $st "$W/m$ob" \
 			>/dev/null 2>"$W/olog" || { echo "# $o $st FAILED" >>"$out"; continue; }
-		printf '%-8s %-12s %10s %10s %8s %8s %8s\n' $o $st "$(field 'nnz(L+U)' "$W/olog")" \
+		printf '%-8s %-12s %-12s %4s %10s %10s %8s %8s %8s\n' $o $st \
+			"$(field ordering "$W/olog")/$(field strategy "$W/olog")" "$(field iterations "$W/olog")" \
+			"$(field 'nnz(L+U)' "$W/olog")" \
 			"$(field flops "$W/olog")" "$(field symbolic "$W/olog")" "$(field numeric "$W/olog")" \
 			"$(field total "$W/olog")" >>"$out"
 	done
 done
 {
 echo
-echo "## BLAS under UMFPACK at N = $ob (--stall 2, amd; LD_LIBRARY_PATH picks the library)"
+echo "## BLAS under UMFPACK at N = $ob (--stall 2, metis; LD_LIBRARY_PATH picks the library)"
 printf '%-28s %8s %8s %6s\n' BLAS numeric total it
 } >>"$out"
 for b in "reference:$BLAS_REF:1" "openblas-1-thread:$BLAS_OPEN:1" "openblas-2-threads:$BLAS_OPEN:2"; do
@@ -238,6 +240,12 @@ for N in 32 $sn; do
 		run "N=$N p=$p mmHg" "$W/m$N" -p $p >>"$out"
 	done
 done
+# the same loads with tau scaled to the load (tau_pressure = p): the
+# equations scale, so the geometry is that of 100 mmHg
+for p in 10 50 150 200; do
+	"$MVBIN/mv-ring" -N 32 | "$MVBIN/mv-mesh" -P "tau_pressure=$p" >"$W/pt"
+	run "N=32 p=$p mmHg, tau_pressure=$p" "$W/pt" -p $p >>"$out"
+done
 keys=$(awk '!/^#/ && NF >= 2 && $1 !~ /^root/ { print $1 }' data/params/default.txt)
 for k in $keys; do
 	v=$(awk -v k="$k" '$1 == k { print $2 }' data/params/default.txt)
@@ -252,5 +260,5 @@ for k in $keys; do
 done
 big=$nmax
 run "N=$big (largest)" "$W/m$big" --stall 2 >>"$out"
-awk '/^## Stability/ { s = 1; next } s && / ok / { ok++ } s && / FAIL / { f++ } END { printf "# stress: %d ok, %d failed\n", ok, f }' "$out" >>"$out"
+awk '/^## Stability/ { s = 1; next } s && / ok / { ok++ } s && / FAIL / { f++ } s && /EXIT/ { x++ } END { printf "# stress: %d ok, %d failed cleanly (exit 1, reason given), %d crashed or hung\n", ok, f - x, x + 0 }' "$out" >>"$out"
 echo "bench: wrote $out" >&2

@@ -13,7 +13,7 @@ mv_clisolve_defaults(mv_clisolve *c, long maxcont, double p_easy)
 	mv_newton_defaults(&c->nw);
 	c->nw.maxcont = maxcont;
 	c->nw.p_easy = p_easy;
-	c->ordering = MV_ORDER_AMD;
+	c->ordering = MV_ORDER_METIS;   /* the fastest here: bench/results/equilibrium.txt */
 	c->strategy = MV_STRAT_AUTO;
 }
 
@@ -86,7 +86,7 @@ mv_clisolve_usage(const mv_clisolve *c)
 	       "      --line-search first|best  first decrease (default) or best halving\n"
 	       "      --max-continuations N   continuation solves, at most (%ld)\n"
 	       "      --easy-pressure P       continuation start, mmHg (%g)\n"
-	       "      --ordering amd|metis|cholmod|best|none   UMFPACK ordering (amd)\n"
+	       "      --ordering amd|metis|cholmod|best|none   UMFPACK ordering (metis)\n"
 	       "      --strategy auto|symmetric|unsymmetric    UMFPACK strategy (auto)\n"
 	       "  -q, --quiet                 no progress on stderr\n",
 	       c->nw.tol, c->nw.polish, c->nw.maxit, c->nw.maxhalve, c->nw.maxcont,
@@ -113,9 +113,10 @@ summary(const mv_clisolve *c, const mv_newton_result *r, const mv_sparse *J)
 	mv_sparse_get_stats(J, &st);
 	mv_cli_note(c->quiet,
 	            "converged: |F| %.6e dyn in %ld iterations (%ld continuation solves); "
-	            "unknowns %ld nnz(J) %ld nnz(L+U) %.0f flops %.3g ordering %s",
+	            "unknowns %ld nnz(J) %ld nnz(L+U) %.0f flops %.3g ordering %s strategy %s",
 	            r->res, r->iterations, r->continuations, st.n, st.nnz, st.lu_nnz, st.flops,
-	            mv_sparse_ordering_name(st.ordering_used));
+	            mv_sparse_ordering_name(st.ordering_used),
+	            mv_sparse_strategy_name(st.strategy_used));
 	mv_cli_note(c->quiet,
 	            "seconds: assembly %.4f symbolic %.4f (x%ld) numeric %.4f (x%ld) solve %.4f "
 	            "line-search %.4f total %.4f",

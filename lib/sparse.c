@@ -333,3 +333,13 @@ mv_sparse_ordering_name(int umfpack_code)
 	default: return "?";
 	}
 }
+
+const char *
+mv_sparse_strategy_name(int umfpack_code)
+{
+	switch (umfpack_code) {
+	case UMFPACK_STRATEGY_SYMMETRIC: return "symmetric";
+	case UMFPACK_STRATEGY_UNSYMMETRIC: return "unsymmetric";
+	default: return "?";
+	}
+}

@@ -52,5 +52,6 @@ void mv_sparse_get_stats(const mv_sparse *A, mv_sparse_stats *st);
 int mv_sparse_ordering_code(const char *name);
 int mv_sparse_strategy_code(const char *name);
 const char *mv_sparse_ordering_name(int umfpack_code);
+const char *mv_sparse_strategy_name(int umfpack_code);
 
 #endif
