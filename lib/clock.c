@@ -1,4 +1,4 @@
-/* clock.c: monotonic wall-clock seconds. */
+/* clock.c: a monotonic clock (POSIX clock_gettime). */
 #include <time.h>
 
 #include "mv.h"
@@ -6,8 +6,8 @@
 double
 mv_clock_now(void)
 {
-	struct timespec t;
+	struct timespec ts;
 
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }

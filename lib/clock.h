@@ -1,8 +1,8 @@
-/* clock.h: wall-clock time for the solvers' timing reports. */
+/* clock.h: wall-clock seconds for progress reports and benchmarks. */
 #ifndef MV_CLOCK_H
 #define MV_CLOCK_H
 
-/* Seconds since an arbitrary fixed point (monotonic). */
+/* Monotonic seconds since an arbitrary origin. */
 double mv_clock_now(void);
 
 #endif
