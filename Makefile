@@ -33,7 +33,7 @@ TEST_SRC = $(sort $(wildcard tests/unit/test_*.c))
 TESTS    = $(TEST_SRC:tests/unit/%.c=$(O)/tests/%)
 BENCH_SRC = $(sort $(wildcard bench/*.c))
 BENCHES  = $(BENCH_SRC:bench/%.c=$(O)/bench/%)
-HDRS     = $(wildcard lib/*.h) tests/unit/t.h
+HDRS     = $(wildcard lib/*.h) $(wildcard tests/unit/*.h)
 MAN1     = $(wildcard man/*.1)
 MAN5     = $(wildcard man/*.5)
 MAN7     = $(wildcard man/*.7)
@@ -94,7 +94,7 @@ install: all
 	cp -R data/. $(DESTDIR)$(PREFIX)/share/mvtools/
 
 clean:
-	rm -rf build bin lib/libmv.a demo-out
+	rm -rf build bin lib/libmv.a demo-out figures
 
 .PHONY: all deps check all-tests bench demo figures lint-man install clean
 .SUFFIXES:
