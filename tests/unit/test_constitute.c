@@ -7,13 +7,13 @@
 
 #include "mv.h"
 #include "t.h"
-#include "tmesh.h"
+#include "fixture.h"
 
 /* The loaded valve at N (the design solve). */
 static mv_stream *
 loaded(long N)
 {
-	mv_stream *s = t_mesh(N);
+	mv_stream *s = fx_design(N);
 	mv_equil *q = NULL;
 	mv_newton_fn f;
 	mv_newton_opts o;

@@ -7,7 +7,7 @@
 
 #include "mv.h"
 #include "t.h"
-#include "tmesh.h"
+#include "fixture.h"
 
 static long
 count_region(const mv_stream *s, const char *region)
@@ -26,7 +26,7 @@ static void
 sizes_and_residual(long N, long leaflet, long ring, long tree, long unknowns, long nnz,
                    double res0)
 {
-	mv_stream *s = t_mesh(N);
+	mv_stream *s = fx_design(N);
 	mv_equil *q = NULL;
 	mv_equil_sizes z;
 	mv_newton_fn f;
@@ -124,7 +124,7 @@ record(void *ctx, const mv_newton_step *st)
 static void
 newton_history(long N, const double *s_head, int nhead, int steps, double final)
 {
-	mv_stream *s = t_mesh(N);
+	mv_stream *s = fx_design(N);
 	mv_equil *q = NULL;
 	mv_newton_fn f;
 	mv_newton_opts o;

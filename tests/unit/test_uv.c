@@ -5,7 +5,7 @@
 
 #include "mv.h"
 #include "t.h"
-#include "tmesh.h"
+#include "fixture.h"
 
 /* x = theta of the column (unwrapped from -anterior/2), y = d, z = theta d. */
 static void
@@ -32,7 +32,7 @@ linear_field(mv_stream *s, long N)
 int
 main(void)
 {
-	mv_stream *c = t_mesh(32), *f = t_mesh(64);
+	mv_stream *c = fx_design(32), *f = fx_design(64);
 	const mv_table *cv = mv_stream_table(c, "vertices");
 	double *X = malloc(3 * (size_t)cv->n * sizeof *X), ex = 0, ey = 0;
 	char *ok = malloc((size_t)cv->n);
