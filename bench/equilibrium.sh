@@ -4,14 +4,18 @@
 # paper's, the mesh refinement study beside the paper's table, run time
 # against error (table and PNG), and the stability stress test.
 #
-# Writes bench/results/equilibrium.txt and equilibrium.png.  A few minutes
-# on 2 cores.  MV_BENCH_BIG=1 adds N = 1024 (solve, refinement 512/1024,
-# stress) -- long.  MV_BENCH_NMAX caps N (default 512).
+# Writes bench/results/equilibrium.txt and equilibrium.png: about 5 minutes
+# on 2 idle cores (orderings and BLAS at N = 256, stress at N = 32).
+# MV_BENCH_FULL=1 writes equilibrium-full.txt instead: orderings and BLAS at
+# N = 512, stress at N = 64 (about 15 minutes).  MV_BENCH_BIG=1 (implies
+# FULL) adds N = 1024 everywhere: an hour.  MV_BENCH_NMAX caps N (512).
 : "${MVBIN:=bin}" "${MVBENCHBIN:=build/obj/bench}"
+full=${MV_BENCH_FULL:-0}
+nmax=${MV_BENCH_NMAX:-512}
+[ "${MV_BENCH_BIG:-0}" = 1 ] && nmax=1024 full=1
 out=bench/results/equilibrium.txt
 png=bench/results/equilibrium.png
-nmax=${MV_BENCH_NMAX:-512}
-[ "${MV_BENCH_BIG:-0}" = 1 ] && nmax=1024
+[ "$full" = 1 ] && out=bench/results/equilibrium-full.txt png=bench/results/equilibrium-full.png
 mkdir -p bench/results
 W=$(mktemp -d) || exit 1
 trap 'rm -rf "$W"' EXIT
@@ -31,7 +35,7 @@ nfact() { awk -v k="$1" '/seconds:/ { for (i = 1; i < NF; i++) if ($i == k) { v 
 {
 echo "# mv-equilibrium benchmark"
 echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
-echo "# date: $(date -u '+%Y-%m-%d %H:%M UTC'); made by: sh bench/equilibrium.sh (make bench)"
+echo "# date: $(date -u '+%Y-%m-%d %H:%M UTC'); made by: MV_BENCH_FULL=$full MV_BENCH_NMAX=$nmax sh bench/equilibrium.sh (make bench: BENCH=equilibrium)"
 echo "# BLAS: $(readlink -f /usr/lib/x86_64-linux-gnu/libblas.so.3); load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "# The machine is shared: timings carry noise of other users' jobs."
 } >"$out"
@@ -88,7 +92,8 @@ for N in $sizes; do
 done
 
 # ---- orderings and BLAS ----------------------------------------------------
-ob=$nmax; [ "$ob" -gt 512 ] && ob=512
+ob=$nmax; [ "$ob" -gt 256 ] && ob=256
+[ "$full" = 1 ] && { ob=$nmax; [ "$ob" -gt 512 ] && ob=512; }
 {
 echo
 echo "## UMFPACK ordering and strategy at N = $ob (--stall 2, OPENBLAS_NUM_THREADS=1)"
@@ -228,14 +233,14 @@ echo
 echo "## Stability stress test (default recipe unless noted; time limit 300 s per solve)"
 printf '%-34s %-4s %4s %4s %s\n' case result it cont '|F| or reason'
 } >>"$out"
-sn=32; [ "$nmax" -ge 64 ] && sn=64
+sn=32; [ "$full" = 1 ] && [ "$nmax" -ge 64 ] && sn=64
 for amp in 0.003 0.01 0.03 0.1 0.3; do
 	for seed in 1 2 3; do
 		perturb "$W/m$sn" $amp $seed >"$W/pert"
 		run "N=$sn perturb $amp cm seed $seed" "$W/pert" >>"$out"
 	done
 done
-for N in 32 $sn; do
+for N in $(echo 32 $sn | tr ' ' '\n' | sort -un); do
 	for p in 10 25 50 75 100 125 150 175 200; do
 		run "N=$N p=$p mmHg" "$W/m$N" -p $p >>"$out"
 	done

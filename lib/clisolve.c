@@ -13,7 +13,7 @@ mv_clisolve_defaults(mv_clisolve *c, long maxcont, double p_easy)
 	mv_newton_defaults(&c->nw);
 	c->nw.maxcont = maxcont;
 	c->nw.p_easy = p_easy;
-	c->ordering = MV_ORDER_METIS;   /* the fastest here: bench/results/equilibrium.txt */
+	c->ordering = MV_ORDER_METIS;   /* half AMD's flops at N = 512: bench/results/equilibrium-full.txt */
 	c->strategy = MV_STRAT_AUTO;
 }
 
