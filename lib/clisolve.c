@@ -13,7 +13,7 @@ mv_clisolve_defaults(mv_clisolve *c, long maxcont, double p_easy)
 	mv_newton_defaults(&c->nw);
 	c->nw.maxcont = maxcont;
 	c->nw.p_easy = p_easy;
-	c->ordering = MV_ORDER_AMD;
+	c->ordering = MV_ORDER_METIS;   /* half AMD's flops at N = 512: bench/results/equilibrium-full.txt */
 	c->strategy = MV_STRAT_AUTO;
 }
 
@@ -86,7 +86,7 @@ mv_clisolve_usage(const mv_clisolve *c)
 	       "      --line-search first|best  first decrease (default) or best halving\n"
 	       "      --max-continuations N   continuation solves, at most (%ld)\n"
 	       "      --easy-pressure P       continuation start, mmHg (%g)\n"
-	       "      --ordering amd|metis|cholmod|best|none   UMFPACK ordering (amd)\n"
+	       "      --ordering amd|metis|cholmod|best|none   UMFPACK ordering (metis)\n"
 	       "      --strategy auto|symmetric|unsymmetric    UMFPACK strategy (auto)\n"
 	       "  -q, --quiet                 no progress on stderr\n",
 	       c->nw.tol, c->nw.polish, c->nw.maxit, c->nw.maxhalve, c->nw.maxcont,
@@ -113,9 +113,10 @@ summary(const mv_clisolve *c, const mv_newton_result *r, const mv_sparse *J)
 	mv_sparse_get_stats(J, &st);
 	mv_cli_note(c->quiet,
 	            "converged: |F| %.6e dyn in %ld iterations (%ld continuation solves); "
-	            "unknowns %ld nnz(J) %ld nnz(L+U) %.0f flops %.3g ordering %s",
+	            "unknowns %ld nnz(J) %ld nnz(L+U) %.0f flops %.3g ordering %s strategy %s",
 	            r->res, r->iterations, r->continuations, st.n, st.nnz, st.lu_nnz, st.flops,
-	            mv_sparse_ordering_name(st.ordering_used));
+	            mv_sparse_ordering_name(st.ordering_used),
+	            mv_sparse_strategy_name(st.strategy_used));
 	mv_cli_note(c->quiet,
 	            "seconds: assembly %.4f symbolic %.4f (x%ld) numeric %.4f (x%ld) solve %.4f "
 	            "line-search %.4f total %.4f",
@@ -140,5 +141,58 @@ mv_clisolve_run(mv_clisolve *c, mv_equil *q, double p, double *x, mv_newton_resu
 	if (!rc)
 		summary(c, r, J);
 	mv_sparse_free(J);
+	return rc;
+}
+
+int
+mv_clisolve_parse(int argc, char **argv, const char *shortopts, const struct option *longopts,
+                  void (*one)(void *ctx, int code, const char *arg),
+                  void (*usage)(const void *ctx), void *ctx, const char **input)
+{
+	int c;
+
+	while ((c = getopt_long(argc, argv, shortopts, longopts, NULL)) != -1) {
+		if (c == 'h') {
+			usage(ctx);
+			return 1;
+		}
+		if (c == 'V') {
+			mv_cli_version();
+			return 1;
+		}
+		one(ctx, c, optarg);
+	}
+	if (argc - optind > 1)
+		mv_cli_opterr("at most one input file");
+	*input = optind < argc ? argv[optind] : NULL;
+	return mv_cli_opterrs() ? 2 : 0;
+}
+
+int
+mv_clisolve_stream(mv_clisolve *c, mv_stream *s, double p, mv_err *e)
+{
+	mv_equil *q = NULL;
+	mv_equil_sizes z;
+	mv_newton_result r;
+	double *x = NULL;
+	int rc = 1;
+
+	if (mv_equil_new(&q, s, e))
+		return 1;
+	mv_equil_get_sizes(q, &z);
+	if (!(x = mv_alloc((size_t)z.unknowns, sizeof *x))) {
+		mv_err_set(e, "out of memory");
+		goto done;
+	}
+	mv_equil_start(q, x);
+	if (mv_clisolve_run(c, q, p, x, &r, e) || mv_equil_store(q, x, s, e))
+		goto done;
+	mv_meta_set_double(s, "pressure", p);
+	mv_meta_set(s, "residual", "%.6e", r.res);
+	mv_meta_set(s, "iterations", "%ld", r.iterations);
+	rc = 0;
+done:
+	free(x);
+	mv_equil_free(q);
 	return rc;
 }
