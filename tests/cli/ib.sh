@@ -16,8 +16,8 @@ check "membrane2d layers=3: area drift $(rel "$a" "$a0") < 3e-3 over 0.01 s" num
 check "membrane2d: no dt warning at the scene's dt" test ! -s $T/m3.err
 $S --scene membrane2d --steps 500 >$T/m1
 u1=$(val $T/m1 umax 500)
-check "membrane2d: 1 layer max|u| $u1 > 4 x 3 layers $u3 (grid-aligned jets)" \
-	awk -v a="$u1" -v b="$u3" 'BEGIN { exit !(a > 4 * b) }'
+check "membrane2d: 1 layer max|u| $u1 >= 5 x 3 layers at h/2 $u3 (the paper: 7.7x)" \
+	awk -v a="$u1" -v b="$u3" 'BEGIN { exit !(a >= 5 * b) }'
 
 # the structure as a stream: dump, inspect, run from stdin = generated run
 $S --scene membrane2d --set layers=3 --dump-structure >$T/s.mv
