@@ -13,7 +13,7 @@ static const char purpose[] = "simulate blood flow on a staggered grid as a scen
 
 typedef struct {
 	const char *scene, *sets[64], *restart, *checkpoint, *drive, *input, *dt;
-	int nsets, quiet, measure, print_scene, dump;
+	int nsets, quiet, measure, print_scene, dump, threads_set;
 	long threads, steps, ckpt_every, out_every;
 } options;
 
@@ -24,7 +24,7 @@ usage(void)
 	       "%s: %s.\n"
 	       "  -s, --scene NAME|FILE     scene (data/scenes/NAME.scene or a path)\n"
 	       "  -S, --set KEY=VALUE       override one scene key (repeatable)\n"
-	       "  -j, --threads N           threads (default: all cores)\n"
+	       "  -j, --threads N           threads (default: all cores; 1 below 32768 cells)\n"
 	       "      --drive FILE          driving pressure: mv-pressure -c series or 't dp' table\n"
 	       "      --steps N             run N steps (default: to the scene's t_end)\n"
 	       "      --dt SECONDS|auto     time step (auto: dt_safety x the IB stability estimate)\n"
@@ -81,7 +81,7 @@ parse(int argc, char **argv, options *o)
 			else
 				o->sets[o->nsets++] = optarg;
 			break;
-		case 'j': count_opt("threads", optarg, 1, &o->threads); break;
+		case 'j': count_opt("threads", optarg, 1, &o->threads), o->threads_set = 1; break;
 		case 'n': count_opt("steps", optarg, 0, &o->steps); break;
 		case 'c': count_opt("checkpoint-every", optarg, 0, &o->ckpt_every); break;
 		case 'o': count_opt("output-every", optarg, 0, &o->out_every); break;
@@ -217,6 +217,17 @@ checkpoint_structure(mv_ibsim *s, mv_err *e)
 	return rc;
 }
 
+static long
+cells(const mv_scene *sc)
+{
+	long c = 1;
+	int d;
+
+	for (d = 0; d < sc->dim; d++)
+		c *= sc->n[d];
+	return c;
+}
+
 /* Reads the structure stream when the scene asks for one (a restart: the
  * one its checkpoint left). */
 static int
@@ -300,6 +311,8 @@ main(int argc, char **argv)
 		mv_scene_print(&sc, stdout, "");
 		return mv_cli_close_stdout();
 	}
+	if (!o.threads_set && cells(&sc) < 32768)
+		o.threads = 1;   /* small grids: thread start-up and barriers cost more than they save */
 	if (read_structure(&o, &sc, &st, &e))
 		return mv_cli_fail("%s", e.msg);
 	if (mv_fft_setup((int)o.threads, o.measure, &e) || mv_ibsim_init_structure(&s, &sc, st, &e) ||
