@@ -168,14 +168,16 @@ point_weights(mv_interact *it, long p, const double *x)
 		}
 }
 
-/* Counting sort of the points by their cell along the last axis (input
- * order when it->sorted is 0), and the slab ranges of that order. */
+/* Counting sort of the points by their grid row (the cell indices of
+ * every axis but x, the last slowest; input order when it->sorted is 0),
+ * and the slab ranges of that order along the last axis. */
 static int
 bin(mv_interact *it, const long *cell, mv_err *e)
 {
 	const mv_grid *g = it->g;
-	int n = g->n[g->dim - 1], ns = n / 8, b;
-	long p, *count = calloc((size_t)n + 1, sizeof *count);
+	int n = g->n[g->dim - 1], ns = n / 8;
+	long p, b, per = g->dim == 3 ? g->n[1] : 1, nk = n * per;
+	long *count = calloc((size_t)nk + 1, sizeof *count);
 
 	if (!count)
 		return mv_err_set(e, "interact: out of memory");
@@ -186,10 +188,10 @@ bin(mv_interact *it, const long *cell, mv_err *e)
 	it->nslab = ns;
 	for (p = 0; p < it->np; p++)
 		count[it->sorted ? cell[p] + 1 : 1]++;
-	for (b = 0; b < n; b++)
+	for (b = 0; b < nk; b++)
 		count[b + 1] += count[b];
-	for (b = 0; b <= ns; b++)   /* slab b starts at cell b n / ns */
-		it->slab[b] = count[(long)b * n / ns];
+	for (b = 0; b <= ns; b++)   /* slab b starts at last-axis cell b n / ns */
+		it->slab[b] = count[b * n / ns * per];
 	for (p = 0; p < it->np; p++)
 		it->order[count[it->sorted ? cell[p] : 0]++] = p;
 	free(count);
@@ -220,8 +222,11 @@ mv_interact_prepare(mv_interact *it, long np, const double *X, mv_err *e)
 			bad = coordinate(it, X, p, d, &x[3 * p + d], e);
 		if (bad)
 			break;
-		cell[p] = (long)floor((x[3 * p + last] - g->lo[last]) / g->h[last]);
-		cell[p] = cell[p] < 0 ? 0 : cell[p] >= g->n[last] ? g->n[last] - 1 : cell[p];
+		cell[p] = 0;
+		for (d = last; d >= 1; d--) {   /* the row key, last axis slowest */
+			long c = (long)floor((x[3 * p + d] - g->lo[d]) / g->h[d]);
+			cell[p] = cell[p] * g->n[d] + (c < 0 ? 0 : c >= g->n[d] ? g->n[d] - 1 : c);
+		}
 	}
 	if (!bad)
 		bad = bin(it, cell, e);
