@@ -22,6 +22,8 @@ B="$MVBENCHBIN/interact"
 		"$B" 3 64 "$np" $th 9 sheet
 		"$B" 2 256 20000 $th 9
 	done | awk '{ printf "%-2s %-6s %-8s %-6s %-7s %8s %16s %8s %14s %7s\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10 }'
+	echo "# load average at end: $(cut -d" " -f1-3 /proc/loadavg); with other jobs on both cores the"
+	echo "# 2-thread rows measure contention, not scaling."
 	echo "# One IB step computes the weights twice (X^{n+1/2}, X^{n+1}), spreads once and"
 	echo "# interpolates three times (J u^n and J u^{n+1} at X^{n+1/2}, J u^{n+1} at X^{n+1})."
 } >"$out"
