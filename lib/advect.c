@@ -1,7 +1,11 @@
 /* advect.c: upwind-biased advective-form convection on the MAC grid.
  * Second order overall (the velocity average is), third order in the
  * derivative, and dissipative enough to stay bounded at Re ~ 3000 on
- * coarse grids (the paper's run used upwind PPM in advective form). */
+ * coarse grids (the paper's run used upwind PPM in advective form).
+ *
+ * Per row the points whose x neighbours are plain strides run one
+ * direction at a time as vector loops with every offset a row constant;
+ * the few points near x boundaries read the neighbour tables. */
 #include <math.h>
 
 #include "mv.h"
@@ -11,6 +15,8 @@ typedef struct {
 	long off[5];
 	double sg[5];
 } nbrs;
+
+static const nbrs plain = {{-2, -1, 0, 1, 2}, {1, 1, 1, 1, 1}};
 
 static inline void
 nbrs_at(const mv_stag *s, int d, int i, nbrs *n)
@@ -35,64 +41,115 @@ upwind(const double *u, long q, const nbrs *n, double a, double ih)
 	return ih * (a * cen + fabs(a) * dis);
 }
 
-/* Per row: where the advecting component d sits relative to u_c. */
+/* One row of component c: the neighbours along y, z (row constants) and,
+ * per advecting direction d, where u_d sits: the advecting velocity at
+ * x index i is own[i] (d = c) or the average of ad[i], ad[i + o1],
+ * ad[i + o2], ad[i + o1 + o2]; x offsets o1, o2 hold their interior
+ * values (-1, +1) and are looked up near x boundaries. */
 typedef struct {
-	long base;     /* index in u_d of the row's i = 0 point */
-	long oc, od;   /* offsets: -1 cell along c, +1 face along d (row constants) */
-} cross_row;
+	nbrs along[3];
+	const double *ad[3];
+	long o1[3], o2[3];
+	double ih[3];
+	int i0, i1;    /* the plain x range */
+} row;
+
+/* The advecting velocity of direction d at x index i (boundary points). */
+static double
+advecting(const mv_grid *g, const row *rw, int c, int d, int i)
+{
+	const mv_stag *sd = &g->u[d];
+	const double *ad = rw->ad[d];
+	long o1 = c ? rw->o1[d] : sd->nb[0][1 * sd->m[0] + i];
+	long o2 = d ? rw->o2[d] : sd->nb[0][3 * sd->m[0] + i];
+
+	return 0.25 * (ad[i] + ad[i + o1] + ad[i + o2] + ad[i + o1 + o2]);
+}
+
+/* out[i] (+)= upwind term of direction d over the plain range; the
+ * constant flags select the loop so each one vectorises. */
+static inline void
+dir_loop(const row *rw, const double *uc, double *out, int d, int own, int first)
+{
+	const nbrs *n = d ? &rw->along[d] : &plain;
+	const double *ad = rw->ad[d];
+	long o1 = rw->o1[d], o2 = rw->o2[d];
+	double ih = rw->ih[d];
+
+#pragma omp simd
+	for (int i = rw->i0; i < rw->i1; i++) {
+		double a = own ? uc[i] : 0.25 * (ad[i] + ad[i + o1] + ad[i + o2] + ad[i + o1 + o2]);
+		double v = upwind(uc, i, n, a, ih);
+		out[i] = first ? v : out[i] + v;
+	}
+}
 
 static void
-component(const mv_grid *g, double *const *u, double scale, double *out, int c)
+interior(const mv_grid *g, const row *rw, const double *uc, double *out, int c)
 {
-	const mv_stag *s = &g->u[c];
-	long r, rows = mv_grid_rows(s);
-	double ih[3];
 	int d;
 
+	for (d = 0; d < g->dim; d++) {
+		int own = d == c, first = d == 0;
+		if (own && first)
+			dir_loop(rw, uc, out, d, 1, 1);
+		else if (own)
+			dir_loop(rw, uc, out, d, 1, 0);
+		else if (first)
+			dir_loop(rw, uc, out, d, 0, 1);
+		else
+			dir_loop(rw, uc, out, d, 0, 0);
+	}
+}
+
+/* The row description of component c at (j, k). */
+static void
+row_init(const mv_grid *g, double *const *u, double scale, int c, int j, int k, row *rw)
+{
+	const mv_stag *s = &g->u[c];
+	int d, ijk[3] = {0, j, k};
+
+	mv_grid_plain_x(s, -2, 2, &rw->i0, &rw->i1);
 	for (d = 0; d < 3; d++)
-		ih[d] = scale / (12 * g->h[d]);
-#pragma omp parallel for schedule(static)
-	for (r = 0; r < rows; r++) {
-		int i, ijk[3], dd;
-		long base = mv_grid_row(s, r, &ijk[1], &ijk[2]);
-		nbrs along[3], plain = {{-2, -1, 0, 1, 2}, {1, 1, 1, 1, 1}};
-		cross_row cr[3];
-		const double *uc = u[c];
-		for (dd = 1; dd < g->dim; dd++)
-			nbrs_at(s, dd, ijk[dd], &along[dd]);
+		rw->ih[d] = scale / (12 * g->h[d]);
+	for (d = 1; d < g->dim; d++)
+		nbrs_at(s, d, ijk[d], &rw->along[d]);
+	for (d = 0; d < g->dim; d++) {
+		const mv_stag *sd = &g->u[d];
+		int a, b;
+		rw->ad[d] = u[d] + j * sd->st[1] + k * sd->st[2];
+		rw->o1[d] = c ? sd->nb[c][1 * sd->m[c] + ijk[c]] : -1;
+		rw->o2[d] = d ? sd->nb[d][3 * sd->m[d] + ijk[d]] : 1;
+		if (d == c || (c && d))
+			continue;
+		/* the x offset of u_d (-1 for c = 0, +1 for d = 0) plain too */
+		mv_grid_plain_x(sd, c ? 1 : -1, c ? 1 : -1, &a, &b);
+		rw->i0 = a > rw->i0 ? a : rw->i0;
+		rw->i1 = b < rw->i1 ? b : rw->i1;
+	}
+	rw->i1 = rw->i1 < rw->i0 ? rw->i0 : rw->i1;
+}
+
+void
+mv_advect_row(const mv_grid *g, double *const *u, double scale, int c, int j, int k, double *out)
+{
+	const mv_stag *s = &g->u[c];
+	long base = j * s->st[1] + k * s->st[2];
+	const double *uc = u[c] + base;
+	double *orow = out + base;
+	int i, dd, end = s->lo[0] + s->cnt[0];
+	row rw;
+
+	row_init(g, u, scale, c, j, k, &rw);
+	interior(g, &rw, uc, orow, c);
+	MV_GRID_FOR_OUTSIDE (i, s->lo[0], end, rw.i0, rw.i1) {
+		double v = 0;
+		nbrs_at(s, 0, i, &rw.along[0]);
 		for (dd = 0; dd < g->dim; dd++) {
-			const mv_stag *sd = &g->u[dd];
-			if (dd == c)
-				continue;
-			cr[dd].base = ijk[1] * sd->st[1] + ijk[2] * sd->st[2];
-			cr[dd].oc = c ? sd->nb[c][1 * sd->m[c] + ijk[c]] : 0;
-			cr[dd].od = dd ? sd->nb[dd][3 * sd->m[dd] + ijk[dd]] : 0;
+			double a = dd == c ? uc[i] : advecting(g, &rw, c, dd, i);
+			v += upwind(uc, i, &rw.along[dd], a, rw.ih[dd]);
 		}
-		for (i = s->lo[0]; i < s->lo[0] + s->cnt[0]; i++) {
-			long q = base + i;
-			double v = 0;
-			/* away from the x boundary the x neighbours are plain strides */
-			int inner = i >= 2 && i < s->m[0] - 2;
-			if (inner)
-				along[0] = plain;
-			else
-				nbrs_at(s, 0, i, &along[0]);
-			for (dd = 0; dd < g->dim; dd++) {
-				double a;
-				if (dd == c) {
-					a = uc[q];
-				} else {
-					const mv_stag *sd = &g->u[dd];
-					const double *ud = u[dd];
-					long qd = cr[dd].base + i;
-					long oc = c ? cr[dd].oc : inner ? -1 : sd->nb[0][1 * sd->m[0] + i];
-					long od = dd ? cr[dd].od : inner ? 1 : sd->nb[0][3 * sd->m[0] + i];
-					a = 0.25 * (ud[qd] + ud[qd + oc] + ud[qd + od] + ud[qd + oc + od]);
-				}
-				v += upwind(uc, q, &along[dd], a, ih[dd]);
-			}
-			out[q] = v;
-		}
+		orow[i] = v;
 	}
 }
 
@@ -101,6 +158,14 @@ mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out)
 {
 	int c;
 
-	for (c = 0; c < g->dim; c++)
-		component(g, u, scale, out[c], c);
+	for (c = 0; c < g->dim; c++) {
+		const mv_stag *s = &g->u[c];
+		long r, rows = mv_grid_rows(s);
+#pragma omp parallel for schedule(static)
+		for (r = 0; r < rows; r++) {
+			int j, k;
+			mv_grid_row(s, r, &j, &k);
+			mv_advect_row(g, u, scale, c, j, k, out[c]);
+		}
+	}
 }

@@ -9,5 +9,9 @@
  * mirror for a_d < 0 (central fourth order plus a |a| h^3 u'''' / 12
  * dissipation), with ghosts from the wall parities. */
 void mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out);
+/* The same for one row (j, k) of the unknowns of component c: writes that
+ * row of out (the whole array of component c). */
+void mv_advect_row(const mv_grid *g, double *const *u, double scale, int c, int j, int k,
+                   double *out);
 
 #endif

@@ -73,38 +73,89 @@ mv_fluid_time(const mv_fluid *fl)
 	return (double)fl->step * fl->dt;
 }
 
-/* enew = -rho (u . grad) u [+ mu L u when viscosity is explicit]. */
-static void
-explicit_terms(mv_fluid *fl)
+/* w = the right-hand side (implicit) or u* before the pressure term, on
+ * one row, from en = E^n, eo = E^{n-1}, the body forces and the
+ * Laplacian already in w (implicit); the flags select the loop. */
+static inline void
+combine_loop(const mv_fluid *fl, int c, long base, int n, double a, double b, int impl,
+             int any_explicit)
 {
-	const mv_grid *g = &fl->g;
-	int c, expl = fl->visc == MV_VISC_EXPLICIT;
+	const double *u = fl->u[c] + base, *en = fl->enew[c] + base, *eo = fl->eold[c] + base;
+	const double *f = fl->f[c] + base;
+	double *w = fl->w[c] + base, rho = fl->rho, dt = fl->dt, mu = fl->mu, F = fl->force[c];
 
-	if (fl->convect)
-		mv_advect(g, fl->u, -fl->rho, fl->enew);
-	for (c = 0; c < g->dim && expl; c++)
-		mv_grid_lap_axpy(g, &g->u[c], fl->u[c], fl->convect, fl->mu, fl->enew[c]);
+#pragma omp simd
+	for (int i = 0; i < n; i++) {
+		double ex = any_explicit ? a * en[i] + b * eo[i] : 0;
+		w[i] = impl ? rho / dt * u[i] + 0.5 * mu * w[i] + ex + f[i] + F
+		            : u[i] + dt / rho * (ex + f[i] + F);
+	}
 }
 
-/* w_c = the right-hand side (implicit) or u* before the pressure term. */
+/* One sweep over the rows of component c: enew_c = -rho (u . grad) u_c
+ * [+ mu L u_c with explicit viscosity], then w_c = the right-hand side
+ * (implicit) or u* before the pressure term, each row while it is in
+ * cache. */
 static void
-predictor_rhs(mv_fluid *fl, int c, int any_explicit)
+predictor(mv_fluid *fl, int c, int any_explicit)
 {
 	const mv_grid *g = &fl->g;
 	const mv_stag *s = &g->u[c];
-	const double *u = fl->u[c], *en = fl->enew[c], *eo = fl->eold[c], *f = fl->f[c];
-	double *w = fl->w[c], F = fl->force[c], rho = fl->rho, dt = fl->dt, mu = fl->mu;
 	double a = fl->have_old ? 1.5 : 1, b = fl->have_old ? -0.5 : 0;
 	int impl = fl->visc == MV_VISC_IMPLICIT;
+	long r, rows = mv_grid_rows(s);
 
-	if (impl)
-		mv_grid_lap(g, s, u, w);
-	MV_GRID_FOR (s, q, i, j, k) {
-		double ex = any_explicit ? a * en[q] + b * eo[q] : 0;
-		w[q] = impl ? rho / dt * u[q] + 0.5 * mu * w[q] + ex + f[q] + F
-		            : u[q] + dt / rho * (ex + f[q] + F);
+#pragma omp parallel for schedule(static)
+	for (r = 0; r < rows; r++) {
+		int j, k, n = s->cnt[0];
+		long base = mv_grid_row(s, r, &j, &k) + s->lo[0];
+		if (fl->convect)
+			mv_advect_row(g, fl->u, -fl->rho, c, j, k, fl->enew[c]);
+		if (!impl)
+			mv_grid_lap_row(g, s, fl->u[c], j, k, fl->convect, fl->mu, fl->enew[c]);
+		else
+			mv_grid_lap_row(g, s, fl->u[c], j, k, 0, 1, fl->w[c]);
+		if (impl && any_explicit)
+			combine_loop(fl, c, base, n, a, b, 1, 1);
+		else if (impl)
+			combine_loop(fl, c, base, n, a, b, 1, 0);
+		else
+			combine_loop(fl, c, base, n, a, b, 0, 1);
+		mv_grid_grad_add_row(g, c, fl->p, impl ? -1 : -fl->dt / fl->rho, j, k, fl->w[c]);
 	}
-	mv_grid_grad_add(g, c, fl->p, impl ? -1 : -dt / rho, w);
+}
+
+/* After the pressure solve, one sweep over the cell rows: u* -= (dt/rho)
+ * G phi on the face rows (j, k) of each component (every unknown face row
+ * is a cell row), and p += phi - mu2 D u* on the cell row. */
+static void
+correct(mv_fluid *fl, double mu2)
+{
+	const mv_grid *g = &fl->g;
+	const mv_stag *ps = &g->p;
+	const double *phi = fl->phi, *div = fl->div;
+	double *p = fl->p, sc = -fl->dt / fl->rho;
+	long r, rows = mv_grid_rows(ps);
+
+#pragma omp parallel for schedule(static)
+	for (r = 0; r < rows; r++) {
+		int j, k, c, n = ps->cnt[0];
+		long base = mv_grid_row(ps, r, &j, &k);
+		for (c = 0; c < g->dim; c++) {
+			const mv_stag *s = &g->u[c];
+			if (j >= s->lo[1] && j < s->lo[1] + s->cnt[1] && k >= s->lo[2] && k < s->lo[2] + s->cnt[2])
+				mv_grid_grad_add_row(g, c, phi, sc, j, k, fl->w[c]);
+		}
+		if (mu2 != 0) {
+#pragma omp simd
+			for (int i = 0; i < n; i++)
+				p[base + i] += phi[base + i] - mu2 * div[base + i];
+		} else {
+#pragma omp simd
+			for (int i = 0; i < n; i++)
+				p[base + i] += phi[base + i];
+		}
+	}
 }
 
 /* u = u* - (dt/rho) G phi with L_p phi = (rho/dt) D u*; p updated. */
@@ -113,23 +164,22 @@ project(mv_fluid *fl, mv_err *e)
 {
 	const mv_grid *g = &fl->g;
 	const mv_stag *ps = &g->p;
-	double *p = fl->p, *phi = fl->phi, *div = fl->div, mu2 = fl->visc == MV_VISC_IMPLICIT ? 0.5 * fl->mu : 0;
-	long q;
-	int c;
+	double *phi = fl->phi, *div = fl->div, mu2 = fl->visc == MV_VISC_IMPLICIT ? 0.5 * fl->mu : 0;
+	long r, rows = mv_grid_rows(ps);
 
-	mv_grid_div(g, fl->w, mu2 != 0 ? div : phi);
-	if (mu2 != 0) {
+	/* D u* into phi (the solve's input) and, for the rotational term, div */
 #pragma omp parallel for schedule(static)
-		for (q = 0; q < ps->size; q++)
-			phi[q] = div[q];
+	for (r = 0; r < rows; r++) {
+		int j, k, n = ps->cnt[0];
+		long base = mv_grid_row(ps, r, &j, &k);
+		mv_grid_div_row(g, fl->w, j, k, phi);
+		if (mu2 != 0)
+			for (int i = 0; i < n; i++)
+				div[base + i] = phi[base + i];
 	}
 	if (mv_stokes_solve(g, ps, phi, 0, -fl->dt / fl->rho, e))
 		return 1;
-	for (c = 0; c < g->dim; c++)
-		mv_grid_grad_add(g, c, phi, -fl->dt / fl->rho, fl->w[c]);
-#pragma omp parallel for schedule(static)
-	for (q = 0; q < ps->size; q++)
-		p[q] += mu2 != 0 ? phi[q] - mu2 * div[q] : phi[q];
+	correct(fl, mu2);
 	return 0;
 }
 
@@ -139,10 +189,8 @@ mv_fluid_step(mv_fluid *fl, mv_err *e)
 	const mv_grid *g = &fl->g;
 	int c, any_explicit = fl->convect || fl->visc == MV_VISC_EXPLICIT;
 
-	if (any_explicit)
-		explicit_terms(fl);
 	for (c = 0; c < g->dim; c++) {
-		predictor_rhs(fl, c, any_explicit);
+		predictor(fl, c, any_explicit);
 		if (fl->visc == MV_VISC_IMPLICIT &&
 		    mv_stokes_solve(g, &g->u[c], fl->w[c], fl->rho / fl->dt, 0.5 * fl->mu, e))
 			return mv_err_prefix(e, "step %ld: velocity %c solve", fl->step + 1, axis_name[c]);

@@ -50,6 +50,23 @@ axis_kinds(mv_stag *s, int d, int wall, int face, double par, int n, double h)
 	s->norm *= mv_fft_logical(s->kf[d], s->cnt[d]);
 }
 
+/* s->px: per x offset o the first run of stored i where neighbour o is
+ * the plain stride with parity +1. */
+static void
+plain_ranges(mv_stag *s)
+{
+	int o, i;
+
+	for (o = -2; o <= 2; o++) {
+		for (i = 0; i < s->m[0] && !(NB(s, 0, o, i) == o && SG(s, 0, o, i) == 1); i++)
+			;
+		s->px[o + 2][0] = i;
+		for (; i < s->m[0] && NB(s, 0, o, i) == o && SG(s, 0, o, i) == 1; i++)
+			;
+		s->px[o + 2][1] = i;
+	}
+}
+
 /* Staggering on axis face (-1: cells, pressure).  Ghost parity across a
  * wall: odd for the normal component, odd for tangential velocity at a
  * no-slip wall, even at a free-slip wall and for pressure (Neumann). */
@@ -90,6 +107,7 @@ stag_init(mv_stag *s, const mv_grid *g, int face, mv_err *e)
 		for (i = 0; i < 5 * s->m[d]; i++)
 			s->nb[d][i] *= s->st[d];
 	s->size = s->st[2] * s->m[2];
+	plain_ranges(s);
 	return 0;
 }
 
@@ -160,28 +178,108 @@ mv_grid_row(const mv_stag *s, long r, int *j, int *k)
 	return *j * s->st[1] + *k * s->st[2];
 }
 
-/* Second difference along axis d at stored index q, axis index i. */
-static inline double
-d2(const mv_stag *s, int d, const double *u, long q, int i)
+/* Neighbours -1 and +1 along one axis at one point: offsets, parities. */
+typedef struct {
+	long o[2];
+	double sg[2];
+} pair;
+
+static const pair plain1 = {{-1, 1}, {1, 1}};
+
+static inline void
+pair_at(const mv_stag *s, int d, int i, pair *p)
 {
-	return SG(s, d, -1, i) * u[q + NB(s, d, -1, i)] - 2 * u[q] + SG(s, d, 1, i) * u[q + NB(s, d, 1, i)];
+	p->o[0] = NB(s, d, -1, i), p->o[1] = NB(s, d, 1, i);
+	p->sg[0] = SG(s, d, -1, i), p->sg[1] = SG(s, d, 1, i);
 }
 
-/* out = a out + b L u; a = 0 overwrites (out may hold garbage then). */
+/* Second difference at stored index q with the neighbours p. */
+static inline double
+d2(const double *u, long q, const pair *p)
+{
+	return p->sg[0] * u[q + p->o[0]] - 2 * u[q] + p->sg[1] * u[q + p->o[1]];
+}
+
+void
+mv_grid_plain_x(const mv_stag *s, int olo, int ohi, int *i0, int *i1)
+{
+	int o;
+
+	*i0 = s->lo[0], *i1 = s->lo[0] + s->cnt[0];
+	for (o = olo; o <= ohi; o++) {
+		*i0 = s->px[o + 2][0] > *i0 ? s->px[o + 2][0] : *i0;
+		*i1 = s->px[o + 2][1] < *i1 ? s->px[o + 2][1] : *i1;
+	}
+	if (*i1 < *i0)
+		*i1 = *i0;
+}
+
+/* b L u at q, x neighbours x (the y, z ones are row constants). */
+static inline double
+lap_at(const double *u, long q, const pair *x, const pair *y, const pair *z, const double *ih2,
+       int three)
+{
+	double v = ih2[0] * d2(u, q, x) + ih2[1] * d2(u, q, y);
+
+	return three ? v + ih2[2] * d2(u, q, z) : v;
+}
+
+/* The plain x range of one row; the constant flags select the loop so
+ * each one vectorises. */
+static inline void
+lap_loop(const double *ur, double *orow, int i0, int i1, const pair *y, const pair *z,
+         const double *ih2, double a, int three, int axpy)
+{
+#pragma omp simd
+	for (int t = i0; t < i1; t++) {
+		double w = lap_at(ur, t, &plain1, y, z, ih2, three);
+		orow[t] = axpy ? a * orow[t] + w : w;
+	}
+}
+
+/* out = a out + b L u on one row; a = 0 overwrites. */
+void
+mv_grid_lap_row(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, double a,
+                double b, double *out)
+{
+	double ih2[3];
+	long base = j * s->st[1] + k * s->st[2];
+	int d, i, i0, i1, three = g->dim == 3, end = s->lo[0] + s->cnt[0];
+	pair x, y, z = plain1;
+
+	for (d = 0; d < 3; d++)
+		ih2[d] = d < g->dim ? b / (g->h[d] * g->h[d]) : 0;
+	pair_at(s, 1, j, &y);
+	if (three)
+		pair_at(s, 2, k, &z);
+	mv_grid_plain_x(s, -1, 1, &i0, &i1);
+	if (three && a != 0)
+		lap_loop(u + base, out + base, i0, i1, &y, &z, ih2, a, 1, 1);
+	else if (three)
+		lap_loop(u + base, out + base, i0, i1, &y, &z, ih2, a, 1, 0);
+	else if (a != 0)
+		lap_loop(u + base, out + base, i0, i1, &y, &z, ih2, a, 0, 1);
+	else
+		lap_loop(u + base, out + base, i0, i1, &y, &z, ih2, a, 0, 0);
+	MV_GRID_FOR_OUTSIDE (i, s->lo[0], end, i0, i1) {
+		double v;
+		pair_at(s, 0, i, &x);
+		v = lap_at(u, base + i, &x, &y, &z, ih2, three);
+		out[base + i] = a != 0 ? a * out[base + i] + v : v;
+	}
+}
+
 void
 mv_grid_lap_axpy(const mv_grid *g, const mv_stag *s, const double *u, double a, double b,
                  double *out)
 {
-	double ih2[3];
-	int d, three = g->dim == 3;
+	long r, rows = mv_grid_rows(s);
 
-	for (d = 0; d < 3; d++)
-		ih2[d] = d < g->dim ? b / (g->h[d] * g->h[d]) : 0;
-	MV_GRID_FOR (s, q, i, j, k) {
-		double v = ih2[0] * d2(s, 0, u, q, (int)i) + ih2[1] * d2(s, 1, u, q, j);
-		if (three)
-			v += ih2[2] * d2(s, 2, u, q, k);
-		out[q] = a != 0 ? a * out[q] + v : v;
+#pragma omp parallel for schedule(static)
+	for (r = 0; r < rows; r++) {
+		int j, k;
+		mv_grid_row(s, r, &j, &k);
+		mv_grid_lap_row(g, s, u, j, k, a, b, out);
 	}
 }
 
@@ -189,6 +287,49 @@ void
 mv_grid_lap(const mv_grid *g, const mv_stag *s, const double *u, double *out)
 {
 	mv_grid_lap_axpy(g, s, u, 0, 1, out);
+}
+
+/* D u on one row of cells (j, k): the x term reads u_0's x table only near
+ * the ends; the y, z offsets are row constants. */
+void
+mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div)
+{
+	const mv_stag *p = &g->p, *s0 = &g->u[0];
+	const double *uc[3] = {NULL, NULL, NULL};
+	long off[3] = {1, 0, 0};
+	int c, i, i0, i1, n = p->cnt[0], ijk[3] = {0, j, k};
+	double *dr = div + j * p->st[1] + k * p->st[2];
+
+	for (c = 0; c < g->dim; c++) {
+		const mv_stag *s = &g->u[c];
+		uc[c] = u[c] + j * s->st[1] + k * s->st[2];
+		if (c)
+			off[c] = NB(s, c, 1, ijk[c]);
+	}
+	mv_grid_plain_x(s0, 1, 1, &i0, &i1);
+	i0 = i0 < 0 ? 0 : i0, i1 = i1 > n ? n : i1;
+	if (g->dim == 3) {
+		const double *a = uc[0], *b = uc[1], *cz = uc[2];
+		double hx = g->h[0], hy = g->h[1], hz = g->h[2];
+		long oy = off[1], oz = off[2];
+#pragma omp simd
+		for (int t = i0; t < i1; t++)
+			dr[t] = (a[t + 1] - a[t]) / hx + (b[t + oy] - b[t]) / hy + (cz[t + oz] - cz[t]) / hz;
+	} else {
+		const double *a = uc[0], *b = uc[1];
+		double hx = g->h[0], hy = g->h[1];
+		long oy = off[1];
+#pragma omp simd
+		for (int t = i0; t < i1; t++)
+			dr[t] = (a[t + 1] - a[t]) / hx + (b[t + oy] - b[t]) / hy;
+	}
+	MV_GRID_FOR_OUTSIDE (i, 0, n, i0, i1) {
+		double v = 0;
+		off[0] = NB(s0, 0, 1, i);
+		for (c = 0; c < g->dim; c++)
+			v += (uc[c][i + off[c]] - uc[c][i]) / g->h[c];
+		dr[i] = v;
+	}
 }
 
 void
@@ -199,32 +340,47 @@ mv_grid_div(const mv_grid *g, double *const *u, double *div)
 
 #pragma omp parallel for schedule(static)
 	for (r = 0; r < rows; r++) {
-		int i, j, k, c, ijk[3];
-		long base = mv_grid_row(p, r, &j, &k);
-		ijk[1] = j, ijk[2] = k;
-		for (i = 0; i < p->cnt[0]; i++) {
-			double v = 0;
-			ijk[0] = i;
-			for (c = 0; c < g->dim; c++) {
-				const mv_stag *s = &g->u[c];
-				long q = ijk[0] + ijk[1] * s->st[1] + ijk[2] * s->st[2];
-				v += (u[c][q + NB(s, c, 1, ijk[c])] - u[c][q]) / g->h[c];
-			}
-			div[base + i] = v;
-		}
+		int j, k;
+		mv_grid_row(p, r, &j, &k);
+		mv_grid_div_row(g, u, j, k, div);
 	}
+}
+
+/* out_c += scale G_c p on one row (j, k) of the c-faces. */
+void
+mv_grid_grad_add_row(const mv_grid *g, int c, const double *p, double scale, int j, int k,
+                     double *out)
+{
+	const mv_stag *s = &g->u[c], *ps = &g->p;
+	const double *pr = p + j * ps->st[1] + k * ps->st[2];
+	double f = scale / g->h[c], *orow = out + j * s->st[1] + k * s->st[2];
+	long o = c ? NB(ps, c, -1, c == 1 ? j : k) : -1;
+	int i, i0 = s->lo[0], i1 = s->lo[0] + s->cnt[0], end = i1;
+
+	if (c == 0) {
+		int a, b;
+		mv_grid_plain_x(ps, -1, -1, &a, &b);
+		i0 = a > i0 ? a : i0, i1 = b < i1 ? b : i1;
+		i1 = i1 < i0 ? i0 : i1;
+	}
+#pragma omp simd
+	for (int t = i0; t < i1; t++)
+		orow[t] += f * (pr[t] - pr[t + o]);
+	MV_GRID_FOR_OUTSIDE (i, s->lo[0], end, i0, i1)
+		orow[i] += f * (pr[i] - pr[i + (c ? o : NB(ps, 0, -1, i))]);
 }
 
 void
 mv_grid_grad_add(const mv_grid *g, int c, const double *p, double scale, double *out)
 {
-	const mv_stag *s = &g->u[c], *ps = &g->p;
-	double f = scale / g->h[c];
+	const mv_stag *s = &g->u[c];
+	long r, rows = mv_grid_rows(s);
 
-	MV_GRID_FOR (s, q, i, j, k) {
-		int ijk[3] = {(int)i, j, k};
-		long pq = i + j * ps->st[1] + k * ps->st[2];
-		out[q] += f * (p[pq] - p[pq + NB(ps, c, -1, ijk[c])]);
+#pragma omp parallel for schedule(static)
+	for (r = 0; r < rows; r++) {
+		int j, k;
+		mv_grid_row(s, r, &j, &k);
+		mv_grid_grad_add_row(g, c, p, scale, j, k, out);
 	}
 }
 

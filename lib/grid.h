@@ -28,6 +28,8 @@ typedef struct {
 	int kf[3], kb[3];  /* forward and backward FFT kinds per axis */
 	double *lam[3];    /* eigenvalue of the 1D second difference, per unknown */
 	double norm;       /* product of the logical transform sizes */
+	int px[5][2];      /* px[o + 2]: stored x range [px[0], px[1]) where x neighbour
+	                      o is the plain stride o with parity +1 (no table needed) */
 } mv_stag;
 
 typedef struct {
@@ -71,6 +73,20 @@ void mv_grid_lap_axpy(const mv_grid *g, const mv_stag *s, const double *u, doubl
 void mv_grid_div(const mv_grid *g, double *const *u, double *div);
 /* out_c += scale G_c p at the unknowns of component c. */
 void mv_grid_grad_add(const mv_grid *g, int c, const double *p, double scale, double *out);
+/* Row kernels: the stencils above on the unknowns of one x row (j, k) of
+ * s (of component c for the gradient, of the cells for D), for sweeps that
+ * fuse several passes per row; interior points run as vector loops. */
+void mv_grid_lap_row(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, double a,
+                     double b, double *out);
+void mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div);
+void mv_grid_grad_add_row(const mv_grid *g, int c, const double *p, double scale, int j, int k,
+                          double *out);
+/* The unknown x indices [*i0, *i1) of s whose x neighbours o = olo..ohi are
+ * all plain strides (see px). */
+void mv_grid_plain_x(const mv_stag *s, int olo, int ohi, int *i0, int *i1);
+/* A loop over the x indices lo..end-1 outside [i0, i1) (lo <= i0 <= i1). */
+#define MV_GRID_FOR_OUTSIDE(i, lo, end, i0, i1) \
+	for (i = (lo) == (i0) ? (i1) : (lo); i < (end); i = i + 1 == (i0) ? (i1) : i + 1)
 /* max |v| over the unknowns of s, and where (stored i, j, k). */
 double mv_grid_absmax(const mv_stag *s, const double *v, int *where);
 
