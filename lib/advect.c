@@ -10,6 +10,14 @@
 
 #include "mv.h"
 
+/* x86-64: the vector loops also in an AVX2 version picked at load time
+ * (no FMA, so results are the same bits as the SSE2 version). */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+#define MV_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define MV_SIMD_CLONES
+#endif
+
 /* One axis' neighbour offsets and parities at one point (o = -2..2). */
 typedef struct {
 	long off[5];
@@ -66,39 +74,50 @@ advecting(const mv_grid *g, const row *rw, int c, int d, int i)
 	return 0.25 * (ad[i] + ad[i + o1] + ad[i + o2] + ad[i + o1 + o2]);
 }
 
-/* out[i] (+)= upwind term of direction d over the plain range; the
- * constant flags select the loop so each one vectorises. */
-static inline void
-dir_loop(const row *rw, const double *uc, double *out, int d, int own, int first)
+/* The upwind term of direction d at plain x index i: the advecting
+ * velocity is u_c itself when d = c, else the 4-point average of u_d. */
+#define TERM(d, own, nb)                                                                   \
+	upwind(uc, i, nb, (own) ? uc[i]                                                       \
+	                        : 0.25 * (ad##d[i] + ad##d[i + o1##d] + ad##d[i + o2##d] +      \
+	                                  ad##d[i + o1##d + o2##d]),                           \
+	       ih##d)
+
+/* The plain x range of one row, all directions in one vector loop; c and
+ * dim are constants where it is called, so the loop specialises. */
+static inline __attribute__((always_inline)) void
+interior_loop(const row *rw, const double *uc, double *out, int c, int dim)
 {
-	const nbrs *n = d ? &rw->along[d] : &plain;
-	const double *ad = rw->ad[d];
-	long o1 = rw->o1[d], o2 = rw->o2[d];
-	double ih = rw->ih[d];
+	const double *ad0 = rw->ad[0], *ad1 = rw->ad[1], *ad2 = rw->ad[2];
+	long o10 = rw->o1[0], o20 = rw->o2[0], o11 = rw->o1[1], o21 = rw->o2[1];
+	long o12 = rw->o1[2], o22 = rw->o2[2];
+	double ih0 = rw->ih[0], ih1 = rw->ih[1], ih2 = rw->ih[2];
+	nbrs y = rw->along[1], z = dim == 3 ? rw->along[2] : plain;
 
 #pragma omp simd
 	for (int i = rw->i0; i < rw->i1; i++) {
-		double a = own ? uc[i] : 0.25 * (ad[i] + ad[i + o1] + ad[i + o2] + ad[i + o1 + o2]);
-		double v = upwind(uc, i, n, a, ih);
-		out[i] = first ? v : out[i] + v;
+		double v = 0;
+		v += TERM(0, c == 0, &plain);
+		v += TERM(1, c == 1, &y);
+		if (dim == 3)
+			v += TERM(2, c == 2, &z);
+		out[i] = v;
 	}
 }
 
-static void
+MV_SIMD_CLONES static void
 interior(const mv_grid *g, const row *rw, const double *uc, double *out, int c)
 {
-	int d;
-
-	for (d = 0; d < g->dim; d++) {
-		int own = d == c, first = d == 0;
-		if (own && first)
-			dir_loop(rw, uc, out, d, 1, 1);
-		else if (own)
-			dir_loop(rw, uc, out, d, 1, 0);
-		else if (first)
-			dir_loop(rw, uc, out, d, 0, 1);
+	if (g->dim == 2) {
+		if (c == 0)
+			interior_loop(rw, uc, out, 0, 2);
 		else
-			dir_loop(rw, uc, out, d, 0, 0);
+			interior_loop(rw, uc, out, 1, 2);
+	} else if (c == 0) {
+		interior_loop(rw, uc, out, 0, 3);
+	} else if (c == 1) {
+		interior_loop(rw, uc, out, 1, 3);
+	} else {
+		interior_loop(rw, uc, out, 2, 3);
 	}
 }
 
