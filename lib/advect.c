@@ -3,20 +3,14 @@
  * derivative, and dissipative enough to stay bounded at Re ~ 3000 on
  * coarse grids (the paper's run used upwind PPM in advective form).
  *
- * Per row the points whose x neighbours are plain strides run one
- * direction at a time as vector loops with every offset a row constant;
- * the few points near x boundaries read the neighbour tables. */
+ * Per row one vector loop over all directions: the x neighbours come from
+ * copies of the rows padded with their ghosts, so no point reads a
+ * neighbour table and every offset is a row constant. */
 #include <math.h>
+#include <string.h>
 
 #include "mv.h"
 
-/* x86-64: the vector loops also in an AVX2 version picked at load time
- * (no FMA, so results are the same bits as the SSE2 version). */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
-#define MV_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define MV_SIMD_CLONES
-#endif
 
 /* One axis' neighbour offsets and parities at one point (o = -2..2). */
 typedef struct {
@@ -49,126 +43,127 @@ upwind(const double *u, long q, const nbrs *n, double a, double ih)
 	return ih * (a * cen + fabs(a) * dis);
 }
 
-/* One row of component c: the neighbours along y, z (row constants) and,
- * per advecting direction d, where u_d sits: the advecting velocity at
- * x index i is own[i] (d = c) or the average of ad[i], ad[i + o1],
- * ad[i + o2], ad[i + o1 + o2]; x offsets o1, o2 hold their interior
- * values (-1, +1) and are looked up near x boundaries. */
+/* x points per pass: the padded row copies of a pass fit on the stack. */
+enum { CHUNK = 256, PAD = CHUNK + 4 };
+
+/* One pass over x indices t0 .. t0 + len - 1 of a row of component c.
+ * Everything is indexed by i = t - t0: the x derivative reads U, a copy
+ * of the u_c row padded with the ghosts of the x tables (U[i - 2] ..
+ * U[i + 2]), the y and z derivatives read X (the u_c row) at row-constant
+ * offsets; the advecting velocity of direction d != c is the average
+ * P[i] + Q[i] + R[i] + S[i] of four u_d values (padded copies where the
+ * offset is along x), in the order of the formula. */
 typedef struct {
+	const double *U, *X;
+	const double *P[3], *Q[3], *R[3], *S[3];
 	nbrs along[3];
-	const double *ad[3];
-	long o1[3], o2[3];
 	double ih[3];
-	int i0, i1;    /* the plain x range */
-} row;
+	int len;
+} pass;
 
-/* The advecting velocity of direction d at x index i (boundary points). */
-static double
-advecting(const mv_grid *g, const row *rw, int c, int d, int i)
+/* buf[t - t0 + 2] = the row r of s at x index t for t0 - 2 <= t < t0 + len
+ * + 2: stored points as they are, beyond them the ghosts the x tables give. */
+static void
+pad(const mv_stag *s, const double *r, int t0, int len, double *buf)
 {
-	const mv_stag *sd = &g->u[d];
-	const double *ad = rw->ad[d];
-	long o1 = c ? rw->o1[d] : sd->nb[0][1 * sd->m[0] + i];
-	long o2 = d ? rw->o2[d] : sd->nb[0][3 * sd->m[0] + i];
+	int m = s->m[0], lo = t0 - 2, hi = t0 + len + 2, a = lo < 0 ? 0 : lo, b = hi > m ? m : hi, t;
 
-	return 0.25 * (ad[i] + ad[i + o1] + ad[i + o2] + ad[i + o1 + o2]);
+	memcpy(buf + (a - lo), r + a, (size_t)(b - a) * sizeof *buf);
+	for (t = lo; t < hi; t = t + 1 == a ? b : t + 1) {
+		int i = t < 0 ? 0 : m - 1, o = t - i;
+		buf[t - lo] = s->sg[0][(o + 2) * m + i] * r[i + s->nb[0][(o + 2) * m + i]];
+	}
 }
 
-/* The upwind term of direction d at plain x index i: the advecting
- * velocity is u_c itself when d = c, else the 4-point average of u_d. */
-#define TERM(d, own, nb)                                                                   \
-	upwind(uc, i, nb, (own) ? uc[i]                                                       \
-	                        : 0.25 * (ad##d[i] + ad##d[i + o1##d] + ad##d[i + o2##d] +      \
-	                                  ad##d[i + o1##d + o2##d]),                           \
-	       ih##d)
+/* The upwind term of direction d; own: the advecting velocity is u_c. */
+#define TERM(d, own, u, nb)                                                                 \
+	upwind(u, i, nb, (own) ? ps->X[i] : 0.25 * (P##d[i] + Q##d[i] + R##d[i] + S##d[i]), \
+	       ps->ih[d])
 
-/* The plain x range of one row, all directions in one vector loop; c and
- * dim are constants where it is called, so the loop specialises. */
+/* The vector loop of one pass; c and dim are constants where it is called,
+ * so it specialises. */
 static inline __attribute__((always_inline)) void
-interior_loop(const row *rw, const double *uc, double *out, int c, int dim)
+pass_loop(const pass *ps, double *out, int c, int dim)
 {
-	const double *ad0 = rw->ad[0], *ad1 = rw->ad[1], *ad2 = rw->ad[2];
-	long o10 = rw->o1[0], o20 = rw->o2[0], o11 = rw->o1[1], o21 = rw->o2[1];
-	long o12 = rw->o1[2], o22 = rw->o2[2];
-	double ih0 = rw->ih[0], ih1 = rw->ih[1], ih2 = rw->ih[2];
-	nbrs y = rw->along[1], z = dim == 3 ? rw->along[2] : plain;
+	const double *P0 = ps->P[0], *Q0 = ps->Q[0], *R0 = ps->R[0], *S0 = ps->S[0];
+	const double *P1 = ps->P[1], *Q1 = ps->Q[1], *R1 = ps->R[1], *S1 = ps->S[1];
+	const double *P2 = ps->P[2], *Q2 = ps->Q[2], *R2 = ps->R[2], *S2 = ps->S[2];
+	const double *U = ps->U, *X = ps->X;
+	nbrs y = ps->along[1], z = dim == 3 ? ps->along[2] : plain;
 
 #pragma omp simd
-	for (int i = rw->i0; i < rw->i1; i++) {
+	for (int i = 0; i < ps->len; i++) {
 		double v = 0;
-		v += TERM(0, c == 0, &plain);
-		v += TERM(1, c == 1, &y);
+		v += TERM(0, c == 0, U, &plain);
+		v += TERM(1, c == 1, X, &y);
 		if (dim == 3)
-			v += TERM(2, c == 2, &z);
+			v += TERM(2, c == 2, X, &z);
 		out[i] = v;
 	}
 }
 
 MV_SIMD_CLONES static void
-interior(const mv_grid *g, const row *rw, const double *uc, double *out, int c)
+pass_run(const pass *ps, double *out, int c, int dim)
 {
-	if (g->dim == 2) {
+	if (dim == 2) {
 		if (c == 0)
-			interior_loop(rw, uc, out, 0, 2);
+			pass_loop(ps, out, 0, 2);
 		else
-			interior_loop(rw, uc, out, 1, 2);
+			pass_loop(ps, out, 1, 2);
 	} else if (c == 0) {
-		interior_loop(rw, uc, out, 0, 3);
+		pass_loop(ps, out, 0, 3);
 	} else if (c == 1) {
-		interior_loop(rw, uc, out, 1, 3);
+		pass_loop(ps, out, 1, 3);
 	} else {
-		interior_loop(rw, uc, out, 2, 3);
+		pass_loop(ps, out, 2, 3);
 	}
-}
-
-/* The row description of component c at (j, k). */
-static void
-row_init(const mv_grid *g, double *const *u, double scale, int c, int j, int k, row *rw)
-{
-	const mv_stag *s = &g->u[c];
-	int d, ijk[3] = {0, j, k};
-
-	mv_grid_plain_x(s, -2, 2, &rw->i0, &rw->i1);
-	for (d = 0; d < 3; d++)
-		rw->ih[d] = scale / (12 * g->h[d]);
-	for (d = 1; d < g->dim; d++)
-		nbrs_at(s, d, ijk[d], &rw->along[d]);
-	for (d = 0; d < g->dim; d++) {
-		const mv_stag *sd = &g->u[d];
-		int a, b;
-		rw->ad[d] = u[d] + j * sd->st[1] + k * sd->st[2];
-		rw->o1[d] = c ? sd->nb[c][1 * sd->m[c] + ijk[c]] : -1;
-		rw->o2[d] = d ? sd->nb[d][3 * sd->m[d] + ijk[d]] : 1;
-		if (d == c || (c && d))
-			continue;
-		/* the x offset of u_d (-1 for c = 0, +1 for d = 0) plain too */
-		mv_grid_plain_x(sd, c ? 1 : -1, c ? 1 : -1, &a, &b);
-		rw->i0 = a > rw->i0 ? a : rw->i0;
-		rw->i1 = b < rw->i1 ? b : rw->i1;
-	}
-	rw->i1 = rw->i1 < rw->i0 ? rw->i0 : rw->i1;
 }
 
 void
 mv_advect_row(const mv_grid *g, double *const *u, double scale, int c, int j, int k, double *out)
 {
 	const mv_stag *s = &g->u[c];
-	long base = j * s->st[1] + k * s->st[2];
-	const double *uc = u[c] + base;
-	double *orow = out + base;
-	int i, dd, end = s->lo[0] + s->cnt[0];
-	row rw;
+	double buf[5][PAD];
+	int d, t0, ijk[3] = {0, j, k}, end = s->lo[0] + s->cnt[0];
+	pass ps;
 
-	row_init(g, u, scale, c, j, k, &rw);
-	interior(g, &rw, uc, orow, c);
-	MV_GRID_FOR_OUTSIDE (i, s->lo[0], end, rw.i0, rw.i1) {
-		double v = 0;
-		nbrs_at(s, 0, i, &rw.along[0]);
-		for (dd = 0; dd < g->dim; dd++) {
-			double a = dd == c ? uc[i] : advecting(g, &rw, c, dd, i);
-			v += upwind(uc, i, &rw.along[dd], a, rw.ih[dd]);
+	for (d = 0; d < 3; d++) {
+		ps.ih[d] = scale / (12 * g->h[d]);
+		ps.P[d] = ps.Q[d] = ps.R[d] = ps.S[d] = NULL;
+	}
+	for (d = 1; d < g->dim; d++)
+		nbrs_at(s, d, ijk[d], &ps.along[d]);
+	for (t0 = s->lo[0]; t0 < end; t0 += CHUNK) {
+		const double *uc = u[c] + j * s->st[1] + k * s->st[2];
+		int nb = 1;
+		ps.len = end - t0 < CHUNK ? end - t0 : CHUNK;
+		pad(s, uc, t0, ps.len, buf[0]);
+		ps.U = buf[0] + 2, ps.X = uc + t0;
+		for (d = 0; d < g->dim; d++) {
+			const mv_stag *sd = &g->u[d];
+			const double *ad = u[d] + j * sd->st[1] + k * sd->st[2];
+			long o1 = c ? sd->nb[c][1 * sd->m[c] + ijk[c]] : 0;   /* -1 along c */
+			long o2 = d ? sd->nb[d][3 * sd->m[d] + ijk[d]] : 0;   /* +1 along d */
+			if (d == c)
+				continue;
+			if (c == 0) {           /* ad[t] + ad[t - 1] + ad[t + o2] + ad[t - 1 + o2] */
+				pad(sd, ad, t0, ps.len, buf[nb]);
+				pad(sd, ad + o2, t0, ps.len, buf[nb + 1]);
+				ps.P[d] = buf[nb] + 2, ps.Q[d] = buf[nb] + 1;
+				ps.R[d] = buf[nb + 1] + 2, ps.S[d] = buf[nb + 1] + 1;
+				nb += 2;
+			} else if (d == 0) {    /* ad[t] + ad[t + o1] + ad[t + 1] + ad[t + o1 + 1] */
+				pad(sd, ad, t0, ps.len, buf[nb]);
+				pad(sd, ad + o1, t0, ps.len, buf[nb + 1]);
+				ps.P[d] = buf[nb] + 2, ps.Q[d] = buf[nb + 1] + 2;
+				ps.R[d] = buf[nb] + 3, ps.S[d] = buf[nb + 1] + 3;
+				nb += 2;
+			} else {                /* offsets along y, z only: the rows themselves */
+				ps.P[d] = ad + t0, ps.Q[d] = ad + t0 + o1;
+				ps.R[d] = ad + t0 + o2, ps.S[d] = ad + t0 + o1 + o2;
+			}
 		}
-		orow[i] = v;
+		pass_run(&ps, out + j * s->st[1] + k * s->st[2] + t0, c, g->dim);
 	}
 }
 

@@ -238,7 +238,7 @@ lap_loop(const double *ur, double *orow, int i0, int i1, const pair *y, const pa
 }
 
 /* out = a out + b L u on one row; a = 0 overwrites. */
-void
+MV_SIMD_CLONES void
 mv_grid_lap_row(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, double a,
                 double b, double *out)
 {
@@ -291,7 +291,7 @@ mv_grid_lap(const mv_grid *g, const mv_stag *s, const double *u, double *out)
 
 /* D u on one row of cells (j, k): the x term reads u_0's x table only near
  * the ends; the y, z offsets are row constants. */
-void
+MV_SIMD_CLONES void
 mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div)
 {
 	const mv_stag *p = &g->p, *s0 = &g->u[0];
@@ -347,7 +347,7 @@ mv_grid_div(const mv_grid *g, double *const *u, double *div)
 }
 
 /* out_c += scale G_c p on one row (j, k) of the c-faces. */
-void
+MV_SIMD_CLONES void
 mv_grid_grad_add_row(const mv_grid *g, int c, const double *p, double scale, int j, int k,
                      double *out)
 {
