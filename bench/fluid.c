@@ -2,7 +2,8 @@
  * it needs, and Taylor-Green work-precision.
  *   fluid speed NX NY NZ THREADS STEPS   one row: ns/cell/step of the
  *       implicit and explicit-viscosity steps (paper's box: walls in x, y,
- *       periodic z, convection on), of their transforms, of one Poisson solve
+ *       periodic z, convection on), of their transforms, of one Poisson solve;
+ *       each the best of REPS interleaved repetitions
  *   fluid tg N DT CONVECT                  one row: wall time, max error */
 #include <math.h>
 #include <stdlib.h>
@@ -67,22 +68,36 @@ time_transforms(mv_fluid *fl, int reps, double *fft, double *poisson, mv_err *e)
 	return 0;
 }
 
+/* Repetitions per measurement: the best one is kept, since the cores are
+ * shared and interference only ever adds time. */
+enum { REPS = 5 };
+
 static int
 speed(char **argv, mv_err *e)
 {
 	int n[3] = {atoi(argv[0]), atoi(argv[1]), atoi(argv[2])}, threads = atoi(argv[3]);
-	int steps = atoi(argv[4]);
-	double cells = (double)n[0] * n[1] * n[2], impl, expl, fft, poisson;
-	mv_fluid fl;
+	int steps = atoi(argv[4]), r;
+	double cells = (double)n[0] * n[1] * n[2], impl = INFINITY, expl = INFINITY;
+	double fft = INFINITY, poisson = INFINITY, t, f, p;
+	mv_fluid fi, fe;
 
-	if (mv_fft_setup(threads, 0, e) || fluid(&fl, n, MV_VISC_IMPLICIT, e))
+	if (mv_fft_setup(threads, 0, e) || fluid(&fi, n, MV_VISC_IMPLICIT, e) ||
+	    fluid(&fe, n, MV_VISC_EXPLICIT, e))
 		return 1;
-	if ((impl = time_steps(&fl, steps, e)) < 0 || time_transforms(&fl, steps, &fft, &poisson, e))
-		return 1;
-	mv_fluid_free(&fl);
-	if (fluid(&fl, n, MV_VISC_EXPLICIT, e) || (expl = time_steps(&fl, steps, e)) < 0)
-		return 1;
-	mv_fluid_free(&fl);
+	/* interleaved, so a busy spell on the machine hits every column alike */
+	for (r = 0; r < REPS; r++) {
+		if ((t = time_steps(&fi, steps, e)) < 0)
+			return 1;
+		impl = fmin(impl, t);
+		if (time_transforms(&fi, steps, &f, &p, e))
+			return 1;
+		fft = fmin(fft, f), poisson = fmin(poisson, p);
+		if ((t = time_steps(&fe, steps, e)) < 0)
+			return 1;
+		expl = fmin(expl, t);
+	}
+	mv_fluid_free(&fi);
+	mv_fluid_free(&fe);
 	printf("%dx%dx%d %d %.1f %.1f %.2f %.1f %.1f %.2f\n", n[0], n[1], n[2], threads,
 	       1e9 * impl / cells, 1e9 * fft / cells, impl / fft, 1e9 * expl / cells,
 	       1e9 * poisson / cells, expl / poisson);

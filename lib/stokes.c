@@ -21,18 +21,34 @@ mv_stokes_transform(const mv_grid *g, const mv_stag *s, double *x, int forward, 
 	return mv_fft_r2r(g->dim, n, stride, kind, x + off, e);
 }
 
+/* x = x scale / (a - b lam) on one row (j, k) of s, 0 where that is 0. */
+MV_SIMD_CLONES static void
+scale_row(const mv_grid *g, const mv_stag *s, double *x, double a, double b, int j, int k)
+{
+	const double *l0 = s->lam[0];
+	double scale = 1 / s->norm, l1 = s->lam[1][j - s->lo[1]];
+	double l2 = g->dim == 3 ? s->lam[2][k - s->lo[2]] : 0;
+	double *xr = x + j * s->st[1] + k * s->st[2] + s->lo[0];
+
+#pragma omp simd
+	for (int i = 0; i < s->cnt[0]; i++) {
+		double den = a - b * (l0[i] + l1 + l2);
+		xr[i] = den != 0 ? xr[i] * scale / den : 0;
+	}
+}
+
 int
 mv_stokes_solve(const mv_grid *g, const mv_stag *s, double *x, double a, double b, mv_err *e)
 {
-	double scale = 1 / s->norm;
-	int three = g->dim == 3;
+	long r, rows = mv_grid_rows(s);
 
 	if (mv_stokes_transform(g, s, x, 1, e))
 		return 1;
-	MV_GRID_FOR (s, q, i, j, k) {
-		double lam = s->lam[0][i - s->lo[0]] + s->lam[1][j - s->lo[1]] + (three ? s->lam[2][k - s->lo[2]] : 0);
-		double den = a - b * lam;
-		x[q] = den != 0 ? x[q] * scale / den : 0;
+#pragma omp parallel for schedule(static)
+	for (r = 0; r < rows; r++) {
+		int j, k;
+		mv_grid_row(s, r, &j, &k);
+		scale_row(g, s, x, a, b, j, k);
 	}
 	return mv_stokes_transform(g, s, x, 0, e);
 }
