@@ -92,36 +92,56 @@ combine_loop(const mv_fluid *fl, int c, long base, int n, double a, double b, in
 	}
 }
 
-/* One sweep over the rows of component c: enew_c = -rho (u . grad) u_c
- * [+ mu L u_c with explicit viscosity], then w_c = the right-hand side
- * (implicit) or u* before the pressure term, each row while it is in
- * cache. */
+/* Row (j, k) of component c: enew_c = -rho (u . grad) u_c [+ mu L u_c
+ * with explicit viscosity], then w_c = the right-hand side (implicit) or
+ * u* before the pressure term, all while the row is in cache. */
 static void
-predictor(mv_fluid *fl, int c, int any_explicit)
+predictor_row(mv_fluid *fl, int c, int j, int k, int any_explicit)
 {
 	const mv_grid *g = &fl->g;
 	const mv_stag *s = &g->u[c];
 	double a = fl->have_old ? 1.5 : 1, b = fl->have_old ? -0.5 : 0;
-	int impl = fl->visc == MV_VISC_IMPLICIT;
-	long r, rows = mv_grid_rows(s);
+	int impl = fl->visc == MV_VISC_IMPLICIT, n = s->cnt[0];
+	long base = j * s->st[1] + k * s->st[2] + s->lo[0];
+
+	if (fl->convect)
+		mv_advect_row(g, fl->u, -fl->rho, c, j, k, fl->enew[c]);
+	if (!impl)
+		mv_grid_lap_row(g, s, fl->u[c], j, k, fl->convect, fl->mu, fl->enew[c]);
+	else
+		mv_grid_lap_row(g, s, fl->u[c], j, k, 0, 1, fl->w[c]);
+	if (impl && any_explicit)
+		combine_loop(fl, c, base, n, a, b, 1, 1);
+	else if (impl)
+		combine_loop(fl, c, base, n, a, b, 1, 0);
+	else
+		combine_loop(fl, c, base, n, a, b, 0, 1);
+	mv_grid_grad_add_row(g, c, fl->p, impl ? -1 : -fl->dt / fl->rho, j, k, fl->w[c]);
+}
+
+/* Whether (j, k) is a row of unknowns of s. */
+static int
+unknown_row(const mv_stag *s, int j, int k)
+{
+	return j >= s->lo[1] && j < s->lo[1] + s->cnt[1] && k >= s->lo[2] && k < s->lo[2] + s->cnt[2];
+}
+
+/* The predictor of every component in one sweep over the cell rows (every
+ * row of unknown faces is a cell row), so the rows of u and p that the
+ * components share are read from memory once. */
+static void
+predictor(mv_fluid *fl, int any_explicit)
+{
+	const mv_grid *g = &fl->g;
+	long r, rows = mv_grid_rows(&g->p);
 
 #pragma omp parallel for schedule(static)
 	for (r = 0; r < rows; r++) {
-		int j, k, n = s->cnt[0];
-		long base = mv_grid_row(s, r, &j, &k) + s->lo[0];
-		if (fl->convect)
-			mv_advect_row(g, fl->u, -fl->rho, c, j, k, fl->enew[c]);
-		if (!impl)
-			mv_grid_lap_row(g, s, fl->u[c], j, k, fl->convect, fl->mu, fl->enew[c]);
-		else
-			mv_grid_lap_row(g, s, fl->u[c], j, k, 0, 1, fl->w[c]);
-		if (impl && any_explicit)
-			combine_loop(fl, c, base, n, a, b, 1, 1);
-		else if (impl)
-			combine_loop(fl, c, base, n, a, b, 1, 0);
-		else
-			combine_loop(fl, c, base, n, a, b, 0, 1);
-		mv_grid_grad_add_row(g, c, fl->p, impl ? -1 : -fl->dt / fl->rho, j, k, fl->w[c]);
+		int j, k, c;
+		mv_grid_row(&g->p, r, &j, &k);
+		for (c = 0; c < g->dim; c++)
+			if (unknown_row(&g->u[c], j, k))
+				predictor_row(fl, c, j, k, any_explicit);
 	}
 }
 
@@ -141,11 +161,9 @@ correct(mv_fluid *fl, double mu2)
 	for (r = 0; r < rows; r++) {
 		int j, k, c, n = ps->cnt[0];
 		long base = mv_grid_row(ps, r, &j, &k);
-		for (c = 0; c < g->dim; c++) {
-			const mv_stag *s = &g->u[c];
-			if (j >= s->lo[1] && j < s->lo[1] + s->cnt[1] && k >= s->lo[2] && k < s->lo[2] + s->cnt[2])
+		for (c = 0; c < g->dim; c++)
+			if (unknown_row(&g->u[c], j, k))
 				mv_grid_grad_add_row(g, c, phi, sc, j, k, fl->w[c]);
-		}
 		if (mu2 != 0) {
 #pragma omp simd
 			for (int i = 0; i < n; i++)
@@ -189,8 +207,8 @@ mv_fluid_step(mv_fluid *fl, mv_err *e)
 	const mv_grid *g = &fl->g;
 	int c, any_explicit = fl->convect || fl->visc == MV_VISC_EXPLICIT;
 
+	predictor(fl, any_explicit);
 	for (c = 0; c < g->dim; c++) {
-		predictor(fl, c, any_explicit);
 		if (fl->visc == MV_VISC_IMPLICIT &&
 		    mv_stokes_solve(g, &g->u[c], fl->w[c], fl->rho / fl->dt, 0.5 * fl->mu, e))
 			return mv_err_prefix(e, "step %ld: velocity %c solve", fl->step + 1, axis_name[c]);
