@@ -172,14 +172,7 @@ mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out)
 {
 	int c;
 
-	for (c = 0; c < g->dim; c++) {
-		const mv_stag *s = &g->u[c];
-		long r, rows = mv_grid_rows(s);
-#pragma omp parallel for schedule(static)
-		for (r = 0; r < rows; r++) {
-			int j, k;
-			mv_grid_row(s, r, &j, &k);
+	for (c = 0; c < g->dim; c++)
+		MV_GRID_FOR_ROWS (&g->u[c], j, k)
 			mv_advect_row(g, u, scale, c, j, k, out[c]);
-		}
-	}
 }

@@ -133,16 +133,11 @@ static void
 predictor(mv_fluid *fl, int any_explicit)
 {
 	const mv_grid *g = &fl->g;
-	long r, rows = mv_grid_rows(&g->p);
 
-#pragma omp parallel for schedule(static)
-	for (r = 0; r < rows; r++) {
-		int j, k, c;
-		mv_grid_row(&g->p, r, &j, &k);
-		for (c = 0; c < g->dim; c++)
+	MV_GRID_FOR_ROWS (&g->p, j, k)
+		for (int c = 0; c < g->dim; c++)
 			if (unknown_row(&g->u[c], j, k))
 				predictor_row(fl, c, j, k, any_explicit);
-	}
 }
 
 /* After the pressure solve, one sweep over the cell rows: u* -= (dt/rho)
@@ -155,12 +150,10 @@ correct(mv_fluid *fl, double mu2)
 	const mv_stag *ps = &g->p;
 	const double *phi = fl->phi, *div = fl->div;
 	double *p = fl->p, sc = -fl->dt / fl->rho;
-	long r, rows = mv_grid_rows(ps);
 
-#pragma omp parallel for schedule(static)
-	for (r = 0; r < rows; r++) {
-		int j, k, c, n = ps->cnt[0];
-		long base = mv_grid_row(ps, r, &j, &k);
+	MV_GRID_FOR_ROWS (ps, j, k) {
+		int c, n = ps->cnt[0];
+		long base = j * ps->st[1] + k * ps->st[2];
 		for (c = 0; c < g->dim; c++)
 			if (unknown_row(&g->u[c], j, k))
 				mv_grid_grad_add_row(g, c, phi, sc, j, k, fl->w[c]);
@@ -183,13 +176,11 @@ project(mv_fluid *fl, mv_err *e)
 	const mv_grid *g = &fl->g;
 	const mv_stag *ps = &g->p;
 	double *phi = fl->phi, *div = fl->div, mu2 = fl->visc == MV_VISC_IMPLICIT ? 0.5 * fl->mu : 0;
-	long r, rows = mv_grid_rows(ps);
 
 	/* D u* into phi (the solve's input) and, for the rotational term, div */
-#pragma omp parallel for schedule(static)
-	for (r = 0; r < rows; r++) {
-		int j, k, n = ps->cnt[0];
-		long base = mv_grid_row(ps, r, &j, &k);
+	MV_GRID_FOR_ROWS (ps, j, k) {
+		int n = ps->cnt[0];
+		long base = j * ps->st[1] + k * ps->st[2];
 		mv_grid_div_row(g, fl->w, j, k, phi);
 		if (mu2 != 0)
 			for (int i = 0; i < n; i++)

@@ -273,14 +273,8 @@ void
 mv_grid_lap_axpy(const mv_grid *g, const mv_stag *s, const double *u, double a, double b,
                  double *out)
 {
-	long r, rows = mv_grid_rows(s);
-
-#pragma omp parallel for schedule(static)
-	for (r = 0; r < rows; r++) {
-		int j, k;
-		mv_grid_row(s, r, &j, &k);
+	MV_GRID_FOR_ROWS (s, j, k)
 		mv_grid_lap_row(g, s, u, j, k, a, b, out);
-	}
 }
 
 void
@@ -335,15 +329,8 @@ mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div)
 void
 mv_grid_div(const mv_grid *g, double *const *u, double *div)
 {
-	const mv_stag *p = &g->p;
-	long r, rows = mv_grid_rows(p);
-
-#pragma omp parallel for schedule(static)
-	for (r = 0; r < rows; r++) {
-		int j, k;
-		mv_grid_row(p, r, &j, &k);
+	MV_GRID_FOR_ROWS (&g->p, j, k)
 		mv_grid_div_row(g, u, j, k, div);
-	}
 }
 
 /* out_c += scale G_c p on one row (j, k) of the c-faces. */
@@ -373,15 +360,8 @@ mv_grid_grad_add_row(const mv_grid *g, int c, const double *p, double scale, int
 void
 mv_grid_grad_add(const mv_grid *g, int c, const double *p, double scale, double *out)
 {
-	const mv_stag *s = &g->u[c];
-	long r, rows = mv_grid_rows(s);
-
-#pragma omp parallel for schedule(static)
-	for (r = 0; r < rows; r++) {
-		int j, k;
-		mv_grid_row(s, r, &j, &k);
+	MV_GRID_FOR_ROWS (&g->u[c], j, k)
 		mv_grid_grad_add_row(g, c, p, scale, j, k, out);
-	}
 }
 
 double

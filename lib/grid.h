@@ -63,6 +63,15 @@ long mv_grid_row(const mv_stag *s, long r, int *j, int *k);
 			for (long i = (s)->lo[0], q = j * (s)->st[1] + k * (s)->st[2] + (s)->lo[0]; \
 			     i < (s)->lo[0] + (s)->cnt[0]; i++, q++)
 
+/* A parallel loop over the rows of unknowns of s: axis indices j, k (int).
+ * Usage: MV_GRID_FOR_ROWS (s, j, k) { kernel_row(..., j, k, ...); } */
+#define MV_GRID_FOR_ROWS(s, j, k)                                                     \
+	_Pragma("omp parallel for schedule(static)")                                      \
+	for (long j##_row = 0; j##_row < mv_grid_rows(s); j##_row++)                      \
+		for (int j = (s)->lo[1] + (int)(j##_row % (s)->cnt[1]),                       \
+		         k = (s)->lo[2] + (int)(j##_row / (s)->cnt[1]), j##_once = 1;         \
+		     j##_once; j##_once = 0)
+
 /* out = L u (the 5- or 7-point Laplacian with the boundary parities) at
  * the unknowns of s; other points of out are untouched. */
 void mv_grid_lap(const mv_grid *g, const mv_stag *s, const double *u, double *out);

@@ -40,15 +40,9 @@ scale_row(const mv_grid *g, const mv_stag *s, double *x, double a, double b, int
 int
 mv_stokes_solve(const mv_grid *g, const mv_stag *s, double *x, double a, double b, mv_err *e)
 {
-	long r, rows = mv_grid_rows(s);
-
 	if (mv_stokes_transform(g, s, x, 1, e))
 		return 1;
-#pragma omp parallel for schedule(static)
-	for (r = 0; r < rows; r++) {
-		int j, k;
-		mv_grid_row(s, r, &j, &k);
+	MV_GRID_FOR_ROWS (s, j, k)
 		scale_row(g, s, x, a, b, j, k);
-	}
 	return mv_stokes_transform(g, s, x, 0, e);
 }
