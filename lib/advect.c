@@ -146,12 +146,18 @@ mv_advect_row(const mv_grid *g, double *const *u, double scale, int c, int j, in
 			long o2 = d ? sd->nb[d][3 * sd->m[d] + ijk[d]] : 0;   /* +1 along d */
 			if (d == c)
 				continue;
-			if (c == 0) {           /* ad[t] + ad[t - 1] + ad[t + o2] + ad[t - 1 + o2] */
+			if (c == 0 && t0 >= 1) {   /* x - 1 stays in the row (walls): no copy */
+				ps.P[d] = ad + t0, ps.Q[d] = ad + t0 - 1;
+				ps.R[d] = ad + o2 + t0, ps.S[d] = ad + o2 + t0 - 1;
+			} else if (c == 0) {    /* ad[t] + ad[t - 1] + ad[t + o2] + ad[t - 1 + o2] */
 				pad(sd, ad, t0, ps.len, buf[nb]);
 				pad(sd, ad + o2, t0, ps.len, buf[nb + 1]);
 				ps.P[d] = buf[nb] + 2, ps.Q[d] = buf[nb] + 1;
 				ps.R[d] = buf[nb + 1] + 2, ps.S[d] = buf[nb + 1] + 1;
 				nb += 2;
+			} else if (d == 0 && t0 + ps.len < sd->m[0]) {   /* x + 1 in the row */
+				ps.P[d] = ad + t0, ps.Q[d] = ad + o1 + t0;
+				ps.R[d] = ad + t0 + 1, ps.S[d] = ad + o1 + t0 + 1;
 			} else if (d == 0) {    /* ad[t] + ad[t + o1] + ad[t + 1] + ad[t + o1 + 1] */
 				pad(sd, ad, t0, ps.len, buf[nb]);
 				pad(sd, ad + o1, t0, ps.len, buf[nb + 1]);
