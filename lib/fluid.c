@@ -95,7 +95,7 @@ combine_loop(const mv_fluid *fl, int c, long base, int n, double a, double b, in
 /* Row (j, k) of component c: enew_c = -rho (u . grad) u_c [+ mu L u_c
  * with explicit viscosity], then w_c = the right-hand side (implicit) or
  * u* before the pressure term, all while the row is in cache. */
-static void
+MV_SIMD_CLONES static void
 predictor_row(mv_fluid *fl, int c, int j, int k, int any_explicit)
 {
 	const mv_grid *g = &fl->g;
@@ -143,7 +143,7 @@ predictor(mv_fluid *fl, int any_explicit)
 /* After the pressure solve, one sweep over the cell rows: u* -= (dt/rho)
  * G phi on the face rows (j, k) of each component (every unknown face row
  * is a cell row), and p += phi - mu2 D u* on the cell row. */
-static void
+MV_SIMD_CLONES static void
 correct(mv_fluid *fl, double mu2)
 {
 	const mv_grid *g = &fl->g;
