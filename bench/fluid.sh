@@ -18,7 +18,8 @@ trap 'rm -f "$wp"' EXIT
 	echo "# impl: step with Crank-Nicolson viscosity; fft: the 8 transforms it needs (forward and"
 	echo "# backward of u, v, w, p), timed in the same run; expl: step with explicit viscosity;"
 	echo "# poisson: one pressure solve; ratios impl/fft and expl/poisson (goal <= 1.5)."
-	echo "# ns per cell per step (wall time); core-ns = ns x threads; the paper: ~8000 core-ns."
+	echo "# ns per cell per step (wall time), each the best of 5 interleaved repetitions (the cores"
+	echo "# are shared: interference only adds time); core-ns = ns x threads; the paper: ~8000 core-ns."
 	echo "# load average at start: $(cut -d" " -f1-3 /proc/loadavg) (other users share the cores); OMP_WAIT_POLICY=$OMP_WAIT_POLICY"
 	echo "# grid          threads impl[ns] fft[ns] impl/fft expl[ns] poisson[ns] expl/poisson paper/core-ns"
 	for g in "32 32 64 10" "64 64 128 5" "128 128 256 3"; do
