@@ -69,7 +69,7 @@ pad(const mv_stag *s, const double *r, int t0, int len, double *buf)
 	int m = s->m[0], lo = t0 - 2, hi = t0 + len + 2, a = lo < 0 ? 0 : lo, b = hi > m ? m : hi, t;
 
 	memcpy(buf + (a - lo), r + a, (size_t)(b - a) * sizeof *buf);
-	for (t = lo; t < hi; t = t + 1 == a ? b : t + 1) {
+	MV_GRID_FOR_OUTSIDE (t, lo, hi, a, b) {
 		int i = t < 0 ? 0 : m - 1, o = t - i;
 		buf[t - lo] = s->sg[0][(o + 2) * m + i] * r[i + s->nb[0][(o + 2) * m + i]];
 	}
