@@ -4,7 +4,11 @@
  *       implicit and explicit-viscosity steps (paper's box: walls in x, y,
  *       periodic z, convection on), of their transforms, of one Poisson solve;
  *       each the best of REPS interleaved repetitions
- *   fluid tg N DT CONVECT                  one row: wall time, max error */
+ *   fluid tg N DT CONVECT                  one row: wall time, max error
+ *   fluid count MODE NX NY NZ STEPS        STEPS of MODE (impl, expl: steps;
+ *       fft: the transforms of one implicit step; poisson: solves) inside
+ *       counted(), after one uncounted warm-up, for
+ *       valgrind --tool=callgrind --toggle-collect=counted */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -42,27 +46,38 @@ time_steps(mv_fluid *fl, int steps, mv_err *e)
 	return (mv_clock_now() - t0) / steps;
 }
 
-/* Seconds for the transforms one implicit step does (forward and backward
- * of each velocity component and of the pressure), and for one Poisson solve. */
+/* The transforms one implicit step does: forward and backward of each
+ * velocity component and of the pressure. */
+static int
+transforms(mv_fluid *fl, mv_err *e)
+{
+	const mv_grid *g = &fl->g;
+	int c;
+
+	for (c = 0; c <= 3; c++) {
+		const mv_stag *s = c < 3 ? &g->u[c] : &g->p;
+		double *x = c < 3 ? fl->w[c] : fl->phi;
+		if (mv_stokes_transform(g, s, x, 1, e) || mv_stokes_transform(g, s, x, 0, e))
+			return 1;
+	}
+	return 0;
+}
+
+/* Seconds for those transforms, and for one Poisson solve. */
 static int
 time_transforms(mv_fluid *fl, int reps, double *fft, double *poisson, mv_err *e)
 {
-	const mv_grid *g = &fl->g;
 	double t0;
-	int r, c;
+	int r;
 
 	t0 = mv_clock_now();
 	for (r = 0; r < reps; r++)
-		for (c = 0; c <= 3; c++) {
-			const mv_stag *s = c < 3 ? &g->u[c] : &g->p;
-			double *x = c < 3 ? fl->w[c] : fl->phi;
-			if (mv_stokes_transform(g, s, x, 1, e) || mv_stokes_transform(g, s, x, 0, e))
-				return 1;
-		}
+		if (transforms(fl, e))
+			return 1;
 	*fft = (mv_clock_now() - t0) / reps;
 	t0 = mv_clock_now();
 	for (r = 0; r < reps; r++)
-		if (mv_stokes_solve(g, &g->p, fl->phi, 0, -1, e))
+		if (mv_stokes_solve(&fl->g, &fl->g.p, fl->phi, 0, -1, e))
 			return 1;
 	*poisson = (mv_clock_now() - t0) / reps;
 	return 0;
@@ -104,6 +119,44 @@ speed(char **argv, mv_err *e)
 	return 0;
 }
 
+/* One of count's units of work, the same as the timed ones. */
+static int
+unit(mv_fluid *fl, const char *mode, mv_err *e)
+{
+	if (!strcmp(mode, "fft"))
+		return transforms(fl, e);
+	if (!strcmp(mode, "poisson"))
+		return mv_stokes_solve(&fl->g, &fl->g.p, fl->phi, 0, -1, e);
+	return mv_fluid_step(fl, e);
+}
+
+/* The instructions callgrind counts: reps units (noinline, so named). */
+__attribute__((noinline)) static int
+counted(mv_fluid *fl, const char *mode, int reps, mv_err *e)
+{
+	int r;
+
+	for (r = 0; r < reps; r++)
+		if (unit(fl, mode, e))
+			return 1;
+	return 0;
+}
+
+static int
+count(char **argv, mv_err *e)
+{
+	int n[3] = {atoi(argv[1]), atoi(argv[2]), atoi(argv[3])}, steps = atoi(argv[4]);
+	mv_fluid fl;
+
+	if (mv_fft_setup(1, 0, e) ||
+	    fluid(&fl, n, strcmp(argv[0], "expl") ? MV_VISC_IMPLICIT : MV_VISC_EXPLICIT, e))
+		return 1;
+	if (unit(&fl, argv[0], e) || counted(&fl, argv[0], steps, e))
+		return 1;
+	mv_fluid_free(&fl);
+	return 0;
+}
+
 static int
 tg(char **argv, mv_err *e)
 {
@@ -139,8 +192,11 @@ main(int argc, char **argv)
 		rc = speed(argv + 2, &e);
 	else if (argc == 5 && !strcmp(argv[1], "tg"))
 		rc = tg(argv + 2, &e);
+	else if (argc == 7 && !strcmp(argv[1], "count"))
+		rc = count(argv + 2, &e);
 	else {
-		fprintf(stderr, "usage: fluid speed NX NY NZ THREADS STEPS | fluid tg N DT CONVECT\n");
+		fprintf(stderr, "usage: fluid speed NX NY NZ THREADS STEPS | fluid tg N DT CONVECT | "
+		                "fluid count MODE NX NY NZ STEPS\n");
 		return 2;
 	}
 	if (rc)

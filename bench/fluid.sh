@@ -2,6 +2,9 @@
 # Green work-precision, and the largest stable dt of the shear layer.
 # Writes bench/results/fluid.txt and fluid-wp.png.  MV_BENCH_FLUID_MAX=N
 # caps the largest grid's nx (default 128: grids up to 128x128x256).
+# Where valgrind is installed, the same ratios in instructions (callgrind,
+# deterministic) at 32x32x64; MV_BENCH_FLUID_CALLGRIND=2 adds 64x64x128,
+# =0 skips them.
 out=bench/results/fluid.txt
 png=bench/results/fluid-wp.png
 max=${MV_BENCH_FLUID_MAX:-128}
@@ -29,6 +32,22 @@ trap 'rm -f "$wp"' EXIT
 			"$B" speed $1 $2 $3 $th $4 | awk -v th=$th '{ printf "%-14s %7s %8s %7s %8s %8s %11s %12s %12.0f\n", $1, $2, $3, $4, $5, $6, $7, $8, 8000 / ($6 * th) }'
 		done
 	done
+	cg=${MV_BENCH_FLUID_CALLGRIND:-1}
+	if [ "$cg" != 0 ] && command -v valgrind >/dev/null 2>&1; then
+		echo
+		echo "# the same in instructions (deterministic, unlike the wall times above): valgrind"
+		echo "# --tool=callgrind --toggle-collect=counted $B count MODE NX NY NZ 2, 1 thread;"
+		echo "# instructions per cell per step (per set of transforms, per solve); $(valgrind --version)"
+		echo "# grid          impl[Ir] fft[Ir] impl/fft expl[Ir] poisson[Ir] expl/poisson"
+		for g in "32 32 64" "64 64 128"; do
+			set -- $g
+			[ "$cg" = 2 ] || [ "$1" = 32 ] || continue
+			for m in impl fft expl poisson; do
+				valgrind --tool=callgrind --callgrind-out-file=/dev/null --toggle-collect=counted \
+					"$B" count $m $1 $2 $3 2 2>&1 | awk -v c=$(($1 * $2 * $3)) '/Collected/ { printf "%.1f ", $4 / (2 * c) }'
+			done | awk -v g="${1}x${2}x${3}" '{ printf "%-14s %8s %7s %8.2f %8s %11s %12.2f\n", g, $1, $2, $1 / $2, $3, $4, $3 / $4 }'
+		done
+	fi
 	echo
 	echo "# Taylor-Green work-precision: 2D periodic, 1 cm box, nu = 0.01, U = 1, t = 0.5 s, 1 thread"
 	echo "# viscosity auto (explicit when nu dt/h^2 <= 0.01); error = max |u - exact| (cm/s)"
