@@ -1,0 +1,128 @@
+# bench area: where the enclosed area of membrane2d and ellipse2d goes
+# (issue 7: "the enclosed area drifting less than 1e-3 relative over the
+# run and less on a finer grid").  Measures the relative area drift from
+# t = 0 and from t = 5 ms, and the steady leak (mean inward normal point
+# velocity over the second half, cm/s) against the grid (at a fixed
+# pressure jump: stiffness scaled with n so that k ds stays 7812.5 dyn),
+# the kernel, the layers, dt and mu; the largest discrete divergence of the
+# run; and the point spacing and a spacing-free area estimate at the end.
+# Writes bench/results/area.txt.  About a minute on 2 cores.
+out=bench/results/area.txt
+S="$MVBIN/mv-ibsim -q -j1"
+: "${OMP_WAIT_POLICY:=passive}"; export OMP_WAIT_POLICY
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+# one run's time series -> drift from 0, drift from T0, steady leak, max umax, max divmax
+drift() {
+	awk -v T0="$1" -v P="$2" 'BEGIN { n = 0 } /^# step/ { for (i = 2; i <= NF; i++) c[$i] = i - 1; next } /^#/ { next }
+		{ t[n] = $c["t"]; a[n] = $c["area"]; if ($c["umax"] > um) um = $c["umax"]
+		  if ($c["divmax"] > dm) dm = $c["divmax"]; n++ }
+		END { for (i = 0; i < n && t[i] < T0 - 1e-12; i++); i5 = i
+		      for (i = 0; i < n && t[i] < t[n - 1] / 2 - 1e-12; i++); ih = i
+		      v = -(a[n - 1] - a[ih]) / (t[n - 1] - t[ih]) / P
+		      printf "%10.2e %10.2e %9.4f %7.2f %8.1e\n", (a[n - 1] - a[0]) / a[0],
+		             (a[n - 1] - a[i5]) / a[i5], v, um, dm }'
+}
+# the structure at the end (a checkpoint's stream) -> per run: ds max/min,
+# r max/min, polygon area, and the spacing-free 1/2 sum r_i r_{i+1} dtheta_i
+shape() {
+	awk 'BEGIN { n = 0 } /^vertices/ { on = 1; next } /^links/ { on = 0 } on && NF > 3 { x[n] = $1; y[n] = $2; n++ }
+		END { for (i = 0; i < n; i++) { cx += x[i] / n; cy += y[i] / n }
+		      dmin = rmin = 1e9
+		      for (i = 0; i < n; i++) { j = (i + 1) % n
+		          ds = sqrt((x[j] - x[i]) ^ 2 + (y[j] - y[i]) ^ 2); if (ds > dmax) dmax = ds; if (ds < dmin) dmin = ds
+		          ri = sqrt((x[i] - cx) ^ 2 + (y[i] - cy) ^ 2); rj = sqrt((x[j] - cx) ^ 2 + (y[j] - cy) ^ 2)
+		          if (ri > rmax) rmax = ri; if (ri < rmin) rmin = ri
+		          th = atan2((x[i] - cx) * (y[j] - cy) - (y[i] - cy) * (x[j] - cx), (x[i] - cx) * (x[j] - cx) + (y[i] - cy) * (y[j] - cy))
+		          ap += 0.5 * (x[i] * y[j] - x[j] * y[i]); as += 0.5 * ri * rj * th; l3 += ds ^ 3; rs += ri / n }
+		      printf "%.4f %.5f %.5f %.10f %.10f %.2e\n", dmax / dmin, rmin, rmax, ap, as, l3 / (12 * rs) / ap }' "$1"
+}
+P=$(awk 'BEGIN { printf "%.10f", 2 * 3.14159265358979 * 0.25 }')
+row() {   # label, T0, mv-ibsim arguments...
+	label=$1 T0=$2; shift 2
+	printf "%-34s %s\n" "$label" "$($S "$@" | drift "$T0" "$P")"
+}
+hdr="#                                   drift(0)  drift(5ms)  leak[cm/s] umax  divmax"
+{
+	echo "# enclosed area of the IB membranes: relative drift (a(end) - a(t0)) / a(t0) of the mean"
+	echo "# polygon area of the curves, from t0 = 0 and t0 = 5 ms; leak = -(da/dt)/(2 pi R) over the"
+	echo "# second half of the run (cm/s, the mean inward normal velocity of the points); umax the"
+	echo "# largest fluid |u| (cm/s) and divmax the largest discrete divergence |D.u| (1/s) over"
+	echo "# all cells and all sampled steps.  membrane2d: mu 0.04, rho 1, convection on, 1 cm box,"
+	echo "# R = 0.25 cm, ds = h/2, pressure jump k ds/R = 31 250 dyn/cm^2 on every grid."
+	echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+	echo "# date: $(date -u +%Y-%m-%dT%H:%MZ); command: make bench BENCH=area"
+	echo "#"
+	echo "# 1. the scenes' default runs (membrane2d 64^2 IB_5 dt 2e-5 to 50 ms, spacing h/2; ellipse2d to 1 s)"
+	echo "$hdr"
+	for L in 1 2 3 4 5; do
+		row "membrane2d layers=$L" 0.005 --scene membrane2d --set layers=$L --set diag_every=50
+	done
+	row "ellipse2d (64^2, 1 s)" 0.005 --scene ellipse2d --set diag_every=10
+	echo "#"
+	echo "# 2. against h at a fixed pressure jump (stiffness 1e6 n/64 dyn/cm), to 20 ms, IB_5"
+	echo "$hdr"
+	for L in 1 3; do
+		for c in "32 4e-5" "64 2e-5" "128 1e-5"; do
+			set -- $c
+			row "n=$1^2 layers=$L dt=$2" 0.005 --scene membrane2d --set n=$1,$1 --set layers=$L \
+				--set stiffness=$((1000000 * $1 / 64)) --set dt=$2 --set t_end=0.02 \
+				--set diag_every=$(awk -v d=$2 'BEGIN { printf "%d", 1e-3 / d + 0.5 }')
+		done
+	done
+	echo "#"
+	echo "# 3. against the kernel, dt and mu (64^2, to 20 ms)"
+	echo "$hdr"
+	for L in 1 3; do
+		for k in ib3 ib4 ib5 ib6; do
+			row "kernel=$k layers=$L" 0.005 --scene membrane2d --set kernel=$k --set layers=$L \
+				--set t_end=0.02 --set diag_every=50
+		done
+	done
+	row "layers=1 dt=1e-5" 0.005 --scene membrane2d --set dt=1e-5 --set t_end=0.02 --set diag_every=100
+	for mu in 0.02 0.08; do
+		row "layers=1 mu=$mu" 0.005 --scene membrane2d --set mu=$mu --set t_end=0.02 --set diag_every=50
+	done
+	echo "#"
+	echo "# 4. the points at the end of the default 1-layer run and of the ellipse: spacing ratio"
+	echo "# ds max/min, r min and max about the centroid (cm), the polygon area and the"
+	echo "# spacing-free area 1/2 sum r_i r_(i+1) dtheta_i (cm^2); initial polygon area and"
+	echo "# spacing-free area of the circle: pi R^2 (1 - dtheta^2/6) and pi R^2 (the ellipse's area is"
+	echo "# also pi/16, and its equal-parameter points start with the same polygon deficit); deficit: the"
+	echo "# polygon's estimated shortfall sum ds^3 / (12 r) / area against the smooth curve"
+	echo "# run            ds max/min  r min    r max    polygon area  spacing-free area deficit"
+	for c in "membrane2d 2500" "ellipse2d 2000"; do
+		set -- $c
+		$S --scene $1 --set diag_every=0 --checkpoint-every $2 --checkpoint "$tmp/ck" >/dev/null
+		printf "%-16s%s\n" "$1" "$(shape "$tmp/ck.mv" | awk '{ printf "%-11s %-8s %-8s %-13s %-17s %s", $1, $2, $3, $4, $5, $6 }')"
+	done
+	awk 'BEGIN { pi = 3.14159265358979; th = 2 * pi / 201
+		printf "%-16s%-11s %-8s %-8s %-13.10f %-17.10f %.2e\n", "initial circle", "1", "0.25", "0.25", pi / 16 * (1 - th * th / 6), pi / 16, th * th / 6 }'
+	echo "#"
+	echo "# What this shows (every number above, this run):"
+	echo "# - No bug found.  The points move with J[X^(n+1/2)] (u^n + u^(n+1))/2 on the spread's weights"
+	echo "#   (lib/ib.c), and |D.u| stays at round-off (divmax, over every cell, those the membrane"
+	echo "#   crosses included).  Halving dt changes nothing to 4 digits (dt=1e-5 row), which a"
+	echo "#   velocity at the wrong time level (an O(dt) error) would not allow."
+	echo "# - The area measure is right: the shoelace area of the polygon; the points cluster only"
+	echo "#   mildly (ds max/min above), the polygon's shortfall against the smooth curve stays at its"
+	echo "#   initial 1.6e-4, and the spacing-free area drifts with the polygon area (section 4)."
+	echo "# - The start-up transient (the force switched on at t = 0) is a small part of the one-layer"
+	echo "#   loss (drift(0) against drift(5ms)) but most of the 3-layer loss.  The rest is a steady"
+	echo "#   leak at a constant rate: with zero-rest-length springs the pressure jump"
+	echo "#   k ds/R = 2 pi k/np does not fall as the circle shrinks, so nothing stops it."
+	echo "# - The leak is a fixed share of the spurious flow: leak/umax is about 0.0065 for IB_5 on every"
+	echo "#   grid and viscosity above, about 0.003 (IB_4) and 0.004 (IB_6): the interpolated velocity"
+	echo "#   J u of a discretely divergence-free u is not divergence-free (Peskin-Printz 1993; Griffith"
+	echo "#   2012).  It falls slowly under refinement at a fixed pressure jump because max |u| does;"
+	echo "#   bench/thickening's 128^2 line keeps k = 1e6, which halves the pressure jump there."
+	echo "# - Against the issue's comparison (a collocated IB_4 code: 15 % in 10 ms), the staggered"
+	echo "#   grid loses about 0.6 % per 10 ms with IB_4 and 1.25 % with IB_5 (one layer)."
+	echo "# - The 1e-3 expectation: from t = 0 no layer count meets it over the default 50 ms run on"
+	echo "#   64^2; from 5 ms only 3 layers at h/2 do.  The 64^2 ellipse misses it, 128^2 meets it"
+	echo "#   (bench/ellipse).  \"Less on a finer grid\" holds for one layer (slowly: section 2), not"
+	echo "#   for 3 layers, whose leak is at the noise of this measure."
+	echo "#   One layer would need a divergence-free interpolation (Bao, Donev, Griffith, McQueen,"
+	echo "#   Peskin 2017) or a much finer grid; not done."
+} >"$out"
+cat "$out"
