@@ -18,6 +18,17 @@ $S --scene membrane2d --steps 500 >$T/m1
 u1=$(val $T/m1 umax 500)
 check "membrane2d: 1 layer max|u| $u1 >= 5 x 3 layers at h/2 $u3 (the paper: 7.7x)" \
 	awk -v a="$u1" -v b="$u3" 'BEGIN { exit !(a >= 5 * b) }'
+# the one-layer area leak is the method's (bench/area.txt): D.u at round-off in every
+# sampled step, the loss the same at half the dt (the points' velocity at the right time
+# level), and a steady leak rather than a start-up transient
+dm=$(awk -v c="$(col $T/m1 divmax)" '!/^#/ && $c > m { m = $c } END { print m + 0 }' $T/m1)
+check "membrane2d: max |D.u| $dm < 1e-9 1/s with the membrane" num_close "$dm" 0 1e-9
+$S --scene membrane2d --set dt=1e-5 --steps 500 >$T/m1h
+a0=$(val $T/m1 area 0) a5=$(val $T/m1 area 250) a10=$(val $T/m1 area 500) b5=$(val $T/m1h area 500)
+check "membrane2d: area loss to 5 ms at dt/2 equals dt's ($b5, $a5)" \
+	awk -v a="$a5" -v b="$b5" -v z="$a0" 'BEGIN { d = a - b; exit !((d < 0 ? -d : d) <= 1e-3 * (z - a)) }'
+check "membrane2d: area loss 5-10 ms above 0-5 ms (a steady leak)" \
+	awk -v z="$a0" -v a="$a5" -v b="$a10" 'BEGIN { exit !(a - b > z - a && z - a > 0) }'
 
 # the structure as a stream: dump, inspect, run from stdin = generated run
 $S --scene membrane2d --set layers=3 --dump-structure >$T/s.mv
