@@ -70,6 +70,12 @@ hdr="#                                   drift(0)  drift(5ms)  leak[cm/s] umax  
 				--set diag_every=$(awk -v d=$2 'BEGIN { printf "%d", 1e-3 / d + 0.5 }')
 		done
 	done
+	for c in "32 4e-5" "64 2e-5" "128 1e-5"; do
+		set -- $c
+		row "n=$1^2 layers=1 convection off" 0.005 --scene membrane2d --set n=$1,$1 --set convection=off \
+			--set stiffness=$((1000000 * $1 / 64)) --set dt=$2 --set t_end=0.02 \
+			--set diag_every=$(awk -v d=$2 'BEGIN { printf "%d", 1e-3 / d + 0.5 }')
+	done
 	echo "#"
 	echo "# 3. against the kernel, dt and mu (64^2, to 20 ms)"
 	echo "$hdr"
@@ -112,10 +118,13 @@ hdr="#                                   drift(0)  drift(5ms)  leak[cm/s] umax  
 	echo "#   leak at a constant rate: with zero-rest-length springs the pressure jump"
 	echo "#   k ds/R = 2 pi k/np does not fall as the circle shrinks, so nothing stops it."
 	echo "# - The leak is a fixed share of the spurious flow: leak/umax is about 0.0065 for IB_5 on every"
-	echo "#   grid and viscosity above, about 0.003 (IB_4) and 0.004 (IB_6): the interpolated velocity"
+	echo "#   grid and viscosity above, with convection or without, about 0.003 (IB_4) and 0.004 (IB_6):"
+	echo "#   the leak scales with the spurious flow, not with a step error; the interpolated velocity"
 	echo "#   J u of a discretely divergence-free u is not divergence-free (Peskin-Printz 1993; Griffith"
-	echo "#   2012).  It falls slowly under refinement at a fixed pressure jump because max |u| does;"
-	echo "#   bench/thickening's 128^2 line keeps k = 1e6, which halves the pressure jump there."
+	echo "#   2012).  It falls under refinement at a fixed pressure jump only as fast as max |u| does"
+	echo "#   (order 0.3 to 0.7 between 32^2 and 128^2, faster without convection);"
+	echo "#   bench/thickening's 128^2 line now doubles k too (it kept k = 1e6, halving the pressure"
+	echo "#   jump, which made the drift look twice as convergent as it is)."
 	echo "# - Against the issue's comparison (a collocated IB_4 code: 15 % in 10 ms), the staggered"
 	echo "#   grid loses about 0.6 % per 10 ms with IB_4 and 1.25 % with IB_5 (one layer)."
 	echo "# - The 1e-3 expectation: from t = 0 no layer count meets it over the default 50 ms run on"

@@ -85,10 +85,11 @@ summary() {
 		printf "%-29s %-8s %-9s %.1f\n" "$v" "$u1" "$u3" "$(awk -v a="$u1" -v b="$u3" 'BEGIN { print a / b }')"
 	done
 	echo "#"
-	echo "# area drift under refinement (t = 0.01 s; 128^2: dt = 1e-5, 402 points per layer)"
+	echo "# area drift under refinement (t = 0.01 s; 128^2: dt = 1e-5, 402 points per layer, k = 2e6 dyn/cm"
+	echo "# so that the pressure jump k ds/R stays 31 250 dyn/cm^2; the leak's study: bench/results/area.txt)"
 	for L in 1 3; do
 		a=$($S --set layers=$L --set t_end=0.01 | summary | cut -d' ' -f4)
-		b=$($S --set layers=$L --set t_end=0.01 --set n=128,128 --set dt=1e-5 | summary | cut -d' ' -f4)
+		b=$($S --set layers=$L --set t_end=0.01 --set n=128,128 --set dt=1e-5 --set stiffness=2e6 | summary | cut -d' ' -f4)
 		echo "layers $L: 64^2 $a, 128^2 $b"
 	done
 } >"$out"

@@ -3,7 +3,8 @@
  * circle (membrane2d on 32^2) holds the pressure jump 2 k sin(pi/np) of
  * its polygon to 1 %, keeps the fluid's momentum at zero in Stokes flow
  * (internal forces; the advective form of convection does not conserve it)
- * and its area to 1 %; the stability estimate scales as h/sqrt(k). */
+ * and its area to 1 %; the points move with J[X^{n+1/2}] of the mean of
+ * u^n and u^{n+1}; the stability estimate scales as h/sqrt(k). */
 #include <stdlib.h>
 #include <string.h>
 
@@ -129,6 +130,79 @@ estimate_scaling(void)
 	CHECK_REL(d2 / d3, 2, 0.02, "dt estimate ~ h");
 }
 
+/* Largest |a_i - b_i| over n values. */
+static double
+maxdiff(const double *a, const double *b, long n)
+{
+	double m = 0;
+
+	for (long i = 0; i < n; i++)
+		m = fmax(m, fabs(a[i] - b[i]));
+	return m;
+}
+
+/* IB.md section 2 step 5 recomputed outside ib.c: after a step of
+ * membrane2d (past start-up, so u^n != u^{n+1}), X^{n+1} = X^n + dt
+ * J[X^{n+1/2}] (u^n + u^{n+1})/2 with X^{n+1/2} = X^n + dt/2 U^n, and
+ * U^{n+1} = J[X^{n+1}] u^{n+1}; weights at X^n instead must differ. */
+static void
+midpoint_level(void)
+{
+	mv_scene sc;
+	mv_ibsim s;
+	mv_interact it;
+	mv_err e;
+	double *X0, *U0, *Xh, *A, *B, *Xw, *u0[3] = {0}, dt, err, errU, wrong = 0;
+	long i, n3;
+	int c, ok;
+
+	ok = !mv_scene_load(&sc, "membrane2d", &e) && !mv_scene_set(&sc, "n=32,32", &e) &&
+	     !mv_scene_set(&sc, "dt=4e-5", &e) && !mv_scene_set(&sc, "stiffness=5e5", &e) &&
+	     !mv_ibsim_init(&s, &sc, &e) && !mv_interact_init(&it, &s.fl.g, sc.kernel, &e);
+	CHECK(ok, "midpoint level: set up (%s)", ok ? "" : e.msg);
+	if (!ok)
+		return;
+	for (i = 0; i < 50 && !mv_ibsim_step(&s, &e); i++)
+		;
+	n3 = 3 * s.ib->n, dt = s.fl.dt;
+	X0 = calloc(n3, sizeof *X0), U0 = calloc(n3, sizeof *U0), Xh = calloc(n3, sizeof *Xh);
+	A = calloc(n3, sizeof *A), B = calloc(n3, sizeof *B), Xw = calloc(n3, sizeof *Xw);
+	for (c = 0; c < 2; c++)
+		if ((u0[c] = calloc(s.fl.g.u[c].size, sizeof *u0[c])))
+			memcpy(u0[c], s.fl.u[c], s.fl.g.u[c].size * sizeof *u0[c]);
+	ok = X0 && U0 && Xh && A && B && Xw && u0[0] && u0[1];
+	CHECK(ok, "midpoint level: memory");
+	if (!ok)
+		goto out;
+	memcpy(X0, s.ib->X, n3 * sizeof *X0), memcpy(U0, s.ib->U, n3 * sizeof *U0);
+	ok = !mv_ibsim_step(&s, &e);
+	for (i = 0; i < n3; i++)
+		Xh[i] = X0[i] + 0.5 * dt * U0[i];
+	ok = ok && !mv_interact_prepare(&it, s.ib->n, Xh, &e);
+	mv_interact_interp(&it, u0, A), mv_interact_interp(&it, s.fl.u, B);
+	for (i = 0; i < n3; i++)
+		Xh[i] = X0[i] + dt * 0.5 * (A[i] + B[i]);
+	err = maxdiff(Xh, s.ib->X, n3);
+	ok = ok && !mv_interact_prepare(&it, s.ib->n, s.ib->X, &e);
+	mv_interact_interp(&it, s.fl.u, A);
+	errU = maxdiff(A, s.ib->U, n3);
+	ok = ok && !mv_interact_prepare(&it, s.ib->n, X0, &e);
+	mv_interact_interp(&it, u0, A), mv_interact_interp(&it, s.fl.u, B);
+	for (i = 0; i < n3; i++)
+		Xw[i] = X0[i] + dt * 0.5 * (A[i] + B[i]);
+	wrong = maxdiff(Xw, s.ib->X, n3);
+	CHECK(ok, "midpoint level: step and interpolations ran");
+	CHECK(err < 1e-16, "X^{n+1} = X^n + dt J[X^{n+1/2}] (u^n + u^{n+1})/2 (max error %.3g cm)", err);
+	CHECK(errU < 1e-13, "U^{n+1} = J[X^{n+1}] u^{n+1} (max error %.3g cm/s)", errU);
+	CHECK(wrong > 1e3 * fmax(err, 1e-19), "weights at X^n would move the points by %.3g cm more", wrong);
+out:
+	for (c = 0; c < 2; c++)
+		free(u0[c]);
+	free(X0), free(U0), free(Xh), free(A), free(B), free(Xw);
+	mv_interact_free(&it);
+	mv_ibsim_free(&s);
+}
+
 int
 main(void)
 {
@@ -137,6 +211,7 @@ main(void)
 	mv_fft_setup(1, 0, &e);
 	free_points();
 	circle();
+	midpoint_level();
 	estimate_scaling();
 	mv_fft_cleanup();
 	return t_done();
