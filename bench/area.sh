@@ -117,7 +117,7 @@ hdr="#                                   drift(0)  drift(5ms)  leak[cm/s] umax  
 	echo "#   loss (drift(0) against drift(5ms)) but most of the 3-layer loss.  The rest is a steady"
 	echo "#   leak at a constant rate: with zero-rest-length springs the pressure jump"
 	echo "#   k ds/R = 2 pi k/np does not fall as the circle shrinks, so nothing stops it."
-	echo "# - The leak is a fixed share of the spurious flow: leak/umax is about 0.0065 for IB_5 on every"
+	echo "# - The leak is a fixed share of the spurious flow: leak/umax is 0.006 to 0.007 for IB_5 on every"
 	echo "#   grid and viscosity above, with convection or without, about 0.003 (IB_4) and 0.004 (IB_6):"
 	echo "#   the leak scales with the spurious flow, not with a step error; the interpolated velocity"
 	echo "#   J u of a discretely divergence-free u is not divergence-free (Peskin-Printz 1993; Griffith"
