@@ -27,7 +27,9 @@ usage(const void *ctx)
 	       "      --strain E0             design strain of every link (%g)\n"
 	       "      --lambda L              exponential rate of the collagen law (%g)\n"
 	       "      --estar E               strain where the law turns linear (%g)\n"
-	       "      --pressure-dyn P        pressure of the solve, dyn/cm^2 (0)\n",
+	       "      --pressure-dyn P        pressure of the solve, dyn/cm^2 (0)\n"
+	       "      --tangent N             continuation from the design pressure in N\n"
+	       "                              tangent-predicted steps at first (0: off)\n",
 	       mv_cli_name(), mv_cli_name(), purpose, o->law.strain, o->law.lambda, o->law.estar);
 	mv_clisolve_usage(&o->so);
 	printf("  -h, --help                  this help;  -V, --version  version\n"
@@ -35,7 +37,7 @@ usage(const void *ctx)
 	       "mv-constitute(1).\n");
 }
 
-enum { O_LAW = 256, O_STRAIN, O_LAMBDA, O_ESTAR, O_PDYN };
+enum { O_LAW = 256, O_STRAIN, O_LAMBDA, O_ESTAR, O_PDYN, O_TANGENT };
 
 static void
 one_option(void *ctx, int c, const char *arg)
@@ -66,6 +68,10 @@ one_option(void *ctx, int c, const char *arg)
 		if (mv_opt_double(arg, &o->p))
 			mv_cli_opterr("--pressure-dyn %s: expected a number (dyn/cm^2)", arg);
 		break;
+	case O_TANGENT:
+		if (mv_opt_long(arg, &o->so.nw.track) || o->so.nw.track < 0)
+			mv_cli_opterr("--tangent %s: expected an integer >= 0", arg);
+		break;
 	default: mv_cli_opterr("bad option");
 	}
 }
@@ -80,6 +86,7 @@ parse(options *o, int argc, char **argv)
 		{"lambda", required_argument, NULL, O_LAMBDA},
 		{"estar", required_argument, NULL, O_ESTAR},
 		{"pressure-dyn", required_argument, NULL, O_PDYN},
+		{"tangent", required_argument, NULL, O_TANGENT},
 		{"help", no_argument, NULL, 'h'},
 		{"version", no_argument, NULL, 'V'},
 		MV_CLISOLVE_LONGOPTS,
@@ -95,6 +102,9 @@ parse(options *o, int argc, char **argv)
 static int
 unloaded(options *o, mv_stream *s, mv_err *e)
 {
+	/* the loaded stream is an equilibrium of the new law at its pressure */
+	if (o->so.nw.track > 0 && mv_meta_double(s, "pressure", &o->so.nw.p_from, e))
+		return mv_err_prefix(e, "--tangent: the design pressure");
 	return mv_constitute_assign(s, &o->law, e) || mv_clisolve_stream(&o->so, s, o->p, e) ||
 	       mv_constitute_strain(s, e);
 }

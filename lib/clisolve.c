@@ -15,6 +15,7 @@ mv_clisolve_defaults(mv_clisolve *c, long maxcont, double p_easy)
 	c->nw.p_easy = p_easy;
 	c->ordering = MV_ORDER_METIS;   /* half AMD's flops at N = 512: bench/results/equilibrium-full.txt */
 	c->strategy = MV_STRAT_AUTO;
+	c->refine = 2;   /* UMFPACK's default */
 }
 
 static void
@@ -53,6 +54,8 @@ mv_clisolve_option(mv_clisolve *c, int code, const char *arg)
 	case MV_SO_STALL: opt_nonneg("stall", arg, 1, &c->nw.stall); break;
 	case MV_SO_MAXIT: opt_count("max-iter", arg, 1, &c->nw.maxit); break;
 	case MV_SO_CONT: opt_count("max-continuations", arg, 0, &c->nw.maxcont); break;
+	case MV_SO_KRYLOV: opt_count("krylov", arg, 0, &c->nw.krylov); break;
+	case MV_SO_REFINE: opt_count("refine", arg, 0, &c->refine); break;
 	case MV_SO_HALVE:
 		opt_count("max-halvings", arg, 0, &v);
 		c->nw.maxhalve = v > 60 ? 60 : (int)v;
@@ -88,9 +91,12 @@ mv_clisolve_usage(const mv_clisolve *c)
 	       "      --easy-pressure P       continuation start, mmHg (%g)\n"
 	       "      --ordering amd|metis|cholmod|best|none   UMFPACK ordering (metis)\n"
 	       "      --strategy auto|symmetric|unsymmetric    UMFPACK strategy (auto)\n"
+	       "      --refine N              UMFPACK iterative refinement steps (%ld)\n"
+	       "      --krylov M              inexact Newton: GMRES (M iterations at most)\n"
+	       "                              on the last LU factors (0: off)\n"
 	       "  -q, --quiet                 no progress on stderr\n",
 	       c->nw.tol, c->nw.polish, c->nw.maxit, c->nw.maxhalve, c->nw.maxcont,
-	       c->nw.p_easy / MV_MMHG);
+	       c->nw.p_easy / MV_MMHG, c->refine);
 }
 
 static void
@@ -119,9 +125,9 @@ summary(const mv_clisolve *c, const mv_newton_result *r, const mv_sparse *J)
 	            mv_sparse_strategy_name(st.strategy_used));
 	mv_cli_note(c->quiet,
 	            "seconds: assembly %.4f symbolic %.4f (x%ld) numeric %.4f (x%ld) solve %.4f "
-	            "line-search %.4f total %.4f",
+	            "(x%ld) line-search %.4f total %.4f gmres %ld loads %ld",
 	            r->t_assemble, st.t_symbolic, st.nsymbolic, st.t_numeric, st.nnumeric, st.t_solve,
-	            r->t_line, r->t_total);
+	            st.nsolve, r->t_line, r->t_total, r->krylov_its, r->loads);
 }
 
 int
@@ -135,6 +141,7 @@ mv_clisolve_run(mv_clisolve *c, mv_equil *q, double p, double *x, mv_newton_resu
 	mv_equil_fn(q, &f);
 	if (!(J = mv_sparse_new(f.n, c->ordering, c->strategy)))
 		return mv_err_set(e, "out of memory");
+	mv_sparse_set_refine(J, (int)(c->refine > 100 ? 100 : c->refine));
 	c->nw.report = log_step;
 	c->nw.rctx = c;
 	rc = mv_newton_solve(&f, x, p, &c->nw, J, r, e);

@@ -10,12 +10,14 @@ struct option;   /* <getopt.h> */
 typedef struct {
 	mv_newton_opts nw;
 	int ordering, strategy;   /* MV_ORDER_*, MV_STRAT_* */
+	long refine;              /* UMFPACK iterative refinement steps (2) */
 	int quiet;
 } mv_clisolve;
 
 /* getopt_long codes of the shared long options. */
 enum { MV_SO_TOL = 300, MV_SO_RTOL, MV_SO_POLISH, MV_SO_STALL, MV_SO_MAXIT, MV_SO_HALVE,
-       MV_SO_LINE, MV_SO_CONT, MV_SO_EASY, MV_SO_ORDER, MV_SO_STRAT };
+       MV_SO_LINE, MV_SO_CONT, MV_SO_EASY, MV_SO_ORDER, MV_SO_STRAT, MV_SO_KRYLOV,
+       MV_SO_REFINE };
 
 /* Entries for a program's struct option table. */
 #define MV_CLISOLVE_LONGOPTS                                                         \
@@ -30,6 +32,8 @@ enum { MV_SO_TOL = 300, MV_SO_RTOL, MV_SO_POLISH, MV_SO_STALL, MV_SO_MAXIT, MV_S
 	{"easy-pressure", required_argument, NULL, MV_SO_EASY},                          \
 	{"ordering", required_argument, NULL, MV_SO_ORDER},                              \
 	{"strategy", required_argument, NULL, MV_SO_STRAT},                              \
+	{"krylov", required_argument, NULL, MV_SO_KRYLOV},                               \
+	{"refine", required_argument, NULL, MV_SO_REFINE},                               \
 	{"quiet", no_argument, NULL, 'q'}
 
 /* Defaults: the recipe of newton.h, with these continuation settings. */

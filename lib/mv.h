@@ -74,5 +74,6 @@ char *mv_strdup(const char *s);
 #include "clisolve.h"
 #include "constitute.h"
 #include "coupled.h"
+#include "krylov.h"
 
 #endif

@@ -18,6 +18,10 @@ typedef struct {
 	mv_newton_result *r;
 	long n;
 	double *F, *d, *xt, *Ft, *xs, *Fs;   /* n each */
+	double eta;      /* GMRES tolerance of the next step */
+	mv_krylov *k;    /* GMRES workspace (o->krylov > 0) */
+	int refactor;    /* the next direction factors anew */
+	int inexact;     /* the last direction came from GMRES */
 } work;
 
 void
@@ -32,6 +36,8 @@ mv_newton_defaults(mv_newton_opts *o)
 	o->line = MV_LINE_FIRST;
 	o->maxcont = 20;
 	o->p_easy = 0;
+	o->krylov_eta = 1e-2;
+	o->track_maxit = 6;
 }
 
 double
@@ -96,21 +102,76 @@ line_search(work *w, const double *x, double p, double err, double *s, double *r
 	return 0;
 }
 
-/* d = -J(x)^-1 F. */
+/* d by GMRES on the new J with the old factors; 0 with w->inexact set
+ * when it converged. */
+static int
+krylov_direction(work *w, mv_err *e)
+{
+	long its;
+	int ok;
+
+	if (mv_krylov_solve(w->k, w->J, w->Ft, w->eta, w->d, &its, &ok, e))
+		return 1;
+	w->r->krylov_its += its;
+	w->inexact = ok;
+	w->refactor = !ok || 2 * its > w->o->krylov;
+	return 0;
+}
+
+/* Eisenstat and Walker's second choice of the GMRES tolerance, from the
+ * last reduction of |F|: loose while far, tightening with the quadratic
+ * convergence, so the inexact steps keep Newton's rate. */
+static void
+forcing(work *w, double ratio)
+{
+	w->eta = fmax(1e-12, fmin(w->o->krylov_eta, 0.9 * ratio * ratio));
+}
+
+/* d = -J(x)^-1 F: by GMRES when allowed and it converges, else by a new
+ * factorization. */
 static int
 newton_direction(work *w, const double *x, double p, mv_err *e)
 {
 	double t0 = mv_clock_now();
 	long i;
+	int retry = w->refactor;
 
 	if (w->f->jacobian(w->f->ctx, x, p, w->J, e) || mv_sparse_finish(w->J, e))
 		return 1;
 	w->r->t_assemble += mv_clock_now() - t0;
-	if (mv_sparse_factor(w->J, e))
-		return 1;
 	for (i = 0; i < w->n; i++)
 		w->Ft[i] = -w->F[i];
+	w->inexact = 0;
+	if (w->k && !retry && mv_sparse_has_factor(w->J) && krylov_direction(w, e))
+		return 1;
+	if (w->inexact)
+		return 0;
+	w->refactor = 0;
+	w->r->factorizations++;
+	if (mv_sparse_factor(w->J, e))
+		return 1;
 	return mv_sparse_solve(w->J, w->Ft, w->d, e);
+}
+
+/* A direction and its line search; a GMRES direction that finds no
+ * decrease is replaced by an exact one. */
+static int
+newton_step(work *w, const double *x, double p, double err, double *s, double *res, mv_err *e)
+{
+	double tl;
+
+	for (;;) {
+		if (newton_direction(w, x, p, e))
+			return 1;
+		*res = err;
+		tl = mv_clock_now();
+		if (line_search(w, x, p, err, s, res, e))
+			return 1;
+		w->r->t_line += mv_clock_now() - tl;
+		if (*s > 0 || !w->inexact)
+			return 0;
+		w->refactor = 1;
+	}
 }
 
 /* Reports a step (t0 >= 0) or the start of a load (t0 < 0). */
@@ -136,7 +197,7 @@ report(work *w, double p, double res, double s, double t0)
 static int
 solve_at(work *w, double *x, double p, mv_err *e)
 {
-	double err, thresh, s, res, t0, tl;
+	double err, thresh, s, res, t0;
 	long it, extra = 0;
 	int converged = 0;
 
@@ -147,6 +208,7 @@ solve_at(work *w, double *x, double p, mv_err *e)
 		return mv_err_set(e, "p = %.6g: residual not finite at the start", p);
 	thresh = fmax(w->o->tol, w->o->rtol * err);
 	report(w, p, err, 0, -1);
+	w->eta = w->o->krylov_eta;
 	for (it = 0;; it++) {
 		if (err < thresh) {
 			converged = 1;
@@ -159,13 +221,8 @@ solve_at(work *w, double *x, double p, mv_err *e)
 			return mv_err_set(e, "step %ld, p = %.6g: no convergence in %ld steps (|F| %.6e)",
 			                  w->r->iterations, p, w->o->maxit, err);
 		t0 = mv_clock_now();
-		if (newton_direction(w, x, p, e))
+		if (newton_step(w, x, p, err, &s, &res, e))
 			return mv_err_prefix(e, "step %ld, p = %.6g", w->r->iterations + 1, p);
-		res = err;
-		tl = mv_clock_now();
-		if (line_search(w, x, p, err, &s, &res, e))
-			return mv_err_prefix(e, "step %ld, p = %.6g", w->r->iterations + 1, p);
-		w->r->t_line += mv_clock_now() - tl;
 		if (s == 0) {
 			if (converged)
 				break;
@@ -177,6 +234,7 @@ solve_at(work *w, double *x, double p, mv_err *e)
 		memcpy(x, w->xs, (size_t)w->n * sizeof *x);
 		memcpy(w->F, w->Fs, (size_t)w->n * sizeof *x);
 		report(w, p, res, s, t0);
+		forcing(w, res / err);
 		if (converged && w->o->stall > 0 && res * w->o->stall > err) {
 			err = res;
 			break;
@@ -232,6 +290,92 @@ done:
 	return rc;
 }
 
+/* t = dx/dp at (x, p): J t = -(F(x, p + h) - F(x, p)) / h with the
+ * current factors (factored at x when there are none yet). */
+static int
+tangent(work *w, const double *x, double p, double h, double *t, mv_err *e)
+{
+	long i;
+
+	if (!mv_sparse_has_factor(w->J)) {
+		if (w->f->jacobian(w->f->ctx, x, p, w->J, e) || mv_sparse_finish(w->J, e) ||
+		    mv_sparse_factor(w->J, e))
+			return 1;
+		w->r->factorizations++;
+	}
+	if (w->f->residual(w->f->ctx, x, p, w->Ft, e) || w->f->residual(w->f->ctx, x, p + h, w->Fs, e))
+		return 1;
+	for (i = 0; i < w->n; i++)
+		w->Ft[i] = -(w->Fs[i] - w->Ft[i]) / h;
+	return mv_sparse_solve(w->J, w->Ft, t, e);
+}
+
+/* One predictor-corrector load step from (x, p) to p_try; 0 when the
+ * corrector converged (x updated), 1 with e (x restored). */
+static int
+track_step(work *w, double *x, double *t, double *xl, double p, double p_try, mv_err *e)
+{
+	long i;
+
+	if (tangent(w, x, p, p_try - p, t, e))
+		return 1;
+	memcpy(xl, x, (size_t)w->n * sizeof *x);
+	for (i = 0; i < w->n; i++)
+		x[i] += (p_try - p) * t[i];
+	if (!solve_at(w, x, p_try, e))
+		return 0;
+	memcpy(x, xl, (size_t)w->n * sizeof *x);
+	return 1;
+}
+
+/* The tangent continuation from o->p_from to p_goal (newton.h). */
+static int
+track(work *w, double *x, double p_goal, mv_err *e)
+{
+	const mv_newton_opts *full = w->o;
+	mv_newton_opts mid = *full;
+	double p = full->p_from, dp = (p_goal - p) / (double)full->track, p_try;
+	double *t = mv_alloc(2 * (size_t)w->n, sizeof *t);
+	long fails = 0, before;
+	int rc = 1, last;
+
+	if (!t)
+		return mv_err_set(e, "out of memory");
+	/* on the way, a point good to 1e-4 of its predictor's error will do */
+	mid.polish = 0, mid.stall = 0, mid.maxit = full->track_maxit;
+	mid.rtol = fmax(full->rtol, 1e-4);
+	while (fails <= full->maxcont) {
+		last = fabs(p_goal - p) <= fabs(dp) * (1 + 1e-9);
+		p_try = last ? p_goal : p + dp;
+		w->o = last ? full : &mid;
+		before = w->r->iterations;
+		if (p_try == p) {
+			rc = solve_at(w, x, p, e);
+			goto done;
+		}
+		if (!track_step(w, x, t, t + w->n, p, p_try, e)) {
+			w->r->loads++;
+			if (last) {
+				rc = 0;
+				goto done;
+			}
+			if (w->r->iterations - before <= 3)
+				dp *= 2;
+			p = p_try;
+		} else {
+			fails++;
+			w->r->continuations++;
+			dp /= 2;
+		}
+	}
+	mv_err_prefix(e, "tangent continuation: gave up after %ld failures (last passed p = %.6g)",
+	              fails - 1, p);
+done:
+	w->o = full;
+	free(t);
+	return rc;
+}
+
 int
 mv_newton_solve(const mv_newton_fn *f, double *x, double p_goal, const mv_newton_opts *o,
                 mv_sparse *J, mv_newton_result *r, mv_err *e)
@@ -251,8 +395,13 @@ mv_newton_solve(const mv_newton_fn *f, double *x, double p_goal, const mv_newton
 	memcpy(x0, x, (size_t)n * sizeof *x);
 	rc = f->residual(f->ctx, x, p_goal, w.F, e);
 	r->res0 = rc ? NAN : mv_newton_norm(w.F, n);
-	if (!rc && (rc = solve_at(&w, x, p_goal, e)))
+	if (!rc && o->krylov > 0 && !(w.k = mv_krylov_new(n, o->krylov)))
+		rc = mv_err_set(e, "out of memory");
+	if (!rc && o->track > 0)
+		rc = track(&w, x, p_goal, e);
+	else if (!rc && (rc = solve_at(&w, x, p_goal, e)))
 		rc = continuation(&w, x, x0, p_goal, e);
+	mv_krylov_free(w.k);
 	if (rc)
 		memcpy(x, x0, (size_t)n * sizeof *x);
 	r->t_total = mv_clock_now() - t0;

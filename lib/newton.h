@@ -9,6 +9,8 @@
  * and fails an unconverged one.  A failed solve at the goal p restarts from
  * the initial x at p_easy, then steps toward the goal from the last
  * pressure that passed, dividing the increment by 4 on every failure.
+ * Options make it faster: an inexact Newton-Krylov step and a tangent
+ * continuation from a known equilibrium.
  */
 #ifndef MV_NEWTON_H
 #define MV_NEWTON_H
@@ -45,6 +47,21 @@ typedef struct {
 	int line;            /* MV_LINE_* (first) */
 	long maxcont;        /* most continuation solves after p_easy (20) */
 	double p_easy;       /* continuation start (0) */
+	/* Inexact Newton (0: off, every step factors): solve J d = -F by GMRES
+	 * preconditioned with the last LU factorization, at most `krylov`
+	 * iterations to |J d + F| <= krylov_eta |F| (1e-6); factor anew when
+	 * that fails, when the last GMRES needed more than krylov/2
+	 * iterations, or when its direction fails the line search. */
+	long krylov;
+	double krylov_eta;
+	/* Tangent continuation (0: off): x is an equilibrium at p_from; step
+	 * the load to the goal in `track` steps at first (halved on a failure,
+	 * doubled after an easy one), each a tangent predictor (J dx/dp =
+	 * -dF/dp with the current factors, dF/dp by a difference, exact for F
+	 * affine in p) and a corrector of at most track_maxit steps (6). */
+	long track;
+	long track_maxit;
+	double p_from;
 	/* Called after every accepted step (may be NULL). */
 	void (*report)(void *rctx, const mv_newton_step *st);
 	void *rctx;
@@ -53,6 +70,9 @@ typedef struct {
 typedef struct {
 	long iterations;     /* accepted steps, all loads */
 	long continuations;  /* solves beyond the first attempt at the goal */
+	long factorizations; /* numeric LU factorizations */
+	long krylov_its;     /* GMRES iterations, all steps */
+	long loads;          /* pressure steps of the tangent continuation */
 	double res0, res;    /* |F|_2 at the start and the end */
 	double p;            /* load reached */
 	double t_assemble, t_line, t_total;   /* seconds */

@@ -271,20 +271,48 @@ mv_sparse_factor(mv_sparse *A, mv_err *e)
 	return 0;
 }
 
-int
-mv_sparse_solve(mv_sparse *A, const double *b, double *x, mv_err *e)
+/* One umfpack_dl_solve with `irstep` refinement steps at most. */
+static int
+solve_with(mv_sparse *A, const double *b, double *x, double irstep, mv_err *e)
 {
-	double t0 = mv_clock_now();
+	double t0 = mv_clock_now(), control[UMFPACK_CONTROL];
 	int status;
 
 	if (!A->numeric)
 		return mv_err_set(e, "sparse matrix: solve before factorization");
-	status = umfpack_dl_solve(UMFPACK_A, A->Ap, A->Ai, A->Ax, x, b, A->numeric, A->control,
+	memcpy(control, A->control, sizeof control);
+	control[UMFPACK_IRSTEP] = irstep;
+	status = umfpack_dl_solve(UMFPACK_A, A->Ap, A->Ai, A->Ax, x, b, A->numeric, control,
 	                          A->info);
 	A->st.t_solve += mv_clock_now() - t0;
+	A->st.nsolve++;
 	if (status != UMFPACK_OK)
 		return mv_err_set(e, "LU solve: %s", status_text(status));
 	return 0;
+}
+
+int
+mv_sparse_solve(mv_sparse *A, const double *b, double *x, mv_err *e)
+{
+	return solve_with(A, b, x, A->control[UMFPACK_IRSTEP], e);
+}
+
+int
+mv_sparse_solve_factor(mv_sparse *A, const double *b, double *x, mv_err *e)
+{
+	return solve_with(A, b, x, 0, e);
+}
+
+void
+mv_sparse_set_refine(mv_sparse *A, int steps)
+{
+	A->control[UMFPACK_IRSTEP] = steps < 0 ? 0 : steps;
+}
+
+int
+mv_sparse_has_factor(const mv_sparse *A)
+{
+	return A->numeric != NULL;
 }
 
 void

@@ -25,6 +25,7 @@ typedef struct {
 	double flops;     /* flops of the last numeric factorization */
 	long nsymbolic;   /* symbolic analyses so far */
 	long nnumeric;    /* numeric factorizations so far */
+	long nsolve;      /* solves so far (mv_sparse_solve and _solve_factor) */
 	double t_symbolic, t_numeric, t_solve;   /* seconds, accumulated */
 	int ordering_used, strategy_used;        /* UMFPACK's codes */
 } mv_sparse_stats;
@@ -43,9 +44,17 @@ void mv_sparse_mul(const mv_sparse *A, const double *x, double *y);
 /* LU factorization of the assembled matrix; a singular or non-finite
  * matrix is a failure, with UMFPACK's status and rcond in e. */
 int mv_sparse_factor(mv_sparse *A, mv_err *e);
-/* Solves A x = b with the last factorization (iterative refinement as
- * UMFPACK's defaults). */
+/* Solves A x = b with the last factorization and at most the set number
+ * of iterative refinement steps (UMFPACK's default 2). */
 int mv_sparse_solve(mv_sparse *A, const double *b, double *x, mv_err *e);
+/* Most iterative refinement steps of mv_sparse_solve (0: none). */
+void mv_sparse_set_refine(mv_sparse *A, int steps);
+/* 1 when a factorization exists (it stays valid when new values are
+ * assembled, so it can precondition the new matrix). */
+int mv_sparse_has_factor(const mv_sparse *A);
+/* x = LU^-1 b with the last factorization, no refinement: the factors
+ * alone, whatever values were assembled since. */
+int mv_sparse_solve_factor(mv_sparse *A, const double *b, double *x, mv_err *e);
 void mv_sparse_get_stats(const mv_sparse *A, mv_sparse_stats *st);
 /* Codes of option words: "amd" "metis" "cholmod" "best" "none"; "auto"
  * "symmetric" "unsymmetric".  -1 if unknown. */
