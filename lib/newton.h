@@ -49,7 +49,8 @@ typedef struct {
 	double p_easy;       /* continuation start (0) */
 	/* Inexact Newton (0: off, every step factors): solve J d = -F by GMRES
 	 * preconditioned with the last LU factorization, at most `krylov`
-	 * iterations to |J d + F| <= krylov_eta |F| (1e-6); factor anew when
+	 * iterations to |J d + F| <= eta |F|, eta by Eisenstat and Walker's
+	 * second choice capped at krylov_eta (1e-2); factor anew when
 	 * that fails, when the last GMRES needed more than krylov/2
 	 * iterations, or when its direction fails the line search. */
 	long krylov;
@@ -58,7 +59,8 @@ typedef struct {
 	 * the load to the goal in `track` steps at first (halved on a failure,
 	 * doubled after an easy one), each a tangent predictor (J dx/dp =
 	 * -dF/dp with the current factors, dF/dp by a difference, exact for F
-	 * affine in p) and a corrector of at most track_maxit steps (6). */
+	 * affine in p) and a corrector: at most track_maxit steps (6) to 1e-4
+	 * of the predictor's |F| on the way, the full options at the goal. */
 	long track;
 	long track_maxit;
 	double p_from;

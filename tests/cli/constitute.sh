@@ -33,3 +33,23 @@ expect_fail "no convergence: named step and pressure" 1 "step 2, p = 0: no conve
 	"$M/mv-constitute" --max-iter 2 --max-continuations 0 "$T/l32"
 head -30 "$T/l32" >"$T/cut"
 expect_fail "truncated input" 1 "mv-constitute: " "$M/mv-constitute" "$T/cut"
+# --tangent: continuation from the design pressure with a tangent
+# predictor: the recipe's unloaded valve in fewer Newton steps
+"$M/mv-ring" -N 64 | "$M/mv-mesh" | "$M/mv-equilibrium" -q >"$T/l64" || nok "loaded N = 64"
+"$M/mv-constitute" -q "$T/l64" >"$T/u64"
+for o in "1 --stall 2" "4 --stall 2" "1 --stall 2 --krylov 20"; do
+	"$M/mv-constitute" -q --tangent $o "$T/l64" >"$T/t64"
+	check "--tangent $o: converged" [ $? -eq 0 ]
+	d=$(maxdx "$T/u64" "$T/t64")
+	check "--tangent $o: the recipe's unloaded valve (|dX| $d <= 1e-12 cm)" small "$d" 1e-12
+	res=$(awk '$1 == "residual" { print $2 }' "$T/t64")
+	check "--tangent $o: residual $res <= 1e-6 dyn" small "$res" 1e-6
+done
+ir=$(awk '$1 == "iterations" { print $2 }' "$T/u64")
+"$M/mv-constitute" -q --tangent 1 --stall 2 "$T/l64" >"$T/t64"
+it=$(awk '$1 == "iterations" { print $2 }' "$T/t64")
+check "--tangent 1 --stall 2: $it Newton steps <= 2/3 of the recipe's $ir" [ $((3 * it)) -le $((2 * ir)) ]
+grep -v '^pressure ' "$T/l32" >"$T/nop"
+expect_fail "--tangent without the design pressure" 1 "--tangent: the design pressure" \
+	"$M/mv-constitute" --tangent 1 "$T/nop"
+expect_fail "--tangent x refused" 2 "--tangent x: expected an integer" "$M/mv-constitute" --tangent x "$T/l32"

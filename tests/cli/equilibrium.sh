@@ -77,3 +77,24 @@ itg=$(awk '$1 == "iterations" { print $2 }' "$T/e64g")
 check "--guess: fewer Newton steps ($itg) than from mv-mesh's start ($it)" [ "$itg" -lt "$it" ]
 "$M/mv-ring" -N 32 >"$T/ring"
 expect_fail "--guess with a stream without mesh columns" 1 "--guess .*ring: .*mesh columns" "$M/mv-equilibrium" --guess "$T/ring" "$T/m32"
+# the faster options: no iterative refinement, Newton-Krylov (GMRES on the
+# last LU factors): the recipe's solution, fewer factorizations
+nfact() { awk '/seconds:/ { for (i = 1; i < NF; i++) if ($i == "numeric") { v = $(i + 2); gsub(/[(x)]/, "", v); print v } }' "$1"; }
+"$M/mv-equilibrium" "$T/m64" 2>"$T/logr" >/dev/null
+"$M/mv-equilibrium" --refine 0 --krylov 20 "$T/m64" >"$T/e64k" 2>"$T/logk"
+check "--refine 0 --krylov 20: converged" [ $? -eq 0 ]
+dx=$(maxdx "$T/e64" "$T/e64k")
+check "--krylov 20: the recipe's solution (|dX| $dx <= 1e-12 cm)" small "$dx" 1e-12
+res=$(awk '$1 == "residual" { print $2 }' "$T/e64k")
+check "--krylov 20: residual $res <= 1e-8 dyn" small "$res" 1e-8
+fr=$(nfact "$T/logr"); fk=$(nfact "$T/logk")
+check "--krylov 20: $fk factorizations < half the recipe's $fr" [ $((2 * fk)) -lt "$fr" ]
+gm=$(awk '/seconds:/ { for (i = 1; i < NF; i++) if ($i == "gmres") print $(i + 1) }' "$T/logk")
+check "--krylov 20: GMRES iterations ($gm) reported" [ "$gm" -gt 0 ]
+"$M/mv-equilibrium" -q --refine 0 "$T/m64" >"$T/e64r"
+dx=$(maxdx "$T/e64" "$T/e64r")
+check "--refine 0: the recipe's solution (|dX| $dx <= 1e-12 cm)" small "$dx" 1e-12
+"$M/mv-equilibrium" -q --refine 0 --krylov 20 "$T/m64" >"$T/e64k2"
+grep -v '^#' "$T/e64k" >"$T/e64k.data"
+check "--krylov: deterministic (bit for bit)" sh -c "grep -v '^#' '$T/e64k2' | cmp -s - '$T/e64k.data'"
+expect_fail "--krylov -1 refused" 2 "--krylov -1: expected an integer" "$M/mv-equilibrium" --krylov -1 "$T/m32"

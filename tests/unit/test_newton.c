@@ -129,6 +129,72 @@ no_root(void)
 	mv_sparse_free(J);
 }
 
+/* F = A x - p b with A = [[3, 1], [1, 2]] + 0.1 x_0^2 e_0 e_0^T: nearly
+ * linear, so the tangent predictor is close and the corrector short. */
+static int
+res_lin(void *ctx, const double *x, double p, double *F, mv_err *e)
+{
+	(void)ctx, (void)e;
+	F[0] = 3 * x[0] + x[1] + 0.1 * x[0] * x[0] * x[0] - p;
+	F[1] = x[0] + 2 * x[1] - 2 * p;
+	return 0;
+}
+
+static int
+jac_lin(void *ctx, const double *x, double p, mv_sparse *J, mv_err *e)
+{
+	(void)ctx, (void)p;
+	mv_sparse_begin(J);
+	if (mv_sparse_add(J, 0, 0, 3 + 0.3 * x[0] * x[0]) || mv_sparse_add(J, 0, 1, 1) ||
+	    mv_sparse_add(J, 1, 0, 1) || mv_sparse_add(J, 1, 1, 2))
+		return mv_err_set(e, "out of memory");
+	return 0;
+}
+
+/* Tangent continuation: from the root at p_from to the root at the goal;
+ * the same answer as Newton's from the same start, in fewer steps; for the
+ * exactly linear case the predictor lands on the root. */
+static void
+tangent(void)
+{
+	double c[3] = {0.5, -0.9, 1.2}, x[3], y[3];
+	mv_newton_fn f = {3, res_atan, jac_atan, c}, g = {2, res_lin, jac_lin, NULL};
+	mv_sparse *J = mv_sparse_new(3, MV_ORDER_AMD, MV_STRAT_AUTO);
+	mv_sparse *K = mv_sparse_new(2, MV_ORDER_AMD, MV_STRAT_AUTO);
+	mv_newton_opts o;
+	mv_newton_result r, rt;
+	mv_err e;
+	int i;
+
+	mv_newton_defaults(&o);
+	o.polish = 0, o.tol = 1e-14;
+	for (i = 0; i < 3; i++)   /* the root at p = 1.2 */
+		x[i] = y[i] = tan(1.2 * c[i]);
+	CHECK(!mv_newton_solve(&f, y, 0.2, &o, J, &r, &e), "atan: plain Newton from the p = 1.2 root");
+	o.track = 1, o.p_from = 1.2;
+	CHECK(!mv_newton_solve(&f, x, 0.2, &o, J, &rt, &e) && rt.loads == 1,
+	      "atan: one tangent step to p = 0.2 (%ld loads)", rt.loads);
+	for (i = 0; i < 3; i++)
+		CHECK_NEAR(x[i], tan(0.2 * c[i]), 1e-12, "atan: tangent continuation's root");
+	CHECK(rt.iterations < r.iterations, "atan: tangent %ld steps < plain %ld",
+	      rt.iterations, r.iterations);
+	o.track = 4;
+	for (i = 0; i < 3; i++)
+		x[i] = tan(1.2 * c[i]);
+	CHECK(!mv_newton_solve(&f, x, 0.2, &o, J, &rt, &e) && rt.loads >= 2 && rt.loads <= 4,
+	      "atan: 4 steps at first, grown: %ld loads", rt.loads);
+	CHECK_NEAR(x[2], tan(0.2 * c[2]), 1e-12, "atan: 4-step continuation's root");
+	/* the linear part: x(p) = p A^-1 (1, 2) up to the cubic term */
+	x[0] = 0, x[1] = 0;
+	o.track = 1, o.p_from = 0, o.tol = 1e-13;
+	CHECK(!mv_newton_solve(&g, x, 1e-3, &o, K, &rt, &e) && rt.iterations <= 1,
+	      "nearly linear: the predictor is (almost) the root: %ld corrector steps",
+	      rt.iterations);
+	CHECK_NEAR(x[1], (2e-3 - x[0]) / 2, 1e-15, "nearly linear: second equation holds");
+	mv_sparse_free(J);
+	mv_sparse_free(K);
+}
+
 int
 main(void)
 {
@@ -142,5 +208,6 @@ main(void)
 	CHECK(in && psi[0] != psi[1], "random direction in [-1, 1]");
 	atan_problem();
 	no_root();
+	tangent();
 	return t_done();
 }
