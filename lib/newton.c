@@ -297,11 +297,15 @@ tangent(work *w, const double *x, double p, double h, double *t, mv_err *e)
 {
 	long i;
 
+	double t0 = mv_clock_now();
+
 	if (!mv_sparse_has_factor(w->J)) {
-		if (w->f->jacobian(w->f->ctx, x, p, w->J, e) || mv_sparse_finish(w->J, e) ||
-		    mv_sparse_factor(w->J, e))
+		if (w->f->jacobian(w->f->ctx, x, p, w->J, e) || mv_sparse_finish(w->J, e))
 			return 1;
+		w->r->t_assemble += mv_clock_now() - t0;
 		w->r->factorizations++;
+		if (mv_sparse_factor(w->J, e))
+			return 1;
 	}
 	if (w->f->residual(w->f->ctx, x, p, w->Ft, e) || w->f->residual(w->f->ctx, x, p + h, w->Fs, e))
 		return 1;

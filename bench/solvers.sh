@@ -1,0 +1,128 @@
+#!/bin/sh
+# bench/solvers.sh: the faster solver strategies beside the reference
+# recipe, timed in one run, interleaved and repeated (best of the repeats):
+# mv-equilibrium at N = 64 and 512 (iterative refinement off, --stall 2,
+# Newton-Krylov, nested iteration) and mv-constitute's p = 0 solve at
+# N = 64, 128 and 512 (the recipe against the tangent continuation), each
+# with its distance to the recipe's solution.
+#
+# Writes bench/results/solvers.txt: about 8 minutes on 2 loaded cores.
+# MV_BENCH_REPS repeats (2); MV_BENCH_NMAX caps N (512).
+: "${MVBIN:=bin}"
+reps=${MV_BENCH_REPS:-2}
+nmax=${MV_BENCH_NMAX:-512}
+out=bench/results/solvers.txt
+mkdir -p bench/results
+W=$(mktemp -d) || exit 1
+trap 'rm -rf "$W"' EXIT
+export OPENBLAS_NUM_THREADS=1
+
+# summary fields of a log: iterations, numeric (x count), gmres, total ...
+field() { awk -v k="$1" '/converged:|seconds:/ { for (i = 2; i < NF; i++) if ($i == k) {
+	v = (k == "iterations") ? $(i - 1) : $(i + 1); gsub(/[(),;]/, "", v); print v; exit } }' "$2"; }
+nfact() { awk '/seconds:/ { for (i = 1; i < NF; i++) if ($i == "numeric") { v = $(i + 2); gsub(/[(x)]/, "", v); print v; exit } }' "$1"; }
+# max |dX| (cm) over the vertices of two streams of one mesh
+maxdx() { paste "$1" "$2" | awk '/^vertices/ { v = $2; next } v > 0 { v--; for (i = 1; i <= 3; i++) { d = $i - $(i + 8); if (d < 0) d = -d; if (d > m) m = d } } END { printf "%.2e", m }'; }
+# run PROG N LABEL IN OPTIONS...: keeps the fastest repeat's log and output
+run() {
+	prog=$1 N=$2 label=$3 in=$4; shift 4
+	"$MVBIN/$prog" "$@" "$in" >"$W/o" 2>"$W/l" || { echo "# $prog N = $N $label FAILED: $(tail -1 "$W/l")" >>"$out"; return; }
+	t=$(field total "$W/l")
+	if [ ! -f "$W/best.$N.$label" ] || awk -v a="$t" -v b="$(cat "$W/best.$N.$label")" 'BEGIN { exit !(a < b) }'; then
+		echo "$t" >"$W/best.$N.$label"; cp "$W/l" "$W/log.$N.$label"; cp "$W/o" "$W/out.$N.$label"
+	fi
+}
+row() { # N label reference-label
+	l=$W/log.$1.$2
+	[ -f "$l" ] || return
+	it=$(field iterations "$l"); nf=$(nfact "$l"); num=$(field numeric "$l"); tot=$(field total "$l")
+	printf '%5s %-22s %4s %5s %6s %8s %8s %8s %8s %6s %6s %9s\n' "$1" "$2" "$it" "$nf" "$(field gmres "$l")" \
+		"$(field assembly "$l")" "$num" "$(field solve "$l")" "$tot" \
+		"$(awk -v t="$tot" -v n="$num" -v f="$nf" -v i="$it" 'BEGIN { if (f > 0 && i > 0) printf "%.2f", t / (i * n / f) }')" \
+		"$(awk -v t="$tot" -v b="$(field total "$W/log.$1.$3")" 'BEGIN { if (t > 0) printf "%.2f", b / t }')" \
+		"$(maxdx "$W/out.$1.$3" "$W/out.$1.$2")"
+}
+header() {
+	printf '%5s %-22s %4s %5s %6s %8s %8s %8s %8s %6s %6s %9s\n' N strategy it fact gmres assembly numeric solve total ratio speed '|dX| cm'
+}
+
+{
+echo "# Solver strategies: the reference recipe against the faster options"
+echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+echo "# date: $(date -u '+%Y-%m-%d %H:%M UTC'); made by: MV_BENCH_REPS=$reps MV_BENCH_NMAX=$nmax sh bench/solvers.sh"
+echo "# load average at start: $(cut -d' ' -f1-3 /proc/loadavg) (shared machine: best of $reps interleaved repeats)"
+echo "# OPENBLAS_NUM_THREADS=1, ordering metis.  Columns: it = Newton steps, fact = numeric"
+echo "# factorizations, gmres = GMRES iterations, seconds of assembly / numeric / solve / total,"
+echo "# ratio = total / (it x one numeric factorization), speed = recipe total / this total,"
+echo "# |dX| = max distance to the recipe's solution, cm."
+} >"$out"
+
+sizes=""
+for N in 64 128 512; do [ "$N" -le "$nmax" ] && sizes="$sizes $N"; done
+for N in $sizes; do
+	"$MVBIN/mv-ring" -N "$N" | "$MVBIN/mv-mesh" >"$W/m$N"
+done
+[ "$nmax" -ge 512 ] && "$MVBIN/mv-ring" -N 256 | "$MVBIN/mv-mesh" | "$MVBIN/mv-equilibrium" -q --stall 2 >"$W/g256"
+
+# ---- mv-equilibrium ------------------------------------------------------
+eqsizes=""
+for N in 64 512; do [ "$N" -le "$nmax" ] && eqsizes="$eqsizes $N"; done
+r=0
+while [ "$r" -lt "$reps" ]; do
+	for N in $eqsizes; do
+		run mv-equilibrium "$N" recipe "$W/m$N"
+		run mv-equilibrium "$N" refine0 "$W/m$N" --refine 0
+		run mv-equilibrium "$N" krylov20 "$W/m$N" --refine 0 --krylov 20
+		run mv-equilibrium "$N" stall2 "$W/m$N" --stall 2
+		run mv-equilibrium "$N" stall2+refine0 "$W/m$N" --stall 2 --refine 0
+		run mv-equilibrium "$N" stall2+krylov20 "$W/m$N" --stall 2 --refine 0 --krylov 20
+		[ "$N" = 512 ] && run mv-equilibrium "$N" guess256+krylov20 "$W/m$N" --guess "$W/g256" --polish 1 --refine 0 --krylov 20
+	done
+	r=$((r + 1))
+done
+{
+echo
+echo "## mv-equilibrium at 100 mmHg (the design solve)"
+echo "# recipe = the default; refine0 = --refine 0 (no UMFPACK iterative refinement);"
+echo "# krylov20 = --refine 0 --krylov 20 (GMRES on the last LU factors, refactor when needed);"
+echo "# stall2 = --stall 2 (stop at the round-off floor) with the same;"
+echo "# guess256 = --guess (the N = 256 solution, solved beforehand, not timed) --polish 1."
+header
+for N in $eqsizes; do
+	for m in recipe refine0 krylov20 stall2 stall2+refine0 stall2+krylov20 guess256+krylov20; do row "$N" "$m" recipe; done
+done
+echo "# goal: N = 512 < 5 s, N = 64 < 0.1 s on 2 cores."
+} >>"$out"
+
+# ---- mv-constitute -------------------------------------------------------
+for N in $sizes; do
+	cp "$W/out.$N.recipe" "$W/l$N" 2>/dev/null || "$MVBIN/mv-equilibrium" -q --stall 2 --refine 0 --krylov 20 "$W/m$N" >"$W/l$N"
+done
+r=0
+while [ "$r" -lt "$reps" ]; do
+	for N in $sizes; do
+		run mv-constitute "$N" c-recipe "$W/l$N"
+		run mv-constitute "$N" c-stall2 "$W/l$N" --stall 2
+		run mv-constitute "$N" c-tangent1 "$W/l$N" --tangent 1
+		run mv-constitute "$N" c-tangent1+stall2 "$W/l$N" --tangent 1 --stall 2
+		run mv-constitute "$N" c-tangent4+stall2 "$W/l$N" --tangent 4 --stall 2
+		run mv-constitute "$N" c-tangent1+stall2+krylov "$W/l$N" --tangent 1 --stall 2 --refine 0 --krylov 20
+	done
+	r=$((r + 1))
+done
+{
+echo
+echo "## mv-constitute: the unloaded (p = 0) solve with the collagen law"
+echo "# c-recipe = the default (Newton from the loaded configuration; reference run: 47 steps at"
+echo "# N = 512, mostly s = 1/8); c-tangent1 = --tangent 1: one tangent-predictor step from the"
+echo "# design pressure to 0, then Newton; c-tangent4 = --tangent 4 (4 pressure steps at first);"
+echo "# +stall2 = --stall 2; +krylov = --refine 0 --krylov 20."
+header
+for N in $sizes; do
+	for m in c-recipe c-stall2 c-tangent1 c-tangent1+stall2 c-tangent4+stall2 c-tangent1+stall2+krylov; do row "$N" "$m" c-recipe; done
+done
+} >>"$out"
+for N in $sizes; do
+	echo "# step lengths at N = $N: recipe $(awk '/mv-constitute: +[0-9]+ /{ c[$4]++ } END { for (s in c) printf "%s x%d, ", s, c[s] }' "$W/log.$N.c-recipe")" >>"$out"
+	echo "#   tangent1+stall2 $(awk '/mv-constitute: +[0-9]+ /{ c[$4]++ } END { for (s in c) printf "%s x%d, ", s, c[s] }' "$W/log.$N.c-tangent1+stall2")" >>"$out"
+done
