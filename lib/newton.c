@@ -372,8 +372,8 @@ track(work *w, double *x, double p_goal, mv_err *e)
 			dp /= 2;
 		}
 	}
-	mv_err_prefix(e, "tangent continuation: gave up after %ld failures (last passed p = %.6g)",
-	              fails - 1, p);
+	mv_err_prefix(e, "tangent continuation: gave up after %ld failed steps (last passed p = %.6g)",
+	              fails, p);
 done:
 	w->o = full;
 	free(t);
