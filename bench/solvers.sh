@@ -17,12 +17,8 @@ W=$(mktemp -d) || exit 1
 trap 'rm -rf "$W"' EXIT
 export OPENBLAS_NUM_THREADS=1
 
-# summary fields of a log: iterations, numeric (x count), gmres, total ...
-field() { awk -v k="$1" '/converged:|seconds:/ { for (i = 2; i < NF; i++) if ($i == k) {
-	v = (k == "iterations") ? $(i - 1) : $(i + 1); gsub(/[(),;]/, "", v); print v; exit } }' "$2"; }
-nfact() { awk '/seconds:/ { for (i = 1; i < NF; i++) if ($i == "numeric") { v = $(i + 2); gsub(/[(x)]/, "", v); print v; exit } }' "$1"; }
-# max |dX| (cm) over the vertices of two streams of one mesh
-maxdx() { paste "$1" "$2" | awk '/^vertices/ { v = $2; next } v > 0 { v--; for (i = 1; i <= 3; i++) { d = $i - $(i + 8); if (d < 0) d = -d; if (d > m) m = d } } END { printf "%.2e", m }'; }
+. bench/summary.inc
+. tests/cli/solve.inc   # maxdx A B: max |dX| (cm) between two streams of one mesh
 # run PROG N LABEL IN OPTIONS...: keeps the fastest repeat's log and output
 run() {
 	prog=$1 N=$2 label=$3 in=$4; shift 4
@@ -35,7 +31,7 @@ run() {
 row() { # N label reference-label
 	l=$W/log.$1.$2
 	[ -f "$l" ] || return
-	it=$(field iterations "$l"); nf=$(nfact "$l"); num=$(field numeric "$l"); tot=$(field total "$l")
+	it=$(field iterations "$l"); nf=$(nfact numeric "$l"); num=$(field numeric "$l"); tot=$(field total "$l")
 	printf '%5s %-22s %4s %5s %6s %8s %8s %8s %8s %6s %6s %9s\n' "$1" "$2" "$it" "$nf" "$(field gmres "$l")" \
 		"$(field assembly "$l")" "$num" "$(field solve "$l")" "$tot" \
 		"$(awk -v t="$tot" -v n="$num" -v f="$nf" -v i="$it" 'BEGIN { if (f > 0 && i > 0) printf "%.2f", t / (i * n / f) }')" \
