@@ -332,49 +332,57 @@ track_step(work *w, double *x, double *t, double *xl, double p, double p_try, mv
 	return 1;
 }
 
-/* The tangent continuation from o->p_from to p_goal (newton.h). */
+/* The next pressure step after an attempt: halved after a failure,
+ * doubled after an easy corrector (at most 3 steps) that did not follow a
+ * failure (so the step does not swing between the two). */
+static double
+next_step(double dp, int failed, int failed_before, long steps)
+{
+	if (failed)
+		return dp / 2;
+	return !failed_before && steps <= 3 ? 2 * dp : dp;
+}
+
+/* The tangent continuation from o->p_from to p_goal (newton.h); gives up
+ * after maxcont + 1 failed steps in a row or when the step has shrunk to
+ * nothing. */
 static int
 track(work *w, double *x, double p_goal, mv_err *e)
 {
 	const mv_newton_opts *full = w->o;
 	mv_newton_opts mid = *full;
-	double p = full->p_from, dp = (p_goal - p) / (double)full->track, p_try;
+	double p = full->p_from, dp = (p_goal - p) / (double)full->track, p_try = p_goal;
 	double *t = mv_alloc(2 * (size_t)w->n, sizeof *t);
 	long fails = 0, before;
-	int rc = 1, last;
+	int rc = 1, last, failed;
 
 	if (!t)
 		return mv_err_set(e, "out of memory");
 	/* on the way, a point good to 1e-4 of its predictor's error will do */
 	mid.polish = 0, mid.stall = 0, mid.maxit = full->track_maxit;
 	mid.rtol = fmax(full->rtol, 1e-4);
-	while (fails <= full->maxcont) {
+	/* the step may shrink in cycles of failures: stop it at 1e-12 of the way */
+	while (fails <= full->maxcont && fabs(dp) >= 1e-12 * fabs(p_goal - full->p_from)) {
 		last = fabs(p_goal - p) <= fabs(dp) * (1 + 1e-9);
 		p_try = last ? p_goal : p + dp;
 		w->o = last ? full : &mid;
 		before = w->r->iterations;
 		if (p_try == p) {
 			rc = solve_at(w, x, p, e);
-			goto done;
+			break;
 		}
-		if (!track_step(w, x, t, t + w->n, p, p_try, e)) {
-			w->r->loads++;
-			if (last) {
-				rc = 0;
-				goto done;
-			}
-			if (w->r->iterations - before <= 3)
-				dp *= 2;
-			p = p_try;
-		} else {
-			fails++;
-			w->r->continuations++;
-			dp /= 2;
+		failed = track_step(w, x, t, t + w->n, p, p_try, e);
+		dp = next_step(dp, failed, fails > 0, w->r->iterations - before);
+		w->r->continuations += failed;
+		fails = failed ? fails + 1 : 0;
+		if (!failed && (w->r->loads++, p = p_try, last)) {
+			rc = 0;
+			break;
 		}
 	}
-	mv_err_prefix(e, "tangent continuation: gave up after %ld failed steps (last passed p = %.6g)",
-	              fails, p);
-done:
+	if (rc && p_try != p)   /* ran out of tries, not a solve at the start */
+		mv_err_prefix(e, "tangent continuation: gave up after %ld failed steps in a row "
+		              "(last passed p = %.6g, step %.3g)", fails, p, dp);
 	w->o = full;
 	free(t);
 	return rc;

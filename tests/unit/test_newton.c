@@ -184,6 +184,21 @@ tangent(void)
 	CHECK(!mv_newton_solve(&f, x, 0.2, &o, J, &rt, &e) && rt.loads >= 2 && rt.loads <= 4,
 	      "atan: 4 steps at first, grown: %ld loads", rt.loads);
 	CHECK_NEAR(x[2], tan(0.2 * c[2]), 1e-12, "atan: 4-step continuation's root");
+	/* one corrector step on the way is too few: steps fail and halve */
+	o.track = 2, o.track_maxit = 1;
+	for (i = 0; i < 3; i++)
+		x[i] = tan(1.2 * c[i]);
+	CHECK(!mv_newton_solve(&f, x, 0.2, &o, J, &rt, &e) && rt.continuations >= 1,
+	      "atan: failed pressure steps halved (%ld), goal reached", rt.continuations);
+	CHECK_NEAR(x[2], tan(0.2 * c[2]), 1e-12, "atan: after halvings, the root");
+	o.maxcont = 0;
+	for (i = 0; i < 3; i++)
+		x[i] = tan(1.2 * c[i]);
+	CHECK(mv_newton_solve(&f, x, 0.2, &o, J, &rt, &e) == 1 &&
+	          strstr(e.msg, "tangent continuation: gave up after 1 failed steps in a row") &&
+	          x[2] == tan(1.2 * c[2]),
+	      "atan: no halving allowed: explicit failure, x at the start: %s", e.msg);
+	o.maxcont = 20, o.track_maxit = 6;
 	/* the linear part: x(p) = p A^-1 (1, 2) up to the cubic term */
 	x[0] = 0, x[1] = 0;
 	o.track = 1, o.p_from = 0, o.tol = 1e-13;
