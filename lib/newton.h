@@ -57,7 +57,8 @@ typedef struct {
 	double krylov_eta;
 	/* Tangent continuation (0: off): x is an equilibrium at p_from; step
 	 * the load to the goal in `track` steps at first (halved on a failure,
-	 * doubled after an easy one), each a tangent predictor (J dx/dp =
+	 * at most maxcont + 1 in a row; doubled after an easy step that
+	 * follows no failure), each a tangent predictor (J dx/dp =
 	 * -dF/dp with the current factors, dF/dp by a difference, exact for F
 	 * affine in p) and a corrector: at most track_maxit steps (6) to 1e-4
 	 * of the predictor's |F| on the way, the full options at the goal. */
