@@ -77,5 +77,6 @@ char *mv_strdup(const char *s);
 #include "ib.h"
 #include "membrane.h"
 #include "coupled.h"
+#include "krylov.h"
 
 #endif
