@@ -5,7 +5,11 @@
 # the loaded valve of mv-equilibrium (what mv-constitute --no-relax
 # writes), else to the design initial guess.
 # Sizes: $BENCH_N (default "64 128 256 512").  Best of 3 runs each.
+# mv-constitute runs with $CONSTITUTE_OPTS (default "--tangent 1 --stall 2",
+# the fast globalization that reaches the recipe's unloaded valve to 1e-14
+# cm; CONSTITUTE_OPTS="" for the authors' recipe).
 : "${MVBIN:=bin}" "${BENCH_N:=64 128 256 512}"
+: "${CONSTITUTE_OPTS=--tangent 1 --stall 2}"
 out=bench/results/structure.txt
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
@@ -44,8 +48,9 @@ cpu() {
 	else src="synthetic collagen stream (no mv-constitute yet): mv-mesh | awk -f tests/cli/collagen.awk"; fi
 	echo "# programs: MVBIN=$MVBIN${BENCH_NOTE:+ ($BENCH_NOTE)}"
 	echo "# input of mv-remesh: $src"
+	echo "# mv-constitute options: ${CONSTITUTE_OPTS:-(none: the recipe)}"
 	echo "# pipeline: mv-mesh | ... | mv-thicken from the ring stream, all stages of one pipe; cpu = user + sys [s]"
-	echo "# N     mesh   equil  remesh  thicken  vtk   vtk-xml  intersect  verts(thick)  links(thick)  pipeline  equil-cpu  pipe-cpu"
+	echo "# N     mesh   equil  const  remesh  thicken  vtk   vtk-xml  intersect  verts(thick)  links(thick)  pipeline  equil-cpu  pipe-cpu"
 	for n in $BENCH_N; do
 		"$MVBIN/mv-ring" -N "$n" >"$tmp/ring"
 		tm=$(best "$tmp/ring" "$MVBIN/mv-mesh") || exit 1; cp "$tmp/o" "$tmp/mesh"
@@ -54,8 +59,9 @@ cpu() {
 			te=$(best "$tmp/mesh" "$MVBIN/mv-equilibrium") || exit 1; cp "$tmp/o" "$tmp/loaded"
 			ce=$(cpu "$tmp/mesh" "$MVBIN/mv-equilibrium") || exit 1
 		fi
+		tc=-
 		if [ -x "$MVBIN/mv-constitute" ]; then
-			"$MVBIN/mv-constitute" <"$tmp/loaded" >"$tmp/c"
+			tc=$(best "$tmp/loaded" "$MVBIN/mv-constitute" $CONSTITUTE_OPTS) || exit 1; cp "$tmp/o" "$tmp/c"
 		elif [ -x "$MVBIN/mv-equilibrium" ]; then
 			awk -f tests/cli/collagen.awk "$tmp/loaded" >"$tmp/c"
 		else
@@ -70,12 +76,12 @@ cpu() {
 		# the whole pipeline as a user runs it, stages in parallel in one pipe
 		stages="\"$MVBIN/mv-mesh\""
 		[ -x "$MVBIN/mv-equilibrium" ] && stages="$stages | \"$MVBIN/mv-equilibrium\""
-		if [ -x "$MVBIN/mv-constitute" ]; then stages="$stages | \"$MVBIN/mv-constitute\""; else
+		if [ -x "$MVBIN/mv-constitute" ]; then stages="$stages | \"$MVBIN/mv-constitute\" $CONSTITUTE_OPTS"; else
 			stages="$stages | awk -f tests/cli/collagen.awk"; fi
 		stages="$stages | \"$MVBIN/mv-remesh\" -q | \"$MVBIN/mv-thicken\""
 		tp=$(best "$tmp/ring" sh -c "$stages") || exit 1
 		cp_=$(cpu "$tmp/ring" sh -c "$stages") || exit 1
-		row=$(printf "%-5s %6s %7s %7s %8s %6s %8s %9s %13s %13s %9s %10s %9s" "$n" "$tm" "$te" "$tr" "$tt" "$tv" "$tx" "$ti" "$1" "$2" "$tp" "$ce" "$cp_")
+		row=$(printf "%-5s %6s %7s %6s %7s %8s %6s %8s %9s %13s %13s %9s %10s %9s" "$n" "$tm" "$te" "$tc" "$tr" "$tt" "$tv" "$tx" "$ti" "$1" "$2" "$tp" "$ce" "$cp_")
 		echo "$row"
 		rows="$rows
 $row"
@@ -84,7 +90,7 @@ $row"
 		echo "# mv-equilibrium not built yet: the goal (pipeline < 1.5 x the loaded solve at N = 512) cannot be checked here"
 	else
 		echo "# goal: pipeline (mesh ... thicken) < 1.5 x equil at N = 512; ratio pipeline/equil per N, wall and cpu:"
-		echo "$rows" | awk 'NF { printf "#   N %s: wall %.2f, cpu %s\n", $1, $11 / $3, $12 == "-" ? "-" : sprintf("%.2f", $13 / $12) }'
+		echo "$rows" | awk 'NF { printf "#   N %s: wall %.2f, cpu %s\n", $1, $12 / $3, $13 == "-" ? "-" : sprintf("%.2f", $14 / $13) }'
 	fi
 } >"$out"
 cat "$out"
