@@ -20,10 +20,10 @@ if [ $# -eq 0 ]; then
 	"$MVBIN/mv-ring" -N "$N" | "$MVBIN/mv-mesh" >"$tmp/design.mv"
 	set -- "$tmp/design.mv" "design-N$N"
 	if [ -x "$MVBIN/mv-equilibrium" ]; then
-		"$MVBIN/mv-equilibrium" <"$tmp/design.mv" >"$tmp/loaded.mv"
+		"$MVBIN/mv-equilibrium" -q <"$tmp/design.mv" >"$tmp/loaded.mv"
 		set -- "$tmp/loaded.mv" "loaded-N$N"
 		if [ -x "$MVBIN/mv-constitute" ]; then
-			"$MVBIN/mv-constitute" <"$tmp/loaded.mv" >"$tmp/unloaded.mv"
+			"$MVBIN/mv-constitute" -q <"$tmp/loaded.mv" >"$tmp/unloaded.mv"
 			set -- "$@" "$tmp/unloaded.mv" "unloaded-N$N"
 		fi
 	fi
