@@ -1,8 +1,8 @@
 /* fixture.h: test streams built with the library.  fx_collagen(N) is the
  * mv-mesh design stream (initial guess) turned into a collagen stream at
- * its own geometry the way mv-constitute does it at the loaded one
- * (MODEL.md section 6): rest = L/(1 + E0), kappa with tau(E0) = the
- * link's design tension.  Its forces are then those of the design law. */
+ * its own geometry by mv_constitute_assign, as mv-constitute does at the
+ * loaded one (MODEL.md section 6).  Its forces are then those of the
+ * design law. */
 #ifndef MV_FIXTURE_H
 #define MV_FIXTURE_H
 
@@ -32,39 +32,24 @@ static inline mv_stream *
 fx_collagen(long N)
 {
 	mv_stream *s = fx_design(N);
+	mv_constitute_opts o;
 	mv_table *l;
-	mv_law *w = NULL, c = {MV_LAW_COLLAGEN, 1, 1, MV_COLLAGEN_LAMBDA, MV_COLLAGEN_ESTAR};
-	double *F, *T, *L, *kappa, *rest, *strain, unit;
+	double *strain;
 	mv_err e;
 	long r;
 
-	if (!s || mv_force_laws(s, &w, &e))
+	mv_constitute_defaults(&o);
+	o.strain = FX_E0;
+	if (!s || mv_constitute_assign(s, &o, &e)) {
+		fprintf(stderr, "fixture: %s\n", s ? e.msg : "no design stream");
+		mv_stream_free(s);
 		return NULL;
-	l = mv_stream_table(s, "links");
-	F = calloc(3 * (size_t)mv_stream_table(s, "vertices")->n, sizeof *F);
-	T = calloc((size_t)l->n, sizeof *T);
-	L = calloc((size_t)l->n, sizeof *L);
-	mv_force_links(s, w, F, T, L, &e);
-	mv_table_add_num(l, "kappa");
-	mv_table_add_num(l, "rest");
-	mv_table_add_num(l, "strain");
-	kappa = mv_table_num(l, "kappa");
-	rest = mv_table_num(l, "rest");
-	strain = mv_table_num(l, "strain");
-	unit = mv_law_tension(&c, 1 + FX_E0, NULL);   /* tau(E0) for kappa 1 */
-	for (r = 0; r < l->n; r++) {
-		mv_col_set(mv_table_word(l, "law"), r, "collagen");
-		rest[r] = L[r] / (1 + FX_E0);
-		kappa[r] = T[r] / unit;
-		strain[r] = FX_E0;
 	}
-	mv_meta_set_double(s, "lambda", MV_COLLAGEN_LAMBDA);
-	mv_meta_set_double(s, "estar", MV_COLLAGEN_ESTAR);
-	mv_meta_set_double(s, "strain", FX_E0);
-	free(w);
-	free(F);
-	free(T);
-	free(L);
+	l = mv_stream_table(s, "links");
+	mv_table_add_num(l, "strain");   /* at its own geometry: E0 on every link */
+	strain = mv_table_num(l, "strain");
+	for (r = 0; r < l->n; r++)
+		strain[r] = FX_E0;
 	return s;
 }
 
