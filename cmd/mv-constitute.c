@@ -13,6 +13,7 @@ typedef struct {
 	mv_constitute_opts law;
 	mv_clisolve so;
 	double p;      /* the unloaded pressure, dyn/cm^2 (0) */
+	int no_relax;  /* write the loaded valve with the new law, no solve */
 	const char *input;
 } options;
 
@@ -29,7 +30,8 @@ usage(const void *ctx)
 	       "      --estar E               strain where the law turns linear (%g)\n"
 	       "      --pressure-dyn P        pressure of the solve, dyn/cm^2 (0)\n"
 	       "      --tangent N             continuation from the design pressure in N\n"
-	       "                              tangent-predicted steps at first (0: off)\n",
+	       "                              tangent-predicted steps at first (0: off)\n"
+	       "      --no-relax              write the loaded valve with the new law (no solve)\n",
 	       mv_cli_name(), mv_cli_name(), purpose, o->law.strain, o->law.lambda, o->law.estar);
 	mv_clisolve_usage(&o->so);
 	printf("  -h, --help                  this help;  -V, --version  version\n"
@@ -37,7 +39,7 @@ usage(const void *ctx)
 	       "mv-constitute(1).\n");
 }
 
-enum { O_LAW = 256, O_STRAIN, O_LAMBDA, O_ESTAR, O_PDYN, O_TANGENT };
+enum { O_LAW = 256, O_STRAIN, O_LAMBDA, O_ESTAR, O_PDYN, O_TANGENT, O_NORELAX };
 
 static void
 one_option(void *ctx, int c, const char *arg)
@@ -72,6 +74,9 @@ one_option(void *ctx, int c, const char *arg)
 		if (mv_opt_long(arg, &o->so.nw.track) || o->so.nw.track < 0)
 			mv_cli_opterr("--tangent %s: expected an integer >= 0", arg);
 		break;
+	case O_NORELAX:
+		o->no_relax = 1;
+		break;
 	default: mv_cli_opterr("bad option");
 	}
 }
@@ -87,6 +92,7 @@ parse(options *o, int argc, char **argv)
 		{"estar", required_argument, NULL, O_ESTAR},
 		{"pressure-dyn", required_argument, NULL, O_PDYN},
 		{"tangent", required_argument, NULL, O_TANGENT},
+		{"no-relax", no_argument, NULL, O_NORELAX},
 		{"help", no_argument, NULL, 'h'},
 		{"version", no_argument, NULL, 'V'},
 		MV_CLISOLVE_LONGOPTS,
@@ -103,6 +109,8 @@ static int
 unloaded(options *o, mv_stream *s, mv_err *e)
 {
 	/* the loaded stream is an equilibrium of the new law at its pressure */
+	if (o->no_relax)
+		return mv_constitute_assign(s, &o->law, e) || mv_constitute_strain(s, e);
 	if (o->so.nw.track > 0 && mv_meta_double(s, "pressure", &o->so.nw.p_from, e))
 		return mv_err_prefix(e, "--tangent: the design pressure");
 	return mv_constitute_assign(s, &o->law, e) || mv_clisolve_stream(&o->so, s, o->p, e) ||

@@ -53,3 +53,19 @@ grep -v '^pressure ' "$T/l32" >"$T/nop"
 expect_fail "--tangent without the design pressure" 1 "--tangent: the design pressure" \
 	"$M/mv-constitute" --tangent 1 "$T/nop"
 expect_fail "--tangent x refused" 2 "--tangent x: expected an integer" "$M/mv-constitute" --tangent x "$T/l32"
+
+# --no-relax: the loaded valve with the new law, positions untouched,
+# strain E0 on every link, and still an equilibrium at the design pressure
+"$MVBIN/mv-ring" -N 32 | "$MVBIN/mv-mesh" | "$MVBIN/mv-equilibrium" -q >"$T/nr-loaded.mv"
+"$MVBIN/mv-constitute" --no-relax "$T/nr-loaded.mv" >"$T/nr.mv" 2>"$T/nr.err"
+check "--no-relax exits 0 and is silent" [ $? -eq 0 ] && [ ! -s "$T/nr.err" ]
+awk '/^vertices /{s=1; next} /^links /{s=0} s && !/^#/ {print $1, $2, $3}' "$T/nr-loaded.mv" >"$T/nr-a"
+awk '/^vertices /{s=1; next} /^links /{s=0} s && !/^#/ {print $1, $2, $3}' "$T/nr.mv" >"$T/nr-b"
+check "--no-relax keeps every position bit for bit" cmp -s "$T/nr-a" "$T/nr-b"
+awk '/^links /{for (i = 3; i <= NF; i++) c[$i] = i - 2; s=1; next} /^end/{s=0}
+     s && !/^#/ { n++; if ($c["law"] != "collagen" || ($c["strain"] - 0.16)^2 > 1e-24) bad++ }
+     END { exit !(n == 394 && bad == 0) }' "$T/nr.mv"
+check "--no-relax: 394 collagen links, strain E0 = 0.16 on each" [ $? -eq 0 ]
+"$MVBIN/mv-equilibrium" --max-iter 1 -p 100 "$T/nr.mv" >/dev/null 2>"$T/nr.log"
+r0=$(awk '/p = .*: +0 /{print $NF; exit}' "$T/nr.log")
+check "--no-relax stream is an equilibrium of the new law at 100 mmHg (|F| $r0 <= 1e-6)" num_close "${r0:-1}" 0 1e-6
