@@ -22,12 +22,13 @@ usage(const void *ctx)
 {
 	const options *o = ctx;
 
-	printf("usage: %s [-q] [--law collagen|collagen_run] [--strain E0] [options] [loaded.mv]\n"
+	printf("usage: %s [-q] [--law collagen|collagen_run|paper|run] [--strain E0] [options] [loaded.mv]\n"
 	       "%s: %s.\n"
-	       "      --law collagen|collagen_run  the paper's C^1 law (default) or the run's\n"
+	       "      --law collagen|collagen_run  the paper's C^1 law (default; also: paper)\n"
+	       "                              or the run's affine variant (also: run)\n"
 	       "      --strain E0             design strain of every link (%g)\n"
 	       "      --lambda L              exponential rate of the collagen law (%g)\n"
-	       "      --estar E               strain where the law turns linear (%g)\n"
+	       "      --estar E, --recruit E  strain where the law turns linear (%g)\n"
 	       "      --pressure-dyn P        pressure of the solve, dyn/cm^2 (0)\n"
 	       "      --tangent N             continuation from the design pressure in N\n"
 	       "                              tangent-predicted steps at first (0: off)\n"
@@ -50,9 +51,11 @@ one_option(void *ctx, int c, const char *arg)
 		return;
 	switch (c) {
 	case O_LAW:
-		o->law.law = mv_law_code(arg);
+		/* "paper" and "run" are the names for the two laws */
+		o->law.law = !strcmp(arg, "paper") ? MV_LAW_COLLAGEN
+		             : !strcmp(arg, "run") ? MV_LAW_COLLAGEN_RUN : mv_law_code(arg);
 		if (o->law.law != MV_LAW_COLLAGEN && o->law.law != MV_LAW_COLLAGEN_RUN)
-			mv_cli_opterr("--law %s: expected collagen or collagen_run", arg);
+			mv_cli_opterr("--law %s: expected collagen (paper) or collagen_run (run)", arg);
 		break;
 	case O_STRAIN:
 		if (mv_opt_double(arg, &o->law.strain) || !(o->law.strain > 0))
@@ -90,6 +93,7 @@ parse(options *o, int argc, char **argv)
 		{"strain", required_argument, NULL, O_STRAIN},
 		{"lambda", required_argument, NULL, O_LAMBDA},
 		{"estar", required_argument, NULL, O_ESTAR},
+		{"recruit", required_argument, NULL, O_ESTAR},
 		{"pressure-dyn", required_argument, NULL, O_PDYN},
 		{"tangent", required_argument, NULL, O_TANGENT},
 		{"no-relax", no_argument, NULL, O_NORELAX},

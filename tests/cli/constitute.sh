@@ -69,3 +69,9 @@ check "--no-relax: 394 collagen links, strain E0 = 0.16 on each" [ $? -eq 0 ]
 "$MVBIN/mv-equilibrium" --max-iter 1 -p 100 "$T/nr.mv" >/dev/null 2>"$T/nr.log"
 r0=$(awk '/p = .*: +0 /{print $NF; exit}' "$T/nr.log")
 check "--no-relax stream is an equilibrium of the new law at 100 mmHg (|F| $r0 <= 1e-6)" num_close "${r0:-1}" 0 1e-6
+
+# the issue's option names: --law run is collagen_run, --recruit is --estar
+"$MVBIN/mv-constitute" --no-relax --law run "$T/nr-loaded.mv" | grep -c ' collagen_run ' >"$T/nrun"
+check "--law run writes the run's law on every link" [ "$(cat "$T/nrun")" -eq 394 ]
+"$MVBIN/mv-constitute" --no-relax --recruit 0.15 "$T/nr-loaded.mv" | grep -q '^estar 0.14999999999999999$'
+check "--recruit sets E* (metadata estar)" [ $? -eq 0 ]
