@@ -53,16 +53,9 @@ k6(void)
 double
 mv_kernel_moment2(int kind)
 {
-	switch (kind) {
-	case MV_KERNEL_IB3:
-		return 1.0 / 3;   /* of the 3-point kernel; see tests */
-	case MV_KERNEL_IB4:
-		return 0.5;
-	case MV_KERNEL_IB5:
-		return k5();
-	default:
-		return k6();
-	}
+	/* IB_3 and IB_4 have no constant second moment (it varies with the
+	 * point's offset: 1/4..1/3 and 1/2..0.543) */
+	return kind == MV_KERNEL_IB5 ? k5() : kind == MV_KERNEL_IB6 ? k6() : NAN;
 }
 
 double

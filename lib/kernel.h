@@ -18,7 +18,8 @@ int mv_kernel_support(int kind);
 void mv_kernel_weights(int kind, double s, long *first, double w[MV_KERNEL_MAXW]);
 /* phi(r) itself, for any real r. */
 double mv_kernel_phi(int kind, double r);
-/* Second moment K and the constant sum of squares of the kernel. */
+/* Second moment K (IB_5, IB_6; NAN for IB_3, IB_4, whose second moment
+ * is not constant) and the constant sum of squares of the kernel. */
 double mv_kernel_moment2(int kind);
 double mv_kernel_sumsq(int kind);
 
