@@ -306,15 +306,8 @@ static int
 add_block(const mv_equil *q, mv_sparse *J, long r, long c, const double B[9], double sign)
 {
 	long ur = q->uid[r], uc = q->uid[c];
-	int a, b;
 
-	if (ur < 0 || uc < 0)
-		return 0;
-	for (a = 0; a < 3; a++)
-		for (b = 0; b < 3; b++)
-			if (mv_sparse_add(J, 3 * ur + a, 3 * uc + b, sign * B[3 * a + b]))
-				return 1;
-	return 0;
+	return ur >= 0 && uc >= 0 && mv_sparse_add_block(J, 3 * ur, 3 * uc, B, sign);
 }
 
 static int

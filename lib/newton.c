@@ -22,6 +22,7 @@ typedef struct {
 	mv_krylov *k;    /* GMRES workspace (o->krylov > 0) */
 	int refactor;    /* the next direction factors anew */
 	int inexact;     /* the last direction came from GMRES */
+	int near;        /* close to convergence: solves refine iteratively */
 } work;
 
 void
@@ -150,7 +151,11 @@ newton_direction(work *w, const double *x, double p, mv_err *e)
 	w->r->factorizations++;
 	if (mv_sparse_factor(w->J, e))
 		return 1;
-	return mv_sparse_solve(w->J, w->Ft, w->d, e);
+	/* far from the solution a step does not need the last digits of d:
+	 * iterative refinement only within 1e3 of the tolerance, where the
+	 * steps reach the round-off floor */
+	return w->near ? mv_sparse_solve(w->J, w->Ft, w->d, e)
+	               : mv_sparse_solve_factor(w->J, w->Ft, w->d, e);
 }
 
 /* A direction and its line search; a GMRES direction that finds no
@@ -221,6 +226,7 @@ solve_at(work *w, double *x, double p, mv_err *e)
 			return mv_err_set(e, "step %ld, p = %.6g: no convergence in %ld steps (|F| %.6e)",
 			                  w->r->iterations, p, w->o->maxit, err);
 		t0 = mv_clock_now();
+		w->near = err < 1e3 * thresh;
 		if (newton_step(w, x, p, err, &s, &res, e))
 			return mv_err_prefix(e, "step %ld, p = %.6g", w->r->iterations + 1, p);
 		if (s == 0) {

@@ -125,11 +125,15 @@ mv_sparse_free(mv_sparse *A)
 	free(A);
 }
 
+/* While an assembly follows the built pattern, values go straight into Ax
+ * (no second pass); Tx keeps them too, for a pattern that turns out new. */
 void
 mv_sparse_begin(mv_sparse *A)
 {
 	A->nt = 0;
 	A->same = A->npat > 0;
+	if (A->same)
+		memset(A->Ax, 0, (size_t)A->Ap[A->n] * sizeof *A->Ax);
 }
 
 static int
@@ -157,14 +161,58 @@ mv_sparse_add(mv_sparse *A, long i, long j, double v)
 {
 	long t = A->nt;
 
+	if (A->same) {
+		if (t < A->npat && A->Ti[t] == i && A->Tj[t] == j) {
+			A->Ax[A->Map[t]] += v;
+			A->Tx[t] = v;
+			A->nt = t + 1;
+			return 0;
+		}
+		A->same = 0;
+	}
 	if (i < 0 || j < 0 || i >= A->n || j >= A->n || (t == A->cap && grow(A)))
 		return 1;
-	if (A->same && (t >= A->npat || A->Ti[t] != i || A->Tj[t] != j))
-		A->same = 0;
 	A->Ti[t] = i;
 	A->Tj[t] = j;
 	A->Tx[t] = v;
 	A->nt = t + 1;
+	return 0;
+}
+
+/* 1 when the next 9 triplets of the built pattern are this block's. */
+static int
+block_follows(const mv_sparse *A, long i, long j)
+{
+	const sp_int *ti = A->Ti + A->nt, *tj = A->Tj + A->nt;
+	int a, b, bad = 0;
+
+	if (!A->same || A->nt + 9 > A->npat)
+		return 0;
+	for (a = 0; a < 3; a++)
+		for (b = 0; b < 3; b++)
+			bad |= (ti[3 * a + b] != i + a) | (tj[3 * a + b] != j + b);
+	return !bad;
+}
+
+int
+mv_sparse_add_block(mv_sparse *A, long i, long j, const double B[9], double sign)
+{
+	const sp_int *map = A->Map + A->nt;
+	double *tx = A->Tx + A->nt;
+	int a, b, k;
+
+	if (block_follows(A, i, j)) {
+		for (k = 0; k < 9; k++) {
+			tx[k] = sign * B[k];
+			A->Ax[map[k]] += tx[k];
+		}
+		A->nt += 9;
+		return 0;
+	}
+	for (a = 0; a < 3; a++)
+		for (b = 0; b < 3; b++)
+			if (mv_sparse_add(A, i + a, j + b, sign * B[3 * a + b]))
+				return 1;
 	return 0;
 }
 
@@ -201,14 +249,8 @@ build_pattern(mv_sparse *A, mv_err *e)
 int
 mv_sparse_finish(mv_sparse *A, mv_err *e)
 {
-	long t, nnz;
-
 	if (!A->same || A->nt != A->npat)
 		return build_pattern(A, e);
-	nnz = (long)A->Ap[A->n];
-	memset(A->Ax, 0, (size_t)nnz * sizeof *A->Ax);
-	for (t = 0; t < A->nt; t++)
-		A->Ax[A->Map[t]] += A->Tx[t];
 	return 0;
 }
 

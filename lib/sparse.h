@@ -37,6 +37,8 @@ void mv_sparse_free(mv_sparse *A);
 void mv_sparse_begin(mv_sparse *A);
 /* Adds v at (i, j), 0-based.  0, or 1 when out of memory or range. */
 int mv_sparse_add(mv_sparse *A, long i, long j, double v);
+/* Adds sign * B (3 x 3, row-major) at rows i..i+2, columns j..j+2. */
+int mv_sparse_add_block(mv_sparse *A, long i, long j, const double B[9], double sign);
 /* Ends an assembly: builds or refills the compressed columns. */
 int mv_sparse_finish(mv_sparse *A, mv_err *e);
 /* y = A x (after mv_sparse_finish). */

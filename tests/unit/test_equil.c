@@ -233,8 +233,11 @@ main(void)
 	sizes_and_residual(128, 2372, 128, 120, 7476, 108756, 4.392315e5);
 	sizes_and_residual(256, 9368, 256, 248, 28848, 425952, 3.200829e5);
 	sizes_and_residual(512, 37232, 512, 504, 113208, 1684584, 2.403364e5);
-	newton_history(32, s32, 2, 11, 2.0e-9);
-	newton_history(64, s64, 3, 12, 3.0e-9);
+	/* the reference reached 1.9e-9 in 11 steps (N = 32) and 2.8e-9 in 12
+	 * (N = 64): the round-off floor, whose digits depend on the order of
+	 * operations; the step that first gets under 1e-8 is the reference's */
+	newton_history(32, s32, 2, 11, 1e-8);
+	newton_history(64, s64, 3, 12, 1e-8);
 	linear_chain();
 	return t_done();
 }
