@@ -31,9 +31,10 @@ usage(const void *ctx)
 	       "      --estar E, --recruit E  strain where the law turns linear (%g)\n"
 	       "      --pressure-dyn P        pressure of the solve, dyn/cm^2 (0)\n"
 	       "      --tangent N             continuation from the design pressure in N\n"
-	       "                              tangent-predicted steps at first (0: off)\n"
+	       "                              tangent-predicted steps at first (%ld; 0: off)\n"
 	       "      --no-relax              write the loaded valve with the new law (no solve)\n",
-	       mv_cli_name(), mv_cli_name(), purpose, o->law.strain, o->law.lambda, o->law.estar);
+	       mv_cli_name(), mv_cli_name(), purpose, o->law.strain, o->law.lambda, o->law.estar,
+	       o->so.nw.track);
 	mv_clisolve_usage(&o->so);
 	printf("  -h, --help                  this help;  -V, --version  version\n"
 	       "Reads the stream of mv-equilibrium from the file operand or stdin.  See "
@@ -106,6 +107,14 @@ parse(options *o, int argc, char **argv)
 	mv_constitute_defaults(&o->law);
 	/* the unloaded solve's continuation: from 10 mmHg, at most 6 steps */
 	mv_clisolve_defaults(&o->so, 6, 10 * MV_MMHG);
+	/* not the recipe (43 damped steps at N = 512) but one tangent step and
+	 * inexact Newton: the recipe's valve to round-off, 3 to 4 times faster
+	 * (bench/results/solvers.txt); --tangent 0 --stall 0 --krylov 0
+	 * --refine 2 is the recipe */
+	o->so.nw.track = 1;
+	o->so.nw.stall = 2;
+	o->so.nw.krylov = 20;
+	o->so.refine = 0;
 	return mv_clisolve_parse(argc, argv, "qhV", longopts, one_option, usage, o, &o->input);
 }
 

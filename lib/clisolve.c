@@ -80,10 +80,17 @@ mv_clisolve_option(mv_clisolve *c, int code, const char *arg)
 void
 mv_clisolve_usage(const mv_clisolve *c)
 {
+	char stall[32] = "0: off", krylov[32] = "0: off";
+
+	if (c->nw.stall > 0)
+		snprintf(stall, sizeof stall, "%g; 0: off", c->nw.stall);
+	if (c->nw.krylov > 0)
+		snprintf(krylov, sizeof krylov, "%ld; 0: off", c->nw.krylov);
 	printf("      --tol F                 converged when |F| < F dyn (%g)\n"
 	       "      --rtol R                or when |F| < R |F0| (0: off)\n"
 	       "      --polish N              steps after convergence, at most (%ld)\n"
-	       "      --stall F               once converged, stop when a step gains < F (0: off)\n"
+	       "      --stall F               once converged, stop when a step gains < F\n"
+	       "                              (%s)\n"
 	       "      --max-iter N            Newton steps per pressure, at most (%ld)\n"
 	       "      --max-halvings N        line search down to s = 2^-N (%d)\n"
 	       "      --line-search first|best  first decrease (default) or best halving\n"
@@ -93,10 +100,10 @@ mv_clisolve_usage(const mv_clisolve *c)
 	       "      --strategy auto|symmetric|unsymmetric    UMFPACK strategy (auto)\n"
 	       "      --refine N              UMFPACK iterative refinement steps (%ld)\n"
 	       "      --krylov M              inexact Newton: GMRES (M iterations at most)\n"
-	       "                              on the last LU factors (0: off)\n"
+	       "                              on the last LU factors (%s)\n"
 	       "  -q, --quiet                 no progress on stderr\n",
-	       c->nw.tol, c->nw.polish, c->nw.maxit, c->nw.maxhalve, c->nw.maxcont,
-	       c->nw.p_easy / MV_MMHG, c->refine);
+	       c->nw.tol, c->nw.polish, stall, c->nw.maxit, c->nw.maxhalve, c->nw.maxcont,
+	       c->nw.p_easy / MV_MMHG, c->refine, krylov);
 }
 
 static void

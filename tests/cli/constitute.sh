@@ -7,6 +7,11 @@ M=$MVBIN
 "$M/mv-ring" -N 32 | "$M/mv-mesh" | "$M/mv-equilibrium" -q >"$T/l32" || nok "loaded N = 32"
 "$M/mv-constitute" "$T/l32" >"$T/u32" 2>"$T/log"
 check "N = 32 unloaded solve succeeds" [ $? -eq 0 ]
+# the reference run's recipe
+RECIPE="--tangent 0 --stall 0 --krylov 0 --refine 2"
+"$M/mv-constitute" $RECIPE "$T/l32" >"$T/rc32" 2>"$T/rlog"
+d=$(maxdx "$T/u32" "$T/rc32")
+check "the default reaches the recipe's unloaded valve (|dX| $d <= 1e-12 cm)" small "$d" 1e-12
 res=$(awk '$1 == "residual" { print $2 }' "$T/u32")
 check "residual $res <= 1e-6 dyn" small "$res" 1e-6
 check "metadata pressure 0, lambda, estar, strain" \
@@ -16,7 +21,7 @@ check "metadata pressure 0, lambda, estar, strain" \
 check "links carry law collagen and columns kappa rest strain" \
 	awk '/^links/ { h = ($0 ~ / kappa / && $0 ~ / rest / && $0 ~ / strain/); n = $2; next }
 	     n > 0 { n--; if ($4 != "collagen") bad = 1 } END { exit !(h && !bad) }' "$T/u32"
-check "log: start |F| 2.104426e+05 (MODEL.md 6)" grep -q "0 2.104426e+05" "$T/log"
+check "recipe log: start |F| 2.104426e+05 (MODEL.md 6)" grep -q "0 2.104426e+05" "$T/rlog"
 "$M/mv-info" "$T/u32" >/dev/null
 check "mv-info accepts the unloaded stream" [ $? -eq 0 ]
 "$M/mv-constitute" -q --law collagen_run "$T/l32" >"$T/r32"
@@ -30,14 +35,14 @@ check "the rounded lambda 49.96 moves it by $d (reference: 9e-6 cm)" \
 expect_fail "--law linear refused" 2 "--law linear: expected collagen" "$M/mv-constitute" --law linear "$T/l32"
 expect_fail "--strain 0 refused" 2 "--strain 0" "$M/mv-constitute" --strain 0 "$T/l32"
 expect_fail "no convergence: named step and pressure" 1 "step 2, p = 0: no convergence" \
-	"$M/mv-constitute" --max-iter 2 --max-continuations 0 "$T/l32"
+	"$M/mv-constitute" $RECIPE --max-iter 2 --max-continuations 0 "$T/l32"
 head -30 "$T/l32" >"$T/cut"
 expect_fail "truncated input" 1 "mv-constitute: " "$M/mv-constitute" "$T/cut"
 # --tangent: continuation from the design pressure with a tangent
 # predictor: the recipe's unloaded valve in fewer Newton steps
 "$M/mv-ring" -N 64 | "$M/mv-mesh" | "$M/mv-equilibrium" -q >"$T/l64" || nok "loaded N = 64"
-"$M/mv-constitute" -q "$T/l64" >"$T/u64"
-for o in "1 --stall 2" "4 --stall 2" "1 --stall 2 --krylov 20"; do
+"$M/mv-constitute" -q $RECIPE "$T/l64" >"$T/u64"
+for o in "1 --stall 2 --krylov 0 --refine 2" "4 --stall 2" "1 --stall 2 --krylov 20"; do
 	"$M/mv-constitute" -q --tangent $o "$T/l64" >"$T/t64"
 	check "--tangent $o: converged" [ $? -eq 0 ]
 	d=$(maxdx "$T/u64" "$T/t64")
@@ -46,9 +51,13 @@ for o in "1 --stall 2" "4 --stall 2" "1 --stall 2 --krylov 20"; do
 	check "--tangent $o: residual $res <= 1e-6 dyn" small "$res" 1e-6
 done
 ir=$(awk '$1 == "iterations" { print $2 }' "$T/u64")
-"$M/mv-constitute" -q --tangent 1 --stall 2 "$T/l64" >"$T/t64"
+"$M/mv-constitute" -q --tangent 1 --stall 2 --krylov 0 "$T/l64" >"$T/t64"
 it=$(awk '$1 == "iterations" { print $2 }' "$T/t64")
 check "--tangent 1 --stall 2: $it Newton steps <= 2/3 of the recipe's $ir" [ $((3 * it)) -le $((2 * ir)) ]
+"$M/mv-constitute" "$T/l64" 2>&1 >/dev/null | sed -n 's/.* numeric [0-9.]* (x\([0-9]*\)).*/\1/p' >"$T/nf"
+"$M/mv-constitute" $RECIPE "$T/l64" 2>&1 >/dev/null | sed -n 's/.* numeric [0-9.]* (x\([0-9]*\)).*/\1/p' >"$T/nfr"
+nf=$(cat "$T/nf") nfr=$(cat "$T/nfr")
+check "default: $nf LU factorizations <= 1/3 of the recipe's $nfr" [ $((3 * ${nf:-999})) -le "${nfr:-0}" ]
 grep -v '^pressure ' "$T/l32" >"$T/nop"
 expect_fail "--tangent without the design pressure" 1 "--tangent: the design pressure" \
 	"$M/mv-constitute" --tangent 1 "$T/nop"
