@@ -6,7 +6,9 @@
  * sum w d^3 = 0, the even-odd condition sum (-1)^j w_j = 0, and the
  * constant sum of squares sum w^2 = C6.  The five linear conditions leave
  * a line w = a + t v; the quadratic picks t (the root continuous with the
- * reference values).
+ * reference values).  Derivatives d phi / d r (for the divergence-free
+ * interpolation, dfib.h): IB_3 and IB_4 by differentiating the closed
+ * forms, IB_5 its fast form, IB_6 its conditions (ib6_dweights).
  */
 #include <math.h>
 #include <string.h>
@@ -123,6 +125,49 @@ ib3_phi(double r)
 	return 0;
 }
 
+/* d phi / d r of IB_4 and IB_3 (odd in r). */
+static double
+ib4_dphi(double r)
+{
+	double a = fabs(r), d = 0;
+
+	if (a <= 1)
+		d = (-1 + (1 - 2 * a) / sqrt(1 + 4 * a - 4 * a * a)) / 4;
+	else if (a <= 2)
+		d = (-1 - (3 - 2 * a) / sqrt(-7 + 12 * a - 4 * a * a)) / 4;
+	return r < 0 ? -d : d;
+}
+
+static double
+ib3_dphi(double r)
+{
+	double a = fabs(r), t = 1 - a, d = 0;
+
+	if (a < 0.5)
+		d = -a / sqrt(1 - 3 * a * a);
+	else if (a < 1.5)
+		d = -(1 + t / sqrt(1 - 3 * t * t)) / 2;
+	return r < 0 ? -d : d;
+}
+
+/* d w_j / d s of the fast IB_5 form at offset r from the nearest node. */
+static void
+ib5_dweights(double r, double *dw)
+{
+	double K = k5(), r2 = r * r, r3 = r2 * r, r5 = r3 * r2;
+	double disc = 3123 - 6840 * K + 3600 * K * K - 12440 * r2 + 25680 * K * r2 -
+	              12600 * K * K * r2 + 8080 * r2 * r2 - 8400 * K * r2 * r2 - 1400 * r2 * r2 * r2;
+	double ddisc = 2 * r * (-12440 + 25680 * K - 12600 * K * K) + 4 * r3 * (8080 - 8400 * K) -
+	               8400 * r5;
+	double dp = (-80 * r + sqrt(2.0) * ddisc / (2 * sqrt(disc))) / 280;
+
+	dw[0] = (2 * dp + 1 - 3 * K + 4 * r - 3 * r2) / 12;
+	dw[1] = (-4 * dp - 4 + 3 * K - 2 * r + 3 * r2) / 6;
+	dw[2] = dp;
+	dw[3] = (-4 * dp + 4 - 3 * K - 2 * r - 3 * r2) / 6;
+	dw[4] = (2 * dp - 1 + 3 * K + 4 * r + 3 * r2) / 12;
+}
+
 /* Solves the 5x5 system A x = b by Gaussian elimination with pivoting. */
 static void
 solve5(double A[5][5], double b[5], double x[5])
@@ -157,22 +202,18 @@ solve5(double A[5][5], double b[5], double x[5])
 	}
 }
 
-/* IB_6 on nodes floor(s)-2 .. floor(s)+3; w = a + t v with v the null
- * direction of the linear conditions (w_5 = 1 fixes its scale). */
+/* The line of vectors meeting IB_6's five linear conditions (rows:
+ * sums of w d^0 .. w d^3 and the even-odd sum) with right sides rhs, at
+ * distances d_j = s - node_j: a (with a_5 = 0) + t v (v_5 = 1 fixes its
+ * scale). */
 static void
-ib6_weights(double s, long *first, double *w)
+ib6_line(const double d[6], const double rhs[5], double a[6], double v[6])
 {
-	double f = floor(s), r = s - f, d[6], A[5][5], b[5], x[5], a[6], v[6];
-	double K = k6(), C = mv_kernel_sumsq(MV_KERNEL_IB6), qa = 0, qb = 0, qc = -C, t, disc;
+	double A[5][5], b[5], x[5];
 	int i, j;
 
-	*first = (long)f - 2;
-	for (j = 0; j < 6; j++)
-		d[j] = r + 2 - j;   /* s - node */
-	/* rows: moments 0..3, even-odd; unknowns w_0..w_4 with w_5 = z */
 	for (int pass = 0; pass < 2; pass++) {
 		double z = pass;   /* pass 0: particular (w_5 = 0), pass 1: + direction */
-		double rhs[5] = {1, 0, K, 0, 0};
 		for (j = 0; j < 5; j++) {
 			A[0][j] = 1;
 			A[1][j] = d[j];
@@ -188,6 +229,29 @@ ib6_weights(double s, long *first, double *w)
 			(pass ? v : a)[j] = x[j];
 		(pass ? v : a)[5] = z;
 	}
+}
+
+/* Distances s - node of IB_6's six nodes floor(s)-2 .. floor(s)+3. */
+static void
+ib6_distances(double s, long *first, double d[6])
+{
+	double f = floor(s);
+
+	*first = (long)f - 2;
+	for (int j = 0; j < 6; j++)
+		d[j] = s - f + 2 - j;
+}
+
+/* IB_6 weights w = a + t v, t from the sum of squares. */
+static void
+ib6_weights(double s, long *first, double *w)
+{
+	const double rhs[5] = {1, 0, k6(), 0, 0};
+	double d[6], a[6], v[6], C = mv_kernel_sumsq(MV_KERNEL_IB6), qa = 0, qb = 0, qc = -C, t, disc;
+	int j;
+
+	ib6_distances(s, first, d);
+	ib6_line(d, rhs, a, v);
 	for (j = 0; j < 6; j++) {
 		qa += v[j] * v[j];
 		qb += 2 * a[j] * v[j];
@@ -202,6 +266,25 @@ ib6_weights(double s, long *first, double *w)
 		t = (-qb - disc) / (2 * qa);
 	for (j = 0; j < 6; j++)
 		w[j] = a[j] + t * v[j];
+}
+
+/* d w_j / d s of IB_6 from its conditions differentiated: the moments
+ * sum w d^m = M_m (M = 1, 0, K, 0) give sum w' d^m = -m M_(m-1), the
+ * even-odd sum stays 0, the constant sum of squares gives w . w' = 0. */
+static void
+ib6_dweights(double s, const double *w, double *dw)
+{
+	const double rhs[5] = {0, -1, 0, -3 * k6(), 0};
+	double d[6], a[6], v[6], wa = 0, wv = 0;
+	long first;
+	int j;
+
+	ib6_distances(s, &first, d);
+	ib6_line(d, rhs, a, v);
+	for (j = 0; j < 6; j++)
+		wa += w[j] * a[j], wv += w[j] * v[j];
+	for (j = 0; j < 6; j++)
+		dw[j] = a[j] - wa / wv * v[j];
 }
 
 void
@@ -228,6 +311,27 @@ mv_kernel_weights(int kind, double s, long *first, double w[MV_KERNEL_MAXW])
 		return;
 	default:
 		ib6_weights(s, first, w);
+	}
+}
+
+void
+mv_kernel_dweights(int kind, double s, long *first, double w[MV_KERNEL_MAXW],
+                   double dw[MV_KERNEL_MAXW])
+{
+	int j, n = mv_kernel_support(kind);
+
+	mv_kernel_weights(kind, s, first, w);
+	switch (kind) {
+	case MV_KERNEL_IB3:
+	case MV_KERNEL_IB4:
+		for (j = 0; j < n; j++)
+			dw[j] = (kind == MV_KERNEL_IB3 ? ib3_dphi : ib4_dphi)(s - (double)(*first + j));
+		return;
+	case MV_KERNEL_IB5:
+		ib5_dweights(s - (double)(*first + 2), dw);
+		return;
+	default:
+		ib6_dweights(s, w, dw);
 	}
 }
 

@@ -16,6 +16,12 @@ int mv_kernel_support(int kind);
 /* Weights of a point at grid coordinate s (node i sits at s = i): the
  * first node *first and w[0 .. support-1] for nodes first, first+1, ... */
 void mv_kernel_weights(int kind, double s, long *first, double w[MV_KERNEL_MAXW]);
+/* The same weights and their derivatives dw[j] = phi'(s - node) (d/ds,
+ * per grid unit).  Every kernel here is C^1 (IB_3 and IB_4 only that:
+ * their phi'' jumps; IB_5 and IB_6 smoother), so dw is continuous in s,
+ * also where the node range shifts (phi' = 0 at the support's ends). */
+void mv_kernel_dweights(int kind, double s, long *first, double w[MV_KERNEL_MAXW],
+                        double dw[MV_KERNEL_MAXW]);
 /* phi(r) itself, for any real r. */
 double mv_kernel_phi(int kind, double r);
 /* Second moment K (IB_5, IB_6; NAN for IB_3, IB_4, whose second moment

@@ -1,7 +1,75 @@
 /* test_kernel: IB kernels against IB.md section 1: reference values, the
- * fast IB_5 weights, partition of unity, moments, sums of squares. */
+ * fast IB_5 weights, partition of unity, moments, sums of squares; the
+ * derivative weights against central differences, their moments, their
+ * continuity where the node range shifts, and the smoothness each kernel
+ * has (C^1: the first derivative continuous; IB_3 and IB_4 no more). */
 #include "mv.h"
 #include "t.h"
+
+/* Largest |dw - central difference of w| over s in [-3, 3] (steps that
+ * keep the node range), and of the derivative moments sum dw = 0,
+ * sum dw (s - node) = -1 (from sum w = 1, sum w (s - node) = 0). */
+static void
+derivative_case(int k)
+{
+	const double eps = 1e-6;
+	double fd = 0, m0 = 0, m1 = 0;
+	int i, j, n = mv_kernel_support(k);
+
+	for (j = 0; j <= 997; j++) {
+		double s = -3 + 6.0 * j / 997 + 1e-7, w[MV_KERNEL_MAXW], dw[MV_KERNEL_MAXW];
+		double wp[MV_KERNEL_MAXW], wm[MV_KERNEL_MAXW], a = 0, b = 0;
+		long first, fp, fm;
+		mv_kernel_dweights(k, s, &first, w, dw);
+		mv_kernel_weights(k, s + eps, &fp, wp);
+		mv_kernel_weights(k, s - eps, &fm, wm);
+		for (i = 0; i < n; i++) {
+			a += dw[i];
+			b += dw[i] * (s - (double)(first + i));
+			if (fp == first && fm == first)
+				fd = fmax(fd, fabs(dw[i] - (wp[i] - wm[i]) / (2 * eps)));
+		}
+		m0 = fmax(m0, fabs(a)), m1 = fmax(m1, fabs(b + 1));
+	}
+	/* central differences are O(eps^2) where phi'' is continuous and
+	 * O(eps |jump of phi''|) at IB_3's and IB_4's breakpoints */
+	CHECK(fd < (k <= MV_KERNEL_IB4 ? 1e-5 : 1e-8), "%s: phi' against central differences (%.2g)",
+	      mv_kernel_name(k), fd);
+	CHECK(m0 < 1e-13 && m1 < 1e-13, "%s: sum phi' = 0, sum phi' d = -1 (%.2g, %.2g)",
+	      mv_kernel_name(k), m0, m1);
+}
+
+/* phi' and phi'' just left and right of the breakpoints |r| = 0.5, 1, ..
+ * (node range shifts included, so dw is checked per node): the jump of
+ * phi' (C^1: none) and of phi'' (IB_3, IB_4: a jump at some breakpoint). */
+static void
+smoothness_case(int k)
+{
+	const double d = 1e-7, e2 = 1e-4;
+	double jump1 = 0, jump2 = 0;
+	int n = mv_kernel_support(k);
+
+	for (double b = 0.5; b <= n / 2.0 + 1e-12; b += 0.5) {
+		double w[MV_KERNEL_MAXW], dl[MV_KERNEL_MAXW], dr[MV_KERNEL_MAXW], pl, pr;
+		long fl, fr;
+		/* a point at s = b - d and b + d; node 0 sits at distance ~b */
+		mv_kernel_dweights(k, b - d, &fl, w, dl);
+		mv_kernel_dweights(k, b + d, &fr, w, dr);
+		pl = -fl >= 0 && -fl < n ? dl[-fl] : 0;
+		pr = -fr >= 0 && -fr < n ? dr[-fr] : 0;
+		jump1 = fmax(jump1, fabs(pl - pr));
+		/* phi'' one-sided by second differences of phi */
+		double l2 = (mv_kernel_phi(k, b) - 2 * mv_kernel_phi(k, b - e2) + mv_kernel_phi(k, b - 2 * e2)) / (e2 * e2);
+		double r2 = (mv_kernel_phi(k, b + 2 * e2) - 2 * mv_kernel_phi(k, b + e2) + mv_kernel_phi(k, b)) / (e2 * e2);
+		jump2 = fmax(jump2, fabs(l2 - r2));
+	}
+	CHECK(jump1 < 1e-5, "%s: phi' continuous at the breakpoints, node range shifts included "
+	      "(largest jump %.2g)", mv_kernel_name(k), jump1);
+	if (k <= MV_KERNEL_IB4)
+		CHECK(jump2 > 0.5, "%s: C^1 only: phi'' jumps (by %.3g)", mv_kernel_name(k), jump2);
+	else
+		CHECK(jump2 < 1e-2, "%s: phi'' continuous too (largest jump %.2g)", mv_kernel_name(k), jump2);
+}
 
 int
 main(void)
@@ -78,6 +146,10 @@ main(void)
 			worst = fmax(worst, fabs(even - 0.5));
 		}
 		CHECK(worst < 1e-14, "%s: even-odd condition (%.2g)", mv_kernel_name(k), worst);
+	}
+	for (k = 0; k < MV_NKERNELS; k++) {
+		derivative_case(k);
+		smoothness_case(k);
 	}
 	return t_done();
 }
