@@ -164,6 +164,15 @@ mv_grid_coord(const mv_grid *g, const mv_stag *s, int d, int i)
 	return g->lo[d] + (i + (d == s->face ? 0.0 : 0.5)) * g->h[d];
 }
 
+double
+mv_grid_wrap(const mv_grid *g, int d, double v)
+{
+	double lo = g->lo[d], L = g->n[d] * g->h[d];
+
+	v -= L * floor((v - lo) / L);
+	return v < lo + L ? v : lo;   /* v just below lo can round up to lo + L */
+}
+
 long
 mv_grid_rows(const mv_stag *s)
 {

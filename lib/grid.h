@@ -47,6 +47,8 @@ void mv_grid_free(mv_grid *g);
 double *mv_grid_alloc(const mv_stag *s);
 /* Coordinate along axis d of stored index i of staggering s. */
 double mv_grid_coord(const mv_grid *g, const mv_stag *s, int d, int i);
+/* Coordinate v (cm) along periodic axis d wrapped into [lo, lo + n h). */
+double mv_grid_wrap(const mv_grid *g, int d, double v);
 /* Number of unknowns of s, and a row decomposition for loops: rows are
  * the unknown (j, k) pairs; base index and j, k of row r. */
 long mv_grid_rows(const mv_stag *s);

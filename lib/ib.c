@@ -52,6 +52,14 @@ mv_ib_attach(mv_ib *ib, const mv_grid *g, int kernel, double margin, mv_err *e)
 	return 0;
 }
 
+int
+mv_ib_divfree(mv_ib *ib, mv_err *e)
+{
+	if (!(ib->df = mv_alloc(1, sizeof *ib->df)))
+		return mv_err_set(e, "structure: out of memory");
+	return mv_dfib_init(ib->df, ib->it.g, ib->it.kind, e);
+}
+
 void
 mv_ib_free(mv_ib *ib)
 {
@@ -59,17 +67,40 @@ mv_ib_free(mv_ib *ib)
 	free(ib->law);
 	mv_force_targets_free(&ib->tg);
 	mv_interact_free(&ib->it);
+	if (ib->df)
+		mv_dfib_free(ib->df);
+	free(ib->df);
 	free(ib->X), free(ib->U), free(ib->Xh), free(ib->F), free(ib->Ua), free(ib->T), free(ib->L);
 	*ib = (mv_ib){0};
 }
 
 static int
+prepare(mv_ib *ib, const double *X, double t, mv_err *e)
+{
+	if (ib->df ? mv_dfib_prepare(ib->df, ib->n, X, e) : mv_interact_prepare(&ib->it, ib->n, X, e))
+		return mv_err_prefix(e, "t = %.9g s: structure", t);
+	return 0;
+}
+
+/* U = J u at the points of the last prepare; same_u: u is the field of
+ * the last call (its divergence-free potential is reused). */
+static int
+velocity(mv_ib *ib, double *const *u, int same_u, double *U, double t, mv_err *e)
+{
+	if (!ib->df) {
+		mv_interact_interp(&ib->it, u, U);
+		return 0;
+	}
+	if (!same_u && mv_dfib_potential(ib->df, u, e))
+		return mv_err_prefix(e, "t = %.9g s", t);
+	mv_dfib_interp(ib->df, U);
+	return 0;
+}
+
+static int
 interp(mv_ib *ib, const double *X, double *const *u, double *U, double t, mv_err *e)
 {
-	if (mv_interact_prepare(&ib->it, ib->n, X, e))
-		return mv_err_prefix(e, "t = %.9g s: structure", t);
-	mv_interact_interp(&ib->it, u, U);
-	return 0;
+	return prepare(ib, X, t, e) || velocity(ib, u, 0, U, t, e);
 }
 
 int
@@ -106,14 +137,16 @@ mv_ib_step(mv_ib *ib, mv_fluid *fl, mv_err *e)
 	 * and J u^{n+1} after it (J is linear, so their mean is J of the mean) */
 	if (interp(ib, ib->Xh, fl->u, ib->Ua, th, e))
 		return 1;
-	mv_interact_spread(&ib->it, ib->F, fl->f);
-	if (mv_fluid_step(fl, e))
+	if (!ib->df)
+		mv_interact_spread(&ib->it, ib->F, fl->f);
+	else if (mv_dfib_spread(ib->df, ib->F, fl->f, e))
+		return mv_err_prefix(e, "t = %.9g s", th);
+	if (mv_fluid_step(fl, e) || velocity(ib, fl->u, 0, ib->U, th, e))
 		return 1;
-	mv_interact_interp(&ib->it, fl->u, ib->U);
 	for (i = 0; i < n3; i++)
 		ib->X[i] += dt * 0.5 * (ib->Ua[i] + ib->U[i]);
 	ib->time = mv_fluid_time(fl);
-	return interp(ib, ib->X, fl->u, ib->U, ib->time, e);
+	return prepare(ib, ib->X, ib->time, e) || velocity(ib, fl->u, 1, ib->U, ib->time, e);
 }
 
 int

@@ -5,6 +5,8 @@
  *   f += S[X^{n+1/2}] F;  fluid step u^n -> u^{n+1}
  *   U^{n+1/2} = J[X^{n+1/2}] (u^n + u^{n+1})/2   (the spread's weights)
  *   X^{n+1} = X^n + dt U^{n+1/2};  U^{n+1} = J[X^{n+1}] u^{n+1}
+ * S and J are the paper's (interact.h) or, after mv_ib_divfree, the
+ * divergence-free pair of dfib.h (2D doubly periodic).
  * The structure is an mv stream: vertices x y z, links of any law of
  * law.h, an optional targets section (force.h). */
 #ifndef MV_IB_H
@@ -17,6 +19,7 @@ typedef struct mv_ib {
 	mv_law *law;
 	mv_targets tg;
 	mv_interact it;
+	mv_dfib *df;               /* NULL: the standard S and J of it */
 	double *X, *U, *Xh, *F, *Ua, *T, *L;   /* 3n, except T, L: one per link */
 	double time;               /* of X and U (s) */
 } mv_ib;
@@ -27,6 +30,9 @@ int mv_ib_init(mv_ib *ib, mv_stream *s, int dim, mv_err *e);
 /* Couples it to grid g (kept by pointer) with kernel MV_KERNEL_*; margin:
  * cm points must keep from walls. */
 int mv_ib_attach(mv_ib *ib, const mv_grid *g, int kernel, double margin, mv_err *e);
+/* After mv_ib_attach: spread and interpolate with dfib.h instead (1 with
+ * e unless the grid is 2D and doubly periodic). */
+int mv_ib_divfree(mv_ib *ib, mv_err *e);
 void mv_ib_free(mv_ib *ib);
 /* U^0 = J[X^0] u (call once the fluid holds its initial field). */
 int mv_ib_start(mv_ib *ib, mv_fluid *fl, mv_err *e);

@@ -124,6 +124,7 @@ mv_ibsim_init_structure(mv_ibsim *s, const mv_scene *sc0, mv_stream *st, mv_err 
 		s->meter_index = (int)(sc->bc[m] == MV_BC_PERIODIC ? (i % n + n) % n : i < 1 ? 1 : i >= n ? n - 1 : i);
 	}
 	if (s->ib && (mv_ib_attach(s->ib, &s->fl.g, sc->kernel, sc->wall_margin, e) ||
+	              (sc->interpolation == MV_INTERP_DIVFREE && mv_ib_divfree(s->ib, e)) ||
 	              mv_ib_start(s->ib, &s->fl, e)))
 		return 1;
 	columns(s);

@@ -131,8 +131,7 @@ coordinate(const mv_interact *it, const double *X, long p, int d, double *x, mv_
 	if (!isfinite(v))
 		return mv_err_set(e, "point %ld: coordinate %c is not finite", p, "xyz"[d]);
 	if (g->bc[d] == MV_BC_PERIODIC) {
-		v -= L * floor((v - lo) / L);
-		*x = v < lo + L ? v : lo;
+		*x = mv_grid_wrap(g, d, v);
 		return 0;
 	}
 	if (v < lo + it->margin || v > lo + L - it->margin)

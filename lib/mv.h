@@ -74,6 +74,7 @@ char *mv_strdup(const char *s);
 #include "clisolve.h"
 #include "constitute.h"
 #include "interact.h"
+#include "dfib.h"
 #include "ib.h"
 #include "membrane.h"
 #include "coupled.h"

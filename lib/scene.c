@@ -9,7 +9,7 @@
 #include "mv.h"
 
 enum { T_INT, T_LONG, T_NUM, T_STR, T_BC, T_ONOFF, T_VISC, T_INIT, T_AXIS, T_PLANE, T_PRES,
-       T_STRUCT, T_KERNEL };
+       T_STRUCT, T_KERNEL, T_INTERP };
 
 typedef struct {
 	const char *key;
@@ -56,6 +56,7 @@ static const scene_key keys[] = {
 	K("checkpoint", T_STR, 1, checkpoint),
 	K("structure", T_STRUCT, 1, structure),
 	K("kernel", T_KERNEL, 1, kernel),
+	K("interpolation", T_INTERP, 1, interpolation),
 	K("layers", T_LONG, 1, layers),
 	K("spacing", T_NUM, 1, spacing),
 	K("ds", T_NUM, 1, ds),
@@ -78,6 +79,7 @@ static const char *const plane_words[] = {"xy", "yz", "zx", "none", NULL};
 static const char *const pressure_words[] = {"projection", "exact", NULL};
 static const char *const struct_words[] = {"none", "stream", "membrane", "ellipse", "cylinder", NULL};
 static const char *const kernel_words[] = {"ib3", "ib4", "ib5", "ib6", NULL};
+static const char *const interp_words[] = {"standard", "divfree", NULL};
 
 static const char *const *
 words_of(int type)
@@ -92,6 +94,7 @@ words_of(int type)
 	case T_PRES: return pressure_words;
 	case T_STRUCT: return struct_words;
 	case T_KERNEL: return kernel_words;
+	case T_INTERP: return interp_words;
 	default: return NULL;
 	}
 }

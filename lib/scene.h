@@ -7,6 +7,9 @@
 enum { MV_INIT_REST, MV_INIT_TAYLOR_GREEN, MV_INIT_SHEAR_LAYER };
 /* Where the immersed structure comes from: none, the input stream, or
  * generated (ib.h; membrane.h). */
+/* Spreading and interpolation: the paper's (interact.h) or the
+ * divergence-free pair (dfib.h). */
+enum { MV_INTERP_STANDARD, MV_INTERP_DIVFREE };
 enum { MV_STRUCT_NONE, MV_STRUCT_STREAM, MV_STRUCT_MEMBRANE, MV_STRUCT_ELLIPSE, MV_STRUCT_CYLINDER };
 
 typedef struct {
@@ -34,6 +37,7 @@ typedef struct {
 	/* the immersed structure */
 	int structure;           /* MV_STRUCT_* */
 	int kernel;              /* MV_KERNEL_* */
+	int interpolation;       /* MV_INTERP_*: the paper's S, J or dfib.h's */
 	long layers;             /* concentric copies of a generated curve */
 	double spacing;          /* between layers, in grid cells */
 	double ds;               /* point spacing of a generated structure, grid cells */
