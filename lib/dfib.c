@@ -35,7 +35,8 @@ mv_dfib_init(mv_dfib *df, const mv_grid *g, int kind, mv_err *e)
 			return mv_err_set(e, "interpolation divfree: %d cells along %c, the %s kernel "
 			                  "needs %d", g->n[d], "xy"[d], mv_kernel_name(kind), df->sup);
 	}
-	if (!(df->psi = mv_grid_alloc(&g->p)))
+	df->psi = mv_grid_alloc(&g->p), df->work = mv_grid_alloc(&g->p);
+	if (!df->psi || !df->work)
 		return mv_err_set(e, "interpolation divfree: out of memory");
 	return 0;
 }
@@ -44,7 +45,7 @@ void
 mv_dfib_free(mv_dfib *df)
 {
 	free(df->first), free(df->w), free(df->dw);
-	mv_fft_free(df->psi);
+	mv_fft_free(df->psi), mv_fft_free(df->work);
 	*df = (mv_dfib){0};
 }
 
@@ -181,7 +182,7 @@ int
 mv_dfib_spread(mv_dfib *df, const double *F, double *const *f, mv_err *e)
 {
 	const mv_grid *g = df->g;
-	double *q = df->psi, hx = g->h[0], hy = g->h[1], cell = hx * hy, total[2] = {0, 0};
+	double *q = df->work, hx = g->h[0], hy = g->h[1], cell = hx * hy, total[2] = {0, 0};
 	int nx = g->n[0], ny = g->n[1], sup = df->sup;
 	long size = (long)nx * ny, p, i;
 

@@ -30,7 +30,8 @@ typedef struct {
 	long np, cap;
 	int *first;                /* [2 p + d]: first node along d, wrapped into 0..n-1 */
 	double *w, *dw;            /* [(2 p + d) MAXW + j]: phi and phi' (per grid unit) */
-	double *psi;               /* node field: the streamfunction, or the spread's work */
+	double *psi;               /* node field: the streamfunction of the last potential */
+	double *work;              /* node field: the spread's */
 	double mean[2];            /* ubar of the last interpolation (cm/s) */
 } mv_dfib;
 
