@@ -1,7 +1,8 @@
 # mv-ibsim with an immersed structure: membrane2d (the paper's pressurised
 # circle), the structure round trip through a stream, dt auto and its
 # warning, Lagrangian snapshots, the walled 3D cylinder, the relaxing
-# ellipse, restart bit for bit, points outside a wall.
+# ellipse, restart bit for bit, points outside a wall; the divergence-free
+# interpolation (area kept, restart, threads, its refusals).
 . tests/cli/lib.sh
 S="$MVBIN/mv-ibsim -q -j1"
 col() { awk -v n="$2" '/^# step/ { for (i = 2; i <= NF; i++) if ($i == n) print i - 1; exit }' "$1"; }
@@ -70,6 +71,25 @@ expect_fail "restart without the structure's CHECKPOINT.mv: exit 1" 1 "--restart
 	$S --scene membrane2d --restart $T/x.ckpt
 expect_fail "bad --dt" 2 "--dt fast: expected" $S --scene membrane2d --dt fast
 expect_fail "2D structure in 3D refused" 1 "structure membrane needs dim 2" $S --scene cylinder3d --set structure=membrane
+
+# interpolation divfree (dfib.h): one layer keeps its area, the spurious
+# flow collapses; restart and threads as bit for bit as the standard pair
+$S --scene membrane2d --set interpolation=divfree --steps 500 >$T/d1
+a0=$(val $T/d1 area 0) a=$(val $T/d1 area 500) ud=$(val $T/d1 umax 500) us=$(val $T/m1 umax 500)
+check "membrane2d divfree 1 layer: area drift $(rel "$a" "$a0") < 1e-4 over 0.01 s" num_close "$(rel "$a" "$a0")" 0 1e-4
+check "membrane2d divfree 1 layer: max|u| $ud < standard's $us / 10" awk -v a="$ud" -v b="$us" 'BEGIN { exit !(a < b / 10) }'
+$S --scene membrane2d --set interpolation=divfree --steps 100 --checkpoint-every 50 --checkpoint $T/da.ckpt >$T/dfull
+$S --scene membrane2d --set interpolation=divfree --steps 50 --checkpoint-every 50 --checkpoint $T/db.ckpt >/dev/null
+$S --scene membrane2d --set interpolation=divfree --restart $T/db.ckpt --steps 50 >$T/drest
+check "divfree restart: the step-100 row is identical" test "$(grep '^100 ' $T/dfull)" = "$(grep '^100 ' $T/drest)"
+$MVBIN/mv-ibsim -q -j2 --scene membrane2d --set interpolation=divfree --steps 100 >$T/dj2
+check "divfree: -j2 gives the -j1 rows bit for bit" test "$(grep -v '^#' $T/dfull)" = "$(grep -v '^#' $T/dj2)"
+expect_fail "divfree with walls refused" 1 "interpolation divfree: needs both axes periodic \(axis x has walls\)" \
+	$S --scene membrane2d --set interpolation=divfree --set bc=noslip,periodic --steps 1
+expect_fail "divfree in 3D refused" 1 "interpolation divfree: 2D only" \
+	$S --scene cylinder3d --set interpolation=divfree --steps 1
+expect_fail "unknown interpolation" 1 "interpolation: 'fast' is not one of standard\|divfree" \
+	$S --scene membrane2d --set interpolation=fast
 
 # threads: the binned spread sums in an order independent of the thread count
 $MVBIN/mv-ibsim -q -j2 --scene membrane2d --set layers=3 --steps 50 >$T/g2
