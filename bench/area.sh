@@ -6,7 +6,9 @@
 # pressure jump: stiffness scaled with n so that k ds stays 7812.5 dyn),
 # the kernel, the layers, dt and mu; the largest discrete divergence of the
 # run; and the point spacing and a spacing-free area estimate at the end.
-# Writes bench/results/area.txt.  About a minute on 2 cores.
+# Section 5: the same under interpolation divfree (lib/dfib.c), and its
+# cost in instructions (callgrind).
+# Writes bench/results/area.txt.  About 1.5 minutes on 2 cores.
 out=bench/results/area.txt
 S="$MVBIN/mv-ibsim -q -j1"
 : "${OMP_WAIT_POLICY:=passive}"; export OMP_WAIT_POLICY
@@ -14,13 +16,13 @@ tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 # one run's time series -> drift from 0, drift from T0, steady leak, max umax, max divmax
 drift() {
-	awk -v T0="$1" -v P="$2" 'BEGIN { n = 0 } /^# step/ { for (i = 2; i <= NF; i++) c[$i] = i - 1; next } /^#/ { next }
+	awk -v T0="$1" -v P="$2" -v LF="${3:-%9.4f}" 'BEGIN { n = 0 } /^# step/ { for (i = 2; i <= NF; i++) c[$i] = i - 1; next } /^#/ { next }
 		{ t[n] = $c["t"]; a[n] = $c["area"]; if ($c["umax"] > um) um = $c["umax"]
 		  if ($c["divmax"] > dm) dm = $c["divmax"]; n++ }
 		END { for (i = 0; i < n && t[i] < T0 - 1e-12; i++); i5 = i
 		      for (i = 0; i < n && t[i] < t[n - 1] / 2 - 1e-12; i++); ih = i
 		      v = -(a[n - 1] - a[ih]) / (t[n - 1] - t[ih]) / P
-		      printf "%10.2e %10.2e %9.4f %7.2f %8.1e\n", (a[n - 1] - a[0]) / a[0],
+		      printf "%10.2e %10.2e " LF " %7.2f %8.1e\n", (a[n - 1] - a[0]) / a[0],
 		             (a[n - 1] - a[i5]) / a[i5], v, um, dm }'
 }
 # the structure at the end (a checkpoint's stream) -> per run: ds max/min,
@@ -42,6 +44,18 @@ row() {   # label, T0, mv-ibsim arguments...
 	label=$1 T0=$2; shift 2
 	printf "%-34s %s\n" "$label" "$($S "$@" | drift "$T0" "$P")"
 }
+# the same under interpolation divfree, the leak in %e (it is far below 1e-4 cm/s)
+row_df() {
+	label=$1 T0=$2; shift 2
+	printf "%-34s %s\n" "$label" "$($S --set interpolation=divfree "$@" | drift "$T0" "$P" "%10.2e")"
+}
+# instructions (callgrind) of mv-ibsim runs of 10 and 110 steps: per step
+per_step() {
+	for steps in 10 110; do
+		valgrind --tool=callgrind --callgrind-out-file=/dev/null $S "$@" --steps $steps 2>&1 >/dev/null |
+			awk '/Collected/ { print $NF }'
+	done | awk 'NR == 1 { a = $1 } NR == 2 { printf "%.0f", ($1 - a) / 100 }'
+}
 hdr="#                                   drift(0)  drift(5ms)  leak[cm/s] umax  divmax"
 {
 	echo "# enclosed area of the IB membranes: relative drift (a(end) - a(t0)) / a(t0) of the mean"
@@ -51,7 +65,7 @@ hdr="#                                   drift(0)  drift(5ms)  leak[cm/s] umax  
 	echo "# all cells and all sampled steps.  membrane2d: mu 0.04, rho 1, convection on, 1 cm box,"
 	echo "# R = 0.25 cm, ds = h/2, pressure jump k ds/R = 31 250 dyn/cm^2 on every grid."
 	echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
-	echo "# date: $(date -u +%Y-%m-%dT%H:%MZ); command: make bench BENCH=area"
+	echo "# date: $(date -u +%Y-%m-%dT%H:%MZ); command: make bench BENCH=area; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 	echo "#"
 	echo "# 1. the scenes' default runs (membrane2d 64^2 IB_5 dt 2e-5 to 50 ms, spacing h/2; ellipse2d to 1 s)"
 	echo "$hdr"
@@ -105,6 +119,42 @@ hdr="#                                   drift(0)  drift(5ms)  leak[cm/s] umax  
 	awk 'BEGIN { pi = 3.14159265358979; th = 2 * pi / 201
 		printf "%-16s%-11s %-8s %-8s %-13.10f %-17.10f %.2e\n", "initial circle", "1", "0.25", "0.25", pi / 16 * (1 - th * th / 6), pi / 16, th * th / 6 }'
 	echo "#"
+	echo "# 5. interpolation divfree (Bao, Donev, Griffith, McQueen, Peskin 2017; lib/dfib.c): the same runs"
+	echo "# with the divergence-free interpolation and its adjoint spreading.  leak in cm/s as above."
+	echo "$hdr"
+	for L in 1 2 3 4 5; do
+		row_df "membrane2d layers=$L divfree" 0.005 --scene membrane2d --set layers=$L --set diag_every=50
+	done
+	row_df "ellipse2d (64^2, 1 s) divfree" 0.005 --scene ellipse2d --set diag_every=10
+	echo "# against h at the fixed pressure jump, to the full 50 ms (section 2's runs went to 20 ms)"
+	echo "$hdr"
+	for L in 1 3; do
+		for c in "32 4e-5" "64 2e-5" "128 1e-5"; do
+			set -- $c
+			row_df "n=$1^2 layers=$L dt=$2 divfree" 0.005 --scene membrane2d --set n=$1,$1 --set layers=$L \
+				--set stiffness=$((1000000 * $1 / 64)) --set dt=$2 \
+				--set diag_every=$(awk -v d=$2 'BEGIN { printf "%d", 1e-3 / d + 0.5 }')
+		done
+	done
+	for c in "32 4e-5" "64 2e-5" "128 1e-5"; do
+		set -- $c
+		row_df "n=$1^2 layers=1 Stokes divfree" 0.005 --scene membrane2d --set n=$1,$1 \
+			--set convection=off --set stiffness=$((1000000 * $1 / 64)) --set dt=$2 \
+			--set diag_every=$(awk -v d=$2 'BEGIN { printf "%d", 1e-3 / d + 0.5 }')
+	done
+	echo "# against the kernel (64^2, 50 ms, one layer) and dt"
+	echo "$hdr"
+	for k in ib3 ib4 ib5 ib6; do
+		row_df "kernel=$k layers=1 divfree" 0.005 --scene membrane2d --set kernel=$k --set diag_every=50
+	done
+	row_df "layers=1 dt=1e-5 divfree" 0.005 --scene membrane2d --set dt=1e-5 --set diag_every=100
+	if command -v valgrind >/dev/null; then
+		echo "# cost: instructions per step (callgrind, steps 10..110, -j1), membrane2d 64^2 one layer"
+		std=$(per_step --scene membrane2d --set diag_every=0)
+		dfi=$(per_step --scene membrane2d --set diag_every=0 --set interpolation=divfree)
+		echo "# standard $std, divfree $dfi: ratio $(awk -v a="$dfi" -v b="$std" 'BEGIN { printf "%.3f", a / b }')"
+	fi
+	echo "#"
 	echo "# What this shows (every number above, this run):"
 	echo "# - No bug found.  The points move with J[X^(n+1/2)] (u^n + u^(n+1))/2 on the spread's weights"
 	echo "#   (lib/ib.c), and |D.u| stays at round-off (divmax, over every cell, those the membrane"
@@ -130,8 +180,22 @@ hdr="#                                   drift(0)  drift(5ms)  leak[cm/s] umax  
 	echo "# - The 1e-3 expectation: from t = 0 no layer count meets it over the default 50 ms run on"
 	echo "#   64^2; from 5 ms only 3 layers at h/2 do.  The 64^2 ellipse misses it, 128^2 meets it"
 	echo "#   (bench/ellipse).  \"Less on a finer grid\" holds for one layer (slowly: section 2), not"
-	echo "#   for 3 layers, whose leak is at the noise of this measure."
-	echo "#   One layer would need a divergence-free interpolation (Bao, Donev, Griffith, McQueen,"
-	echo "#   Peskin 2017) or a much finer grid; not done."
+	echo "#   for 3 layers, whose leak is at the noise of this measure.  With the paper's"
+	echo "#   interpolation one layer would need a much finer grid; section 5 is the other way."
+	echo "# - Section 5, interpolation divfree: the one-layer drift over the 50 ms run on 64^2 falls"
+	echo "#   from -5.7e-2 to -5.5e-6 (10^4 times less; the issue asks < 1e-3), and it falls on finer"
+	echo "#   grids at the fixed pressure jump: 1.2e-5, 5.5e-6, 2.0e-6 on 32^2, 64^2, 128^2 (three"
+	echo "#   layers 4.8e-7, 1.4e-7, 6.3e-8).  The ellipse keeps its area to 1.3e-6 over 1 s"
+	echo "#   (standard 1.9e-3).  Every layer count now meets 1e-3 from t = 0."
+	echo "# - The spurious flow collapses with it (one layer: max|u| 0.28 against 24.9 cm/s): a"
+	echo "#   circle's uniform normal load is nearly a gradient, and the divergence-free spreading"
+	echo "#   passes only its curl to the fluid, so the fluid pressure holds no jump (dp near 0)."
+	echo "# - What is left is neither the time step (dt/2: the same digits) nor convection (off: the"
+	echo "#   same), and it follows the kernel's smoothness (IB_3 1.9e-4, IB_4 4.8e-5, IB_5 5.5e-6,"
+	echo "#   IB_6 6.3e-7): consistent with the polygon's error in a C^1 divergence-free field"
+	echo "#   (test_dfib: its area rate falls 17 times for 4 times the points; the standard pair's"
+	echo "#   rate does not fall at all)."
+	echo "# - Cost: the callgrind ratio above (the spread and two streamfunctions per step, each an"
+	echo "#   FFT Poisson solve on the cell corners; FFTW is most of it)."
 } >"$out"
 cat "$out"

@@ -1,5 +1,5 @@
 /* dfib.h: divergence-free velocity interpolation and force spreading on a
- * 2D doubly periodic MAC grid (Bao, Kaiser, Kramer, Peskin, Donev, "An
+ * 2D doubly periodic MAC grid (Bao, Donev, Griffith, McQueen, Peskin, "An
  * immersed boundary method with divergence-free velocity interpolation
  * and force spreading", J. Comput. Phys. 347 (2017)).
  *
