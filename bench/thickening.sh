@@ -92,5 +92,21 @@ summary() {
 		b=$($S --set layers=$L --set t_end=0.01 --set n=128,128 --set dt=1e-5 --set stiffness=2e6 | summary | cut -d' ' -f4)
 		echo "layers $L: 64^2 $a, 128^2 $b"
 	done
+	echo "#"
+	echo "# the same study with interpolation divfree (Bao, Donev, Griffith, McQueen, Peskin 2017;"
+	echo "# lib/dfib.c), not the paper's method: spacing h/2, t = $T s; dp is the fluid's pressure"
+	echo "# plus the structure's load (mv-ibsim(1)); area drift from t = 0"
+	echo "# layers  umax(t)  max umax(t >= T/2)  dp[dyn/cm^2]  dp/31250-1  area drift"
+	for L in 1 2 3 4 5; do
+		read u m dp ad <<EOF2
+$($S --set interpolation=divfree --set layers=$L --set t_end=$T | summary)
+EOF2
+		printf "%-7s %-8s %-19s %-13s %-11.2e %s\n" "$L" "$u" "$m" "$dp" "$(awk -v d="$dp" 'BEGIN { print d / 31250 - 1 }')" "$ad"
+	done
+	for n in 32 128; do
+		k=$(awk -v n=$n 'BEGIN { print 1e6 * n / 64 }') dt=$(awk -v n=$n 'BEGIN { print 2e-5 * 64 / n }')
+		ad=$($S --set interpolation=divfree --set t_end=$T --set n=$n,$n --set dt=$dt --set stiffness=$k | summary | cut -d' ' -f4)
+		echo "# divfree 1 layer on $n^2 (k $k dyn/cm, dt $dt s: the same pressure jump): area drift $ad"
+	done
 } >"$out"
 cat "$out"

@@ -151,8 +151,8 @@ header(const mv_ibsim *s)
 		printf("# structure: %ld points, kernel %s, dt %.6g s, IB stability estimate %.6g s\n",
 		       s->ib->n, mv_kernel_name(s->sc.kernel), fl->dt, s->dt_estimate);
 	if (s->ib && s->ib->df)
-		printf("# interpolation divfree: the spread force is divergence-free, the pressure (dp) "
-		       "holds no structure load\n");
+		printf("# interpolation divfree: the spread force is divergence-free; dp adds the "
+		       "structure's load L^-1 D S F to the fluid's pressure\n");
 	putchar('#');
 	for (i = 0; i < s->ncol; i++)
 		printf(" %s", s->col[i]);

@@ -215,13 +215,44 @@ mv_ib_area(const mv_ib *ib, int a, int b, int ncurves)
 	return 0.5 * sum / ncurves;
 }
 
+/* The pressure the divergence-free spread leaves to the structure:
+ * phi = L^-1 D S F with the paper's S at the last step's X^{n+1/2} and F,
+ * the gradient part of the force, which the standard coupling's pressure
+ * carries.  NULL when out of memory. */
+static double *
+load_pressure(mv_ib *ib, const mv_grid *g)
+{
+	double *f[3] = {NULL, NULL, NULL}, *phi = mv_grid_alloc(&g->p);
+	mv_err e;
+	int c, ok = phi != NULL;
+
+	for (c = 0; c < g->dim; c++)
+		ok &= (f[c] = mv_grid_alloc(&g->u[c])) != NULL;
+	if (ok && !mv_interact_prepare(&ib->it, ib->n, ib->Xh, &e)) {
+		mv_interact_spread(&ib->it, ib->F, f);
+		mv_grid_div(g, f, phi);
+		ok = !mv_stokes_solve(g, &g->p, phi, 0, -1, &e);
+	}
+	for (c = 0; c < g->dim; c++)
+		mv_fft_free(f[c]);
+	if (!ok) {
+		mv_fft_free(phi);
+		return NULL;
+	}
+	return phi;
+}
+
 double
-mv_ib_pressure_jump(const mv_ib *ib, const mv_fluid *fl, double band)
+mv_ib_pressure_jump(mv_ib *ib, const mv_fluid *fl, double band)
 {
 	const mv_grid *g = &fl->g;
 	const mv_stag *ps = &g->p;
-	double c[2] = {0, 0}, rmin = INFINITY, rmax = 0, in = 0, out = 0;
+	double c[2] = {0, 0}, rmin = INFINITY, rmax = 0, in = 0, out = 0, pq;
+	double *phi = ib->df ? load_pressure(ib, g) : NULL;
 	long i, q, nin = 0, nout = 0;
+
+	if (ib->df && !phi)
+		return NAN;
 
 	for (i = 0; i < ib->n; i++)
 		c[0] += ib->X[3 * i] / ib->n, c[1] += ib->X[3 * i + 1] / ib->n;
@@ -232,11 +263,13 @@ mv_ib_pressure_jump(const mv_ib *ib, const mv_fluid *fl, double band)
 	for (q = 0; q < ps->size; q++) {
 		int ix = (int)(q % ps->m[0]), iy = (int)(q / ps->m[0] % ps->m[1]);
 		double r = hypot(mv_grid_coord(g, ps, 0, ix) - c[0], mv_grid_coord(g, ps, 1, iy) - c[1]);
+		pq = fl->p[q] + (phi ? phi[q] : 0);
 		if (r < rmin - band)
-			in += fl->p[q], nin++;
+			in += pq, nin++;
 		else if (r > rmax + band)
-			out += fl->p[q], nout++;
+			out += pq, nout++;
 	}
+	mv_fft_free(phi);
 	return nin && nout ? in / nin - out / nout : NAN;
 }
 

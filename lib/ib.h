@@ -56,8 +56,11 @@ int mv_ib_restore(mv_ib *ib, mv_err *e);
 double mv_ib_area(const mv_ib *ib, int a, int b, int ncurves);
 /* Mean pressure inside minus outside the structure in the plane of axes
  * 0, 1: cells nearer the centroid than the nearest point minus band
- * against cells farther than the farthest point plus band (dyn/cm^2). */
-double mv_ib_pressure_jump(const mv_ib *ib, const mv_fluid *fl, double band);
+ * against cells farther than the farthest point plus band (dyn/cm^2).
+ * With the divergence-free coupling, whose fluid pressure carries none of
+ * the structure's load, the pressure is the fluid's plus that load's
+ * (the gradient part of the paper's spread of the last step's force). */
+double mv_ib_pressure_jump(mv_ib *ib, const mv_fluid *fl, double band);
 /* The explicit stability estimate dt = min_i sqrt(m_i / (4 K_i)): K_i the
  * stiffness dT/dL (and target k) at vertex i, m_i = rho h^d (ds_i/h)^(d-1)
  * the fluid mass a point of spacing ds_i carries (s). */

@@ -78,6 +78,8 @@ $S --scene membrane2d --set interpolation=divfree --steps 500 >$T/d1
 a0=$(val $T/d1 area 0) a=$(val $T/d1 area 500) ud=$(val $T/d1 umax 500) us=$(val $T/m1 umax 500)
 check "membrane2d divfree 1 layer: area drift $(rel "$a" "$a0") < 1e-4 over 0.01 s" num_close "$(rel "$a" "$a0")" 0 1e-4
 check "membrane2d divfree 1 layer: max|u| $ud < standard's $us / 10" awk -v a="$ud" -v b="$us" 'BEGIN { exit !(a < b / 10) }'
+dp=$(val $T/d1 dp 500)
+check "membrane2d divfree 1 layer: pressure jump $dp (fluid + load) within 1 % of 31250" num_close "$(rel "$dp" 31250)" 0 0.01
 $S --scene membrane2d --set interpolation=divfree --steps 100 --checkpoint-every 50 --checkpoint $T/da.ckpt >$T/dfull
 $S --scene membrane2d --set interpolation=divfree --steps 50 --checkpoint-every 50 --checkpoint $T/db.ckpt >/dev/null
 $S --scene membrane2d --set interpolation=divfree --restart $T/db.ckpt --steps 50 >$T/drest
