@@ -5,11 +5,12 @@
 # the loaded valve of mv-equilibrium (what mv-constitute --no-relax
 # writes), else to the design initial guess.
 # Sizes: $BENCH_N (default "64 128 256 512").  Best of 3 runs each.
-# mv-constitute runs with $CONSTITUTE_OPTS (default "--tangent 1 --stall 2",
-# the fast globalization that reaches the recipe's unloaded valve to 1e-14
-# cm; CONSTITUTE_OPTS="" for the authors' recipe).
+# mv-constitute runs with $CONSTITUTE_OPTS (default none: its default, one
+# tangent step and inexact Newton, which reaches the recipe's unloaded valve
+# to 1e-14 cm; CONSTITUTE_OPTS="--tangent 0 --stall 0 --krylov 0 --refine 2"
+# for the authors' recipe).
 : "${MVBIN:=bin}" "${BENCH_N:=64 128 256 512}"
-: "${CONSTITUTE_OPTS=--tangent 1 --stall 2}"
+: "${CONSTITUTE_OPTS=}"
 out=bench/results/structure.txt
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
@@ -48,7 +49,7 @@ cpu() {
 	else src="synthetic collagen stream (no mv-constitute yet): mv-mesh | awk -f tests/cli/collagen.awk"; fi
 	echo "# programs: MVBIN=$MVBIN${BENCH_NOTE:+ ($BENCH_NOTE)}"
 	echo "# input of mv-remesh: $src"
-	echo "# mv-constitute options: ${CONSTITUTE_OPTS:-(none: the recipe)}"
+	echo "# mv-constitute options: ${CONSTITUTE_OPTS:-(none: its default, --tangent 1 --stall 2 --krylov 20 --refine 0)}"
 	echo "# pipeline: mv-mesh | ... | mv-thicken from the ring stream, all stages of one pipe; cpu = user + sys [s]"
 	echo "# N     mesh   equil  const  remesh  thicken  vtk   vtk-xml  intersect  verts(thick)  links(thick)  pipeline  equil-cpu  pipe-cpu"
 	for n in $BENCH_N; do

@@ -13,7 +13,7 @@ typedef struct {
 	double p;              /* dyn/cm^2 */
 	mv_clisolve so;
 	int check;
-	long seed;
+	long seed, nested;   /* nested: coarsest N of the nested iteration (0: off) */
 	const char *input, *guess;
 } options;
 
@@ -29,13 +29,15 @@ usage(const void *ctx)
 	       mv_cli_name(), mv_cli_name(), purpose);
 	mv_clisolve_usage(&o->so);
 	printf("      --guess FILE            start from a solution at another N (interpolated)\n"
+	       "      --nested N0             solve at N0, 2 N0, ... N/2 first, each solution the\n"
+	       "                              next one's guess (0: off)\n"
 	       "      --check-jacobian        print the Taylor test (eps, error), no solve\n"
 	       "      --seed N                random direction of the Taylor test (1)\n"
 	       "  -h, --help                  this help;  -V, --version  version\n"
 	       "Reads the mesh stream from the file operand or stdin.  See mv-equilibrium(1).\n");
 }
 
-enum { O_PDYN = 256, O_CHECK, O_SEED, O_GUESS };
+enum { O_PDYN = 256, O_CHECK, O_SEED, O_GUESS, O_NESTED };
 
 static void
 one_option(void *ctx, int c, const char *arg)
@@ -59,6 +61,10 @@ one_option(void *ctx, int c, const char *arg)
 		break;
 	case O_CHECK: o->check = 1; break;
 	case O_GUESS: o->guess = arg; break;
+	case O_NESTED:
+		if (mv_opt_long(arg, &o->nested) || (o->nested != 0 && (o->nested < 32 || !mv_opt_is_pow2(o->nested))))
+			mv_cli_opterr("--nested %s: expected 0 or a power of two >= 32", arg);
+		break;
 	default: mv_cli_opterr("bad option");
 	}
 }
@@ -73,6 +79,7 @@ parse(options *o, int argc, char **argv)
 		{"check-jacobian", no_argument, NULL, O_CHECK},
 		{"seed", required_argument, NULL, O_SEED},
 		{"guess", required_argument, NULL, O_GUESS},
+		{"nested", required_argument, NULL, O_NESTED},
 		{"help", no_argument, NULL, 'h'},
 		{"version", no_argument, NULL, 'V'},
 		MV_CLISOLVE_LONGOPTS,
@@ -143,7 +150,14 @@ main(int argc, char **argv)
 	mv_cli_init(argc, argv);
 	if ((rc = parse(&o, argc, argv)))
 		return rc == 1 ? 0 : mv_cli_usage_status();
+	if (o.guess && o.nested)
+		mv_cli_opterr("--guess and --nested exclude each other");
+	if (o.guess)
+		o.so.smooth = MV_NESTED_SWEEPS;
+	if (mv_cli_opterrs())
+		return mv_cli_usage_status();
 	rc = mv_stream_read_path(&s, o.input, &e) || (o.guess && start_from(o.guess, s, &e)) ||
+	     (o.nested && !o.check && mv_clisolve_nested(&o.so, s, o.p, o.nested, &e)) ||
 	     (o.check ? check_jacobian(&o, s, &e)
 	              : mv_clisolve_stream(&o.so, s, o.p, &e) ||
 	                    mv_stream_write(s, stdout, mv_cli_cmdline(), &e));

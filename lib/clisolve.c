@@ -1,5 +1,6 @@
 /* clisolve.c: shared solver options, log and summary (clisolve.h). */
 #include <getopt.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -149,6 +150,15 @@ mv_clisolve_run(mv_clisolve *c, mv_equil *q, double p, double *x, mv_newton_resu
 	if (!(J = mv_sparse_new(f.n, c->ordering, c->strategy)))
 		return mv_err_set(e, "out of memory");
 	mv_sparse_set_refine(J, (int)(c->refine > 100 ? 100 : c->refine));
+	if (c->smooth > 0) {
+		double res[2], t0 = mv_clock_now();
+		if (mv_equil_smooth(q, x, p, c->smooth, 0.5, res, e)) {
+			mv_sparse_free(J);
+			return 1;
+		}
+		mv_cli_note(c->quiet, "smoothed the guess: |F| %.6e -> %.6e (%.3f s)", res[0], res[1],
+		            mv_clock_now() - t0);
+	}
 	c->nw.report = log_step;
 	c->nw.rctx = c;
 	rc = mv_newton_solve(&f, x, p, &c->nw, J, r, e);
@@ -208,5 +218,108 @@ mv_clisolve_stream(mv_clisolve *c, mv_stream *s, double p, mv_err *e)
 done:
 	free(x);
 	mv_equil_free(q);
+	return rc;
+}
+
+/* The design mesh at N from the ring metadata of s and the default
+ * coefficients. */
+static int
+rebuilt_mesh(const mv_stream *s, long N, mv_stream **out, mv_err *e)
+{
+	mv_ring_opts ro;
+	mv_params pa;
+	mv_stream *ring = NULL;
+	int rc;
+
+	mv_ring_defaults(&ro);
+	ro.N = N;
+	if (mv_meta_double(s, "radius", &ro.radius, e) || mv_meta_double(s, "dip", &ro.dip, e) ||
+	    mv_meta_double(s, "anterior_angle", &ro.anterior, e) || mv_params_defaults(&pa, e))
+		return 1;
+	rc = mv_ring_build(&ro, &ring, e) || mv_mesh_build(ring, &pa, out, e);
+	mv_stream_free(ring);
+	return rc;
+}
+
+/* 1 unless the number columns name of table sec agree exactly in a and b. */
+static int
+same_column(const mv_stream *a, const mv_stream *b, const char *sec, const char *name)
+{
+	const mv_table *ta = mv_stream_table((mv_stream *)a, sec), *tb = mv_stream_table((mv_stream *)b, sec);
+	const double *ca = ta ? mv_table_num(ta, name) : NULL, *cb = tb ? mv_table_num(tb, name) : NULL;
+	long i;
+
+	if (!ca || !cb || ta->n != tb->n)
+		return 0;
+	for (i = 0; i < ta->n; i++)
+		if (ca[i] != cb[i])
+			return 0;
+	return 1;
+}
+
+/* Refuses a stream whose coefficients the default parameters do not
+ * rebuild (a mesh made with --params or --param): its coarse levels would
+ * be another valve. */
+static int
+check_rebuild(const mv_stream *s, long N, mv_err *e)
+{
+	mv_stream *m = NULL;
+	int ok;
+
+	if (rebuilt_mesh(s, N, &m, e))
+		return mv_err_prefix(e, "--nested: rebuilding the mesh");
+	ok = same_column(s, m, "links", "tmax") && same_column(s, m, "links", "lscale");
+	mv_stream_free(m);
+	if (!ok)
+		return mv_err_set(e, "--nested: the default coefficients do not rebuild this mesh's "
+		                     "(made with --params or --param?)");
+	return 0;
+}
+
+int
+mv_clisolve_nested(mv_clisolve *c, mv_stream *s, double p, long nmin, mv_err *e)
+{
+	long N, lv[16], k, n = 0;
+	mv_stream *prev = NULL, *m = NULL;
+	mv_newton_opts nw = c->nw;
+	int quiet = c->quiet, rc = 1;
+	double t0;
+
+	if (mv_meta_long(s, "N", &N, e))
+		return mv_err_prefix(e, "--nested");
+	for (k = N; k % 2 == 0 && k / 2 >= nmin && n < 16; k /= 2)
+		lv[n++] = k / 2;
+	if (!n || check_rebuild(s, N, e))
+		return n ? 1 : 0;
+	c->smooth = 0;   /* the coarsest level starts from the mesh's own guess */
+	/* a guess needs no digits below the levels' difference (1e-2 cm): stop
+	 * the coarse solves at 1 dyn, no polish */
+	c->nw.tol = fmax(nw.tol, 1);
+	c->nw.polish = 0;
+	c->nw.stall = 0;
+	for (k = n - 1; k >= 0; k--) {
+		t0 = mv_clock_now();
+		if (rebuilt_mesh(s, lv[k], &m, e) || (prev && mv_uv_guess(prev, m, e)))
+			goto done;
+		c->quiet = 1;
+		if (mv_clisolve_stream(c, m, p, e)) {
+			mv_err_prefix(e, "--nested: N = %ld", lv[k]);
+			goto done;
+		}
+		c->quiet = quiet;
+		mv_cli_note(quiet, "nested: N = %ld solved: |F| %s dyn in %s steps (%.3f s)", lv[k],
+		            mv_meta_get(m, "residual"), mv_meta_get(m, "iterations"),
+		            mv_clock_now() - t0);
+		mv_stream_free(prev);
+		prev = m;
+		m = NULL;
+		c->smooth = MV_NESTED_SWEEPS;
+	}
+	rc = mv_uv_guess(prev, s, e);
+done:
+	c->quiet = quiet;
+	c->nw = nw;
+	mv_stream_free(prev);
+	mv_stream_free(m);
 	return rc;
 }

@@ -12,7 +12,12 @@ typedef struct {
 	int ordering, strategy;   /* MV_ORDER_*, MV_STRAT_* */
 	long refine;              /* UMFPACK iterative refinement steps (2) */
 	int quiet;
+	int smooth;               /* block-Jacobi sweeps on the guess before Newton (0) */
 } mv_clisolve;
+
+/* Sweeps on an interpolated guess: 30 take |F| down about 15-fold at
+ * N = 256 from the N = 128 solution, where more gain little. */
+#define MV_NESTED_SWEEPS 30
 
 /* getopt_long codes of the shared long options. */
 enum { MV_SO_TOL = 300, MV_SO_RTOL, MV_SO_POLISH, MV_SO_STALL, MV_SO_MAXIT, MV_SO_HALVE,
@@ -59,5 +64,12 @@ int mv_clisolve_parse(int argc, char **argv, const char *shortopts, const struct
  * the solution into s: positions, link columns length and tension,
  * metadata pressure, residual, iterations. */
 int mv_clisolve_stream(mv_clisolve *c, mv_stream *s, double p, mv_err *e);
+/* Nested iteration: solves the same valve at N/2, N/4, ... down to nmin
+ * (meshes rebuilt from the ring metadata and the default coefficients;
+ * a stream they do not rebuild is refused), each level started from the
+ * coarser solution interpolated and smoothed, and leaves s at the N/2
+ * solution interpolated, c->smooth set for the solve of s itself.  A
+ * stream with no coarser level (N/2 < nmin) is left alone. */
+int mv_clisolve_nested(mv_clisolve *c, mv_stream *s, double p, long nmin, mv_err *e);
 
 #endif

@@ -310,11 +310,11 @@ add_block(const mv_equil *q, mv_sparse *J, long r, long c, const double B[9], do
 	return ur >= 0 && uc >= 0 && mv_sparse_add_block(J, 3 * ur, 3 * uc, B, sign);
 }
 
-static int
-link_blocks(const mv_equil *q, const double *x, long l, mv_sparse *J)
+/* The link's Jacobian block B = T' e e^T + (T/L)(I - e e^T). */
+static void
+link_matrix(const mv_equil *q, const double *x, long l, double B[9])
 {
-	double d[3], B[9], L, T, dT, g, h;
-	long a = q->la[l], b = q->lb[l];
+	double d[3], L, T, dT, g, h;
 	int r, c;
 
 	T = link_state(q, x, l, d, &L, &dT);
@@ -324,6 +324,15 @@ link_blocks(const mv_equil *q, const double *x, long l, mv_sparse *J)
 			h = L > 0 ? T / L : 0;
 			B[3 * r + c] = dT * g + h * ((r == c) - g);
 		}
+}
+
+static int
+link_blocks(const mv_equil *q, const double *x, long l, mv_sparse *J)
+{
+	double B[9];
+	long a = q->la[l], b = q->lb[l];
+
+	link_matrix(q, x, l, B);
 	return add_block(q, J, a, a, B, -1) || add_block(q, J, a, b, B, 1) ||
 	       add_block(q, J, b, b, B, -1) || add_block(q, J, b, a, B, 1);
 }
@@ -337,15 +346,25 @@ cross_matrix(const double v[3], double s, double B[9])
 	B[6] = -s * v[1], B[7] = s * v[0], B[8] = 0;
 }
 
-static int
-pressure_blocks(const mv_equil *q, const double *x, double p, long i, mv_sparse *J)
+/* p m [C]x and p m [A]x of pressure point i. */
+static void
+pressure_matrices(const mv_equil *q, const double *x, double p, long i, double BA[9],
+                  double BC[9])
 {
-	const long *st = q->st[i];
-	double A[3], C[3], AC[3], BA[9], BC[9];
+	double A[3], C[3], AC[3];
 
 	pressure_cross(q, x, i, A, C, AC);
 	cross_matrix(C, p * q->m[i], BC);
 	cross_matrix(A, p * q->m[i], BA);
+}
+
+static int
+pressure_blocks(const mv_equil *q, const double *x, double p, long i, mv_sparse *J)
+{
+	const long *st = q->st[i];
+	double BA[9], BC[9];
+
+	pressure_matrices(q, x, p, i, BA, BC);
 	return add_block(q, J, st[S_SELF], st[S_JP], BC, 1) ||
 	       add_block(q, J, st[S_SELF], st[S_JM], BC, -1) ||
 	       add_block(q, J, st[S_SELF], st[S_KP], BA, -1) ||
@@ -361,6 +380,8 @@ jacobian(void *ctx, const double *x, double p, mv_sparse *J, mv_err *e)
 	long l, i;
 
 	mv_sparse_begin(J);
+	if (mv_sparse_reserve(J, 36 * (q->nl + q->np)))
+		return mv_err_set(e, "Jacobian assembly: out of memory");
 	for (l = 0; l < q->nl; l++)
 		if (link_blocks(q, x, l, J))
 			return mv_err_set(e, "Jacobian assembly: out of memory");
@@ -368,6 +389,131 @@ jacobian(void *ctx, const double *x, double p, mv_sparse *J, mv_err *e)
 		if (pressure_blocks(q, x, p, i, J))
 			return mv_err_set(e, "Jacobian assembly: out of memory");
 	return 0;
+}
+
+static void
+add_diag(double *D, const mv_equil *q, long v, const double B[9], double sign)
+{
+	long u = q->uid[v];
+	int k;
+
+	if (u >= 0)
+		for (k = 0; k < 9; k++)
+			D[9 * u + k] += sign * B[k];
+}
+
+static void
+shortest(double *Lmin, const mv_equil *q, long v, double L)
+{
+	long u = q->uid[v];
+
+	if (u >= 0 && L < Lmin[u])
+		Lmin[u] = L;
+}
+
+/* D[9 u ..] = the diagonal 3 x 3 block of J at free point u, Lmin[u] its
+ * shortest link. */
+static void
+diagonal_blocks(const mv_equil *q, const double *x, double p, double *D, double *Lmin)
+{
+	const long *st;
+	double B[9], BA[9], BC[9], d[3], L;
+	long l, i;
+
+	memset(D, 0, 9 * (size_t)q->nu * sizeof *D);
+	for (i = 0; i < q->nu; i++)
+		Lmin[i] = INFINITY;
+	for (l = 0; l < q->nl; l++) {
+		link_matrix(q, x, l, B);
+		add_diag(D, q, q->la[l], B, -1);
+		add_diag(D, q, q->lb[l], B, -1);
+		link_state(q, x, l, d, &L, NULL);
+		shortest(Lmin, q, q->la[l], L);
+		shortest(Lmin, q, q->lb[l], L);
+	}
+	for (i = 0; i < q->np && p != 0; i++) {
+		st = q->st[i];
+		pressure_matrices(q, x, p, i, BA, BC);
+		/* a point standing in for a missing neighbour */
+		if (st[S_JP] == st[S_SELF])
+			add_diag(D, q, st[S_SELF], BC, 1);
+		if (st[S_JM] == st[S_SELF])
+			add_diag(D, q, st[S_SELF], BC, -1);
+		if (st[S_KP] == st[S_SELF])
+			add_diag(D, q, st[S_SELF], BA, -1);
+		if (st[S_KM] == st[S_SELF])
+			add_diag(D, q, st[S_SELF], BA, 1);
+	}
+}
+
+/* x_u -= omega D_u^-1 F_u for every free point with a regular block, the
+ * move capped at a quarter of the point's shortest link: where a block is
+ * nearly singular (a slack direction) the local step would overshoot. */
+static void
+jacobi_sweep(const mv_equil *q, const double *D, const double *Lmin, const double *F,
+             double omega, double *x)
+{
+	long u;
+	int a;
+	double len, cap;
+
+	for (u = 0; u < q->nu; u++) {
+		const double *M = D + 9 * u, *f = F + 3 * u;
+		double c[9], det, d[3];
+		c[0] = M[4] * M[8] - M[5] * M[7], c[1] = M[2] * M[7] - M[1] * M[8];
+		c[2] = M[1] * M[5] - M[2] * M[4], c[3] = M[5] * M[6] - M[3] * M[8];
+		c[4] = M[0] * M[8] - M[2] * M[6], c[5] = M[2] * M[3] - M[0] * M[5];
+		c[6] = M[3] * M[7] - M[4] * M[6], c[7] = M[1] * M[6] - M[0] * M[7];
+		c[8] = M[0] * M[4] - M[1] * M[3];
+		det = M[0] * c[0] + M[1] * c[3] + M[2] * c[6];
+		if (!(fabs(det) > 0))
+			continue;
+		for (a = 0; a < 3; a++)
+			d[a] = omega * (c[3 * a] * f[0] + c[3 * a + 1] * f[1] + c[3 * a + 2] * f[2]) / det;
+		len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+		cap = len > 0.25 * Lmin[u] ? 0.25 * Lmin[u] / len : 1;
+		for (a = 0; a < 3; a++)
+			x[3 * u + a] -= cap * d[a];
+	}
+}
+
+int
+mv_equil_smooth(mv_equil *q, double *x, double p, int sweeps, double omega, double res[2],
+                mv_err *e)
+{
+	long n = 3 * q->nu;
+	double *F = mv_alloc((size_t)n, sizeof *F), *D = mv_alloc(9 * (size_t)q->nu, sizeof *D);
+	double *Lmin = mv_alloc((size_t)q->nu + 1, sizeof *Lmin);
+	double *best = mv_alloc((size_t)n, sizeof *best), err, last = INFINITY;
+	int k, rc = 1;
+
+	if (!F || !D || !best || !Lmin) {
+		mv_err_set(e, "out of memory");
+		goto done;
+	}
+	memcpy(best, x, (size_t)n * sizeof *x);
+	for (k = 0; k <= sweeps; k++) {
+		if (residual(q, x, p, F, e))
+			goto done;
+		err = mv_newton_norm(F, n);
+		if (k == 0)
+			res[0] = err;
+		/* keep the best iterate; stop once a sweep gains less than 1 % */
+		if (!(err < 0.99 * last))
+			break;
+		last = err;
+		memcpy(best, x, (size_t)n * sizeof *x);
+		if (k < sweeps) {
+			diagonal_blocks(q, x, p, D, Lmin);
+			jacobi_sweep(q, D, Lmin, F, omega, x);
+		}
+	}
+	memcpy(x, best, (size_t)n * sizeof *x);
+	res[1] = last;
+	rc = 0;
+done:
+	free(F), free(D), free(best), free(Lmin);
+	return rc;
 }
 
 void

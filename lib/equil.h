@@ -32,6 +32,14 @@ void mv_equil_get_sizes(const mv_equil *q, mv_equil_sizes *z);
 void mv_equil_start(const mv_equil *q, double *x);
 /* The residual and Jacobian as a Newton problem (newton.h); p in dyn/cm^2. */
 void mv_equil_fn(mv_equil *q, mv_newton_fn *f);
+/* Damped block-Jacobi sweeps x_u -= omega D_u^-1 F_u (D_u the diagonal
+ * 3 x 3 block of the Jacobian at free point u), at most `sweeps`, until a
+ * sweep gains less than 1 % in |F|_2: they remove the short-wave error an
+ * interpolated guess carries, which Newton's line search would otherwise
+ * crawl through.  x ends at the best iterate; |F|_2 at the start and
+ * there in res[0], res[1]. */
+int mv_equil_smooth(mv_equil *q, double *x, double p, int sweeps, double omega, double res[2],
+                    mv_err *e);
 /* Writes x into s's vertices and each link's length (cm) and tension
  * (dyn) into link columns "length" and "tension".  s must be the stream q
  * was built from. */

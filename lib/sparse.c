@@ -1,11 +1,15 @@
 /* sparse.c: the one UMFPACK wrapper (sparse.h).
  *
- * Triplets (Ti, Tj, Tx) are kept in assembly order.  umfpack_dl_triplet_to_col
- * gives the compressed columns (Ap, Ai) and Map: triplet t lands in Ax[Map[t]]
+ * Triplets (Ti, Tj, Tx) are kept in assembly order.  A new pattern gives the
+ * compressed columns (Ap, Ai) and Map: triplet t lands in Ax[Map[t]]
  * (duplicates summed), so refilling a known pattern is one scatter.  The
- * symbolic object belongs to the pattern; a new pattern frees it.
+ * symbolic object belongs to the pattern; a new pattern frees it.  Ti, Tj
+ * and Map are 32-bit (an order and a count of entries below 2^31): at
+ * N = 512 the first assembly's 9.6 million triplets are then 230 MB of
+ * fresh pages instead of 310, and its time is mostly page faults.
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #ifdef __GLIBC__
@@ -17,13 +21,14 @@
 #include "mv.h"
 
 typedef SuiteSparse_long sp_int;   /* UMFPACK's index type, hidden here */
+typedef int32_t tr_int;            /* triplet rows, columns and slots */
 
 struct mv_sparse {
 	long n;
 	long nt, cap;         /* triplets of this assembly; capacity */
 	long npat;            /* triplets of the built pattern (0: none) */
 	int same;             /* this assembly follows the built pattern so far */
-	sp_int *Ti, *Tj, *Map;
+	tr_int *Ti, *Tj, *Map;
 	double *Tx;
 	sp_int *Ap, *Ai;
 	double *Ax;
@@ -84,7 +89,7 @@ mv_sparse_new(long n, int ordering, int strategy)
 	                            UMFPACK_STRATEGY_UNSYMMETRIC};
 	mv_sparse *A;
 
-	if (n < 1 || ordering < 0 || ordering > MV_ORDER_NONE || strategy < 0 ||
+	if (n < 1 || n > INT32_MAX || ordering < 0 || ordering > MV_ORDER_NONE || strategy < 0 ||
 	    strategy > MV_STRAT_UNSYMMETRIC || !(A = mv_alloc(1, sizeof *A)))
 		return NULL;
 	keep_freed_memory();
@@ -136,23 +141,27 @@ mv_sparse_begin(mv_sparse *A)
 		memset(A->Ax, 0, (size_t)A->Ap[A->n] * sizeof *A->Ax);
 }
 
-static int
-grow(mv_sparse *A)
+
+int
+mv_sparse_reserve(mv_sparse *A, long ntrip)
 {
-	long cap = A->cap ? 2 * A->cap : 1024;
-	sp_int *ti, *tj;
+	tr_int *ti, *tj;
 	double *tx;
 
-	if (!(ti = mv_grow(A->Ti, (size_t)cap, sizeof *ti)))
+	if (ntrip <= A->cap)
+		return 0;
+	if (ntrip > INT32_MAX)
+		return 1;
+	if (!(ti = mv_grow(A->Ti, (size_t)ntrip, sizeof *ti)))
 		return 1;
 	A->Ti = ti;
-	if (!(tj = mv_grow(A->Tj, (size_t)cap, sizeof *tj)))
+	if (!(tj = mv_grow(A->Tj, (size_t)ntrip, sizeof *tj)))
 		return 1;
 	A->Tj = tj;
-	if (!(tx = mv_grow(A->Tx, (size_t)cap, sizeof *tx)))
+	if (!(tx = mv_grow(A->Tx, (size_t)ntrip, sizeof *tx)))
 		return 1;
 	A->Tx = tx;
-	A->cap = cap;
+	A->cap = ntrip;
 	return 0;
 }
 
@@ -170,10 +179,11 @@ mv_sparse_add(mv_sparse *A, long i, long j, double v)
 		}
 		A->same = 0;
 	}
-	if (i < 0 || j < 0 || i >= A->n || j >= A->n || (t == A->cap && grow(A)))
+	if (i < 0 || j < 0 || i >= A->n || j >= A->n ||
+	    (t == A->cap && mv_sparse_reserve(A, A->cap ? 2 * A->cap : 1024)))
 		return 1;
-	A->Ti[t] = i;
-	A->Tj[t] = j;
+	A->Ti[t] = (tr_int)i;
+	A->Tj[t] = (tr_int)j;
 	A->Tx[t] = v;
 	A->nt = t + 1;
 	return 0;
@@ -183,7 +193,7 @@ mv_sparse_add(mv_sparse *A, long i, long j, double v)
 static int
 block_follows(const mv_sparse *A, long i, long j)
 {
-	const sp_int *ti = A->Ti + A->nt, *tj = A->Tj + A->nt;
+	const tr_int *ti = A->Ti + A->nt, *tj = A->Tj + A->nt;
 	int a, b, bad = 0;
 
 	if (!A->same || A->nt + 9 > A->npat)
@@ -197,7 +207,7 @@ block_follows(const mv_sparse *A, long i, long j)
 int
 mv_sparse_add_block(mv_sparse *A, long i, long j, const double B[9], double sign)
 {
-	const sp_int *map = A->Map + A->nt;
+	const tr_int *map = A->Map + A->nt;
 	double *tx = A->Tx + A->nt;
 	int a, b, k;
 
@@ -216,34 +226,84 @@ mv_sparse_add_block(mv_sparse *A, long i, long j, const double B[9], double sign
 	return 0;
 }
 
-/* Compressed columns and Map from the triplets: a new pattern. */
+/* Sorts n row indices (few per column: insertion sort). */
+static void
+sort_rows(sp_int *r, long n)
+{
+	long a, b;
+
+	for (a = 1; a < n; a++) {
+		sp_int ra = r[a];
+		for (b = a; b > 0 && r[b - 1] > ra; b--)
+			r[b] = r[b - 1];
+		r[b] = ra;
+	}
+}
+
+/* Compressed columns (rows sorted, duplicates summed) and Map from the
+ * triplets: a new pattern.  A counting sort of the triplets by column,
+ * then per column: its distinct rows (a row marker), sorted, and each
+ * triplet's slot. */
 static int
 build_pattern(mv_sparse *A, mv_err *e)
 {
-	sp_int *ai, *map;
-	double *ax;
-	long nt = A->nt > 0 ? A->nt : 1;
-	int status;
+	long n = A->n, nt = A->nt, j, t, q, q0, nnz = 0;
+	size_t cap = (size_t)(nt > 0 ? nt : 1);
+	sp_int *start = NULL, *mark = NULL, *slot = NULL, *ai;
+	tr_int *order = NULL, *map;
+	int rc = 1;
 
 	drop_factors(A, 1);
 	A->npat = 0;
-	if (!(ai = mv_grow(A->Ai, (size_t)nt, sizeof *ai)))
-		return mv_err_set(e, "sparse matrix: out of memory");
-	A->Ai = ai;
-	if (!(ax = mv_grow(A->Ax, (size_t)nt, sizeof *ax)))
-		return mv_err_set(e, "sparse matrix: out of memory");
-	A->Ax = ax;
-	if (!(map = mv_grow(A->Map, (size_t)nt, sizeof *map)))
-		return mv_err_set(e, "sparse matrix: out of memory");
+	if (!(start = mv_alloc((size_t)n + 1, sizeof *start)) ||
+	    !(order = mv_alloc(cap, sizeof *order)) || !(mark = mv_alloc((size_t)n, sizeof *mark)) ||
+	    !(slot = mv_alloc((size_t)n, sizeof *slot)) || !(map = mv_grow(A->Map, cap, sizeof *map))) {
+		mv_err_set(e, "sparse matrix: out of memory");
+		goto done;
+	}
 	A->Map = map;
-	status = umfpack_dl_triplet_to_col(A->n, A->n, A->nt, A->Ti, A->Tj, A->Tx, A->Ap, A->Ai,
-	                                   A->Ax, A->Map);
-	if (status != UMFPACK_OK)
-		return mv_err_set(e, "sparse matrix: triplet conversion: %s", status_text(status));
-	A->npat = A->nt;
-	A->st.ntrip = A->nt;
-	A->st.nnz = (long)A->Ap[A->n];
-	return 0;
+	if (!(ai = mv_grow(A->Ai, cap, sizeof *ai))) {
+		mv_err_set(e, "sparse matrix: out of memory");
+		goto done;
+	}
+	A->Ai = ai;
+	for (t = 0; t < nt; t++)
+		start[A->Tj[t] + 1]++;
+	for (j = 0; j < n; j++)
+		start[j + 1] += start[j];
+	for (t = 0; t < nt; t++)
+		order[start[A->Tj[t]]++] = (tr_int)t;   /* start[j] moves to column j's end */
+	for (j = 0; j < n; j++)
+		mark[j] = -1;
+	for (j = 0, q0 = 0; j < n; q0 = start[j++]) {
+		long first = nnz;
+		A->Ap[j] = nnz;
+		for (q = q0; q < start[j]; q++)
+			if (mark[A->Ti[order[q]]] != j) {
+				mark[A->Ti[order[q]]] = j;
+				ai[nnz++] = A->Ti[order[q]];
+			}
+		sort_rows(ai + first, nnz - first);
+		for (t = first; t < nnz; t++)
+			slot[ai[t]] = t;
+		for (q = q0; q < start[j]; q++)
+			map[order[q]] = (tr_int)slot[A->Ti[order[q]]];
+	}
+	A->Ap[n] = nnz;
+	if (!(A->Ax = mv_grow(A->Ax, (size_t)(nnz > 0 ? nnz : 1), sizeof *A->Ax))) {
+		mv_err_set(e, "sparse matrix: out of memory");
+		goto done;
+	}
+	memset(A->Ax, 0, (size_t)nnz * sizeof *A->Ax);
+	for (t = 0; t < nt; t++)
+		A->Ax[map[t]] += A->Tx[t];
+	A->npat = nt;
+	A->st.ntrip = nt;
+	A->st.nnz = nnz;
+	rc = 0;
+done:
+	free(start), free(order), free(mark), free(slot);
+	return rc;
 }
 
 int

@@ -35,6 +35,9 @@ mv_sparse *mv_sparse_new(long n, int ordering, int strategy);
 void mv_sparse_free(mv_sparse *A);
 /* Starts an assembly. */
 void mv_sparse_begin(mv_sparse *A);
+/* Room for ntrip triplets per assembly (an assembler that knows its
+ * count saves the growth of the first one).  0, or 1 when out of memory. */
+int mv_sparse_reserve(mv_sparse *A, long ntrip);
 /* Adds v at (i, j), 0-based.  0, or 1 when out of memory or range. */
 int mv_sparse_add(mv_sparse *A, long i, long j, double v);
 /* Adds sign * B (3 x 3, row-major) at rows i..i+2, columns j..j+2. */

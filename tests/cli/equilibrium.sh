@@ -75,6 +75,28 @@ dx=$(maxdx "$T/e64" "$T/e64g")
 check "--guess: the same solution as the direct solve (|dX| $dx cm)" small "$dx" 1e-9
 itg=$(awk '$1 == "iterations" { print $2 }' "$T/e64g")
 check "--guess: fewer Newton steps ($itg) than from mv-mesh's start ($it)" [ "$itg" -lt "$it" ]
+"$M/mv-equilibrium" --guess "$T/e32" "$T/m64" 2>"$T/logg" >/dev/null
+sm=$(sed -n 's/.*smoothed the guess: |F| \([^ ]*\) -> \([^ ]*\) .*/\1 \2/p' "$T/logg")
+check "--guess: the sweeps cut |F| ($sm) at least 4-fold" awk -v a="${sm% *}" -v b="${sm#* }" 'BEGIN { exit !(b > 0 && b * 4 <= a) }'
+# --nested: N = 32 and 64 solved first (meshes rebuilt from the metadata)
+"$M/mv-ring" -N 128 | "$M/mv-mesh" >"$T/m128" || nok "mesh N = 128"
+"$M/mv-equilibrium" -q --stall 2 "$T/m128" >"$T/e128" 2>/dev/null
+"$M/mv-equilibrium" --nested 32 --stall 2 "$T/m128" >"$T/e128n" 2>"$T/logn"
+check "--nested 32: converged" [ $? -eq 0 ]
+check "--nested 32: levels 32 and 64 reported" \
+	awk '/nested: N = 32 solved/ { a = 1 } /nested: N = 64 solved/ { b = 1 } END { exit !(a && b) }' "$T/logn"
+dx=$(maxdx "$T/e128" "$T/e128n")
+check "--nested 32: the direct solve's solution (|dX| $dx <= 1e-12 cm)" small "$dx" 1e-12
+itn=$(awk '$1 == "iterations" { print $2 }' "$T/e128n") itd=$(awk '$1 == "iterations" { print $2 }' "$T/e128")
+check "--nested 32: $itn Newton steps at N = 128 <= half the direct solve's $itd" [ $((2 * itn)) -le "$itd" ]
+"$M/mv-equilibrium" -q --nested 32 "$T/m32" >"$T/e32n"
+check "--nested 32 at N = 32: no coarser level, the plain solve" \
+	test "$(grep -v '^#' "$T/e32n")" = "$(grep -v '^#' "$T/e32")"
+"$M/mv-ring" -N 64 | "$M/mv-mesh" --param alpha_ant=2 >"$T/m64p" 2>/dev/null || nok "mesh --param"
+expect_fail "--nested refuses a mesh made with other coefficients" 1 "--nested: the default coefficients do not rebuild" \
+	"$M/mv-equilibrium" --nested 32 "$T/m64p"
+expect_fail "--nested 48 refused" 2 "--nested 48: expected 0 or a power of two" "$M/mv-equilibrium" --nested 48 "$T/m32"
+expect_fail "--nested with --guess refused" 2 "exclude each other" "$M/mv-equilibrium" --nested 32 --guess "$T/e32" "$T/m64"
 "$M/mv-ring" -N 32 >"$T/ring"
 expect_fail "--guess with a stream without mesh columns" 1 "--guess .*ring: .*mesh columns" "$M/mv-equilibrium" --guess "$T/ring" "$T/m32"
 # the faster options: no iterative refinement, Newton-Krylov (GMRES on the
