@@ -22,8 +22,9 @@ export OPENBLAS_NUM_THREADS=1
 # run PROG N LABEL IN OPTIONS...: keeps the fastest repeat's log and output
 run() {
 	prog=$1 N=$2 label=$3 in=$4; shift 4
+	t0=$(date +%s.%N)
 	"$MVBIN/$prog" "$@" "$in" >"$W/o" 2>"$W/l" || { echo "# $prog N = $N $label FAILED: $(tail -1 "$W/l")" >>"$out"; return; }
-	t=$(field total "$W/l")
+	t=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.4f", b - a }')
 	if [ ! -f "$W/best.$N.$label" ] || awk -v a="$t" -v b="$(cat "$W/best.$N.$label")" 'BEGIN { exit !(a < b) }'; then
 		echo "$t" >"$W/best.$N.$label"; cp "$W/l" "$W/log.$N.$label"; cp "$W/o" "$W/out.$N.$label"
 	fi
@@ -32,14 +33,15 @@ row() { # N label reference-label
 	l=$W/log.$1.$2
 	[ -f "$l" ] || return
 	it=$(field iterations "$l"); nf=$(nfact numeric "$l"); num=$(field numeric "$l"); tot=$(field total "$l")
-	printf '%5s %-22s %4s %5s %6s %8s %8s %8s %8s %6s %6s %9s\n' "$1" "$2" "$it" "$nf" "$(field gmres "$l")" \
-		"$(field assembly "$l")" "$num" "$(field solve "$l")" "$tot" \
+	wall=$(cat "$W/best.$1.$2")
+	printf '%5s %-22s %4s %5s %6s %8s %8s %8s %8s %8s %6s %6s %9s\n' "$1" "$2" "$it" "$nf" "$(field gmres "$l")" \
+		"$(field assembly "$l")" "$num" "$(field solve "$l")" "$tot" "$wall" \
 		"$(awk -v t="$tot" -v n="$num" -v f="$nf" -v i="$it" 'BEGIN { if (f > 0 && i > 0) printf "%.2f", t / (i * n / f) }')" \
-		"$(awk -v t="$tot" -v b="$(field total "$W/log.$1.$3")" 'BEGIN { if (t > 0) printf "%.2f", b / t }')" \
+		"$(awk -v t="$wall" -v b="$(cat "$W/best.$1.$3")" 'BEGIN { if (t > 0) printf "%.2f", b / t }')" \
 		"$(maxdx "$W/out.$1.$3" "$W/out.$1.$2")"
 }
 header() {
-	printf '%5s %-22s %4s %5s %6s %8s %8s %8s %8s %6s %6s %9s\n' N strategy it fact gmres assembly numeric solve total ratio speed '|dX| cm'
+	printf '%5s %-22s %4s %5s %6s %8s %8s %8s %8s %8s %6s %6s %9s\n' N strategy it fact gmres assembly numeric solve total wall ratio speed '|dX| cm'
 }
 
 {
@@ -48,8 +50,10 @@ echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d:
 echo "# date: $(date -u '+%Y-%m-%d %H:%M UTC'); made by: MV_BENCH_REPS=$reps MV_BENCH_NMAX=$nmax sh bench/solvers.sh"
 echo "# load average at start: $(cut -d' ' -f1-3 /proc/loadavg) (shared machine: best of $reps interleaved repeats)"
 echo "# OPENBLAS_NUM_THREADS=1, ordering metis.  Columns: it = Newton steps, fact = numeric"
-echo "# factorizations, gmres = GMRES iterations, seconds of assembly / numeric / solve / total,"
-echo "# ratio = total / (it x one numeric factorization), speed = recipe total / this total,"
+echo "# factorizations, gmres = GMRES iterations, seconds of assembly / numeric / solve / total"
+echo "# (of the last solve, as the program's summary says), wall = the whole program (reading,"
+echo "# every level of --nested, writing), ratio = total / (it x one numeric factorization),"
+echo "# speed = recipe wall / this wall (best repeat by wall),"
 echo "# |dX| = max distance to the recipe's solution, cm."
 } >"$out"
 
@@ -73,6 +77,8 @@ while [ "$r" -lt "$reps" ]; do
 		run mv-equilibrium "$N" stall2+refine0 "$W/m$N" --stall 2 --refine 0
 		run mv-equilibrium "$N" stall2+krylov20 "$W/m$N" --stall 2 --refine 0 --krylov 20
 		[ "$N" = 512 ] && run mv-equilibrium "$N" guess256+krylov20 "$W/m$N" --guess "$W/g256" --polish 1 --refine 0 --krylov 20
+		run mv-equilibrium "$N" nested32+stall2 "$W/m$N" --nested 32 --stall 2
+		run mv-equilibrium "$N" nested32+tol6+krylov20 "$W/m$N" --nested 32 --tol 1e-6 --polish 0 --refine 0 --krylov 20
 	done
 	r=$((r + 1))
 done
@@ -82,10 +88,13 @@ echo "## mv-equilibrium at 100 mmHg (the design solve)"
 echo "# recipe = the default; refine0 = --refine 0 (no UMFPACK iterative refinement);"
 echo "# krylov20 = --refine 0 --krylov 20 (GMRES on the last LU factors, refactor when needed);"
 echo "# stall2 = --stall 2 (stop at the round-off floor) with the same;"
-echo "# guess256 = --guess (the N = 256 solution, solved beforehand, not timed) --polish 1."
+echo "# guess256 = --guess (the N = 256 solution, solved beforehand, not timed) --polish 1;"
+echo "# nested32 = --nested 32: N = 32, 64, ... N/2 solved first in the same run (timed: see wall);"
+echo "# tol6 = --tol 1e-6 --polish 0 (stop once |F| < 1e-6 dyn)."
 header
 for N in $eqsizes; do
-	for m in recipe refine0 krylov20 stall2 stall2+refine0 stall2+krylov20 guess256+krylov20; do row "$N" "$m" recipe; done
+	for m in recipe refine0 krylov20 stall2 stall2+refine0 stall2+krylov20 guess256+krylov20 \
+		nested32+stall2 nested32+tol6+krylov20; do row "$N" "$m" recipe; done
 done
 echo "# goal: N = 512 < 5 s, N = 64 < 0.1 s on 2 cores."
 } >>"$out"
@@ -97,25 +106,28 @@ done
 r=0
 while [ "$r" -lt "$reps" ]; do
 	for N in $sizes; do
-		run mv-constitute "$N" c-recipe "$W/l$N"
-		run mv-constitute "$N" c-stall2 "$W/l$N" --stall 2
-		run mv-constitute "$N" c-tangent1 "$W/l$N" --tangent 1
-		run mv-constitute "$N" c-tangent1+stall2 "$W/l$N" --tangent 1 --stall 2
-		run mv-constitute "$N" c-tangent4+stall2 "$W/l$N" --tangent 4 --stall 2
-		run mv-constitute "$N" c-tangent1+stall2+krylov "$W/l$N" --tangent 1 --stall 2 --refine 0 --krylov 20
+		exact="--krylov 0 --refine 2"
+		run mv-constitute "$N" c-recipe "$W/l$N" --tangent 0 --stall 0 $exact
+		run mv-constitute "$N" c-stall2 "$W/l$N" --tangent 0 --stall 2 $exact
+		run mv-constitute "$N" c-tangent1 "$W/l$N" --tangent 1 --stall 0 $exact
+		run mv-constitute "$N" c-tangent1+stall2 "$W/l$N" --tangent 1 --stall 2 $exact
+		run mv-constitute "$N" c-tangent4+stall2 "$W/l$N" --tangent 4 --stall 2 $exact
+		run mv-constitute "$N" c-default "$W/l$N"
 	done
 	r=$((r + 1))
 done
 {
 echo
 echo "## mv-constitute: the unloaded (p = 0) solve with the collagen law"
-echo "# c-recipe = the default (Newton from the loaded configuration; reference run: 47 steps at"
-echo "# N = 512, mostly s = 1/8); c-tangent1 = --tangent 1: one tangent-predictor step from the"
-echo "# design pressure to 0, then Newton; c-tangent4 = --tangent 4 (4 pressure steps at first);"
-echo "# +stall2 = --stall 2; +krylov = --refine 0 --krylov 20."
+echo "# c-recipe = --tangent 0 --stall 0 --krylov 0 --refine 2 (Newton from the loaded"
+echo "# configuration; reference run: 47 steps at N = 512, mostly s = 1/8); c-tangent1 = --tangent 1:"
+echo "# one tangent-predictor step from the design pressure to 0, then Newton; c-tangent4 ="
+echo "# --tangent 4 (4 pressure steps at first); +stall2 = --stall 2; these with exact steps"
+echo "# (--krylov 0 --refine 2); c-default = mv-constitute's default: --tangent 1 --stall 2"
+echo "# --krylov 20 --refine 0."
 header
 for N in $sizes; do
-	for m in c-recipe c-stall2 c-tangent1 c-tangent1+stall2 c-tangent4+stall2 c-tangent1+stall2+krylov; do row "$N" "$m" c-recipe; done
+	for m in c-recipe c-stall2 c-tangent1 c-tangent1+stall2 c-tangent4+stall2 c-default; do row "$N" "$m" c-recipe; done
 done
 } >>"$out"
 for N in $sizes; do
