@@ -9,9 +9,11 @@
  * mirror for a_d < 0 (central fourth order plus a |a| h^3 u'''' / 12
  * dissipation), with ghosts from the wall parities. */
 void mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out);
-/* The same for one row (j, k) of the unknowns of component c: writes that
- * row of out (the whole array of component c). */
-void mv_advect_row(const mv_grid *g, double *const *u, double scale, int c, int j, int k,
-                   double *out);
+/* The same for one row (j, k) of the unknowns of component c, with the
+ * Laplacian of u_c in the same pass: e = scale (u . grad) u_c + b L u_c,
+ * or, where lap is not NULL, e = scale (u . grad) u_c and lap = b L u_c
+ * (e, lap: whole arrays of component c; that row is written). */
+void mv_advect_row(const mv_grid *g, double *const *u, double scale, double b, int c, int j, int k,
+                   double *e, double *lap);
 
 #endif

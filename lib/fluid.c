@@ -73,50 +73,59 @@ mv_fluid_time(const mv_fluid *fl)
 	return (double)fl->step * fl->dt;
 }
 
-/* w = the right-hand side (implicit) or u* before the pressure term, on
- * one row, from en = E^n, eo = E^{n-1}, the body forces and the
- * Laplacian already in w (implicit); the flags select the loop. */
-static inline void
-combine_loop(const mv_fluid *fl, int c, long base, int n, double a, double b, int impl,
-             int any_explicit)
+/* w = the right-hand side (implicit) or u* (explicit) on one pass of a
+ * row, from en = E^n, eo = E^{n-1}, the body forces, the Laplacian
+ * already in w (implicit) and the pressure gradient (hi - lo) / h; the
+ * flags select the loop. */
+static inline __attribute__((always_inline)) void
+combine_loop(const mv_fluid *fl, int c, long at, int n, const double *hi, const double *lo,
+             double a, double b, int impl, int any_explicit)
 {
-	const double *u = fl->u[c] + base, *en = fl->enew[c] + base, *eo = fl->eold[c] + base;
-	const double *f = fl->f[c] + base;
-	double *w = fl->w[c] + base, rho = fl->rho, dt = fl->dt, mu = fl->mu, F = fl->force[c];
+	const double *u = fl->u[c] + at, *en = fl->enew[c] + at, *eo = fl->eold[c] + at;
+	const double *f = fl->f[c] + at;
+	double *w = fl->w[c] + at, rho = fl->rho, dt = fl->dt, mu = fl->mu, F = fl->force[c];
+	double gs = (impl ? -1 : -dt / rho) / fl->g.h[c];
 
 #pragma omp simd
 	for (int i = 0; i < n; i++) {
 		double ex = any_explicit ? a * en[i] + b * eo[i] : 0;
-		w[i] = impl ? rho / dt * u[i] + 0.5 * mu * w[i] + ex + f[i] + F
-		            : u[i] + dt / rho * (ex + f[i] + F);
+		w[i] = (impl ? rho / dt * u[i] + 0.5 * mu * w[i] + ex + f[i] + F
+		             : u[i] + dt / rho * (ex + f[i] + F)) +
+		       gs * (hi[i] - lo[i]);
 	}
 }
 
 /* Row (j, k) of component c: enew_c = -rho (u . grad) u_c [+ mu L u_c
- * with explicit viscosity], then w_c = the right-hand side (implicit) or
- * u* before the pressure term, all while the row is in cache. */
+ * with explicit viscosity] (with implicit viscosity L u_c into w_c), then
+ * w_c = the right-hand side (implicit) or u* before the projection, all
+ * while the row is in cache. */
 MV_SIMD_CLONES static void
 predictor_row(mv_fluid *fl, int c, int j, int k, int any_explicit)
 {
 	const mv_grid *g = &fl->g;
 	const mv_stag *s = &g->u[c];
-	double a = fl->have_old ? 1.5 : 1, b = fl->have_old ? -0.5 : 0;
-	int impl = fl->visc == MV_VISC_IMPLICIT, n = s->cnt[0];
-	long base = j * s->st[1] + k * s->st[2] + s->lo[0];
+	double a = fl->have_old ? 1.5 : 1, b = fl->have_old ? -0.5 : 0, buf[MV_ROW_PAD];
+	int impl = fl->visc == MV_VISC_IMPLICIT, t0, end = s->lo[0] + s->cnt[0];
+	long base = j * s->st[1] + k * s->st[2];
 
 	if (fl->convect)
-		mv_advect_row(g, fl->u, -fl->rho, c, j, k, fl->enew[c]);
-	if (!impl)
-		mv_grid_lap_row(g, s, fl->u[c], j, k, fl->convect, fl->mu, fl->enew[c]);
+		mv_advect_row(g, fl->u, -fl->rho, impl ? 1 : fl->mu, c, j, k, fl->enew[c],
+		              impl ? fl->w[c] : NULL);
+	else if (!impl)
+		mv_grid_lap_row(g, s, fl->u[c], j, k, 0, fl->mu, fl->enew[c]);
 	else
 		mv_grid_lap_row(g, s, fl->u[c], j, k, 0, 1, fl->w[c]);
-	if (impl && any_explicit)
-		combine_loop(fl, c, base, n, a, b, 1, 1);
-	else if (impl)
-		combine_loop(fl, c, base, n, a, b, 1, 0);
-	else
-		combine_loop(fl, c, base, n, a, b, 0, 1);
-	mv_grid_grad_add_row(g, c, fl->p, impl ? -1 : -fl->dt / fl->rho, j, k, fl->w[c]);
+	for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {
+		int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
+		const double *hi, *lo;
+		mv_grid_grad_rows(g, c, fl->p, j, k, t0, len, buf, &hi, &lo);
+		if (impl && any_explicit)
+			combine_loop(fl, c, base + t0, len, hi, lo, a, b, 1, 1);
+		else if (impl)
+			combine_loop(fl, c, base + t0, len, hi, lo, a, b, 1, 0);
+		else
+			combine_loop(fl, c, base + t0, len, hi, lo, a, b, 0, 1);
+	}
 }
 
 /* Whether (j, k) is a row of unknowns of s. */

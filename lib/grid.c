@@ -6,6 +6,7 @@
  * pressure Laplacian) exactly. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "mv.h"
 
@@ -50,21 +51,37 @@ axis_kinds(mv_stag *s, int d, int wall, int face, double par, int n, double h)
 	s->norm *= mv_fft_logical(s->kf[d], s->cnt[d]);
 }
 
-/* s->px: per x offset o the first run of stored i where neighbour o is
- * the plain stride with parity +1. */
+/* Whether neighbour o along d of stored index i is the plain stride. */
+static int
+plain_at(const mv_stag *s, int d, int o, int i)
+{
+	return NB(s, d, o, i) == o * s->st[d] && SG(s, d, o, i) == 1;
+}
+
+/* s->px and s->flat from the tables (offsets already in doubles). */
 static void
 plain_ranges(mv_stag *s)
 {
-	int o, i;
+	int olo, ohi, o, i, d;
 
-	for (o = -2; o <= 2; o++) {
-		for (i = 0; i < s->m[0] && !(NB(s, 0, o, i) == o && SG(s, 0, o, i) == 1); i++)
-			;
-		s->px[o + 2][0] = i;
-		for (; i < s->m[0] && NB(s, 0, o, i) == o && SG(s, 0, o, i) == 1; i++)
-			;
-		s->px[o + 2][1] = i;
-	}
+	for (olo = -2; olo <= 2; olo++)
+		for (ohi = olo; ohi <= 2; ohi++) {
+			int *r = s->px[olo + 2][ohi + 2];
+			r[0] = 0, r[1] = s->m[0];
+			for (o = olo; o <= ohi; o++) {
+				int a, b;
+				for (a = 0; a < s->m[0] && !plain_at(s, 0, o, a); a++)
+					;
+				for (b = a; b < s->m[0] && plain_at(s, 0, o, b); b++)
+					;
+				r[0] = a > r[0] ? a : r[0], r[1] = b < r[1] ? b : r[1];
+			}
+			r[1] = r[1] < r[0] ? r[0] : r[1];
+		}
+	for (d = 0; d < 3; d++)
+		for (i = 0; i < s->m[d]; i++)
+			for (s->flat[d][i] = 1, o = -2; o <= 2; o++)
+				s->flat[d][i] &= plain_at(s, d, o, i);
 }
 
 /* Staggering on axis face (-1: cells, pressure).  Ghost parity across a
@@ -88,7 +105,8 @@ stag_init(mv_stag *s, const mv_grid *g, int face, mv_err *e)
 		s->nb[d] = malloc(5 * (size_t)s->m[d] * sizeof *s->nb[d]);
 		s->sg[d] = malloc(5 * (size_t)s->m[d] * sizeof *s->sg[d]);
 		s->lam[d] = calloc((size_t)s->cnt[d], sizeof *s->lam[d]);
-		if (!s->nb[d] || !s->sg[d] || !s->lam[d])
+		s->flat[d] = malloc((size_t)s->m[d]);
+		if (!s->nb[d] || !s->sg[d] || !s->lam[d] || !s->flat[d])
 			return mv_err_set(e, "grid: out of memory");
 		if (d < g->dim)
 			axis_kinds(s, d, wall, isface, isface ? -1 : par, n, g->h[d]);
@@ -147,6 +165,7 @@ mv_grid_free(mv_grid *g)
 			free(s->nb[d]);
 			free(s->sg[d]);
 			free(s->lam[d]);
+			free(s->flat[d]);
 		}
 	}
 	*g = (mv_grid){0};
@@ -178,62 +197,70 @@ mv_grid_row(const mv_stag *s, long r, int *j, int *k)
 	return *j * s->st[1] + *k * s->st[2];
 }
 
-/* Neighbours -1 and +1 along one axis at one point: offsets, parities. */
-typedef struct {
-	long o[2];
-	double sg[2];
-} pair;
-
-static const pair plain1 = {{-1, 1}, {1, 1}};
-
-static inline void
-pair_at(const mv_stag *s, int d, int i, pair *p)
-{
-	p->o[0] = NB(s, d, -1, i), p->o[1] = NB(s, d, 1, i);
-	p->sg[0] = SG(s, d, -1, i), p->sg[1] = SG(s, d, 1, i);
-}
-
-/* Second difference at stored index q with the neighbours p. */
-static inline double
-d2(const double *u, long q, const pair *p)
-{
-	return p->sg[0] * u[q + p->o[0]] - 2 * u[q] + p->sg[1] * u[q + p->o[1]];
-}
-
+/* buf[t - t0 + 2] = the row at x index t for t0 - 2 <= t < t0 + len + 2:
+ * stored points as they are, beyond them the ghosts the x tables give. */
 void
-mv_grid_plain_x(const mv_stag *s, int olo, int ohi, int *i0, int *i1)
+mv_grid_pad_row(const mv_stag *s, const double *row, int t0, int len, double *buf)
 {
-	int o;
+	int m = s->m[0], lo = t0 - 2, hi = t0 + len + 2, a = lo < 0 ? 0 : lo, b = hi > m ? m : hi, t;
 
-	*i0 = s->lo[0], *i1 = s->lo[0] + s->cnt[0];
-	for (o = olo; o <= ohi; o++) {
-		*i0 = s->px[o + 2][0] > *i0 ? s->px[o + 2][0] : *i0;
-		*i1 = s->px[o + 2][1] < *i1 ? s->px[o + 2][1] : *i1;
+	memcpy(buf + (a - lo), row + a, (size_t)(b - a) * sizeof *buf);
+	for (t = lo; t < a; t++)
+		buf[t - lo] = SG(s, 0, t, 0) * row[NB(s, 0, t, 0)];
+	for (t = b; t < hi; t++)
+		buf[t - lo] = SG(s, 0, t - m + 1, m - 1) * row[m - 1 + NB(s, 0, t - m + 1, m - 1)];
+}
+
+/* Neighbour o along axis d (1 or 2) of row r (at its point t0) at index
+ * idx: the neighbouring row itself, or its mirror image in buf. */
+static const double *
+axis_row(const mv_stag *s, const double *r, int d, int idx, int o, int len, double *buf)
+{
+	long off = NB(s, d, o, idx);
+	double sg = SG(s, d, o, idx);
+	int i;
+
+	if (sg == 1)
+		return r + off;
+	for (i = 0; i < len; i++)
+		buf[i] = sg * r[off + i];
+	return buf;
+}
+
+/* The rows of n that are not the plain ones (near walls or a periodic
+ * seam); r: the row at t0, buf: for mirror images. */
+void
+mv_grid_nbhd_walls(const mv_grid *g, const mv_stag *s, const double *r, int j, int k, int len,
+                   int deep, double (*buf)[MV_ROW_PAD], mv_nbhd *n)
+{
+	int o, nb = 0;
+
+	for (o = -deep; o <= deep; o++) {
+		if (o == 0)
+			continue;
+		n->y[o + 2] = axis_row(s, r, 1, j, o, len, buf[nb]);
+		nb += n->y[o + 2] == buf[nb];
+		if (g->dim == 3) {
+			n->z[o + 2] = axis_row(s, r, 2, k, o, len, buf[nb]);
+			nb += n->z[o + 2] == buf[nb];
+		}
 	}
-	if (*i1 < *i0)
-		*i1 = *i0;
 }
 
-/* b L u at q, x neighbours x (the y, z ones are row constants). */
-static inline double
-lap_at(const double *u, long q, const pair *x, const pair *y, const pair *z, const double *ih2,
-       int three)
+/* out = a out + L u on one pass (ih2 holds b / h^2); the constant flags
+ * select the loop so each one vectorises. */
+static inline __attribute__((always_inline)) void
+lap_loop(const mv_nbhd *n, double *out, int len, const double *ih2, double a, int three, int axpy)
 {
-	double v = ih2[0] * d2(u, q, x) + ih2[1] * d2(u, q, y);
+	const double *x = n->x, *ym = n->y[1], *yp = n->y[3], *zm = n->z[1], *zp = n->z[3];
+	double hx = ih2[0], hy = ih2[1], hz = ih2[2];
 
-	return three ? v + ih2[2] * d2(u, q, z) : v;
-}
-
-/* The plain x range of one row; the constant flags select the loop so
- * each one vectorises. */
-static inline void
-lap_loop(const double *ur, double *orow, int i0, int i1, const pair *y, const pair *z,
-         const double *ih2, double a, int three, int axpy)
-{
 #pragma omp simd
-	for (int t = i0; t < i1; t++) {
-		double w = lap_at(ur, t, &plain1, y, z, ih2, three);
-		orow[t] = axpy ? a * orow[t] + w : w;
+	for (int i = 0; i < len; i++) {
+		double v = hx * mv_grid_d2(x[i - 1], x[i], x[i + 1]) + hy * mv_grid_d2(ym[i], x[i], yp[i]);
+		if (three)
+			v += hz * mv_grid_d2(zm[i], x[i], zp[i]);
+		out[i] = axpy ? a * out[i] + v : v;
 	}
 }
 
@@ -242,30 +269,23 @@ MV_SIMD_CLONES void
 mv_grid_lap_row(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, double a,
                 double b, double *out)
 {
-	double ih2[3];
-	long base = j * s->st[1] + k * s->st[2];
-	int d, i, i0, i1, three = g->dim == 3, end = s->lo[0] + s->cnt[0];
-	pair x, y, z = plain1;
+	double ih2[3], buf[MV_NBHD_BUFS][MV_ROW_PAD], *orow = out + j * s->st[1] + k * s->st[2];
+	int d, t0, end = s->lo[0] + s->cnt[0];
 
 	for (d = 0; d < 3; d++)
 		ih2[d] = d < g->dim ? b / (g->h[d] * g->h[d]) : 0;
-	pair_at(s, 1, j, &y);
-	if (three)
-		pair_at(s, 2, k, &z);
-	mv_grid_plain_x(s, -1, 1, &i0, &i1);
-	if (three && a != 0)
-		lap_loop(u + base, out + base, i0, i1, &y, &z, ih2, a, 1, 1);
-	else if (three)
-		lap_loop(u + base, out + base, i0, i1, &y, &z, ih2, a, 1, 0);
-	else if (a != 0)
-		lap_loop(u + base, out + base, i0, i1, &y, &z, ih2, a, 0, 1);
-	else
-		lap_loop(u + base, out + base, i0, i1, &y, &z, ih2, a, 0, 0);
-	MV_GRID_FOR_OUTSIDE (i, s->lo[0], end, i0, i1) {
-		double v;
-		pair_at(s, 0, i, &x);
-		v = lap_at(u, base + i, &x, &y, &z, ih2, three);
-		out[base + i] = a != 0 ? a * out[base + i] + v : v;
+	for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {
+		int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
+		mv_nbhd n;
+		mv_grid_nbhd(g, s, u, j, k, t0, len, 1, buf, &n);
+		if (g->dim == 3 && a != 0)
+			lap_loop(&n, orow + t0, len, ih2, a, 1, 1);
+		else if (g->dim == 3)
+			lap_loop(&n, orow + t0, len, ih2, a, 1, 0);
+		else if (a != 0)
+			lap_loop(&n, orow + t0, len, ih2, a, 0, 1);
+		else
+			lap_loop(&n, orow + t0, len, ih2, a, 0, 0);
 	}
 }
 
@@ -283,16 +303,17 @@ mv_grid_lap(const mv_grid *g, const mv_stag *s, const double *u, double *out)
 	mv_grid_lap_axpy(g, s, u, 0, 1, out);
 }
 
-/* D u on one row of cells (j, k): the x term reads u_0's x table only near
- * the ends; the y, z offsets are row constants. */
+/* D u on one row of cells (j, k): u_0 at x + 1 from a padded copy where
+ * that wraps, the y, z offsets row constants. */
 MV_SIMD_CLONES void
 mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div)
 {
-	const mv_stag *p = &g->p, *s0 = &g->u[0];
+	const mv_stag *p = &g->p;
 	const double *uc[3] = {NULL, NULL, NULL};
 	long off[3] = {1, 0, 0};
-	int c, i, i0, i1, n = p->cnt[0], ijk[3] = {0, j, k};
-	double *dr = div + j * p->st[1] + k * p->st[2];
+	int c, t0, n = p->cnt[0], ijk[3] = {0, j, k};
+	double buf[MV_ROW_PAD], *dr = div + j * p->st[1] + k * p->st[2];
+	double hx = g->h[0], hy = g->h[1], hz = g->h[2];
 
 	for (c = 0; c < g->dim; c++) {
 		const mv_stag *s = &g->u[c];
@@ -300,29 +321,21 @@ mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div)
 		if (c)
 			off[c] = NB(s, c, 1, ijk[c]);
 	}
-	mv_grid_plain_x(s0, 1, 1, &i0, &i1);
-	i0 = i0 < 0 ? 0 : i0, i1 = i1 > n ? n : i1;
-	if (g->dim == 3) {
-		const double *a = uc[0], *b = uc[1], *cz = uc[2];
-		double hx = g->h[0], hy = g->h[1], hz = g->h[2];
+	for (t0 = 0; t0 < n; t0 += MV_ROW_CHUNK) {
+		int len = n - t0 < MV_ROW_CHUNK ? n - t0 : MV_ROW_CHUNK;
+		const double *a = mv_grid_row_x(&g->u[0], uc[0], t0, len, 0, 1, buf);
+		const double *b = uc[1] + t0, *cz = g->dim == 3 ? uc[2] + t0 : NULL;
+		double *dt = dr + t0;
 		long oy = off[1], oz = off[2];
+		if (g->dim == 3) {
 #pragma omp simd
-		for (int t = i0; t < i1; t++)
-			dr[t] = (a[t + 1] - a[t]) / hx + (b[t + oy] - b[t]) / hy + (cz[t + oz] - cz[t]) / hz;
-	} else {
-		const double *a = uc[0], *b = uc[1];
-		double hx = g->h[0], hy = g->h[1];
-		long oy = off[1];
+			for (int i = 0; i < len; i++)
+				dt[i] = (a[i + 1] - a[i]) / hx + (b[i + oy] - b[i]) / hy + (cz[i + oz] - cz[i]) / hz;
+		} else {
 #pragma omp simd
-		for (int t = i0; t < i1; t++)
-			dr[t] = (a[t + 1] - a[t]) / hx + (b[t + oy] - b[t]) / hy;
-	}
-	MV_GRID_FOR_OUTSIDE (i, 0, n, i0, i1) {
-		double v = 0;
-		off[0] = NB(s0, 0, 1, i);
-		for (c = 0; c < g->dim; c++)
-			v += (uc[c][i + off[c]] - uc[c][i]) / g->h[c];
-		dr[i] = v;
+			for (int i = 0; i < len; i++)
+				dt[i] = (a[i + 1] - a[i]) / hx + (b[i + oy] - b[i]) / hy;
+		}
 	}
 }
 
@@ -333,28 +346,40 @@ mv_grid_div(const mv_grid *g, double *const *u, double *div)
 		mv_grid_div_row(g, u, j, k, div);
 }
 
+void
+mv_grid_grad_rows(const mv_grid *g, int c, const double *p, int j, int k, int t0, int len,
+                  double *buf, const double **hi, const double **lo)
+{
+	const mv_stag *ps = &g->p;
+	const double *pr = p + j * ps->st[1] + k * ps->st[2];
+
+	if (c == 0) {   /* the cell at x - 1: wraps on a periodic axis */
+		*hi = mv_grid_row_x(ps, pr, t0, len, -1, 0, buf);
+		*lo = *hi - 1;
+	} else {
+		*hi = pr + t0;
+		*lo = *hi + NB(ps, c, -1, c == 1 ? j : k);
+	}
+}
+
 /* out_c += scale G_c p on one row (j, k) of the c-faces. */
 MV_SIMD_CLONES void
 mv_grid_grad_add_row(const mv_grid *g, int c, const double *p, double scale, int j, int k,
                      double *out)
 {
-	const mv_stag *s = &g->u[c], *ps = &g->p;
-	const double *pr = p + j * ps->st[1] + k * ps->st[2];
-	double f = scale / g->h[c], *orow = out + j * s->st[1] + k * s->st[2];
-	long o = c ? NB(ps, c, -1, c == 1 ? j : k) : -1;
-	int i, i0 = s->lo[0], i1 = s->lo[0] + s->cnt[0], end = i1;
+	const mv_stag *s = &g->u[c];
+	double f = scale / g->h[c], *orow = out + j * s->st[1] + k * s->st[2], buf[MV_ROW_PAD];
+	int t0, end = s->lo[0] + s->cnt[0];
 
-	if (c == 0) {
-		int a, b;
-		mv_grid_plain_x(ps, -1, -1, &a, &b);
-		i0 = a > i0 ? a : i0, i1 = b < i1 ? b : i1;
-		i1 = i1 < i0 ? i0 : i1;
-	}
+	for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {
+		int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
+		const double *hi, *lo;
+		double *o = orow + t0;
+		mv_grid_grad_rows(g, c, p, j, k, t0, len, buf, &hi, &lo);
 #pragma omp simd
-	for (int t = i0; t < i1; t++)
-		orow[t] += f * (pr[t] - pr[t + o]);
-	MV_GRID_FOR_OUTSIDE (i, s->lo[0], end, i0, i1)
-		orow[i] += f * (pr[i] - pr[i + (c ? o : NB(ps, 0, -1, i))]);
+		for (int i = 0; i < len; i++)
+			o[i] += f * (hi[i] - lo[i]);
+	}
 }
 
 void

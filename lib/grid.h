@@ -28,8 +28,10 @@ typedef struct {
 	int kf[3], kb[3];  /* forward and backward FFT kinds per axis */
 	double *lam[3];    /* eigenvalue of the 1D second difference, per unknown */
 	double norm;       /* product of the logical transform sizes */
-	int px[5][2];      /* px[o + 2]: stored x range [px[0], px[1]) where x neighbour
-	                      o is the plain stride o with parity +1 (no table needed) */
+	int px[5][5][2];   /* px[olo + 2][ohi + 2]: stored x range [px[0], px[1]) where
+	                      the x neighbours olo..ohi are all the plain strides with
+	                      parity +1 (no table or copy needed) */
+	unsigned char *flat[3]; /* flat[d][i]: so are the neighbours -2..2 along d of i */
 } mv_stag;
 
 typedef struct {
@@ -93,18 +95,66 @@ void mv_grid_grad_add(const mv_grid *g, int c, const double *p, double scale, do
 
 /* Row kernels: the stencils above on the unknowns of one x row (j, k) of
  * s (of component c for the gradient, of the cells for D), for sweeps that
- * fuse several passes per row; interior points run as vector loops. */
+ * fuse several passes per row; each is one vector loop per pass. */
 void mv_grid_lap_row(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, double a,
                      double b, double *out);
 void mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div);
 void mv_grid_grad_add_row(const mv_grid *g, int c, const double *p, double scale, int j, int k,
                           double *out);
-/* The unknown x indices [*i0, *i1) of s whose x neighbours o = olo..ohi are
- * all plain strides (see px). */
-void mv_grid_plain_x(const mv_stag *s, int olo, int ohi, int *i0, int *i1);
-/* A loop over the x indices lo..end-1 outside [i0, i1) (lo <= i0 <= i1). */
-#define MV_GRID_FOR_OUTSIDE(i, lo, end, i0, i1) \
-	for (i = (lo) == (i0) ? (i1) : (lo); i < (end); i = i + 1 == (i0) ? (i1) : i + 1)
+
+/* Row kernels work in passes of at most MV_ROW_CHUNK x points, so the row
+ * copies of a pass (MV_ROW_PAD doubles: two ghosts either side) fit on
+ * the stack. */
+enum { MV_ROW_CHUNK = 256, MV_ROW_PAD = MV_ROW_CHUNK + 4 };
+/* r with r[i + o] = the x neighbour o of point t0 + i of the row (row:
+ * its x index 0) for o = olo..ohi (-2..2), i = 0..len-1: the row itself
+ * where those are plain strides, else a copy padded with the ghosts of
+ * the x tables in buf. */
+void mv_grid_pad_row(const mv_stag *s, const double *row, int t0, int len, double *buf);
+static inline const double *
+mv_grid_row_x(const mv_stag *s, const double *row, int t0, int len, int olo, int ohi, double *buf)
+{
+	const int *r = s->px[olo + 2][ohi + 2];
+
+	if (r[0] <= t0 && t0 + len <= r[1])
+		return row + t0;
+	mv_grid_pad_row(s, row, t0, len, buf);
+	return buf + 2;
+}
+/* The neighbours up to depth deep (1 or 2) of the x points t0 + i, i =
+ * 0..len-1, of row (j, k) of u on s, parities applied: x[i + o] along x,
+ * y[o + 2][i] along y, z[o + 2][i] along z (3D); y[2] = z[2] = the row.
+ * So no loop over them branches on walls or multiplies by parities. */
+typedef struct {
+	const double *x, *y[5], *z[5];
+} mv_nbhd;
+enum { MV_NBHD_BUFS = 9 };   /* padded x row, up to 4 mirrored rows per axis */
+void mv_grid_nbhd_walls(const mv_grid *g, const mv_stag *s, const double *r, int j, int k,
+                        int len, int deep, double (*buf)[MV_ROW_PAD], mv_nbhd *n);
+static inline void
+mv_grid_nbhd(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, int t0, int len,
+             int deep, double (*buf)[MV_ROW_PAD], mv_nbhd *n)
+{
+	const double *r = u + j * s->st[1] + k * s->st[2];
+	long sy = s->st[1], sz = g->dim == 3 ? s->st[2] : 0;   /* z stays the row in 2D */
+
+	n->x = mv_grid_row_x(s, r, t0, len, -deep, deep, buf[0]);
+	r += t0;
+	n->y[0] = r - 2 * sy, n->y[1] = r - sy, n->y[2] = r, n->y[3] = r + sy, n->y[4] = r + 2 * sy;
+	n->z[0] = r - 2 * sz, n->z[1] = r - sz, n->z[2] = r, n->z[3] = r + sz, n->z[4] = r + 2 * sz;
+	if (!s->flat[1][j] || (g->dim == 3 && !s->flat[2][k]))
+		mv_grid_nbhd_walls(g, s, r, j, k, len, deep, buf + 1, n);
+}
+/* The second difference, in the one order every Laplacian uses. */
+static inline double
+mv_grid_d2(double um, double u0, double up)
+{
+	return um - 2 * u0 + up;
+}
+/* The pressures either side of the x points t0 + i of face row (j, k) of
+ * component c: G_c p there is (hi[i] - lo[i]) / h_c (buf: a row copy). */
+void mv_grid_grad_rows(const mv_grid *g, int c, const double *p, int j, int k, int t0, int len,
+                       double *buf, const double **hi, const double **lo);
 /* max |v| over the unknowns of s, and where (stored i, j, k). */
 double mv_grid_absmax(const mv_stag *s, const double *v, int *where);
 
