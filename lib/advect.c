@@ -12,15 +12,17 @@
 
 #include "mv.h"
 
-/* a d u / d x_d from the five values along d, upwind-biased by the sign
- * of a (ih = 1 / 12h). */
+/* The upwind-biased a d u / d x_d at one point from the five values
+ * along d, as ih (s cen + |s| dis) for the advecting velocity a = s / 4
+ * with ih = scale / 48h (the 1/4 is exact, so it joins ih); u6 = 6 u
+ * (shared by the directions) and *s1 = u[-1] + u[+1] (for the Laplacian). */
 static inline double
-upwind(double um2, double um1, double u0, double up1, double up2, double a, double ih)
+upwind(double um2, double um1, double u6, double up1, double up2, double s, double ih, double *s1)
 {
-	double cen = -up2 + 8 * up1 - 8 * um1 + um2;
-	double dis = up2 - 4 * up1 + 6 * u0 - 4 * um1 + um2;
+	double cen = (um2 - up2) + 8 * (up1 - um1), dis = (up2 + um2) - 4 * (up1 + um1) + u6;
 
-	return ih * (a * cen + fabs(a) * dis);
+	*s1 = up1 + um1;
+	return ih * (s * cen + fabs(s) * dis);
 }
 
 /* One pass over x indices t0 .. t0 + len - 1 of a row of component c,
@@ -36,16 +38,17 @@ typedef struct {
 	int len;
 } pass;
 
-#define AVG(d)                                                                          \
-	(0.25 * (c == 0    ? P##d[i] + P##d[i - 1] + R##d[i] + R##d[i - 1]                 \
-	         : d == 0 ? P##d[i] + Q##d[i] + P##d[i + 1] + Q##d[i + 1]                  \
-	                  : P##d[i] + Q##d[i] + R##d[i] + S##d[i]))
+#define SUM4(d)                                                             \
+	(c == 0    ? P##d[i] + P##d[i - 1] + R##d[i] + R##d[i - 1]                 \
+	 : d == 0 ? P##d[i] + Q##d[i] + P##d[i + 1] + Q##d[i + 1]                  \
+	          : P##d[i] + Q##d[i] + R##d[i] + S##d[i])
 
-/* The vector loop of one pass: e = scale (u . grad) u_c + b L u_c, or with
- * lap, e = the first and lap = the second; c, dim and lap's presence are
- * constants where it is called, so it specialises. */
+/* The vector loop of points from .. to - 1 of one pass: e = scale
+ * (u . grad) u_c + b L u_c, or with lap, e = the first and lap = the
+ * second; c, dim and lap's presence are constants where it is called, so
+ * it specialises. */
 static inline __attribute__((always_inline)) void
-pass_loop(const pass *ps, double *e, double *lap, int c, int dim)
+pass_loop(const pass *ps, double *e, double *lap, int c, int dim, int from, int to)
 {
 	/* only the ones the formula of (c, d) reads are set */
 #define USED(d, q) ((d) != c && (d) < dim && ((q) == 'P' || ((q) == 'Q' && c != 0) ||  \
@@ -63,34 +66,45 @@ pass_loop(const pass *ps, double *e, double *lap, int c, int dim)
 	double hx = ps->ih2[0], hy = ps->ih2[1], hz = ps->ih2[2];
 
 #pragma omp simd
-	for (int i = 0; i < ps->len; i++) {
-		double v = 0, l;
-		v += upwind(x[i - 2], x[i - 1], x[i], x[i + 1], x[i + 2], c == 0 ? x[i] : AVG(0), ih0);
-		v += upwind(y0[i], y1[i], x[i], y3[i], y4[i], c == 1 ? x[i] : AVG(1), ih1);
+	for (int i = from; i < to; i++) {
+		double u0 = x[i], u2 = 2 * u0, u6 = 6 * u0, sx, sy, sz = 0, v, l;
+		/* the own velocity as 4 u: the same 1/4 as the averages */
+		v = upwind(x[i - 2], x[i - 1], u6, x[i + 1], x[i + 2], c == 0 ? 4 * u0 : SUM4(0), ih0, &sx);
+		v += upwind(y0[i], y1[i], u6, y3[i], y4[i], c == 1 ? 4 * u0 : SUM4(1), ih1, &sy);
 		if (dim == 3)
-			v += upwind(z0[i], z1[i], x[i], z3[i], z4[i], c == 2 ? x[i] : AVG(2), ih2);
-		l = hx * mv_grid_d2(x[i - 1], x[i], x[i + 1]) + hy * mv_grid_d2(y1[i], x[i], y3[i]);
+			v += upwind(z0[i], z1[i], u6, z3[i], z4[i], c == 2 ? 4 * u0 : SUM4(2), ih2, &sz);
+		l = hx * (sx - u2) + hy * (sy - u2);
 		if (dim == 3)
-			l += hz * mv_grid_d2(z1[i], x[i], z3[i]);
+			l += hz * (sz - u2);
 		if (lap)
-			e[i] = v, lap[i] = l;
+			lap[i] = l;
 		else
-			e[i] = v + l;
+			v += l;
+		e[i] = v;
 	}
+}
+
+/* The pass in vector loops with no scalar tail (MV_ROW_SPANS). */
+static inline __attribute__((always_inline)) void
+pass_spans(const pass *ps, double *e, double *lap, int c, int dim)
+{
+#define PASS_SPAN(from, to) pass_loop(ps, e, lap, c, dim, from, to)
+	MV_ROW_SPANS(ps->len, PASS_SPAN);
+#undef PASS_SPAN
 }
 
 #define PASS_RUN(lap)                                  \
 	do {                                               \
 		if (dim == 2 && c == 0)                        \
-			pass_loop(ps, e, lap, 0, 2);               \
+			pass_spans(ps, e, lap, 0, 2);               \
 		else if (dim == 2)                             \
-			pass_loop(ps, e, lap, 1, 2);               \
+			pass_spans(ps, e, lap, 1, 2);               \
 		else if (c == 0)                               \
-			pass_loop(ps, e, lap, 0, 3);               \
+			pass_spans(ps, e, lap, 0, 3);               \
 		else if (c == 1)                               \
-			pass_loop(ps, e, lap, 1, 3);               \
+			pass_spans(ps, e, lap, 1, 3);               \
 		else                                           \
-			pass_loop(ps, e, lap, 2, 3);               \
+			pass_spans(ps, e, lap, 2, 3);               \
 	} while (0)
 
 MV_SIMD_CLONES static void
@@ -136,7 +150,7 @@ mv_advect_row(const mv_grid *g, double *const *u, double scale, double b, int c,
 	pass ps;
 
 	for (d = 0; d < 3; d++) {   /* h = 1 on an unused axis */
-		ps.ih[d] = scale / (12 * g->h[d]);
+		ps.ih[d] = scale / (48 * g->h[d]);
 		ps.ih2[d] = b / (g->h[d] * g->h[d]);
 	}
 	for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {

@@ -78,8 +78,8 @@ mv_fluid_time(const mv_fluid *fl)
  * already in w (implicit) and the pressure gradient (hi - lo) / h; the
  * flags select the loop. */
 static inline __attribute__((always_inline)) void
-combine_loop(const mv_fluid *fl, int c, long at, int n, const double *hi, const double *lo,
-             double a, double b, int impl, int any_explicit)
+combine_loop(const mv_fluid *fl, int c, long at, int from, int to, const double *hi,
+             const double *lo, double a, double b, int impl, int any_explicit)
 {
 	const double *u = fl->u[c] + at, *en = fl->enew[c] + at, *eo = fl->eold[c] + at;
 	const double *f = fl->f[c] + at;
@@ -87,7 +87,7 @@ combine_loop(const mv_fluid *fl, int c, long at, int n, const double *hi, const 
 	double gs = (impl ? -1 : -dt / rho) / fl->g.h[c];
 
 #pragma omp simd
-	for (int i = 0; i < n; i++) {
+	for (int i = from; i < to; i++) {
 		double ex = any_explicit ? a * en[i] + b * eo[i] : 0;
 		w[i] = (impl ? rho / dt * u[i] + 0.5 * mu * w[i] + ex + f[i] + F
 		             : u[i] + dt / rho * (ex + f[i] + F)) +
@@ -119,12 +119,14 @@ predictor_row(mv_fluid *fl, int c, int j, int k, int any_explicit)
 		int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
 		const double *hi, *lo;
 		mv_grid_grad_rows(g, c, fl->p, j, k, t0, len, buf, &hi, &lo);
-		if (impl && any_explicit)
-			combine_loop(fl, c, base + t0, len, hi, lo, a, b, 1, 1);
+#define EXPLICIT_SPAN(from, to) combine_loop(fl, c, base + t0, from, to, hi, lo, a, b, 0, 1)
+		if (impl && any_explicit)   /* reads w: no span done twice */
+			combine_loop(fl, c, base + t0, 0, len, hi, lo, a, b, 1, 1);
 		else if (impl)
-			combine_loop(fl, c, base + t0, len, hi, lo, a, b, 1, 0);
+			combine_loop(fl, c, base + t0, 0, len, hi, lo, a, b, 1, 0);
 		else
-			combine_loop(fl, c, base + t0, len, hi, lo, a, b, 0, 1);
+			MV_ROW_SPANS(len, EXPLICIT_SPAN);
+#undef EXPLICIT_SPAN
 	}
 }
 
@@ -149,9 +151,10 @@ predictor(mv_fluid *fl, int any_explicit)
 				predictor_row(fl, c, j, k, any_explicit);
 }
 
-/* After the pressure solve, one sweep over the cell rows: u* -= (dt/rho)
+/* After the pressure solve, one sweep over the cell rows: u = u* - (dt/rho)
  * G phi on the face rows (j, k) of each component (every unknown face row
- * is a cell row), and p += phi - mu2 D u* on the cell row. */
+ * is a cell row; u^n is no longer needed, and u's other points hold 0 as
+ * always), and p += phi - mu2 D u* on the cell row. */
 MV_SIMD_CLONES static void
 correct(mv_fluid *fl, double mu2)
 {
@@ -165,7 +168,7 @@ correct(mv_fluid *fl, double mu2)
 		long base = j * ps->st[1] + k * ps->st[2];
 		for (c = 0; c < g->dim; c++)
 			if (unknown_row(&g->u[c], j, k))
-				mv_grid_grad_add_row(g, c, phi, sc, j, k, fl->w[c]);
+				mv_grid_grad_add_row(g, c, phi, sc, j, k, fl->w[c], fl->u[c]);
 		if (mu2 != 0) {
 #pragma omp simd
 			for (int i = 0; i < n; i++)
@@ -215,9 +218,10 @@ mv_fluid_step(mv_fluid *fl, mv_err *e)
 	}
 	if (fl->exact ? mv_coupled_solve(fl, e) : project(fl, e))
 		return mv_err_prefix(e, "step %ld: pressure solve", fl->step + 1);
-	for (c = 0; c < g->dim; c++) {
+	for (c = 0; c < g->dim; c++) {   /* the coupled solve leaves u^{n+1} in w */
 		double *t = fl->u[c];
-		fl->u[c] = fl->w[c], fl->w[c] = t;
+		if (fl->exact)
+			fl->u[c] = fl->w[c], fl->w[c] = t;
 		t = fl->eold[c], fl->eold[c] = fl->enew[c], fl->enew[c] = t;
 	}
 	fl->have_old = any_explicit;

@@ -303,6 +303,17 @@ mv_grid_lap(const mv_grid *g, const mv_stag *s, const double *u, double *out)
 	mv_grid_lap_axpy(g, s, u, 0, 1, out);
 }
 
+static inline __attribute__((always_inline)) void
+div_loop(double *dt, const double *a, const double *b, const double *cz, long oy, long oz,
+         double hx, double hy, double hz, int three, int from, int to)
+{
+#pragma omp simd
+	for (int i = from; i < to; i++) {
+		double v = (a[i + 1] - a[i]) / hx + (b[i + oy] - b[i]) / hy;
+		dt[i] = three ? v + (cz[i + oz] - cz[i]) / hz : v;
+	}
+}
+
 /* D u on one row of cells (j, k): u_0 at x + 1 from a padded copy where
  * that wraps, the y, z offsets row constants. */
 MV_SIMD_CLONES void
@@ -327,15 +338,14 @@ mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div)
 		const double *b = uc[1] + t0, *cz = g->dim == 3 ? uc[2] + t0 : NULL;
 		double *dt = dr + t0;
 		long oy = off[1], oz = off[2];
-		if (g->dim == 3) {
-#pragma omp simd
-			for (int i = 0; i < len; i++)
-				dt[i] = (a[i + 1] - a[i]) / hx + (b[i + oy] - b[i]) / hy + (cz[i + oz] - cz[i]) / hz;
-		} else {
-#pragma omp simd
-			for (int i = 0; i < len; i++)
-				dt[i] = (a[i + 1] - a[i]) / hx + (b[i + oy] - b[i]) / hy;
-		}
+#define DIV3(from, to) div_loop(dt, a, b, cz, oy, oz, hx, hy, hz, 1, from, to)
+#define DIV2(from, to) div_loop(dt, a, b, cz, oy, oz, hx, hy, hz, 0, from, to)
+		if (g->dim == 3)
+			MV_ROW_SPANS(len, DIV3);
+		else
+			MV_ROW_SPANS(len, DIV2);
+#undef DIV3
+#undef DIV2
 	}
 }
 
@@ -362,23 +372,37 @@ mv_grid_grad_rows(const mv_grid *g, int c, const double *p, int j, int k, int t0
 	}
 }
 
-/* out_c += scale G_c p on one row (j, k) of the c-faces. */
+/* out_c = in_c + scale G_c p on one row (j, k) of the c-faces (in = out:
+ * in place; else in vector spans, MV_ROW_SPANS). */
+static inline __attribute__((always_inline)) void
+grad_loop(const double *in, double *out, const double *hi, const double *lo, double f, int from,
+          int to)
+{
+#pragma omp simd
+	for (int i = from; i < to; i++)
+		out[i] = in[i] + f * (hi[i] - lo[i]);
+}
+
 MV_SIMD_CLONES void
 mv_grid_grad_add_row(const mv_grid *g, int c, const double *p, double scale, int j, int k,
-                     double *out)
+                     const double *in, double *out)
 {
 	const mv_stag *s = &g->u[c];
-	double f = scale / g->h[c], *orow = out + j * s->st[1] + k * s->st[2], buf[MV_ROW_PAD];
+	long base = j * s->st[1] + k * s->st[2];
+	double f = scale / g->h[c], buf[MV_ROW_PAD];
 	int t0, end = s->lo[0] + s->cnt[0];
 
 	for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {
 		int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
-		const double *hi, *lo;
-		double *o = orow + t0;
+		const double *hi, *lo, *ir = in + base + t0;
+		double *o = out + base + t0;
 		mv_grid_grad_rows(g, c, p, j, k, t0, len, buf, &hi, &lo);
-#pragma omp simd
-		for (int i = 0; i < len; i++)
-			o[i] += f * (hi[i] - lo[i]);
+#define GRAD_SPAN(from, to) grad_loop(ir, o, hi, lo, f, from, to)
+		if (in == out)
+			GRAD_SPAN(0, len);
+		else
+			MV_ROW_SPANS(len, GRAD_SPAN);
+#undef GRAD_SPAN
 	}
 }
 
@@ -386,7 +410,7 @@ void
 mv_grid_grad_add(const mv_grid *g, int c, const double *p, double scale, double *out)
 {
 	MV_GRID_FOR_ROWS (&g->u[c], j, k)
-		mv_grid_grad_add_row(g, c, p, scale, j, k, out);
+		mv_grid_grad_add_row(g, c, p, scale, j, k, out, out);
 }
 
 double

@@ -99,13 +99,28 @@ void mv_grid_grad_add(const mv_grid *g, int c, const double *p, double scale, do
 void mv_grid_lap_row(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, double a,
                      double b, double *out);
 void mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div);
+/* (the gradient: out_c = in_c + scale G_c p on the row; in may be out) */
 void mv_grid_grad_add_row(const mv_grid *g, int c, const double *p, double scale, int j, int k,
-                          double *out);
+                          const double *in, double *out);
 
 /* Row kernels work in passes of at most MV_ROW_CHUNK x points, so the row
  * copies of a pass (MV_ROW_PAD doubles: two ghosts either side) fit on
  * the stack. */
 enum { MV_ROW_CHUNK = 256, MV_ROW_PAD = MV_ROW_CHUNK + 4 };
+/* LOOP(from, to) over [0, n) in spans that are whole vectors of 4 (2 in
+ * SSE2): a row whose length is no multiple of 4 has its last 4 points
+ * done twice instead of a scalar tail.  Only for loops whose outputs are
+ * none of their inputs (then the second time writes the same bits). */
+#define MV_ROW_SPANS(n, LOOP)                       \
+	do {                                            \
+		int tail_ = (n) % 4;                        \
+		if (tail_ == 0 || (n) < 4) {                \
+			LOOP(0, (n));                           \
+		} else {                                    \
+			LOOP(0, (n) - tail_);                   \
+			LOOP((n) - 4, (n));                     \
+		}                                           \
+	} while (0)
 /* r with r[i + o] = the x neighbour o of point t0 + i of the row (row:
  * its x index 0) for o = olo..ohi (-2..2), i = 0..len-1: the row itself
  * where those are plain strides, else a copy padded with the ghosts of
