@@ -1,5 +1,6 @@
 /* fluid.c: the Navier-Stokes step of fluid.h, its diagnostics and guard. */
 #include <math.h>
+#include <omp.h>
 
 #include "mv.h"
 
@@ -137,18 +138,87 @@ unknown_row(const mv_stag *s, int j, int k)
 	return j >= s->lo[1] && j < s->lo[1] + s->cnt[1] && k >= s->lo[2] && k < s->lo[2] + s->cnt[2];
 }
 
+/* D u* on cell row (j, k) into phi (the pressure solve's input) and,
+ * where mu2 != 0 (the rotational term), div. */
+static void
+divergence_row(mv_fluid *fl, int j, int k, double mu2)
+{
+	const mv_stag *ps = &fl->g.p;
+	long base = j * ps->st[1] + k * ps->st[2];
+
+	mv_grid_div_row(&fl->g, fl->w, j, k, fl->phi);
+	if (mu2 != 0)
+		for (int i = 0; i < ps->cnt[0]; i++)
+			fl->div[base + i] = fl->phi[base + i];
+}
+
+/* Whether the face rows of w that D u* on cell row q = (j, k) reads (q,
+ * y + 1 and z + 1, wrapped on periodic axes) all lie in the rows [r0, r]. */
+static int
+div_ready(const mv_grid *g, int j, int k, long q, long r0, long r)
+{
+	int ny = g->p.cnt[1], nz = g->p.cnt[2];
+	long dep[2] = {q, q};
+
+	if (j + 1 < ny)
+		dep[0] = q + 1;
+	else if (g->bc[1] == MV_BC_PERIODIC)
+		dep[0] = q - j;
+	if (g->dim == 3 && k + 1 < nz)
+		dep[1] = q + ny;
+	else if (g->dim == 3 && g->bc[2] == MV_BC_PERIODIC)
+		dep[1] = j;
+	return q >= r0 && dep[0] >= r0 && dep[0] <= r && dep[1] >= r0 && dep[1] <= r;
+}
+
+/* The next cell row after (j, k). */
+static void
+next_row(const mv_stag *ps, int *j, int *k)
+{
+	if (++*j == ps->cnt[1])
+		*j = 0, ++*k;
+}
+
 /* The predictor of every component in one sweep over the cell rows (every
  * row of unknown faces is a cell row), so the rows of u and p that the
- * components share are read from memory once. */
+ * components share are read from memory once.  With fuse_div (explicit
+ * viscosity: u* is final here), D u* of each cell row follows as soon as
+ * this thread has the rows it reads (a plane later, while they are in
+ * cache); the few rows whose neighbours another thread makes wait for
+ * the barrier.  Which rows wait depends on the thread count, their values
+ * do not. */
 static void
-predictor(mv_fluid *fl, int any_explicit)
+predictor(mv_fluid *fl, int any_explicit, int fuse_div)
 {
 	const mv_grid *g = &fl->g;
+	const mv_stag *ps = &g->p;
+	long rows = mv_grid_rows(ps), lag = g->dim == 3 ? ps->cnt[1] : 1;
 
-	MV_GRID_FOR_ROWS (&g->p, j, k)
-		for (int c = 0; c < g->dim; c++)
-			if (unknown_row(&g->u[c], j, k))
-				predictor_row(fl, c, j, k, any_explicit);
+#pragma omp parallel
+	{
+		long nt = omp_get_num_threads(), id = omp_get_thread_num();
+		long r0 = rows * id / nt, r1 = rows * (id + 1) / nt, r;
+		int j, k, jl, kl;   /* row r, and row r - lag once that is >= r0 */
+		mv_grid_row(ps, r0, &j, &k);
+		mv_grid_row(ps, r0, &jl, &kl);
+		for (r = r0; r < r1; r++, next_row(ps, &j, &k)) {
+			for (int c = 0; c < g->dim; c++)
+				if (unknown_row(&g->u[c], j, k))
+					predictor_row(fl, c, j, k, any_explicit);
+			if (r - lag < r0)
+				continue;
+			if (fuse_div && div_ready(g, jl, kl, r - lag, r0, r))
+				divergence_row(fl, jl, kl, 0);
+			next_row(ps, &jl, &kl);
+		}
+		if (fuse_div) {
+#pragma omp barrier
+			mv_grid_row(ps, r0, &j, &k);
+			for (r = r0; r < r1; r++, next_row(ps, &j, &k))
+				if (!(r + lag < r1 && div_ready(g, j, k, r, r0, r + lag)))
+					divergence_row(fl, j, k, 0);
+		}
+	}
 }
 
 /* After the pressure solve, one sweep over the cell rows: u = u* - (dt/rho)
@@ -181,24 +251,19 @@ correct(mv_fluid *fl, double mu2)
 	}
 }
 
-/* u = u* - (dt/rho) G phi with L_p phi = (rho/dt) D u*; p updated. */
+/* u = u* - (dt/rho) G phi with L_p phi = (rho/dt) D u*; p updated.
+ * have_div: the predictor has put D u* in phi already. */
 static int
-project(mv_fluid *fl, mv_err *e)
+project(mv_fluid *fl, int have_div, mv_err *e)
 {
 	const mv_grid *g = &fl->g;
 	const mv_stag *ps = &g->p;
-	double *phi = fl->phi, *div = fl->div, mu2 = fl->visc == MV_VISC_IMPLICIT ? 0.5 * fl->mu : 0;
+	double mu2 = fl->visc == MV_VISC_IMPLICIT ? 0.5 * fl->mu : 0;
 
-	/* D u* into phi (the solve's input) and, for the rotational term, div */
-	MV_GRID_FOR_ROWS (ps, j, k) {
-		int n = ps->cnt[0];
-		long base = j * ps->st[1] + k * ps->st[2];
-		mv_grid_div_row(g, fl->w, j, k, phi);
-		if (mu2 != 0)
-			for (int i = 0; i < n; i++)
-				div[base + i] = phi[base + i];
-	}
-	if (mv_stokes_solve(g, ps, phi, 0, -fl->dt / fl->rho, e))
+	if (!have_div)
+		MV_GRID_FOR_ROWS (ps, j, k)
+			divergence_row(fl, j, k, mu2);
+	if (mv_stokes_solve(g, ps, fl->phi, 0, -fl->dt / fl->rho, e))
 		return 1;
 	correct(fl, mu2);
 	return 0;
@@ -209,14 +274,15 @@ mv_fluid_step(mv_fluid *fl, mv_err *e)
 {
 	const mv_grid *g = &fl->g;
 	int c, any_explicit = fl->convect || fl->visc == MV_VISC_EXPLICIT;
+	int fuse_div = fl->visc == MV_VISC_EXPLICIT && !fl->exact;
 
-	predictor(fl, any_explicit);
+	predictor(fl, any_explicit, fuse_div);
 	for (c = 0; c < g->dim; c++) {
 		if (fl->visc == MV_VISC_IMPLICIT &&
 		    mv_stokes_solve(g, &g->u[c], fl->w[c], fl->rho / fl->dt, 0.5 * fl->mu, e))
 			return mv_err_prefix(e, "step %ld: velocity %c solve", fl->step + 1, axis_name[c]);
 	}
-	if (fl->exact ? mv_coupled_solve(fl, e) : project(fl, e))
+	if (fl->exact ? mv_coupled_solve(fl, e) : project(fl, fuse_div, e))
 		return mv_err_prefix(e, "step %ld: pressure solve", fl->step + 1);
 	for (c = 0; c < g->dim; c++) {   /* the coupled solve leaves u^{n+1} in w */
 		double *t = fl->u[c];

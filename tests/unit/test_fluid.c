@@ -348,19 +348,21 @@ box_walls(void)
 	      dv[0], dvx[0]);
 }
 
-/* The same 3D run on 1 and 2 threads: equal to round-off (the only
- * order-dependent sums are inside FFTW; the grid loops are pointwise). */
+/* The same 3D run on 1, 2 and 3 threads: equal to round-off (the only
+ * order-dependent sums are inside FFTW; the grid loops are pointwise, and
+ * with explicit viscosity D u* is fused into the predictor sweep, where
+ * the rows at thread boundaries wait for the others: 3 threads split the
+ * planes unevenly). */
 static void
-threads_agree(void)
+threads_agree(int visc, const int *bc, const char *name)
 {
-	const int bc[3] = {MV_BC_NOSLIP, MV_BC_PERIODIC, MV_BC_PERIODIC};
-	mv_fluid fl[2];
+	mv_fluid fl[3];
 	mv_err e;
 	double worst = 0, umax = 0;
 	int t, c, s;
 
-	for (t = 0; t < 2; t++) {
-		if (mv_fft_setup(t + 1, 0, &e) || make(&fl[t], 3, 16, bc, 2 * M_PI, 0.05, 0.1, 1, MV_VISC_IMPLICIT))
+	for (t = 0; t < 3; t++) {
+		if (mv_fft_setup(t + 1, 0, &e) || make(&fl[t], 3, 16, bc, 2 * M_PI, 0.05, 0.1, 1, visc))
 			return;
 		mv_flow_taylor_green(&fl[t].g, 1, 2, 1, 1, 0.05, 0, fl[t].u);
 		fl[t].force[1] = 0.3;
@@ -370,17 +372,22 @@ threads_agree(void)
 				return;
 			}
 	}
-	for (c = 0; c < 3; c++) {
-		long q;
-		for (q = 0; q < fl[0].g.u[c].size; q++) {
-			worst = fmax(worst, fabs(fl[0].u[c][q] - fl[1].u[c][q]));
-			umax = fmax(umax, fabs(fl[0].u[c][q]));
+	for (t = 1; t < 3; t++)
+		for (c = 0; c < 3; c++) {
+			long q;
+			for (q = 0; q < fl[0].g.u[c].size; q++) {
+				worst = fmax(worst, fabs(fl[0].u[c][q] - fl[t].u[c][q]));
+				umax = fmax(umax, fabs(fl[0].u[c][q]));
+			}
+			for (q = 0; q < fl[0].g.p.size; q++)
+				worst = fmax(worst, fabs(fl[0].p[q] - fl[t].p[q]) * 1e-3);
 		}
-	}
-	CHECK(worst <= 1e-14 * umax, "1 vs 2 threads, 10 steps 16^3: max |du| %.2g <= 1e-14 max|u| (%.3g)",
-	      worst, umax);
-	mv_fluid_free(&fl[0]);
-	mv_fluid_free(&fl[1]);
+	CHECK(umax > 0.1, "%s: the run moved (max|u| %.3g)", name, umax);
+	CHECK(worst <= 1e-14 * umax,
+	      "%s: 1 vs 2, 3 threads, 10 steps 16^3: max |du|, |dp| / 1000 %.2g <= 1e-14 max|u| (%.3g)",
+	      name, worst, umax);
+	for (t = 0; t < 3; t++)
+		mv_fluid_free(&fl[t]);
 	mv_fft_setup(1, 0, &e);
 }
 
@@ -472,7 +479,14 @@ main(void)
 	freeslip_order(2, "2D");
 	freeslip_order(3, "3D x-z walls, y periodic");
 	duct_startup();
-	threads_agree();
+	{
+		static const int wall_x[3] = {MV_BC_NOSLIP, MV_BC_PERIODIC, MV_BC_PERIODIC};
+		static const int box[3] = {MV_BC_NOSLIP, MV_BC_NOSLIP, MV_BC_PERIODIC};
+		threads_agree(MV_VISC_IMPLICIT, wall_x, "implicit, wall in x");
+		threads_agree(MV_VISC_EXPLICIT, wall_x, "explicit, wall in x");
+		threads_agree(MV_VISC_EXPLICIT, box, "explicit, walls in x, y");
+		threads_agree(MV_VISC_EXPLICIT, periodic, "explicit, periodic");
+	}
 	straightener();
 	box_walls();
 	noslip_convergence();
