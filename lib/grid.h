@@ -86,8 +86,11 @@ void mv_grid_div(const mv_grid *g, double *const *u, double *div);
 void mv_grid_grad_add(const mv_grid *g, int c, const double *p, double scale, double *out);
 /* For functions with vector loops: on x86-64 also an AVX2 version, picked
  * at load time (no FMA, so it gives the same bits as the SSE2 one); needs
- * glibc's ifunc (mv.h includes stdio.h first, which defines __GLIBC__). */
-#if defined(__x86_64__) && defined(__GNUC__) && defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+ * glibc's ifunc (mv.h includes stdio.h first, which defines __GLIBC__).
+ * GCC only: clang 14 names the dispatcher of an external function
+ * "name.ifunc", so other files' calls to it do not link. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__GLIBC__) && \
+    !defined(__SANITIZE_ADDRESS__)
 #define MV_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define MV_SIMD_CLONES
