@@ -82,6 +82,11 @@ plain_ranges(mv_stag *s)
 		for (i = 0; i < s->m[d]; i++)
 			for (s->flat[d][i] = 1, o = -2; o <= 2; o++)
 				s->flat[d][i] &= plain_at(s, d, o, i);
+	for (o = 0; o < 4; o++) {   /* ghosts -2, -1 of point 0; m, m + 1 of point m - 1 */
+		int at = o < 2 ? 0 : s->m[0] - 1, off = o < 2 ? o - 2 : o - 1;
+		s->gx_at[o] = at + (int)NB(s, 0, off, at);
+		s->gx_sg[o] = SG(s, 0, off, at);
+	}
 }
 
 /* Staggering on axis face (-1: cells, pressure).  Ghost parity across a
@@ -205,10 +210,10 @@ mv_grid_pad_row(const mv_stag *s, const double *row, int t0, int len, double *bu
 	int m = s->m[0], lo = t0 - 2, hi = t0 + len + 2, a = lo < 0 ? 0 : lo, b = hi > m ? m : hi, t;
 
 	memcpy(buf + (a - lo), row + a, (size_t)(b - a) * sizeof *buf);
-	for (t = lo; t < a; t++)
-		buf[t - lo] = SG(s, 0, t, 0) * row[NB(s, 0, t, 0)];
-	for (t = b; t < hi; t++)
-		buf[t - lo] = SG(s, 0, t - m + 1, m - 1) * row[m - 1 + NB(s, 0, t - m + 1, m - 1)];
+	for (t = lo; t < a; t++)   /* x ghosts -2, -1 */
+		buf[t - lo] = s->gx_sg[t + 2] * row[s->gx_at[t + 2]];
+	for (t = b; t < hi; t++)   /* x ghosts m, m + 1 */
+		buf[t - lo] = s->gx_sg[t - m + 2] * row[s->gx_at[t - m + 2]];
 }
 
 /* Neighbour o along axis d (1 or 2) of row r (at its point t0) at index

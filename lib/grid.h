@@ -32,6 +32,8 @@ typedef struct {
 	                      the x neighbours olo..ohi are all the plain strides with
 	                      parity +1 (no table or copy needed) */
 	unsigned char *flat[3]; /* flat[d][i]: so are the neighbours -2..2 along d of i */
+	int gx_at[4];      /* x ghosts -2, -1, m[0], m[0] + 1: the stored index and */
+	double gx_sg[4];   /* parity they mirror (from the tables) */
 } mv_stag;
 
 typedef struct {
