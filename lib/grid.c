@@ -232,14 +232,16 @@ axis_row(const mv_stag *s, const double *r, int d, int idx, int o, int len, doub
 	return buf;
 }
 
-/* The rows of n that are not the plain ones (near walls or a periodic
- * seam); r: the row at t0, buf: for mirror images. */
+/* The y, z rows of n from the tables, for a row near a wall or a
+ * periodic seam; r: the row at t0, buf: for mirror images. */
 void
 mv_grid_nbhd_walls(const mv_grid *g, const mv_stag *s, const double *r, int j, int k, int len,
                    int deep, double (*buf)[MV_ROW_PAD], mv_nbhd *n)
 {
 	int o, nb = 0;
 
+	for (o = 0; o < 5; o++)   /* beyond deep (unread) and z in 2D: the row */
+		n->y[o] = n->z[o] = r;
 	for (o = -deep; o <= deep; o++) {
 		if (o == 0)
 			continue;

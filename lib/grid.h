@@ -160,10 +160,12 @@ mv_grid_nbhd(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, 
 
 	n->x = mv_grid_row_x(s, r, t0, len, -deep, deep, buf[0]);
 	r += t0;
+	if (!s->flat[1][j] || (g->dim == 3 && !s->flat[2][k])) {
+		mv_grid_nbhd_walls(g, s, r, j, k, len, deep, buf + 1, n);
+		return;
+	}
 	n->y[0] = r - 2 * sy, n->y[1] = r - sy, n->y[2] = r, n->y[3] = r + sy, n->y[4] = r + 2 * sy;
 	n->z[0] = r - 2 * sz, n->z[1] = r - sz, n->z[2] = r, n->z[3] = r + sz, n->z[4] = r + 2 * sz;
-	if (!s->flat[1][j] || (g->dim == 3 && !s->flat[2][k]))
-		mv_grid_nbhd_walls(g, s, r, j, k, len, deep, buf + 1, n);
 }
 /* The second difference, in the one order every Laplacian uses. */
 static inline double
