@@ -1,5 +1,6 @@
 /* fluid.c: the Navier-Stokes step of fluid.h, its diagnostics and guard. */
 #include <math.h>
+#include <omp.h>
 
 #include "mv.h"
 
@@ -73,50 +74,61 @@ mv_fluid_time(const mv_fluid *fl)
 	return (double)fl->step * fl->dt;
 }
 
-/* w = the right-hand side (implicit) or u* before the pressure term, on
- * one row, from en = E^n, eo = E^{n-1}, the body forces and the
- * Laplacian already in w (implicit); the flags select the loop. */
-static inline void
-combine_loop(const mv_fluid *fl, int c, long base, int n, double a, double b, int impl,
-             int any_explicit)
+/* w = the right-hand side (implicit) or u* (explicit) on one pass of a
+ * row, from en = E^n, eo = E^{n-1}, the body forces, the Laplacian
+ * already in w (implicit) and the pressure gradient (hi - lo) / h; the
+ * flags select the loop. */
+static inline __attribute__((always_inline)) void
+combine_loop(const mv_fluid *fl, int c, long at, int from, int to, const double *hi,
+             const double *lo, double a, double b, int impl, int any_explicit)
 {
-	const double *u = fl->u[c] + base, *en = fl->enew[c] + base, *eo = fl->eold[c] + base;
-	const double *f = fl->f[c] + base;
-	double *w = fl->w[c] + base, rho = fl->rho, dt = fl->dt, mu = fl->mu, F = fl->force[c];
+	const double *u = fl->u[c] + at, *en = fl->enew[c] + at, *eo = fl->eold[c] + at;
+	const double *f = fl->f[c] + at;
+	double *w = fl->w[c] + at, rho = fl->rho, dt = fl->dt, mu = fl->mu, F = fl->force[c];
+	double gs = (impl ? -1 : -dt / rho) / fl->g.h[c];
 
 #pragma omp simd
-	for (int i = 0; i < n; i++) {
+	for (int i = from; i < to; i++) {
 		double ex = any_explicit ? a * en[i] + b * eo[i] : 0;
-		w[i] = impl ? rho / dt * u[i] + 0.5 * mu * w[i] + ex + f[i] + F
-		            : u[i] + dt / rho * (ex + f[i] + F);
+		w[i] = (impl ? rho / dt * u[i] + 0.5 * mu * w[i] + ex + f[i] + F
+		             : u[i] + dt / rho * (ex + f[i] + F)) +
+		       gs * (hi[i] - lo[i]);
 	}
 }
 
 /* Row (j, k) of component c: enew_c = -rho (u . grad) u_c [+ mu L u_c
- * with explicit viscosity], then w_c = the right-hand side (implicit) or
- * u* before the pressure term, all while the row is in cache. */
+ * with explicit viscosity] (with implicit viscosity L u_c into w_c), then
+ * w_c = the right-hand side (implicit) or u* before the projection, all
+ * while the row is in cache. */
 MV_SIMD_CLONES static void
 predictor_row(mv_fluid *fl, int c, int j, int k, int any_explicit)
 {
 	const mv_grid *g = &fl->g;
 	const mv_stag *s = &g->u[c];
-	double a = fl->have_old ? 1.5 : 1, b = fl->have_old ? -0.5 : 0;
-	int impl = fl->visc == MV_VISC_IMPLICIT, n = s->cnt[0];
-	long base = j * s->st[1] + k * s->st[2] + s->lo[0];
+	double a = fl->have_old ? 1.5 : 1, b = fl->have_old ? -0.5 : 0, buf[MV_ROW_PAD];
+	int impl = fl->visc == MV_VISC_IMPLICIT, t0, end = s->lo[0] + s->cnt[0];
+	long base = j * s->st[1] + k * s->st[2];
 
 	if (fl->convect)
-		mv_advect_row(g, fl->u, -fl->rho, c, j, k, fl->enew[c]);
-	if (!impl)
-		mv_grid_lap_row(g, s, fl->u[c], j, k, fl->convect, fl->mu, fl->enew[c]);
+		mv_advect_row(g, fl->u, -fl->rho, impl ? 1 : fl->mu, c, j, k, fl->enew[c],
+		              impl ? fl->w[c] : NULL);
+	else if (!impl)
+		mv_grid_lap_row(g, s, fl->u[c], j, k, 0, fl->mu, fl->enew[c]);
 	else
 		mv_grid_lap_row(g, s, fl->u[c], j, k, 0, 1, fl->w[c]);
-	if (impl && any_explicit)
-		combine_loop(fl, c, base, n, a, b, 1, 1);
-	else if (impl)
-		combine_loop(fl, c, base, n, a, b, 1, 0);
-	else
-		combine_loop(fl, c, base, n, a, b, 0, 1);
-	mv_grid_grad_add_row(g, c, fl->p, impl ? -1 : -fl->dt / fl->rho, j, k, fl->w[c]);
+	for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {
+		int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
+		const double *hi, *lo;
+		mv_grid_grad_rows(g, c, fl->p, j, k, t0, len, buf, &hi, &lo);
+#define EXPLICIT_SPAN(from, to) combine_loop(fl, c, base + t0, from, to, hi, lo, a, b, 0, 1)
+		if (impl && any_explicit)   /* reads w: no span done twice */
+			combine_loop(fl, c, base + t0, 0, len, hi, lo, a, b, 1, 1);
+		else if (impl)
+			combine_loop(fl, c, base + t0, 0, len, hi, lo, a, b, 1, 0);
+		else
+			MV_ROW_SPANS(len, EXPLICIT_SPAN);
+#undef EXPLICIT_SPAN
+	}
 }
 
 /* Whether (j, k) is a row of unknowns of s. */
@@ -126,23 +138,93 @@ unknown_row(const mv_stag *s, int j, int k)
 	return j >= s->lo[1] && j < s->lo[1] + s->cnt[1] && k >= s->lo[2] && k < s->lo[2] + s->cnt[2];
 }
 
-/* The predictor of every component in one sweep over the cell rows (every
- * row of unknown faces is a cell row), so the rows of u and p that the
- * components share are read from memory once. */
+/* D u* on cell row (j, k) into phi (the pressure solve's input) and,
+ * where mu2 != 0 (the rotational term), div. */
 static void
-predictor(mv_fluid *fl, int any_explicit)
+divergence_row(mv_fluid *fl, int j, int k, double mu2)
 {
-	const mv_grid *g = &fl->g;
+	const mv_stag *ps = &fl->g.p;
+	long base = j * ps->st[1] + k * ps->st[2];
 
-	MV_GRID_FOR_ROWS (&g->p, j, k)
-		for (int c = 0; c < g->dim; c++)
-			if (unknown_row(&g->u[c], j, k))
-				predictor_row(fl, c, j, k, any_explicit);
+	mv_grid_div_row(&fl->g, fl->w, j, k, fl->phi);
+	if (mu2 != 0)
+		for (int i = 0; i < ps->cnt[0]; i++)
+			fl->div[base + i] = fl->phi[base + i];
 }
 
-/* After the pressure solve, one sweep over the cell rows: u* -= (dt/rho)
+/* Whether the face rows of w that D u* on cell row q = (j, k) reads (q,
+ * y + 1 and z + 1, wrapped on periodic axes) all lie in the rows [r0, r]. */
+static int
+div_ready(const mv_grid *g, int j, int k, long q, long r0, long r)
+{
+	int ny = g->p.cnt[1], nz = g->p.cnt[2];
+	long dep[2] = {q, q};
+
+	if (j + 1 < ny)
+		dep[0] = q + 1;
+	else if (g->bc[1] == MV_BC_PERIODIC)
+		dep[0] = q - j;
+	if (g->dim == 3 && k + 1 < nz)
+		dep[1] = q + ny;
+	else if (g->dim == 3 && g->bc[2] == MV_BC_PERIODIC)
+		dep[1] = j;
+	return q >= r0 && dep[0] >= r0 && dep[0] <= r && dep[1] >= r0 && dep[1] <= r;
+}
+
+/* The next cell row after (j, k). */
+static void
+next_row(const mv_stag *ps, int *j, int *k)
+{
+	if (++*j == ps->cnt[1])
+		*j = 0, ++*k;
+}
+
+/* The predictor of every component in one sweep over the cell rows (every
+ * row of unknown faces is a cell row), so the rows of u and p that the
+ * components share are read from memory once.  With fuse_div (explicit
+ * viscosity: u* is final here), D u* of each cell row follows as soon as
+ * this thread has the rows it reads (a plane later, while they are in
+ * cache); the few rows whose neighbours another thread makes wait for
+ * the barrier.  Which rows wait depends on the thread count, their values
+ * do not. */
+static void
+predictor(mv_fluid *fl, int any_explicit, int fuse_div)
+{
+	const mv_grid *g = &fl->g;
+	const mv_stag *ps = &g->p;
+	long rows = mv_grid_rows(ps), lag = g->dim == 3 ? ps->cnt[1] : 1;
+
+#pragma omp parallel
+	{
+		long nt = omp_get_num_threads(), id = omp_get_thread_num();
+		long r0 = rows * id / nt, r1 = rows * (id + 1) / nt, r;
+		int j, k, jl, kl;   /* row r, and row r - lag once that is >= r0 */
+		mv_grid_row(ps, r0, &j, &k);
+		mv_grid_row(ps, r0, &jl, &kl);
+		for (r = r0; r < r1; r++, next_row(ps, &j, &k)) {
+			for (int c = 0; c < g->dim; c++)
+				if (unknown_row(&g->u[c], j, k))
+					predictor_row(fl, c, j, k, any_explicit);
+			if (r - lag < r0)
+				continue;
+			if (fuse_div && div_ready(g, jl, kl, r - lag, r0, r))
+				divergence_row(fl, jl, kl, 0);
+			next_row(ps, &jl, &kl);
+		}
+		if (fuse_div) {
+#pragma omp barrier
+			mv_grid_row(ps, r0, &j, &k);
+			for (r = r0; r < r1; r++, next_row(ps, &j, &k))
+				if (!(r + lag < r1 && div_ready(g, j, k, r, r0, r + lag)))
+					divergence_row(fl, j, k, 0);
+		}
+	}
+}
+
+/* After the pressure solve, one sweep over the cell rows: u = u* - (dt/rho)
  * G phi on the face rows (j, k) of each component (every unknown face row
- * is a cell row), and p += phi - mu2 D u* on the cell row. */
+ * is a cell row; u^n is no longer needed, and u's other points hold 0 as
+ * always), and p += phi - mu2 D u* on the cell row. */
 MV_SIMD_CLONES static void
 correct(mv_fluid *fl, double mu2)
 {
@@ -156,7 +238,7 @@ correct(mv_fluid *fl, double mu2)
 		long base = j * ps->st[1] + k * ps->st[2];
 		for (c = 0; c < g->dim; c++)
 			if (unknown_row(&g->u[c], j, k))
-				mv_grid_grad_add_row(g, c, phi, sc, j, k, fl->w[c]);
+				mv_grid_grad_add_row(g, c, phi, sc, j, k, fl->w[c], fl->u[c]);
 		if (mu2 != 0) {
 #pragma omp simd
 			for (int i = 0; i < n; i++)
@@ -169,24 +251,19 @@ correct(mv_fluid *fl, double mu2)
 	}
 }
 
-/* u = u* - (dt/rho) G phi with L_p phi = (rho/dt) D u*; p updated. */
+/* u = u* - (dt/rho) G phi with L_p phi = (rho/dt) D u*; p updated.
+ * have_div: the predictor has put D u* in phi already. */
 static int
-project(mv_fluid *fl, mv_err *e)
+project(mv_fluid *fl, int have_div, mv_err *e)
 {
 	const mv_grid *g = &fl->g;
 	const mv_stag *ps = &g->p;
-	double *phi = fl->phi, *div = fl->div, mu2 = fl->visc == MV_VISC_IMPLICIT ? 0.5 * fl->mu : 0;
+	double mu2 = fl->visc == MV_VISC_IMPLICIT ? 0.5 * fl->mu : 0;
 
-	/* D u* into phi (the solve's input) and, for the rotational term, div */
-	MV_GRID_FOR_ROWS (ps, j, k) {
-		int n = ps->cnt[0];
-		long base = j * ps->st[1] + k * ps->st[2];
-		mv_grid_div_row(g, fl->w, j, k, phi);
-		if (mu2 != 0)
-			for (int i = 0; i < n; i++)
-				div[base + i] = phi[base + i];
-	}
-	if (mv_stokes_solve(g, ps, phi, 0, -fl->dt / fl->rho, e))
+	if (!have_div)
+		MV_GRID_FOR_ROWS (ps, j, k)
+			divergence_row(fl, j, k, mu2);
+	if (mv_stokes_solve(g, ps, fl->phi, 0, -fl->dt / fl->rho, e))
 		return 1;
 	correct(fl, mu2);
 	return 0;
@@ -197,18 +274,20 @@ mv_fluid_step(mv_fluid *fl, mv_err *e)
 {
 	const mv_grid *g = &fl->g;
 	int c, any_explicit = fl->convect || fl->visc == MV_VISC_EXPLICIT;
+	int fuse_div = fl->visc == MV_VISC_EXPLICIT && !fl->exact;
 
-	predictor(fl, any_explicit);
+	predictor(fl, any_explicit, fuse_div);
 	for (c = 0; c < g->dim; c++) {
 		if (fl->visc == MV_VISC_IMPLICIT &&
 		    mv_stokes_solve(g, &g->u[c], fl->w[c], fl->rho / fl->dt, 0.5 * fl->mu, e))
 			return mv_err_prefix(e, "step %ld: velocity %c solve", fl->step + 1, axis_name[c]);
 	}
-	if (fl->exact ? mv_coupled_solve(fl, e) : project(fl, e))
+	if (fl->exact ? mv_coupled_solve(fl, e) : project(fl, fuse_div, e))
 		return mv_err_prefix(e, "step %ld: pressure solve", fl->step + 1);
-	for (c = 0; c < g->dim; c++) {
+	for (c = 0; c < g->dim; c++) {   /* the coupled solve leaves u^{n+1} in w */
 		double *t = fl->u[c];
-		fl->u[c] = fl->w[c], fl->w[c] = t;
+		if (fl->exact)
+			fl->u[c] = fl->w[c], fl->w[c] = t;
 		t = fl->eold[c], fl->eold[c] = fl->enew[c], fl->enew[c] = t;
 	}
 	fl->have_old = any_explicit;
