@@ -14,7 +14,7 @@ mv_clisolve_defaults(mv_clisolve *c, long maxcont, double p_easy)
 	mv_newton_defaults(&c->nw);
 	c->nw.maxcont = maxcont;
 	c->nw.p_easy = p_easy;
-	c->ordering = MV_ORDER_METIS;   /* half AMD's flops at N = 512: bench/results/equilibrium-full.txt */
+	c->ordering = MV_ORDER_AUTO;   /* METIS: half AMD's flops at N = 512 (bench/results/equilibrium-full.txt) */
 	c->strategy = MV_STRAT_AUTO;
 	c->refine = 2;   /* UMFPACK's default */
 }
@@ -97,7 +97,8 @@ mv_clisolve_usage(const mv_clisolve *c)
 	       "      --line-search first|best  first decrease (default) or best halving\n"
 	       "      --max-continuations N   continuation solves, at most (%ld)\n"
 	       "      --easy-pressure P       continuation start, mmHg (%g)\n"
-	       "      --ordering amd|metis|cholmod|best|none   UMFPACK ordering (metis)\n"
+	       "      --ordering auto|amd|metis|cholmod|best|none  UMFPACK ordering (auto: amd\n"
+	       "                              below 10000 unknowns, else metis)\n"
 	       "      --strategy auto|symmetric|unsymmetric    UMFPACK strategy (auto)\n"
 	       "      --refine N              UMFPACK iterative refinement steps (%ld)\n"
 	       "      --krylov M              inexact Newton: GMRES (M iterations at most)\n"

@@ -89,6 +89,8 @@ mv_sparse_new(long n, int ordering, int strategy)
 	                            UMFPACK_STRATEGY_UNSYMMETRIC};
 	mv_sparse *A;
 
+	if (ordering == MV_ORDER_AUTO)
+		ordering = n < MV_ORDER_AUTO_N ? MV_ORDER_AMD : MV_ORDER_METIS;
 	if (n < 1 || n > INT32_MAX || ordering < 0 || ordering > MV_ORDER_NONE || strategy < 0 ||
 	    strategy > MV_STRAT_UNSYMMETRIC || !(A = mv_alloc(1, sizeof *A)))
 		return NULL;
@@ -437,9 +439,9 @@ word_index(const char *const *names, int n, const char *w)
 int
 mv_sparse_ordering_code(const char *name)
 {
-	static const char *const names[] = {"amd", "metis", "cholmod", "best", "none"};
+	static const char *const names[] = {"amd", "metis", "cholmod", "best", "none", "auto"};
 
-	return word_index(names, 5, name);
+	return word_index(names, 6, name);
 }
 
 int
