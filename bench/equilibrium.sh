@@ -50,7 +50,7 @@ speed_row() { # N label log
 }
 {
 echo
-echo "## Speed (seconds; OPENBLAS_NUM_THREADS=1, ordering metis: the default)"
+echo "## Speed (seconds; OPENBLAS_NUM_THREADS=1, ordering auto: amd below 10000 unknowns, else metis)"
 echo "# recipe = the default (the reference run's Newton method, --polish 10);"
 echo "# stall2 = --stall 2 (stop once converged and a step gains < 2x)."
 echo "# ratio = total / (iterations x one numeric factorization)."
