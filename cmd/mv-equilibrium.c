@@ -62,7 +62,8 @@ one_option(void *ctx, int c, const char *arg)
 	case O_CHECK: o->check = 1; break;
 	case O_GUESS: o->guess = arg; break;
 	case O_NESTED:
-		if (mv_opt_long(arg, &o->nested) || (o->nested != 0 && (o->nested < 32 || !mv_opt_is_pow2(o->nested))))
+		if (mv_opt_long(arg, &o->nested) ||
+		    (o->nested != 0 && (o->nested < 32 || !mv_opt_is_pow2(o->nested))))
 			mv_cli_opterr("--nested %s: expected 0 or a power of two >= 32", arg);
 		break;
 	default: mv_cli_opterr("bad option");

@@ -148,18 +148,16 @@ mv_clisolve_run(mv_clisolve *c, mv_equil *q, double p, double *x, mv_newton_resu
 	int rc;
 
 	mv_equil_fn(q, &f);
-	if (!(J = mv_sparse_new(f.n, c->ordering, c->strategy)))
-		return mv_err_set(e, "out of memory");
-	mv_sparse_set_refine(J, (int)(c->refine > 100 ? 100 : c->refine));
 	if (c->smooth > 0) {
 		double res[2], t0 = mv_clock_now();
-		if (mv_equil_smooth(q, x, p, c->smooth, 0.5, res, e)) {
-			mv_sparse_free(J);
+		if (mv_equil_smooth(q, x, p, c->smooth, 0.5, res, e))
 			return 1;
-		}
 		mv_cli_note(c->quiet, "smoothed the guess: |F| %.6e -> %.6e (%.3f s)", res[0], res[1],
 		            mv_clock_now() - t0);
 	}
+	if (!(J = mv_sparse_new(f.n, c->ordering, c->strategy)))
+		return mv_err_set(e, "out of memory");
+	mv_sparse_set_refine(J, (int)(c->refine > 100 ? 100 : c->refine));
 	c->nw.report = log_step;
 	c->nw.rctx = c;
 	rc = mv_newton_solve(&f, x, p, &c->nw, J, r, e);
@@ -246,7 +244,7 @@ rebuilt_mesh(const mv_stream *s, long N, mv_stream **out, mv_err *e)
 static int
 same_column(const mv_stream *a, const mv_stream *b, const char *sec, const char *name)
 {
-	const mv_table *ta = mv_stream_table((mv_stream *)a, sec), *tb = mv_stream_table((mv_stream *)b, sec);
+	const mv_table *ta = mv_stream_table(a, sec), *tb = mv_stream_table(b, sec);
 	const double *ca = ta ? mv_table_num(ta, name) : NULL, *cb = tb ? mv_table_num(tb, name) : NULL;
 	long i;
 

@@ -310,8 +310,8 @@ add_block(const mv_equil *q, mv_sparse *J, long r, long c, const double B[9], do
 	return ur >= 0 && uc >= 0 && mv_sparse_add_block(J, 3 * ur, 3 * uc, B, sign);
 }
 
-/* The link's Jacobian block B = T' e e^T + (T/L)(I - e e^T). */
-static void
+/* The link's Jacobian block B = T' e e^T + (T/L)(I - e e^T); returns L. */
+static double
 link_matrix(const mv_equil *q, const double *x, long l, double B[9])
 {
 	double d[3], L, T, dT, g, h;
@@ -324,6 +324,7 @@ link_matrix(const mv_equil *q, const double *x, long l, double B[9])
 			h = L > 0 ? T / L : 0;
 			B[3 * r + c] = dT * g + h * ((r == c) - g);
 		}
+	return L;
 }
 
 static int
@@ -417,17 +418,16 @@ static void
 diagonal_blocks(const mv_equil *q, const double *x, double p, double *D, double *Lmin)
 {
 	const long *st;
-	double B[9], BA[9], BC[9], d[3], L;
+	double B[9], BA[9], BC[9], L;
 	long l, i;
 
 	memset(D, 0, 9 * (size_t)q->nu * sizeof *D);
 	for (i = 0; i < q->nu; i++)
 		Lmin[i] = INFINITY;
 	for (l = 0; l < q->nl; l++) {
-		link_matrix(q, x, l, B);
+		L = link_matrix(q, x, l, B);
 		add_diag(D, q, q->la[l], B, -1);
 		add_diag(D, q, q->lb[l], B, -1);
-		link_state(q, x, l, d, &L, NULL);
 		shortest(Lmin, q, q->la[l], L);
 		shortest(Lmin, q, q->lb[l], L);
 	}

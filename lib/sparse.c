@@ -143,7 +143,6 @@ mv_sparse_begin(mv_sparse *A)
 		memset(A->Ax, 0, (size_t)A->Ap[A->n] * sizeof *A->Ax);
 }
 
-
 int
 mv_sparse_reserve(mv_sparse *A, long ntrip)
 {
@@ -253,6 +252,7 @@ build_pattern(mv_sparse *A, mv_err *e)
 	size_t cap = (size_t)(nt > 0 ? nt : 1);
 	sp_int *start = NULL, *mark = NULL, *slot = NULL, *ai;
 	tr_int *order = NULL, *map;
+	double *ax;
 	int rc = 1;
 
 	drop_factors(A, 1);
@@ -292,10 +292,11 @@ build_pattern(mv_sparse *A, mv_err *e)
 			map[order[q]] = (tr_int)slot[A->Ti[order[q]]];
 	}
 	A->Ap[n] = nnz;
-	if (!(A->Ax = mv_grow(A->Ax, (size_t)(nnz > 0 ? nnz : 1), sizeof *A->Ax))) {
+	if (!(ax = mv_grow(A->Ax, (size_t)(nnz > 0 ? nnz : 1), sizeof *ax))) {
 		mv_err_set(e, "sparse matrix: out of memory");
 		goto done;
 	}
+	A->Ax = ax;
 	memset(A->Ax, 0, (size_t)nnz * sizeof *A->Ax);
 	for (t = 0; t < nt; t++)
 		A->Ax[map[t]] += A->Tx[t];
