@@ -49,6 +49,24 @@ row_df() {
 	label=$1 T0=$2; shift 2
 	printf "%-34s %s\n" "$label" "$($S --set interpolation=divfree "$@" | drift "$T0" "$P" "%10.2e")"
 }
+# default_rows ROW SUFFIX: the scenes' default runs through ROW (row or row_df)
+default_rows() {
+	for L in 1 2 3 4 5; do
+		$1 "membrane2d layers=$L$2" 0.005 --scene membrane2d --set layers=$L --set diag_every=50
+	done
+	$1 "ellipse2d (64^2, 1 s)$2" 0.005 --scene ellipse2d --set diag_every=10
+}
+# grid_rows ROW LABEL SETTINGS: membrane2d on 32^2, 64^2, 128^2 at the fixed
+# pressure jump (stiffness 1e6 n/64, dt 2e-5 64/n); %s in LABEL is dt
+grid_rows() {
+	gr_row=$1 gr_label=$2 gr_sets=$3   # (sh has no locals: row sets label)
+	for c in "32 4e-5" "64 2e-5" "128 1e-5"; do
+		set -- $c
+		$gr_row "n=$1^2 $(printf "$gr_label" "$2")" 0.005 --scene membrane2d --set n=$1,$1 $gr_sets \
+			--set stiffness=$((1000000 * $1 / 64)) --set dt=$2 \
+			--set diag_every=$(awk -v d=$2 'BEGIN { printf "%d", 1e-3 / d + 0.5 }')
+	done
+}
 # instructions (callgrind) of mv-ibsim runs of 10 and 110 steps: per step
 per_step() {
 	for steps in 10 110; do
@@ -69,27 +87,14 @@ hdr="#                                   drift(0)  drift(5ms)  leak[cm/s] umax  
 	echo "#"
 	echo "# 1. the scenes' default runs (membrane2d 64^2 IB_5 dt 2e-5 to 50 ms, spacing h/2; ellipse2d to 1 s)"
 	echo "$hdr"
-	for L in 1 2 3 4 5; do
-		row "membrane2d layers=$L" 0.005 --scene membrane2d --set layers=$L --set diag_every=50
-	done
-	row "ellipse2d (64^2, 1 s)" 0.005 --scene ellipse2d --set diag_every=10
+	default_rows row ""
 	echo "#"
 	echo "# 2. against h at a fixed pressure jump (stiffness 1e6 n/64 dyn/cm), to 20 ms, IB_5"
 	echo "$hdr"
 	for L in 1 3; do
-		for c in "32 4e-5" "64 2e-5" "128 1e-5"; do
-			set -- $c
-			row "n=$1^2 layers=$L dt=$2" 0.005 --scene membrane2d --set n=$1,$1 --set layers=$L \
-				--set stiffness=$((1000000 * $1 / 64)) --set dt=$2 --set t_end=0.02 \
-				--set diag_every=$(awk -v d=$2 'BEGIN { printf "%d", 1e-3 / d + 0.5 }')
-		done
+		grid_rows row "layers=$L dt=%s" "--set layers=$L --set t_end=0.02"
 	done
-	for c in "32 4e-5" "64 2e-5" "128 1e-5"; do
-		set -- $c
-		row "n=$1^2 layers=1 convection off" 0.005 --scene membrane2d --set n=$1,$1 --set convection=off \
-			--set stiffness=$((1000000 * $1 / 64)) --set dt=$2 --set t_end=0.02 \
-			--set diag_every=$(awk -v d=$2 'BEGIN { printf "%d", 1e-3 / d + 0.5 }')
-	done
+	grid_rows row "layers=1 convection off" "--set convection=off --set t_end=0.02"
 	echo "#"
 	echo "# 3. against the kernel, dt and mu (64^2, to 20 ms)"
 	echo "$hdr"
@@ -122,26 +127,13 @@ hdr="#                                   drift(0)  drift(5ms)  leak[cm/s] umax  
 	echo "# 5. interpolation divfree (Bao, Donev, Griffith, McQueen, Peskin 2017; lib/dfib.c): the same runs"
 	echo "# with the divergence-free interpolation and its adjoint spreading.  leak in cm/s as above."
 	echo "$hdr"
-	for L in 1 2 3 4 5; do
-		row_df "membrane2d layers=$L divfree" 0.005 --scene membrane2d --set layers=$L --set diag_every=50
-	done
-	row_df "ellipse2d (64^2, 1 s) divfree" 0.005 --scene ellipse2d --set diag_every=10
+	default_rows row_df " divfree"
 	echo "# against h at the fixed pressure jump, to the full 50 ms (section 2's runs went to 20 ms)"
 	echo "$hdr"
 	for L in 1 3; do
-		for c in "32 4e-5" "64 2e-5" "128 1e-5"; do
-			set -- $c
-			row_df "n=$1^2 layers=$L dt=$2 divfree" 0.005 --scene membrane2d --set n=$1,$1 --set layers=$L \
-				--set stiffness=$((1000000 * $1 / 64)) --set dt=$2 \
-				--set diag_every=$(awk -v d=$2 'BEGIN { printf "%d", 1e-3 / d + 0.5 }')
-		done
+		grid_rows row_df "layers=$L dt=%s divfree" "--set layers=$L"
 	done
-	for c in "32 4e-5" "64 2e-5" "128 1e-5"; do
-		set -- $c
-		row_df "n=$1^2 layers=1 Stokes divfree" 0.005 --scene membrane2d --set n=$1,$1 \
-			--set convection=off --set stiffness=$((1000000 * $1 / 64)) --set dt=$2 \
-			--set diag_every=$(awk -v d=$2 'BEGIN { printf "%d", 1e-3 / d + 0.5 }')
-	done
+	grid_rows row_df "layers=1 Stokes divfree" "--set convection=off"
 	echo "# against the kernel (64^2, 50 ms, one layer) and dt"
 	echo "$hdr"
 	for k in ib3 ib4 ib5 ib6; do
