@@ -12,7 +12,7 @@ MV_CFLAGS = -std=c11 -D_XOPEN_SOURCE=700 -Wall -Wextra -Werror \
             -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
             -I/usr/include/suitesparse -Ilib $(OPENMP) \
             -DMV_DATADIR=\"$(PREFIX)/share/mvtools\"
-MV_LIBS   = -lumfpack -lfftw3_omp -lfftw3 -lgsl -lgslcblas -lm $(OPENMP)
+MV_LIBS   = -lumfpack -lcholmod -lfftw3_omp -lfftw3 -lgsl -lgslcblas -lm $(OPENMP)
 
 ifeq ($(SANITIZE),1)
 O        = build/san

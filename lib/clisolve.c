@@ -72,6 +72,11 @@ mv_clisolve_option(mv_clisolve *c, int code, const char *arg)
 		break;
 	case MV_SO_ORDER: opt_word("ordering", arg, mv_sparse_ordering_code(arg), &c->ordering); break;
 	case MV_SO_STRAT: opt_word("strategy", arg, mv_sparse_strategy_code(arg), &c->strategy); break;
+	case MV_SO_FACTOR:
+		opt_word("factor", arg,
+		         !strcmp(arg, "auto") ? MV_FACTOR_AUTO : !strcmp(arg, "lu") ? MV_FACTOR_LU : -1,
+		         &c->factor);
+		break;
 	case 'q': c->quiet = 1; break;
 	default: return 0;
 	}
@@ -97,12 +102,14 @@ mv_clisolve_usage(const mv_clisolve *c)
 	       "      --line-search first|best  first decrease (default) or best halving\n"
 	       "      --max-continuations N   continuation solves, at most (%ld)\n"
 	       "      --easy-pressure P       continuation start, mmHg (%g)\n"
-	       "      --ordering auto|amd|metis|cholmod|best|none  UMFPACK ordering (auto: amd\n"
-	       "                              below 10000 unknowns, else metis)\n"
+	       "      --factor auto|lu        auto: Cholesky (CHOLMOD) of a symmetric definite\n"
+	       "                              Jacobian (p = 0), else LU (UMFPACK); lu: always LU\n"
+	       "      --ordering auto|amd|metis|cholmod|best|none  fill-reducing ordering\n"
+	       "                              (auto: amd below 10000 unknowns, else metis)\n"
 	       "      --strategy auto|symmetric|unsymmetric    UMFPACK strategy (auto)\n"
-	       "      --refine N              UMFPACK iterative refinement steps (%ld)\n"
+	       "      --refine N              iterative refinement steps (%ld)\n"
 	       "      --krylov M              inexact Newton: GMRES (M iterations at most)\n"
-	       "                              on the last LU factors (%s)\n"
+	       "                              on the last factors (%s)\n"
 	       "  -q, --quiet                 no progress on stderr\n",
 	       c->nw.tol, c->nw.polish, stall, c->nw.maxit, c->nw.maxhalve, c->nw.maxcont,
 	       c->nw.p_easy / MV_MMHG, c->refine, krylov);
@@ -134,9 +141,9 @@ summary(const mv_clisolve *c, const mv_newton_result *r, const mv_sparse *J)
 	            mv_sparse_strategy_name(st.strategy_used));
 	mv_cli_note(c->quiet,
 	            "seconds: assembly %.4f symbolic %.4f (x%ld) numeric %.4f (x%ld) solve %.4f "
-	            "(x%ld) line-search %.4f total %.4f gmres %ld loads %ld",
+	            "(x%ld) line-search %.4f total %.4f gmres %ld loads %ld cholesky %ld",
 	            r->t_assemble, st.t_symbolic, st.nsymbolic, st.t_numeric, st.nnumeric, st.t_solve,
-	            st.nsolve, r->t_line, r->t_total, r->krylov_its, r->loads);
+	            st.nsolve, r->t_line, r->t_total, r->krylov_its, r->loads, st.ncholesky);
 }
 
 int
@@ -158,6 +165,7 @@ mv_clisolve_run(mv_clisolve *c, mv_equil *q, double p, double *x, mv_newton_resu
 	if (!(J = mv_sparse_new(f.n, c->ordering, c->strategy)))
 		return mv_err_set(e, "out of memory");
 	mv_sparse_set_refine(J, (int)(c->refine > 100 ? 100 : c->refine));
+	mv_sparse_set_factor(J, c->factor);
 	c->nw.report = log_step;
 	c->nw.rctx = c;
 	rc = mv_newton_solve(&f, x, p, &c->nw, J, r, e);

@@ -10,6 +10,7 @@ struct option;   /* <getopt.h> */
 typedef struct {
 	mv_newton_opts nw;
 	int ordering, strategy;   /* MV_ORDER_*, MV_STRAT_* */
+	int factor;               /* MV_FACTOR_* (auto) */
 	long refine;              /* UMFPACK iterative refinement steps (2) */
 	int quiet;
 	int smooth;               /* block-Jacobi sweeps on the guess before Newton (0) */
@@ -22,7 +23,7 @@ typedef struct {
 /* getopt_long codes of the shared long options. */
 enum { MV_SO_TOL = 300, MV_SO_RTOL, MV_SO_POLISH, MV_SO_STALL, MV_SO_MAXIT, MV_SO_HALVE,
        MV_SO_LINE, MV_SO_CONT, MV_SO_EASY, MV_SO_ORDER, MV_SO_STRAT, MV_SO_KRYLOV,
-       MV_SO_REFINE };
+       MV_SO_REFINE, MV_SO_FACTOR };
 
 /* Entries for a program's struct option table. */
 #define MV_CLISOLVE_LONGOPTS                                                         \
@@ -39,6 +40,7 @@ enum { MV_SO_TOL = 300, MV_SO_RTOL, MV_SO_POLISH, MV_SO_STALL, MV_SO_MAXIT, MV_S
 	{"strategy", required_argument, NULL, MV_SO_STRAT},                              \
 	{"krylov", required_argument, NULL, MV_SO_KRYLOV},                               \
 	{"refine", required_argument, NULL, MV_SO_REFINE},                               \
+	{"factor", required_argument, NULL, MV_SO_FACTOR},                               \
 	{"quiet", no_argument, NULL, 'q'}
 
 /* Defaults: the recipe of newton.h, with these continuation settings. */

@@ -7,6 +7,13 @@
  * and Map are 32-bit (an order and a count of entries below 2^31): at
  * N = 512 the first assembly's 9.6 million triplets are then 230 MB of
  * fresh pages instead of 310, and its time is mostly page faults.
+ *
+ * A matrix whose values are exactly symmetric, with a diagonal of one sign,
+ * is first tried by CHOLMOD's supernodal Cholesky (of -A when the diagonal
+ * is negative, as for a force Jacobian at p = 0): at N = 512 it factors
+ * 1.5 times and solves 1.6 times faster than UMFPACK's LU of the same
+ * matrix.  A matrix that is not definite falls back to the LU, and the
+ * pattern is not tried again.
  */
 #include <math.h>
 #include <stdint.h>
@@ -16,6 +23,8 @@
 #include <malloc.h>
 #endif
 
+#include <cholmod.h>
+#include <omp.h>
 #include <umfpack.h>
 
 #include "mv.h"
@@ -35,6 +44,21 @@ struct mv_sparse {
 	void *symbolic, *numeric;
 	double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
 	mv_sparse_stats st;
+	int factor;           /* MV_FACTOR_* */
+	int lu_ordering, lu_strategy;   /* what UMFPACK's analysis chose */
+	int ordering;         /* MV_ORDER_*, resolved */
+	/* Cholesky: the pattern's transposed slots (NULL: not built), whether
+	 * it is symmetric (-1: not known yet) and worth trying (0 after a
+	 * matrix that was not definite); CHOLMOD's state, the factor (its
+	 * analysis reused per pattern), whether it is the current one, the
+	 * sign it factored (sign A is definite), values and solve workspace */
+	sp_int *tslot;
+	int sym_pattern, try_chol, chol_current;
+	double chol_sign, *cx;
+	cholmod_common cc;
+	int cc_started;
+	cholmod_factor *L;
+	cholmod_dense *B, *X, *Y, *E;
 };
 
 static const char *
@@ -104,7 +128,17 @@ mv_sparse_new(long n, int ordering, int strategy)
 	umfpack_dl_defaults(A->control);
 	A->control[UMFPACK_ORDERING] = ord[ordering];
 	A->control[UMFPACK_STRATEGY] = strat[strategy];
+	A->ordering = ordering;
+	A->factor = MV_FACTOR_AUTO;
+	A->sym_pattern = -1;
+	A->try_chol = 1;
 	return A;
+}
+
+void
+mv_sparse_set_factor(mv_sparse *A, int kind)
+{
+	A->factor = kind;
 }
 
 static void
@@ -112,8 +146,19 @@ drop_factors(mv_sparse *A, int symbolic_too)
 {
 	if (A->numeric)
 		umfpack_dl_free_numeric(&A->numeric);
-	if (symbolic_too && A->symbolic)
+	A->chol_current = 0;
+	if (!symbolic_too)
+		return;
+	if (A->symbolic)
 		umfpack_dl_free_symbolic(&A->symbolic);
+	if (A->L)
+		cholmod_l_free_factor(&A->L, &A->cc);
+	free(A->tslot);
+	free(A->cx);
+	A->tslot = NULL;
+	A->cx = NULL;
+	A->sym_pattern = -1;
+	A->try_chol = 1;
 }
 
 void
@@ -122,6 +167,13 @@ mv_sparse_free(mv_sparse *A)
 	if (!A)
 		return;
 	drop_factors(A, 1);
+	if (A->cc_started) {
+		cholmod_l_free_dense(&A->B, &A->cc);
+		cholmod_l_free_dense(&A->X, &A->cc);
+		cholmod_l_free_dense(&A->Y, &A->cc);
+		cholmod_l_free_dense(&A->E, &A->cc);
+		cholmod_l_finish(&A->cc);
+	}
 	free(A->Ti);
 	free(A->Tj);
 	free(A->Tx);
@@ -340,17 +392,163 @@ finite_values(const mv_sparse *A)
 	return 1;
 }
 
-int
-mv_sparse_factor(mv_sparse *A, mv_err *e)
+/* The slot of entry (j, i) for every entry (i, j), once per pattern;
+ * sym_pattern 0 when some (j, i) is missing. */
+static int
+transpose_slots(mv_sparse *A)
+{
+	sp_int p, nnz = A->Ap[A->n];
+	long j;
+
+	if (!(A->tslot = mv_alloc((size_t)(nnz > 0 ? nnz : 1), sizeof *A->tslot)))
+		return 1;
+	A->sym_pattern = 1;
+	for (j = 0; j < A->n; j++)
+		for (p = A->Ap[j]; p < A->Ap[j + 1]; p++) {
+			sp_int i = A->Ai[p], lo = A->Ap[i], hi = A->Ap[i + 1];
+			while (lo < hi) {   /* rows are sorted: bisect column i for row j */
+				sp_int m = lo + (hi - lo) / 2;
+				if (A->Ai[m] < j)
+					lo = m + 1;
+				else
+					hi = m;
+			}
+			if (lo == A->Ap[i + 1] || A->Ai[lo] != j) {
+				A->sym_pattern = 0;
+				return 0;
+			}
+			A->tslot[p] = lo;
+		}
+	return 0;
+}
+
+/* +1 or -1 when the values are exactly symmetric and the diagonal is of
+ * that sign throughout (necessary for sign A to be definite), else 0. */
+static double
+definite_sign(mv_sparse *A)
+{
+	int pos = 0, neg = 0;
+	long j;
+	sp_int p;
+
+	if (A->sym_pattern < 0 && transpose_slots(A))
+		return 0;   /* out of memory for the slots: the LU needs none */
+	if (!A->sym_pattern)
+		return 0;
+	for (j = 0; j < A->n; j++)
+		for (p = A->Ap[j]; p < A->Ap[j + 1]; p++) {
+			if (A->Ax[p] != A->Ax[A->tslot[p]])
+				return 0;
+			if (A->Ai[p] == j) {
+				if (!(A->Ax[p] != 0))
+					return 0;
+				pos |= A->Ax[p] > 0;
+				neg |= A->Ax[p] < 0;
+			}
+		}
+	return pos == neg ? 0 : pos ? 1 : -1;
+}
+
+/* Debian's CHOLMOD asks OpenMP for 4 threads in its supernodal loops
+ * whatever the cores; on 2 cores that doubled its factorization time at
+ * N = 512.  Its calls run with no parallel region active (its BLAS
+ * threads are OpenBLAS's own): the levels to restore. */
+static int
+serial_begin(void)
+{
+	int levels = omp_get_max_active_levels();
+
+	omp_set_max_active_levels(0);
+	return levels;
+}
+
+static void
+start_cholmod(mv_sparse *A)
+{
+	static const int ord[] = {CHOLMOD_AMD, CHOLMOD_METIS, -1, -1, CHOLMOD_NATURAL};
+
+	cholmod_l_start(&A->cc);
+	A->cc.print = 0;   /* a matrix that is not definite is an answer here */
+	/* always LL': the simplicial default of small matrices is an LDL' that
+	 * factors indefinite ones without pivoting, unstable and unnoticed */
+	A->cc.supernodal = CHOLMOD_SUPERNODAL;
+	if (ord[A->ordering] >= 0) {
+		A->cc.nmethods = 1;
+		A->cc.method[0].ordering = ord[A->ordering];
+	} else if (A->ordering == MV_ORDER_BEST) {
+		A->cc.nmethods = 3;   /* AMD, METIS, NESDIS: the least fill */
+		A->cc.method[0].ordering = CHOLMOD_AMD;
+		A->cc.method[1].ordering = CHOLMOD_METIS;
+		A->cc.method[2].ordering = CHOLMOD_NESDIS;
+	}
+	A->cc_started = 1;
+}
+
+/* CHOLMOD's Cholesky of sign A (its analysis once per pattern).  Not
+ * definite: chol_current stays 0 and the pattern is not tried again. */
+static int
+cholesky(mv_sparse *A, double sign, mv_err *e)
+{
+	/* CHOLMOD's natural, given, amd, metis, nesdis, colamd as UMFPACK's */
+	static const int used[] = {UMFPACK_ORDERING_NONE,  UMFPACK_ORDERING_GIVEN,
+	                           UMFPACK_ORDERING_AMD,   UMFPACK_ORDERING_METIS,
+	                           UMFPACK_ORDERING_METIS, UMFPACK_ORDERING_AMD};
+	cholmod_sparse S = {0};
+	sp_int p, nnz = A->Ap[A->n];
+	double t0;
+	int levels;
+
+	if (!A->cc_started)
+		start_cholmod(A);
+	if (!A->cx && !(A->cx = mv_alloc((size_t)(nnz > 0 ? nnz : 1), sizeof *A->cx)))
+		return mv_err_set(e, "sparse matrix: out of memory");
+	for (p = 0; p < nnz; p++)
+		A->cx[p] = sign * A->Ax[p];
+	S.nrow = S.ncol = (size_t)A->n;
+	S.nzmax = (size_t)nnz;
+	S.p = A->Ap, S.i = A->Ai, S.x = A->cx;
+	S.stype = 1;   /* the upper triangle */
+	S.itype = CHOLMOD_LONG, S.xtype = CHOLMOD_REAL, S.dtype = CHOLMOD_DOUBLE;
+	S.sorted = S.packed = 1;
+	levels = serial_begin();
+	if (!A->L) {
+		t0 = mv_clock_now();
+		A->L = cholmod_l_analyze(&S, &A->cc);
+		A->st.t_symbolic += mv_clock_now() - t0;
+		A->st.nsymbolic++;
+	}
+	t0 = mv_clock_now();
+	if (A->L)
+		cholmod_l_factorize(&S, A->L, &A->cc);
+	A->st.t_numeric += mv_clock_now() - t0;
+	omp_set_max_active_levels(levels);
+	if (!A->L)
+		return mv_err_set(e, "Cholesky analysis failed (CHOLMOD status %d)", A->cc.status);
+	if (A->cc.status == CHOLMOD_NOT_POSDEF) {
+		A->try_chol = 0;
+		return 0;
+	}
+	if (A->cc.status != CHOLMOD_OK)
+		return mv_err_set(e, "Cholesky factorization failed (CHOLMOD status %d)", A->cc.status);
+	A->st.nnumeric++;
+	A->st.ncholesky++;
+	A->chol_current = 1;
+	A->chol_sign = sign;
+	A->st.rcond = cholmod_l_rcond(A->L, &A->cc);
+	A->st.lu_nnz = 2 * A->cc.lnz - (double)A->n;   /* L and L' as an LU would hold them */
+	A->st.flops = A->cc.fl;
+	A->st.ordering_used = A->L->ordering >= 0 && A->L->ordering < 6 ? used[A->L->ordering]
+	                                                                   : UMFPACK_ORDERING_GIVEN;
+	A->st.strategy_used = UMFPACK_STRATEGY_SYMMETRIC;
+	return 0;
+}
+
+static int
+lu(mv_sparse *A, mv_err *e)
 {
 	double t0;
 	int status;
 
-	if (!A->npat)
-		return mv_err_set(e, "sparse matrix: factor before assembly");
-	if (!finite_values(A))
-		return mv_err_set(e, "Jacobian has non-finite entries");
-	drop_factors(A, 0);
 	if (!A->symbolic) {
 		t0 = mv_clock_now();
 		status = umfpack_dl_symbolic(A->n, A->n, A->Ap, A->Ai, A->Ax, &A->symbolic,
@@ -359,9 +557,11 @@ mv_sparse_factor(mv_sparse *A, mv_err *e)
 		if (status != UMFPACK_OK)
 			return mv_err_set(e, "symbolic analysis: %s", status_text(status));
 		A->st.nsymbolic++;
-		A->st.ordering_used = (int)A->info[UMFPACK_ORDERING_USED];
-		A->st.strategy_used = (int)A->info[UMFPACK_STRATEGY_USED];
+		A->lu_ordering = (int)A->info[UMFPACK_ORDERING_USED];
+		A->lu_strategy = (int)A->info[UMFPACK_STRATEGY_USED];
 	}
+	A->st.ordering_used = A->lu_ordering;
+	A->st.strategy_used = A->lu_strategy;
 	t0 = mv_clock_now();
 	status = umfpack_dl_numeric(A->Ap, A->Ai, A->Ax, A->symbolic, &A->numeric, A->control,
 	                            A->info);
@@ -376,13 +576,98 @@ mv_sparse_factor(mv_sparse *A, mv_err *e)
 	return 0;
 }
 
-/* One umfpack_dl_solve with `irstep` refinement steps at most. */
+int
+mv_sparse_factor(mv_sparse *A, mv_err *e)
+{
+	double sign;
+
+	if (!A->npat)
+		return mv_err_set(e, "sparse matrix: factor before assembly");
+	if (!finite_values(A))
+		return mv_err_set(e, "Jacobian has non-finite entries");
+	drop_factors(A, 0);
+	if (A->factor == MV_FACTOR_AUTO && A->try_chol && (sign = definite_sign(A)) != 0) {
+		if (cholesky(A, sign, e))
+			return 1;
+		if (A->chol_current)
+			return 0;
+	}
+	return lu(A, e);
+}
+
+/* x = A^-1 b by the Cholesky factor of sign A (B holds a copy of b:
+ * CHOLMOD takes no const; X, Y, E are solve2's reused workspace). */
+static int
+chol_solve(mv_sparse *A, const double *b, double *x)
+{
+	const double *sol;
+	long i;
+	int ok, levels;
+
+	if (!A->B && !(A->B = cholmod_l_allocate_dense((size_t)A->n, 1, (size_t)A->n, CHOLMOD_REAL,
+	                                               &A->cc)))
+		return 1;
+	memcpy(A->B->x, b, (size_t)A->n * sizeof *b);
+	levels = serial_begin();
+	ok = cholmod_l_solve2(CHOLMOD_A, A->L, A->B, NULL, &A->X, NULL, &A->Y, &A->E, &A->cc);
+	omp_set_max_active_levels(levels);
+	if (!ok)
+		return 1;
+	sol = A->X->x;
+	for (i = 0; i < A->n; i++)
+		x[i] = sol[i] / A->chol_sign;
+	return 0;
+}
+
+/* The Cholesky solve and at most irstep steps of iterative refinement
+ * against the assembled values, while each at least halves |b - A x|. */
+static int
+chol_refined(mv_sparse *A, const double *b, double *x, long irstep)
+{
+	double *r = NULL, *dx = NULL, last = INFINITY, now;
+	long i, k;
+	int rc = 1;
+
+	if (chol_solve(A, b, x))
+		return 1;
+	if (irstep <= 0)
+		return 0;
+	if (!(r = mv_alloc((size_t)A->n, sizeof *r)) || !(dx = mv_alloc((size_t)A->n, sizeof *dx)))
+		goto done;
+	for (k = 0; k < irstep; k++) {
+		mv_sparse_mul(A, x, r);
+		for (i = 0, now = 0; i < A->n; i++) {
+			r[i] = b[i] - r[i];
+			now += r[i] * r[i];
+		}
+		if (!(now < 0.25 * last) || now == 0)
+			break;
+		last = now;
+		if (chol_solve(A, r, dx))
+			goto done;
+		for (i = 0; i < A->n; i++)
+			x[i] += dx[i];
+	}
+	rc = 0;
+done:
+	free(r), free(dx);
+	return rc;
+}
+
+/* One solve with `irstep` refinement steps at most. */
 static int
 solve_with(mv_sparse *A, const double *b, double *x, double irstep, mv_err *e)
 {
 	double t0 = mv_clock_now(), control[UMFPACK_CONTROL];
 	int status;
 
+	if (A->chol_current) {
+		status = chol_refined(A, b, x, (long)irstep);
+		A->st.t_solve += mv_clock_now() - t0;
+		A->st.nsolve++;
+		return status ? mv_err_set(e, "Cholesky solve failed (CHOLMOD status %d)", A->cc.status)
+		              : 0;
+	}
 	if (!A->numeric)
 		return mv_err_set(e, "sparse matrix: solve before factorization");
 	memcpy(control, A->control, sizeof control);
@@ -417,7 +702,7 @@ mv_sparse_set_refine(mv_sparse *A, int steps)
 int
 mv_sparse_has_factor(const mv_sparse *A)
 {
-	return A->numeric != NULL;
+	return A->numeric != NULL || A->chol_current;
 }
 
 void

@@ -18,6 +18,10 @@ enum { MV_ORDER_AMD, MV_ORDER_METIS, MV_ORDER_CHOLMOD, MV_ORDER_BEST, MV_ORDER_N
        MV_ORDER_AUTO };
 #define MV_ORDER_AUTO_N 10000
 enum { MV_STRAT_AUTO, MV_STRAT_SYMMETRIC, MV_STRAT_UNSYMMETRIC };
+/* Factorizations: auto tries a Cholesky (CHOLMOD) of A or -A when A is
+ * exactly symmetric with a diagonal of one sign, and falls back to the LU
+ * (UMFPACK) when it is not definite; lu is always the LU. */
+enum { MV_FACTOR_AUTO, MV_FACTOR_LU };
 
 typedef struct mv_sparse mv_sparse;
 
@@ -25,11 +29,13 @@ typedef struct {
 	long n;           /* order */
 	long ntrip;       /* triplets per assembly */
 	long nnz;         /* entries of the matrix (structural) */
-	double lu_nnz;    /* entries of L + U (last numeric factorization) */
+	double lu_nnz;    /* entries of L + U (last numeric factorization; a
+	                     Cholesky's L and L') */
 	double rcond;     /* reciprocal condition estimate (last numeric) */
 	double flops;     /* flops of the last numeric factorization */
 	long nsymbolic;   /* symbolic analyses so far */
 	long nnumeric;    /* numeric factorizations so far */
+	long ncholesky;   /* of them Cholesky factorizations */
 	long nsolve;      /* solves so far (mv_sparse_solve and _solve_factor) */
 	double t_symbolic, t_numeric, t_solve;   /* seconds, accumulated */
 	int ordering_used, strategy_used;        /* UMFPACK's codes */
@@ -57,6 +63,8 @@ int mv_sparse_factor(mv_sparse *A, mv_err *e);
 /* Solves A x = b with the last factorization and at most the set number
  * of iterative refinement steps (UMFPACK's default 2). */
 int mv_sparse_solve(mv_sparse *A, const double *b, double *x, mv_err *e);
+/* MV_FACTOR_* (auto). */
+void mv_sparse_set_factor(mv_sparse *A, int kind);
 /* Most iterative refinement steps of mv_sparse_solve (0: none). */
 void mv_sparse_set_refine(mv_sparse *A, int steps);
 /* 1 when a factorization exists (it stays valid when new values are

@@ -7,8 +7,8 @@ M=$MVBIN
 "$M/mv-ring" -N 32 | "$M/mv-mesh" | "$M/mv-equilibrium" -q >"$T/l32" || nok "loaded N = 32"
 "$M/mv-constitute" "$T/l32" >"$T/u32" 2>"$T/log"
 check "N = 32 unloaded solve succeeds" [ $? -eq 0 ]
-# the reference run's recipe
-RECIPE="--tangent 0 --stall 0 --krylov 0 --refine 2"
+# the reference run's recipe (its LU factorizations too)
+RECIPE="--tangent 0 --stall 0 --krylov 0 --refine 2 --factor lu"
 "$M/mv-constitute" $RECIPE "$T/l32" >"$T/rc32" 2>"$T/rlog"
 d=$(maxdx "$T/u32" "$T/rc32")
 check "the default reaches the recipe's unloaded valve (|dX| $d <= 1e-12 cm)" small "$d" 1e-12
@@ -57,7 +57,20 @@ check "--tangent 1 --stall 2: $it Newton steps <= 2/3 of the recipe's $ir" [ $((
 "$M/mv-constitute" "$T/l64" 2>&1 >/dev/null | sed -n 's/.* numeric [0-9.]* (x\([0-9]*\)).*/\1/p' >"$T/nf"
 "$M/mv-constitute" $RECIPE "$T/l64" 2>&1 >/dev/null | sed -n 's/.* numeric [0-9.]* (x\([0-9]*\)).*/\1/p' >"$T/nfr"
 nf=$(cat "$T/nf") nfr=$(cat "$T/nfr")
-check "default: $nf LU factorizations <= 1/3 of the recipe's $nfr" [ $((3 * ${nf:-999})) -le "${nfr:-0}" ]
+check "default: $nf factorizations <= 1/3 of the recipe's $nfr" [ $((3 * ${nf:-999})) -le "${nfr:-0}" ]
+# --factor: the p = 0 Jacobian is symmetric negative definite, so the
+# default factors it by Cholesky (the tangent step's, at the design
+# pressure, is unsymmetric: LU); --factor lu gives the same valve
+"$M/mv-constitute" "$T/l64" 2>"$T/fa" >"$T/ua64"
+"$M/mv-constitute" --factor lu "$T/l64" 2>"$T/fl" >"$T/ul64"
+nca=$(sed -n 's/.* cholesky \([0-9]*\).*/\1/p' "$T/fa") ncl=$(sed -n 's/.* cholesky \([0-9]*\).*/\1/p' "$T/fl")
+nfa=$(sed -n 's/.* numeric [0-9.]* (x\([0-9]*\)).*/\1/p' "$T/fa")
+check "--factor auto: $nca of $nfa factorizations by Cholesky (all but the tangent step's LU)" \
+	[ "${nca:-0}" -ge 1 ] && [ "$nca" -eq $((nfa - 1)) ]
+check "--factor lu: no Cholesky ($ncl)" [ "${ncl:-1}" -eq 0 ]
+d=$(maxdx "$T/ul64" "$T/ua64")
+check "--factor lu and auto: the same unloaded valve (|dX| $d <= 1e-12 cm)" small "$d" 1e-12
+expect_fail "--factor x refused" 2 "--factor x" "$M/mv-constitute" --factor x "$T/l32"
 grep -v '^pressure ' "$T/l32" >"$T/nop"
 expect_fail "--tangent without the design pressure" 1 "--tangent: the design pressure" \
 	"$M/mv-constitute" --tangent 1 "$T/nop"

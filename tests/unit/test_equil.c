@@ -209,13 +209,15 @@ linear_chain(void)
 	mv_equil_start(q, x);
 	J = mv_sparse_new(f.n, MV_ORDER_AMD, MV_STRAT_AUTO);
 	mv_newton_defaults(&o);
+	o.polish = 0;   /* the polish would chase the exact zeros of y and z below 1e-100 */
 	CHECK(!mv_newton_solve(&f, x, 0, &o, J, &r, &e), "linear chain solves");
 	for (i = 0; i < n - 1; i++) {
 		dmax = fmax(dmax, fabs(x[3 * i] - 0.5 * (double)(i + 1)));
 		dmax = fmax(dmax, fabs(x[3 * i + 1]) + fabs(x[3 * i + 2]));
 	}
 	CHECK(dmax < 1e-14, "linear chain: evenly spaced on the axis (max error %.2e cm)", dmax);
-	CHECK(r.iterations <= 2, "linear problem: %ld Newton step(s)", r.iterations);
+	CHECK(r.iterations == 1 && r.res < 1e-13, "linear problem: %ld Newton step(s) to |F| %.2e",
+	      r.iterations, r.res);
 	CHECK(f.residual(f.ctx, x, 1.0, F, &e) == 1 && strstr(e.msg, "pressure"),
 	      "pressure on a stream without mesh columns is refused (%s)", e.msg);
 	mv_sparse_free(J);
