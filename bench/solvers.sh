@@ -107,27 +107,32 @@ r=0
 while [ "$r" -lt "$reps" ]; do
 	for N in $sizes; do
 		exact="--krylov 0 --refine 2"
-		run mv-constitute "$N" c-recipe "$W/l$N" --tangent 0 --stall 0 $exact
+		run mv-constitute "$N" c-recipe "$W/l$N" --tangent 0 --stall 0 $exact --factor lu
 		run mv-constitute "$N" c-stall2 "$W/l$N" --tangent 0 --stall 2 $exact
 		run mv-constitute "$N" c-tangent1 "$W/l$N" --tangent 1 --stall 0 $exact
 		run mv-constitute "$N" c-tangent1+stall2 "$W/l$N" --tangent 1 --stall 2 $exact
 		run mv-constitute "$N" c-tangent4+stall2 "$W/l$N" --tangent 4 --stall 2 $exact
 		run mv-constitute "$N" c-default "$W/l$N"
+		run mv-constitute "$N" c-default+lu "$W/l$N" --factor lu
 	done
 	r=$((r + 1))
 done
 {
 echo
 echo "## mv-constitute: the unloaded (p = 0) solve with the collagen law"
-echo "# c-recipe = --tangent 0 --stall 0 --krylov 0 --refine 2 (Newton from the loaded"
+echo "# c-recipe = --tangent 0 --stall 0 --krylov 0 --refine 2 --factor lu (Newton from the loaded"
 echo "# configuration; reference run: 47 steps at N = 512, mostly s = 1/8); c-tangent1 = --tangent 1:"
 echo "# one tangent-predictor step from the design pressure to 0, then Newton; c-tangent4 ="
 echo "# --tangent 4 (4 pressure steps at first); +stall2 = --stall 2; these with exact steps"
 echo "# (--krylov 0 --refine 2); c-default = mv-constitute's default: --tangent 1 --stall 2"
-echo "# --krylov 20 --refine 0."
+echo "# --krylov 20 --refine 0 --factor auto (Cholesky of the symmetric p = 0 Jacobian, LU of"
+echo "# the tangent step's); c-default+lu = the same with --factor lu (every factorization an LU)."
+echo "# All rows but c-recipe and c-default+lu factor by Cholesky at p = 0."
 header
 for N in $sizes; do
-	for m in c-recipe c-stall2 c-tangent1 c-tangent1+stall2 c-tangent4+stall2 c-default; do row "$N" "$m" c-recipe; done
+	for m in c-recipe c-stall2 c-tangent1 c-tangent1+stall2 c-tangent4+stall2 c-default c-default+lu; do
+		row "$N" "$m" c-recipe
+	done
 done
 } >>"$out"
 for N in $sizes; do

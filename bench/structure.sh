@@ -7,7 +7,7 @@
 # Sizes: $BENCH_N (default "64 128 256 512").  Best of 3 runs each.
 # mv-constitute runs with $CONSTITUTE_OPTS (default none: its default, one
 # tangent step and inexact Newton, which reaches the recipe's unloaded valve
-# to 1e-14 cm; CONSTITUTE_OPTS="--tangent 0 --stall 0 --krylov 0 --refine 2"
+# to 1e-14 cm; CONSTITUTE_OPTS="--tangent 0 --stall 0 --krylov 0 --refine 2 --factor lu"
 # for the authors' recipe).
 : "${MVBIN:=bin}" "${BENCH_N:=64 128 256 512}"
 : "${CONSTITUTE_OPTS=}"
@@ -49,7 +49,7 @@ cpu() {
 	else src="synthetic collagen stream (no mv-constitute yet): mv-mesh | awk -f tests/cli/collagen.awk"; fi
 	echo "# programs: MVBIN=$MVBIN${BENCH_NOTE:+ ($BENCH_NOTE)}"
 	echo "# input of mv-remesh: $src"
-	echo "# mv-constitute options: ${CONSTITUTE_OPTS:-(none: its default, --tangent 1 --stall 2 --krylov 20 --refine 0)}"
+	echo "# mv-constitute options: ${CONSTITUTE_OPTS:-(none: its default, --tangent 1 --stall 2 --krylov 20 --refine 0 --factor auto)}"
 	echo "# pipeline: mv-mesh | ... | mv-thicken from the ring stream, all stages of one pipe; cpu = user + sys [s]"
 	echo "# N     mesh   equil  const  remesh  thicken  vtk   vtk-xml  intersect  verts(thick)  links(thick)  pipeline  equil-cpu  pipe-cpu"
 	for n in $BENCH_N; do

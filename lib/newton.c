@@ -23,6 +23,7 @@ typedef struct {
 	int refactor;    /* the next direction factors anew */
 	int inexact;     /* the last direction came from GMRES */
 	int near;        /* close to convergence: solves refine iteratively */
+	double fact_p;   /* the load of the last factorization */
 } work;
 
 void
@@ -143,12 +144,15 @@ newton_direction(work *w, const double *x, double p, mv_err *e)
 	for (i = 0; i < w->n; i++)
 		w->Ft[i] = -w->F[i];
 	w->inexact = 0;
-	if (w->k && !retry && mv_sparse_has_factor(w->J) && krylov_direction(w, e))
+	/* factors of another load precondition badly: the tangent step's at
+	 * the design pressure took GMRES to its limit at p = 0 */
+	if (w->k && !retry && mv_sparse_has_factor(w->J) && w->fact_p == p && krylov_direction(w, e))
 		return 1;
 	if (w->inexact)
 		return 0;
 	w->refactor = 0;
 	w->r->factorizations++;
+	w->fact_p = p;
 	if (mv_sparse_factor(w->J, e))
 		return 1;
 	/* far from the solution a step does not need the last digits of d:
@@ -310,6 +314,7 @@ tangent(work *w, const double *x, double p, double h, double *t, mv_err *e)
 			return 1;
 		w->r->t_assemble += mv_clock_now() - t0;
 		w->r->factorizations++;
+		w->fact_p = p;
 		if (mv_sparse_factor(w->J, e))
 			return 1;
 	}

@@ -48,11 +48,12 @@ typedef struct {
 	long maxcont;        /* most continuation solves after p_easy (20) */
 	double p_easy;       /* continuation start (0) */
 	/* Inexact Newton (0: off, every step factors): solve J d = -F by GMRES
-	 * preconditioned with the last LU factorization, at most `krylov`
+	 * preconditioned with the last factorization, at most `krylov`
 	 * iterations to |J d + F| <= eta |F|, eta by Eisenstat and Walker's
 	 * second choice capped at krylov_eta (1e-2); factor anew when
 	 * that fails, when the last GMRES needed more than krylov/2
-	 * iterations, or when its direction fails the line search. */
+	 * iterations, when its direction fails the line search, and at the
+	 * first step of a load other than the factorization's. */
 	long krylov;
 	double krylov_eta;
 	/* Tangent continuation (0: off): x is an equilibrium at p_from; step
