@@ -11,6 +11,10 @@
 
 #include "mv.h"
 
+/* GMRES tolerance of a tangent: the predictor's error then lies far below
+ * the corrector's first step. */
+#define MV_TANGENT_ETA 1e-6
+
 typedef struct {
 	const mv_newton_fn *f;
 	const mv_newton_opts *o;
@@ -300,28 +304,61 @@ done:
 	return rc;
 }
 
+/* J(x, p) assembled and factored. */
+static int
+factor_at(work *w, const double *x, double p, mv_err *e)
+{
+	double t0 = mv_clock_now();
+
+	if (w->f->jacobian(w->f->ctx, x, p, w->J, e) || mv_sparse_finish(w->J, e))
+		return 1;
+	w->r->t_assemble += mv_clock_now() - t0;
+	w->r->factorizations++;
+	w->fact_p = p;
+	return mv_sparse_factor(w->J, e);
+}
+
+/* The first tangent with inexact Newton: J(x, p) t = rhs by GMRES on the
+ * factors of J(x, p + h), the step's target load.  At p = 0 in
+ * mv-constitute those are a Cholesky, and the target's symmetric Jacobian
+ * preconditions the loaded one to 1e-6 in 9 iterations: an LU (and its
+ * analysis) saved.  The predictor moves x far from where they were made,
+ * so the corrector factors anew.  *ok 0: no convergence. */
+static int
+tangent_krylov(work *w, const double *x, double p, double h, double *t, int *ok, mv_err *e)
+{
+	long its;
+
+	if (factor_at(w, x, p + h, e))
+		return 1;
+	if (w->f->jacobian(w->f->ctx, x, p, w->J, e) || mv_sparse_finish(w->J, e))
+		return 1;
+	if (mv_krylov_solve(w->k, w->J, w->Ft, MV_TANGENT_ETA, t, &its, ok, e))
+		return 1;
+	w->r->krylov_its += its;
+	w->refactor = 1;
+	return 0;
+}
+
 /* t = dx/dp at (x, p): J t = -(F(x, p + h) - F(x, p)) / h with the
- * current factors (factored at x when there are none yet). */
+ * current factors; when there are none yet, by tangent_krylov, else
+ * (or when that fails) factored at x. */
 static int
 tangent(work *w, const double *x, double p, double h, double *t, mv_err *e)
 {
 	long i;
+	int ok = 0, fresh = !mv_sparse_has_factor(w->J);
 
-	double t0 = mv_clock_now();
-
-	if (!mv_sparse_has_factor(w->J)) {
-		if (w->f->jacobian(w->f->ctx, x, p, w->J, e) || mv_sparse_finish(w->J, e))
-			return 1;
-		w->r->t_assemble += mv_clock_now() - t0;
-		w->r->factorizations++;
-		w->fact_p = p;
-		if (mv_sparse_factor(w->J, e))
-			return 1;
-	}
 	if (w->f->residual(w->f->ctx, x, p, w->Ft, e) || w->f->residual(w->f->ctx, x, p + h, w->Fs, e))
 		return 1;
 	for (i = 0; i < w->n; i++)
 		w->Ft[i] = -(w->Fs[i] - w->Ft[i]) / h;
+	if (fresh && w->k && tangent_krylov(w, x, p, h, t, &ok, e))
+		return 1;
+	if (ok)
+		return 0;
+	if (fresh && factor_at(w, x, p, e))
+		return 1;
 	return mv_sparse_solve(w->J, w->Ft, t, e);
 }
 

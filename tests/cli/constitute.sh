@@ -59,14 +59,19 @@ check "--tangent 1 --stall 2: $it Newton steps <= 2/3 of the recipe's $ir" [ $((
 nf=$(cat "$T/nf") nfr=$(cat "$T/nfr")
 check "default: $nf factorizations <= 1/3 of the recipe's $nfr" [ $((3 * ${nf:-999})) -le "${nfr:-0}" ]
 # --factor: the p = 0 Jacobian is symmetric negative definite, so the
-# default factors it by Cholesky (the tangent step's, at the design
-# pressure, is unsymmetric: LU); --factor lu gives the same valve
+# default factors it by Cholesky, and the tangent step at the design
+# pressure (unsymmetric) is GMRES on those factors; with --krylov 0 the
+# tangent step factors its own Jacobian (LU); --factor lu gives the same valve
+nchol() { sed -n 's/.* cholesky \([0-9]*\).*/\1/p' "$1"; }
+nfact() { sed -n 's/.* numeric [0-9.]* (x\([0-9]*\)).*/\1/p' "$1"; }
 "$M/mv-constitute" "$T/l64" 2>"$T/fa" >"$T/ua64"
 "$M/mv-constitute" --factor lu "$T/l64" 2>"$T/fl" >"$T/ul64"
-nca=$(sed -n 's/.* cholesky \([0-9]*\).*/\1/p' "$T/fa") ncl=$(sed -n 's/.* cholesky \([0-9]*\).*/\1/p' "$T/fl")
-nfa=$(sed -n 's/.* numeric [0-9.]* (x\([0-9]*\)).*/\1/p' "$T/fa")
-check "--factor auto: $nca of $nfa factorizations by Cholesky (all but the tangent step's LU)" \
-	[ "${nca:-0}" -ge 1 ] && [ "$nca" -eq $((nfa - 1)) ]
+"$M/mv-constitute" --krylov 0 "$T/l64" 2>"$T/fk" >/dev/null
+nca=$(nchol "$T/fa") nfa=$(nfact "$T/fa") ncl=$(nchol "$T/fl") nck=$(nchol "$T/fk") nfk=$(nfact "$T/fk")
+check "--factor auto: $nca of $nfa factorizations by Cholesky (all)" \
+	[ "${nca:-0}" -ge 1 -a "${nca:-0}" -eq "${nfa:-0}" ]
+check "--krylov 0: $nck of $nfk by Cholesky (all but the tangent step's LU)" \
+	[ "${nck:-0}" -ge 1 -a "${nck:-0}" -eq $((${nfk:-0} - 1)) ]
 check "--factor lu: no Cholesky ($ncl)" [ "${ncl:-1}" -eq 0 ]
 d=$(maxdx "$T/ul64" "$T/ua64")
 check "--factor lu and auto: the same unloaded valve (|dX| $d <= 1e-12 cm)" small "$d" 1e-12
