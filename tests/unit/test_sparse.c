@@ -3,6 +3,7 @@
  * singular matrix reported as a failure; the Cholesky path: taken for
  * symmetric definite matrices of either sign, the LU otherwise, the same
  * solution as the LU, a failed Cholesky falling back to it. */
+#include <omp.h>
 #include <string.h>
 
 #include "mv.h"
@@ -79,9 +80,12 @@ cholesky_cases(void)
 	mv_err e;
 	long i;
 
+	int levels = omp_get_max_active_levels();
+
 	/* negative definite (a force Jacobian): Cholesky of -A */
 	CHECK(!grid_matrix(A, m, -1, 0.5, 0) && !mv_sparse_finish(A, &e) && !mv_sparse_factor(A, &e),
 	      "negative definite matrix factored");
+	CHECK(omp_get_max_active_levels() == levels, "OpenMP's active levels restored (%d)", levels);
 	mv_sparse_get_stats(A, &st);
 	CHECK(st.ncholesky == 1 && st.nnumeric == 1, "negative definite: Cholesky (%ld of %ld)",
 	      st.ncholesky, st.nnumeric);
