@@ -77,10 +77,11 @@ mv_fluid_time(const mv_fluid *fl)
 /* w = the right-hand side (implicit) or u* (explicit) on one pass of a
  * row, from en = E^n, eo = E^{n-1}, the body forces, the Laplacian
  * already in w (implicit) and the pressure gradient (hi - lo) / h; the
- * flags select the loop. */
+ * flags select the loop.  Without force, f holds +0 everywhere: adding
+ * the constant +0 in its place gives the same bits without reading f. */
 static inline __attribute__((always_inline)) void
 combine_loop(const mv_fluid *fl, int c, long at, int from, int to, const double *hi,
-             const double *lo, double a, double b, int impl, int any_explicit)
+             const double *lo, double a, double b, int impl, int any_explicit, int force)
 {
 	const double *u = fl->u[c] + at, *en = fl->enew[c] + at, *eo = fl->eold[c] + at;
 	const double *f = fl->f[c] + at;
@@ -89,11 +90,26 @@ combine_loop(const mv_fluid *fl, int c, long at, int from, int to, const double 
 
 #pragma omp simd
 	for (int i = from; i < to; i++) {
-		double ex = any_explicit ? a * en[i] + b * eo[i] : 0;
-		w[i] = (impl ? rho / dt * u[i] + 0.5 * mu * w[i] + ex + f[i] + F
-		             : u[i] + dt / rho * (ex + f[i] + F)) +
+		double ex = any_explicit ? a * en[i] + b * eo[i] : 0, fi = force ? f[i] : 0.0;
+		w[i] = (impl ? rho / dt * u[i] + 0.5 * mu * w[i] + ex + fi + F
+		             : u[i] + dt / rho * (ex + fi + F)) +
 		       gs * (hi[i] - lo[i]);
 	}
+}
+
+/* combine_loop over a pass of len points, its flags made constants. */
+static inline __attribute__((always_inline)) void
+combine(const mv_fluid *fl, int c, long at, int len, const double *hi, const double *lo,
+        double a, double b, int impl, int any_explicit, int force)
+{
+#define EXPLICIT_SPAN(from, to) combine_loop(fl, c, at, from, to, hi, lo, a, b, 0, 1, force)
+	if (impl && any_explicit)   /* reads w: no span done twice */
+		combine_loop(fl, c, at, 0, len, hi, lo, a, b, 1, 1, force);
+	else if (impl)
+		combine_loop(fl, c, at, 0, len, hi, lo, a, b, 1, 0, force);
+	else
+		MV_ROW_SPANS(len, EXPLICIT_SPAN);
+#undef EXPLICIT_SPAN
 }
 
 /* Row (j, k) of component c: enew_c = -rho (u . grad) u_c [+ mu L u_c
@@ -120,14 +136,10 @@ predictor_row(mv_fluid *fl, int c, int j, int k, int any_explicit)
 		int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
 		const double *hi, *lo;
 		mv_grid_grad_rows(g, c, fl->p, j, k, t0, len, buf, &hi, &lo);
-#define EXPLICIT_SPAN(from, to) combine_loop(fl, c, base + t0, from, to, hi, lo, a, b, 0, 1)
-		if (impl && any_explicit)   /* reads w: no span done twice */
-			combine_loop(fl, c, base + t0, 0, len, hi, lo, a, b, 1, 1);
-		else if (impl)
-			combine_loop(fl, c, base + t0, 0, len, hi, lo, a, b, 1, 0);
+		if (fl->f_used)
+			combine(fl, c, base + t0, len, hi, lo, a, b, impl, any_explicit, 1);
 		else
-			MV_ROW_SPANS(len, EXPLICIT_SPAN);
-#undef EXPLICIT_SPAN
+			combine(fl, c, base + t0, len, hi, lo, a, b, impl, any_explicit, 0);
 	}
 }
 
@@ -401,6 +413,7 @@ mv_fluid_straightener(mv_fluid *fl, int axis, double at, double eta)
 	for (q = 0; q < sa->size; q++)
 		wbar += fl->u[axis][q];
 	wbar /= sa->size;
+	fl->f_used = 1;
 	for (c = 0; c < g->dim; c++) {
 		const mv_stag *s = &g->u[c];
 		double *u = fl->u[c], *f = fl->f[c], ref = c == axis ? wbar : 0;

@@ -36,6 +36,9 @@ typedef struct {
 	double *u[3];              /* velocity at t = step dt (cm/s) */
 	double *p;                 /* pressure at t - dt/2 (dyn/cm^2) */
 	double *f[3];              /* body force density the step adds (dyn/cm^3) */
+	int f_used;                /* 0 (as made): f is all zero and the step reads none
+	                              of it; whoever writes f sets it (mv_fluid_straightener
+	                              and mv_ib_step do) */
 	double force[3];           /* uniform body force density the step adds */
 	double *eold[3];           /* explicit terms of the previous step */
 	int have_old;

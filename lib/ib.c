@@ -137,6 +137,7 @@ mv_ib_step(mv_ib *ib, mv_fluid *fl, mv_err *e)
 	 * and J u^{n+1} after it (J is linear, so their mean is J of the mean) */
 	if (interp(ib, ib->Xh, fl->u, ib->Ua, th, e))
 		return 1;
+	fl->f_used = 1;
 	if (!ib->df)
 		mv_interact_spread(&ib->it, ib->F, fl->f);
 	else if (mv_dfib_spread(ib->df, ib->F, fl->f, e))

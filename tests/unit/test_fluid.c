@@ -214,6 +214,7 @@ box_run(double dt, int exact, double **u, int *iters, double *divmax)
 
 	if (mv_fluid_init(&fl, &o, &e))
 		return NAN;
+	fl.f_used = 1;
 	for (q = 0; q < fl.g.u[0].size; q++)
 		fl.f[0][q] = cos(M_PI * mv_grid_coord(&fl.g, &fl.g.u[0], 1, (int)(q / fl.g.u[0].st[1])));
 	*iters = 0, *divmax = 0;
@@ -257,6 +258,7 @@ noslip_run(int n, double **u)
 		double x = mv_grid_coord(&fl.g, &fl.g.u[0], 0, i), y = mv_grid_coord(&fl.g, &fl.g.u[0], 1, j);
 		fl.f[0][q] = cos(M_PI * y) * (1 + x);
 	}
+	fl.f_used = 1;
 	for (s = 0; s < lround(1.0 / o.dt); s++)
 		if (mv_fluid_step(&fl, &e)) {
 			mv_fluid_free(&fl);
