@@ -3,7 +3,7 @@
  * derivative, and dissipative enough to stay bounded at Re ~ 3000 on
  * coarse grids (the paper's run used upwind PPM in advective form).
  *
- * Per row one vector loop over all directions, with the Laplacian of the
+ * Per pass of a row one vector loop over all directions, with the Laplacian of the
  * same neighbours (the explicit viscous term) in the same loop: the
  * neighbours come from mv_grid_nbhd and the advecting velocities from
  * padded copies only where an x offset wraps, so no point reads a
@@ -140,30 +140,26 @@ velocity_rows(const mv_grid *g, double *const *u, int c, int d, const int *ijk, 
 }
 
 void
-mv_advect_row(const mv_grid *g, double *const *u, double scale, double b, int c, int j, int k,
-              double *e, double *lap)
+mv_advect_pass(const mv_grid *g, double *const *u, double scale, double b, int c, int j, int k,
+               int t0, int len, double *e, double *lap)
 {
 	const mv_stag *s = &g->u[c];
 	double nbuf[MV_NBHD_BUFS][MV_ROW_PAD], vbuf[4][MV_ROW_PAD];
-	int d, t0, ijk[3] = {0, j, k}, end = s->lo[0] + s->cnt[0];
-	long base = j * s->st[1] + k * s->st[2];
+	int d, nb = 0, ijk[3] = {0, j, k};
 	pass ps;
 
 	for (d = 0; d < 3; d++) {   /* h = 1 on an unused axis */
 		ps.ih[d] = scale / (48 * g->h[d]);
 		ps.ih2[d] = b / (g->h[d] * g->h[d]);
 	}
-	for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {
-		int nb = 0;
-		ps.len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
-		mv_grid_nbhd(g, s, u[c], j, k, t0, ps.len, 2, nbuf, &ps.n);
-		for (d = 0; d < g->dim; d++)
-			if (d != c) {
-				velocity_rows(g, u, c, d, ijk, t0, vbuf + nb, &ps);
-				nb += 2;
-			}
-		pass_run(&ps, e + base + t0, lap ? lap + base + t0 : NULL, c, g->dim);
-	}
+	ps.len = len;
+	mv_grid_nbhd(g, s, u[c], j, k, t0, len, 2, nbuf, &ps.n);
+	for (d = 0; d < g->dim; d++)
+		if (d != c) {
+			velocity_rows(g, u, c, d, ijk, t0, vbuf + nb, &ps);
+			nb += 2;
+		}
+	pass_run(&ps, e, lap, c, g->dim);
 }
 
 void
@@ -171,7 +167,12 @@ mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out)
 {
 	int c;
 
-	for (c = 0; c < g->dim; c++)
-		MV_GRID_FOR_ROWS (&g->u[c], j, k)
-			mv_advect_row(g, u, scale, 0, c, j, k, out[c], NULL);
+	for (c = 0; c < g->dim; c++) {
+		const mv_stag *s = &g->u[c];
+		int end = s->lo[0] + s->cnt[0];
+		MV_GRID_FOR_ROWS (s, j, k)
+			for (int t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK)
+				mv_advect_pass(g, u, scale, 0, c, j, k, t0, end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK,
+				               out[c] + j * s->st[1] + k * s->st[2] + t0, NULL);
+	}
 }

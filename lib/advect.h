@@ -9,11 +9,12 @@
  * mirror for a_d < 0 (central fourth order plus a |a| h^3 u'''' / 12
  * dissipation), with ghosts from the wall parities. */
 void mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out);
-/* The same for one row (j, k) of the unknowns of component c, with the
- * Laplacian of u_c in the same pass: e = scale (u . grad) u_c + b L u_c,
- * or, where lap is not NULL, e = scale (u . grad) u_c and lap = b L u_c
- * (e, lap: whole arrays of component c; that row is written). */
-void mv_advect_row(const mv_grid *g, double *const *u, double scale, double b, int c, int j, int k,
-                   double *e, double *lap);
+/* The same for one pass of row (j, k) of the unknowns of component c (x
+ * indices t0 .. t0 + len - 1, len <= MV_ROW_CHUNK), with the Laplacian of
+ * u_c in the same loop: e[i] = scale (u . grad) u_c + b L u_c at x index
+ * t0 + i, or, where lap is not NULL, e[i] = scale (u . grad) u_c and
+ * lap[i] = b L u_c (so e and lap may be buffers of the pass). */
+void mv_advect_pass(const mv_grid *g, double *const *u, double scale, double b, int c, int j,
+                    int k, int t0, int len, double *e, double *lap);
 
 #endif

@@ -28,8 +28,7 @@ mv_fluid_init(mv_fluid *fl, const mv_fluid_opts *o, mv_err *e)
 	for (c = 0; c < fl->g.dim; c++) {
 		const mv_stag *s = &fl->g.u[c];
 		if (!(fl->u[c] = mv_grid_alloc(s)) || !(fl->f[c] = mv_grid_alloc(s)) ||
-		    !(fl->eold[c] = mv_grid_alloc(s)) || !(fl->w[c] = mv_grid_alloc(s)) ||
-		    !(fl->enew[c] = mv_grid_alloc(s)))
+		    !(fl->eold[c] = mv_grid_alloc(s)) || !(fl->w[c] = mv_grid_alloc(s)))
 			return mv_err_set(e, "fluid: out of memory");
 	}
 	if (!(fl->p = mv_grid_alloc(&fl->g.p)) || !(fl->div = mv_grid_alloc(&fl->g.p)) ||
@@ -54,7 +53,6 @@ mv_fluid_free(mv_fluid *fl)
 		mv_fft_free(fl->f[c]);
 		mv_fft_free(fl->eold[c]);
 		mv_fft_free(fl->w[c]);
-		mv_fft_free(fl->enew[c]);
 	}
 	for (c = 0; c < 6; c++) {
 		if (c < 3)
@@ -75,71 +73,75 @@ mv_fluid_time(const mv_fluid *fl)
 }
 
 /* w = the right-hand side (implicit) or u* (explicit) on one pass of a
- * row, from en = E^n, eo = E^{n-1}, the body forces, the Laplacian
- * already in w (implicit) and the pressure gradient (hi - lo) / h; the
- * flags select the loop.  Without force, f holds +0 everywhere: adding
- * the constant +0 in its place gives the same bits without reading f. */
+ * row, from en = E^n and lap = L u_c (implicit) of the pass, E^{n-1} in
+ * eold (replaced by E^n on the way: nothing else reads it, so one array
+ * holds both), the body forces and the pressure gradient (hi - lo) / h;
+ * the flags select the loop.  Without force, f holds +0 everywhere:
+ * adding the constant +0 in its place gives the same bits without
+ * reading f. */
 static inline __attribute__((always_inline)) void
-combine_loop(const mv_fluid *fl, int c, long at, int from, int to, const double *hi,
-             const double *lo, double a, double b, int impl, int any_explicit, int force)
+combine_loop(const mv_fluid *fl, int c, long at, int len, const double *en, const double *lap,
+             const double *hi, const double *lo, double a, double b, int impl, int any_explicit,
+             int force)
 {
-	const double *u = fl->u[c] + at, *en = fl->enew[c] + at, *eo = fl->eold[c] + at;
-	const double *f = fl->f[c] + at;
-	double *w = fl->w[c] + at, rho = fl->rho, dt = fl->dt, mu = fl->mu, F = fl->force[c];
-	double gs = (impl ? -1 : -dt / rho) / fl->g.h[c];
+	const double *u = fl->u[c] + at, *f = fl->f[c] + at;
+	double *e = fl->eold[c] + at, *w = fl->w[c] + at, rho = fl->rho, dt = fl->dt, mu = fl->mu;
+	double F = fl->force[c], gs = (impl ? -1 : -dt / rho) / fl->g.h[c];
 
 #pragma omp simd
-	for (int i = from; i < to; i++) {
-		double ex = any_explicit ? a * en[i] + b * eo[i] : 0, fi = force ? f[i] : 0.0;
-		w[i] = (impl ? rho / dt * u[i] + 0.5 * mu * w[i] + ex + fi + F
+	for (int i = 0; i < len; i++) {
+		double ex = 0, fi = force ? f[i] : 0.0;
+		if (any_explicit) {
+			ex = a * en[i] + b * e[i];
+			e[i] = en[i];
+		}
+		w[i] = (impl ? rho / dt * u[i] + 0.5 * mu * lap[i] + ex + fi + F
 		             : u[i] + dt / rho * (ex + fi + F)) +
 		       gs * (hi[i] - lo[i]);
 	}
 }
 
-/* combine_loop over a pass of len points, its flags made constants. */
+/* combine_loop with its flags made constants. */
 static inline __attribute__((always_inline)) void
-combine(const mv_fluid *fl, int c, long at, int len, const double *hi, const double *lo,
-        double a, double b, int impl, int any_explicit, int force)
+combine(const mv_fluid *fl, int c, long at, int len, const double *en, const double *lap,
+        const double *hi, const double *lo, double a, double b, int impl, int any_explicit,
+        int force)
 {
-#define EXPLICIT_SPAN(from, to) combine_loop(fl, c, at, from, to, hi, lo, a, b, 0, 1, force)
-	if (impl && any_explicit)   /* reads w: no span done twice */
-		combine_loop(fl, c, at, 0, len, hi, lo, a, b, 1, 1, force);
+	if (impl && any_explicit)
+		combine_loop(fl, c, at, len, en, lap, hi, lo, a, b, 1, 1, force);
 	else if (impl)
-		combine_loop(fl, c, at, 0, len, hi, lo, a, b, 1, 0, force);
+		combine_loop(fl, c, at, len, en, lap, hi, lo, a, b, 1, 0, force);
 	else
-		MV_ROW_SPANS(len, EXPLICIT_SPAN);
-#undef EXPLICIT_SPAN
+		combine_loop(fl, c, at, len, en, lap, hi, lo, a, b, 0, 1, force);
 }
 
-/* Row (j, k) of component c: enew_c = -rho (u . grad) u_c [+ mu L u_c
- * with explicit viscosity] (with implicit viscosity L u_c into w_c), then
- * w_c = the right-hand side (implicit) or u* before the projection, all
- * while the row is in cache. */
+/* Row (j, k) of component c, pass by pass: E^n = -rho (u . grad) u_c
+ * [+ mu L u_c with explicit viscosity] (with implicit viscosity L u_c
+ * apart) into buffers of the pass, then w_c = the right-hand side
+ * (implicit) or u* before the projection while they are in cache. */
 MV_SIMD_CLONES static void
 predictor_row(mv_fluid *fl, int c, int j, int k, int any_explicit)
 {
 	const mv_grid *g = &fl->g;
 	const mv_stag *s = &g->u[c];
 	double a = fl->have_old ? 1.5 : 1, b = fl->have_old ? -0.5 : 0, buf[MV_ROW_PAD];
+	double en[MV_ROW_CHUNK], lap[MV_ROW_CHUNK];
 	int impl = fl->visc == MV_VISC_IMPLICIT, t0, end = s->lo[0] + s->cnt[0];
 	long base = j * s->st[1] + k * s->st[2];
 
-	if (fl->convect)
-		mv_advect_row(g, fl->u, -fl->rho, impl ? 1 : fl->mu, c, j, k, fl->enew[c],
-		              impl ? fl->w[c] : NULL);
-	else if (!impl)
-		mv_grid_lap_row(g, s, fl->u[c], j, k, 0, fl->mu, fl->enew[c]);
-	else
-		mv_grid_lap_row(g, s, fl->u[c], j, k, 0, 1, fl->w[c]);
 	for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {
 		int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
 		const double *hi, *lo;
+		if (fl->convect)
+			mv_advect_pass(g, fl->u, -fl->rho, impl ? 1 : fl->mu, c, j, k, t0, len, en,
+			               impl ? lap : NULL);
+		else
+			mv_grid_lap_pass(g, s, fl->u[c], j, k, t0, len, 0, impl ? 1 : fl->mu, impl ? lap : en);
 		mv_grid_grad_rows(g, c, fl->p, j, k, t0, len, buf, &hi, &lo);
 		if (fl->f_used)
-			combine(fl, c, base + t0, len, hi, lo, a, b, impl, any_explicit, 1);
+			combine(fl, c, base + t0, len, en, lap, hi, lo, a, b, impl, any_explicit, 1);
 		else
-			combine(fl, c, base + t0, len, hi, lo, a, b, impl, any_explicit, 0);
+			combine(fl, c, base + t0, len, en, lap, hi, lo, a, b, impl, any_explicit, 0);
 	}
 }
 
@@ -296,11 +298,9 @@ mv_fluid_step(mv_fluid *fl, mv_err *e)
 	}
 	if (fl->exact ? mv_coupled_solve(fl, e) : project(fl, fuse_div, e))
 		return mv_err_prefix(e, "step %ld: pressure solve", fl->step + 1);
-	for (c = 0; c < g->dim; c++) {   /* the coupled solve leaves u^{n+1} in w */
+	for (c = 0; c < g->dim && fl->exact; c++) {   /* the coupled solve leaves u^{n+1} in w */
 		double *t = fl->u[c];
-		if (fl->exact)
-			fl->u[c] = fl->w[c], fl->w[c] = t;
-		t = fl->eold[c], fl->eold[c] = fl->enew[c], fl->enew[c] = t;
+		fl->u[c] = fl->w[c], fl->w[c] = t;
 	}
 	fl->have_old = any_explicit;
 	fl->step++;

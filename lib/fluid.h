@@ -40,10 +40,11 @@ typedef struct {
 	                              of it; whoever writes f sets it (mv_fluid_straightener
 	                              and mv_ib_step do) */
 	double force[3];           /* uniform body force density the step adds */
-	double *eold[3];           /* explicit terms of the previous step */
+	double *eold[3];           /* explicit terms of the last step (the next one's E^{n-1};
+	                              each step replaces them with its own as it goes) */
 	int have_old;
 	long step;
-	double *w[3], *enew[3], *div, *phi;   /* work; phi: last pressure increment */
+	double *w[3], *div, *phi;  /* work; phi: last pressure increment */
 	int exact;                 /* coupled solve in use (walls, implicit viscosity) */
 	int cg_iters;              /* its iterations in the last step */
 	double *cgp[3], *cgu[6];   /* its work: pressure-space and velocity-space */

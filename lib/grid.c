@@ -280,29 +280,37 @@ lap_loop(const mv_nbhd *n, double *out, int len, const double *ih2, double a, in
 	}
 }
 
-/* out = a out + b L u on one row; a = 0 overwrites. */
 MV_SIMD_CLONES void
-mv_grid_lap_row(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, double a,
-                double b, double *out)
+mv_grid_lap_pass(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, int t0,
+                 int len, double a, double b, double *out)
 {
-	double ih2[3], buf[MV_NBHD_BUFS][MV_ROW_PAD], *orow = out + j * s->st[1] + k * s->st[2];
-	int d, t0, end = s->lo[0] + s->cnt[0];
+	double ih2[3], buf[MV_NBHD_BUFS][MV_ROW_PAD];
+	mv_nbhd n;
+	int d;
 
 	for (d = 0; d < 3; d++)
 		ih2[d] = d < g->dim ? b / (g->h[d] * g->h[d]) : 0;
-	for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {
-		int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
-		mv_nbhd n;
-		mv_grid_nbhd(g, s, u, j, k, t0, len, 1, buf, &n);
-		if (g->dim == 3 && a != 0)
-			lap_loop(&n, orow + t0, len, ih2, a, 1, 1);
-		else if (g->dim == 3)
-			lap_loop(&n, orow + t0, len, ih2, a, 1, 0);
-		else if (a != 0)
-			lap_loop(&n, orow + t0, len, ih2, a, 0, 1);
-		else
-			lap_loop(&n, orow + t0, len, ih2, a, 0, 0);
-	}
+	mv_grid_nbhd(g, s, u, j, k, t0, len, 1, buf, &n);
+	if (g->dim == 3 && a != 0)
+		lap_loop(&n, out, len, ih2, a, 1, 1);
+	else if (g->dim == 3)
+		lap_loop(&n, out, len, ih2, a, 1, 0);
+	else if (a != 0)
+		lap_loop(&n, out, len, ih2, a, 0, 1);
+	else
+		lap_loop(&n, out, len, ih2, a, 0, 0);
+}
+
+void
+mv_grid_lap_row(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, double a,
+                double b, double *out)
+{
+	double *orow = out + j * s->st[1] + k * s->st[2];
+	int t0, end = s->lo[0] + s->cnt[0];
+
+	for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK)
+		mv_grid_lap_pass(g, s, u, j, k, t0, end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK, a,
+		                 b, orow + t0);
 }
 
 void

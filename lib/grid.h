@@ -105,6 +105,9 @@ void mv_grid_grad_add(const mv_grid *g, int c, const double *p, double scale, do
  * fuse several passes per row; each is one vector loop per pass. */
 void mv_grid_lap_row(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, double a,
                      double b, double *out);
+/* (one pass of it: x indices t0 .. t0 + len - 1, out[i] at x index t0 + i) */
+void mv_grid_lap_pass(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, int t0,
+                      int len, double a, double b, double *out);
 void mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div);
 /* (the gradient: out_c = in_c + scale G_c p on the row; in may be out) */
 void mv_grid_grad_add_row(const mv_grid *g, int c, const double *p, double scale, int j, int k,
