@@ -235,10 +235,10 @@ predictor(mv_fluid *fl, int any_explicit, int fuse_div)
 	}
 }
 
-/* After the pressure solve, one sweep over the cell rows: u = u* - (dt/rho)
- * G phi on the face rows (j, k) of each component (every unknown face row
- * is a cell row; u^n is no longer needed, and u's other points hold 0 as
- * always), and p += phi - mu2 D u* on the cell row. */
+/* After the pressure solve, one sweep over the cell rows: w = u* - (dt/rho)
+ * G phi in place on the face rows (j, k) of each component (every unknown
+ * face row is a cell row; in place, no line of a separate u is fetched
+ * only to be overwritten), and p += phi - mu2 D u* on the cell row. */
 MV_SIMD_CLONES static void
 correct(mv_fluid *fl, double mu2)
 {
@@ -252,7 +252,7 @@ correct(mv_fluid *fl, double mu2)
 		long base = j * ps->st[1] + k * ps->st[2];
 		for (c = 0; c < g->dim; c++)
 			if (unknown_row(&g->u[c], j, k))
-				mv_grid_grad_add_row(g, c, phi, sc, j, k, fl->w[c], fl->u[c]);
+				mv_grid_grad_add_row(g, c, phi, sc, j, k, fl->w[c], fl->w[c]);
 		if (mu2 != 0) {
 #pragma omp simd
 			for (int i = 0; i < n; i++)
@@ -298,7 +298,7 @@ mv_fluid_step(mv_fluid *fl, mv_err *e)
 	}
 	if (fl->exact ? mv_coupled_solve(fl, e) : project(fl, fuse_div, e))
 		return mv_err_prefix(e, "step %ld: pressure solve", fl->step + 1);
-	for (c = 0; c < g->dim && fl->exact; c++) {   /* the coupled solve leaves u^{n+1} in w */
+	for (c = 0; c < g->dim; c++) {   /* u^{n+1} is in w (0 off the unknowns, as u) */
 		double *t = fl->u[c];
 		fl->u[c] = fl->w[c], fl->w[c] = t;
 	}
