@@ -393,6 +393,38 @@ threads_agree(int visc, const int *bc, const char *name)
 	mv_fft_setup(1, 0, &e);
 }
 
+/* With f all zero, skipping it (f_used = 0) must give the very bits of
+ * reading it (f_used = 1): u, p and the explicit terms after 6 steps. */
+static void
+force_skip_exact(int visc, const char *name)
+{
+	static const int box[3] = {MV_BC_NOSLIP, MV_BC_NOSLIP, MV_BC_PERIODIC};
+	mv_fluid fl[2];
+	mv_err e;
+	int t, c, s, same = 1;
+
+	for (t = 0; t < 2; t++) {
+		if (make(&fl[t], 3, 12, box, 2 * M_PI, 0.05, 0.1, 1, visc))
+			return;
+		mv_flow_taylor_green(&fl[t].g, 1, 2, 1, 1, 0.05, 0, fl[t].u);
+		fl[t].force[2] = 0.3;   /* 0 on x, y: the sign of zero matters there */
+		fl[t].f_used = t;
+		for (s = 0; s < 6; s++)
+			if (mv_fluid_step(&fl[t], &e)) {
+				CHECK(0, "force skip: step: %s", e.msg);
+				return;
+			}
+	}
+	for (c = 0; c < 3; c++) {
+		size_t n = (size_t)fl[0].g.u[c].size * sizeof(double);
+		same &= !memcmp(fl[0].u[c], fl[1].u[c], n) && !memcmp(fl[0].eold[c], fl[1].eold[c], n);
+	}
+	same &= !memcmp(fl[0].p, fl[1].p, (size_t)fl[0].g.p.size * sizeof(double));
+	CHECK(same, "%s: f all zero, skipped or read: the same bits after 6 steps", name);
+	for (t = 0; t < 2; t++)
+		mv_fluid_free(&fl[t]);
+}
+
 /* Taylor-Green in the box [pi/2, 3pi/2]^2 of its plane is an exact
  * free-slip flow: wall parities, Neumann pressure and convection next to
  * walls against the exact solution, at second order. */
@@ -488,6 +520,8 @@ main(void)
 		threads_agree(MV_VISC_EXPLICIT, wall_x, "explicit, wall in x");
 		threads_agree(MV_VISC_EXPLICIT, box, "explicit, walls in x, y");
 		threads_agree(MV_VISC_EXPLICIT, periodic, "explicit, periodic");
+		force_skip_exact(MV_VISC_EXPLICIT, "explicit");
+		force_skip_exact(MV_VISC_IMPLICIT, "implicit");
 	}
 	straightener();
 	box_walls();
