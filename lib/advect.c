@@ -140,7 +140,18 @@ velocity_rows(const mv_grid *g, double *const *u, int c, int d, const int *ijk, 
 }
 
 void
-mv_advect_pass(const mv_grid *g, double *const *u, double scale, double b, int c, int j, int k,
+mv_advect_coef_init(const mv_grid *g, double scale, double b, mv_advect_coef *co)
+{
+	int d;
+
+	for (d = 0; d < 3; d++) {   /* h = 1 on an unused axis */
+		co->ih[d] = scale / (48 * g->h[d]);
+		co->ih2[d] = b / (g->h[d] * g->h[d]);
+	}
+}
+
+void
+mv_advect_pass(const mv_grid *g, double *const *u, const mv_advect_coef *co, int c, int j, int k,
                int t0, int len, double *e, double *lap)
 {
 	const mv_stag *s = &g->u[c];
@@ -148,10 +159,8 @@ mv_advect_pass(const mv_grid *g, double *const *u, double scale, double b, int c
 	int d, nb = 0, ijk[3] = {0, j, k};
 	pass ps;
 
-	for (d = 0; d < 3; d++) {   /* h = 1 on an unused axis */
-		ps.ih[d] = scale / (48 * g->h[d]);
-		ps.ih2[d] = b / (g->h[d] * g->h[d]);
-	}
+	for (d = 0; d < 3; d++)
+		ps.ih[d] = co->ih[d], ps.ih2[d] = co->ih2[d];
 	ps.len = len;
 	mv_grid_nbhd(g, s, u[c], j, k, t0, len, 2, nbuf, &ps.n);
 	for (d = 0; d < g->dim; d++)
@@ -165,14 +174,16 @@ mv_advect_pass(const mv_grid *g, double *const *u, double scale, double b, int c
 void
 mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out)
 {
+	mv_advect_coef co;
 	int c;
 
+	mv_advect_coef_init(g, scale, 0, &co);
 	for (c = 0; c < g->dim; c++) {
 		const mv_stag *s = &g->u[c];
 		int end = s->lo[0] + s->cnt[0];
 		MV_GRID_FOR_ROWS (s, j, k)
 			for (int t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK)
-				mv_advect_pass(g, u, scale, 0, c, j, k, t0, end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK,
+				mv_advect_pass(g, u, &co, c, j, k, t0, end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK,
 				               out[c] + j * s->st[1] + k * s->st[2] + t0, NULL);
 	}
 }

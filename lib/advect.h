@@ -9,12 +9,19 @@
  * mirror for a_d < 0 (central fourth order plus a |a| h^3 u'''' / 12
  * dissipation), with ghosts from the wall parities. */
 void mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out);
+/* The constants of mv_advect_pass for scale and b below: made once, not
+ * per row pass (their six divisions were a sixth of a pass's time on a
+ * 32-point row). */
+typedef struct {
+	double ih[3], ih2[3];   /* scale / 12 h_d; b / h_d^2 (h = 1 on an unused axis) */
+} mv_advect_coef;
+void mv_advect_coef_init(const mv_grid *g, double scale, double b, mv_advect_coef *co);
 /* The same for one pass of row (j, k) of the unknowns of component c (x
  * indices t0 .. t0 + len - 1, len <= MV_ROW_CHUNK), with the Laplacian of
  * u_c in the same loop: e[i] = scale (u . grad) u_c + b L u_c at x index
  * t0 + i, or, where lap is not NULL, e[i] = scale (u . grad) u_c and
  * lap[i] = b L u_c (so e and lap may be buffers of the pass). */
-void mv_advect_pass(const mv_grid *g, double *const *u, double scale, double b, int c, int j,
+void mv_advect_pass(const mv_grid *g, double *const *u, const mv_advect_coef *co, int c, int j,
                     int k, int t0, int len, double *e, double *lap);
 
 #endif

@@ -133,8 +133,7 @@ predictor_row(mv_fluid *fl, int c, int j, int k, int any_explicit)
 		int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
 		const double *hi, *lo;
 		if (fl->convect)
-			mv_advect_pass(g, fl->u, -fl->rho, impl ? 1 : fl->mu, c, j, k, t0, len, en,
-			               impl ? lap : NULL);
+			mv_advect_pass(g, fl->u, &fl->adv, c, j, k, t0, len, en, impl ? lap : NULL);
 		else
 			mv_grid_lap_pass(g, s, fl->u[c], j, k, t0, len, 0, impl ? 1 : fl->mu, impl ? lap : en);
 		mv_grid_grad_rows(g, c, fl->p, j, k, t0, len, buf, &hi, &lo);
@@ -208,6 +207,7 @@ predictor(mv_fluid *fl, int any_explicit, int fuse_div)
 	const mv_stag *ps = &g->p;
 	long rows = mv_grid_rows(ps), lag = g->dim == 3 ? ps->cnt[1] : 1;
 
+	mv_advect_coef_init(g, -fl->rho, fl->visc == MV_VISC_IMPLICIT ? 1 : fl->mu, &fl->adv);
 #pragma omp parallel
 	{
 		long nt = omp_get_num_threads(), id = omp_get_thread_num();

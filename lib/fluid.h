@@ -36,6 +36,7 @@ typedef struct {
 	double *u[3];              /* velocity at t = step dt (cm/s) */
 	double *p;                 /* pressure at t - dt/2 (dyn/cm^2) */
 	double *f[3];              /* body force density the step adds (dyn/cm^3) */
+	mv_advect_coef adv;        /* the advection's constants, made each step */
 	int f_used;                /* 0 (as made): f is all zero and the step reads none
 	                              of it; whoever writes f sets it (mv_fluid_straightener
 	                              and mv_ib_step do) */

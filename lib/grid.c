@@ -327,14 +327,16 @@ mv_grid_lap(const mv_grid *g, const mv_stag *s, const double *u, double *out)
 	mv_grid_lap_axpy(g, s, u, 0, 1, out);
 }
 
+/* (ihx, ihy, ihz: 1 / h: three vector divisions a cell cost more than the
+ * rest of the loop) */
 static inline __attribute__((always_inline)) void
 div_loop(double *dt, const double *a, const double *b, const double *cz, long oy, long oz,
-         double hx, double hy, double hz, int three, int from, int to)
+         double ihx, double ihy, double ihz, int three, int from, int to)
 {
 #pragma omp simd
 	for (int i = from; i < to; i++) {
-		double v = (a[i + 1] - a[i]) / hx + (b[i + oy] - b[i]) / hy;
-		dt[i] = three ? v + (cz[i + oz] - cz[i]) / hz : v;
+		double v = (a[i + 1] - a[i]) * ihx + (b[i + oy] - b[i]) * ihy;
+		dt[i] = three ? v + (cz[i + oz] - cz[i]) * ihz : v;
 	}
 }
 
@@ -348,7 +350,7 @@ mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div)
 	long off[3] = {1, 0, 0};
 	int c, t0, n = p->cnt[0], ijk[3] = {0, j, k};
 	double buf[MV_ROW_PAD], *dr = div + j * p->st[1] + k * p->st[2];
-	double hx = g->h[0], hy = g->h[1], hz = g->h[2];
+	double ihx = 1 / g->h[0], ihy = 1 / g->h[1], ihz = 1 / g->h[2];
 
 	for (c = 0; c < g->dim; c++) {
 		const mv_stag *s = &g->u[c];
@@ -362,8 +364,8 @@ mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div)
 		const double *b = uc[1] + t0, *cz = g->dim == 3 ? uc[2] + t0 : NULL;
 		double *dt = dr + t0;
 		long oy = off[1], oz = off[2];
-#define DIV3(from, to) div_loop(dt, a, b, cz, oy, oz, hx, hy, hz, 1, from, to)
-#define DIV2(from, to) div_loop(dt, a, b, cz, oy, oz, hx, hy, hz, 0, from, to)
+#define DIV3(from, to) div_loop(dt, a, b, cz, oy, oz, ihx, ihy, ihz, 1, from, to)
+#define DIV2(from, to) div_loop(dt, a, b, cz, oy, oz, ihx, ihy, ihz, 0, from, to)
 		if (g->dim == 3)
 			MV_ROW_SPANS(len, DIV3);
 		else
