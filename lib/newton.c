@@ -336,7 +336,7 @@ tangent_krylov(work *w, const double *x, double p, double h, double *t, int *ok,
 	if (mv_krylov_solve(w->k, w->J, w->Ft, MV_TANGENT_ETA, t, &its, ok, e))
 		return 1;
 	w->r->krylov_its += its;
-	w->refactor = 1;
+	w->refactor = *ok;
 	return 0;
 }
 
