@@ -34,7 +34,7 @@ upwind(double um2, double um1, double u6, double up1, double up2, double s, doub
 typedef struct {
 	mv_nbhd n;
 	const double *P[3], *Q[3], *R[3], *S[3];
-	double ih[3], ih2[3];   /* scale / 12 h_d; b / h_d^2 */
+	double ih[3], ih2[3];   /* mv_advect_coef's */
 	int len;
 } pass;
 

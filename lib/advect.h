@@ -13,7 +13,9 @@ void mv_advect(const mv_grid *g, double *const *u, double scale, double *const *
  * per row pass (their six divisions were a sixth of a pass's time on a
  * 32-point row). */
 typedef struct {
-	double ih[3], ih2[3];   /* scale / 12 h_d; b / h_d^2 (h = 1 on an unused axis) */
+	/* scale / (48 h_d): the stencil's 1/12 times the 1/4 of the four-point
+	 * advecting velocity; b / h_d^2 (h = 1 on an unused axis) */
+	double ih[3], ih2[3];
 } mv_advect_coef;
 void mv_advect_coef_init(const mv_grid *g, double scale, double b, mv_advect_coef *co);
 /* The same for one pass of row (j, k) of the unknowns of component c (x

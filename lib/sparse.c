@@ -10,10 +10,10 @@
  *
  * A matrix whose values are exactly symmetric, with a diagonal of one sign,
  * is first tried by CHOLMOD's supernodal Cholesky (of -A when the diagonal
- * is negative, as for a force Jacobian at p = 0): at N = 512 it factors
- * 1.5 times and solves 1.6 times faster than UMFPACK's LU of the same
- * matrix.  A matrix that is not definite falls back to the LU, and the
- * pattern is not tried again.
+ * is negative, as for a force Jacobian at p = 0): at N = 512, run serial,
+ * it factors in 0.24 s and solves in 19 ms where UMFPACK's LU of the same
+ * matrix takes 0.53 s and 38 ms.  A matrix that is not definite falls back
+ * to the LU, and the pattern is not tried again.
  */
 #include <math.h>
 #include <stdint.h>
