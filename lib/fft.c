@@ -6,6 +6,7 @@
  * with fftw_execute_r2r on any array of that shape. */
 #include <fftw3.h>
 #include <omp.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -42,20 +43,36 @@ mv_fft_threads(void)
 	return nthreads;
 }
 
+/* Grid arrays are large and often a power of two long, each mapped on
+ * its own pages, so they would all start at one offset in a page and the
+ * same index of several arrays (the streams of one stencil loop) would
+ * compete for one cache set.  So the i-th array starts 1 + (7 i mod 64)
+ * cache lines into its block (the alignment FFTW wants is kept), with
+ * the block's own address in the line before it for mv_fft_free. */
+enum { LINE = 64, STAGGER = 64 };
+static atomic_uint allocs;
+
 double *
 mv_fft_alloc(long n)
 {
-	double *p = fftw_alloc_real((size_t)(n > 0 ? n : 1));
+	size_t bytes = (size_t)(n > 0 ? n : 1) * sizeof(double);
+	size_t off = LINE * (1 + (7 * (size_t)atomic_fetch_add(&allocs, 1)) % STAGGER);
+	char *block = fftw_malloc(bytes + LINE * (STAGGER + 1));
+	double *p;
 
-	if (p)
-		memset(p, 0, (size_t)(n > 0 ? n : 1) * sizeof *p);
+	if (!block)
+		return NULL;
+	p = (double *)(block + off);
+	((char **)p)[-1] = block;
+	memset(p, 0, bytes);
 	return p;
 }
 
 void
 mv_fft_free(double *p)
 {
-	fftw_free(p);
+	if (p)
+		fftw_free(((char **)p)[-1]);
 }
 
 static fftw_r2r_kind

@@ -1,6 +1,7 @@
 /* fluid.c: the Navier-Stokes step of fluid.h, its diagnostics and guard. */
 #include <math.h>
 #include <omp.h>
+#include <stdlib.h>
 
 #include "mv.h"
 
@@ -32,7 +33,8 @@ mv_fluid_init(mv_fluid *fl, const mv_fluid_opts *o, mv_err *e)
 			return mv_err_set(e, "fluid: out of memory");
 	}
 	if (!(fl->p = mv_grid_alloc(&fl->g.p)) || !(fl->div = mv_grid_alloc(&fl->g.p)) ||
-	    !(fl->phi = mv_grid_alloc(&fl->g.p)))
+	    !(fl->phi = mv_grid_alloc(&fl->g.p)) ||
+	    !(fl->div_done = calloc((size_t)mv_grid_rows(&fl->g.p), 1)))
 		return mv_err_set(e, "fluid: out of memory");
 	for (d = 0; d < o->dim; d++)
 		fl->exact |= o->exact && o->bc[d] != MV_BC_PERIODIC && fl->visc == MV_VISC_IMPLICIT;
@@ -62,6 +64,7 @@ mv_fluid_free(mv_fluid *fl)
 	mv_fft_free(fl->p);
 	mv_fft_free(fl->div);
 	mv_fft_free(fl->phi);
+	free(fl->div_done);
 	mv_grid_free(&fl->g);
 	*fl = (mv_fluid){0};
 }
@@ -165,72 +168,135 @@ divergence_row(mv_fluid *fl, int j, int k, double mu2)
 			fl->div[base + i] = fl->phi[base + i];
 }
 
-/* Whether the face rows of w that D u* on cell row q = (j, k) reads (q,
- * y + 1 and z + 1, wrapped on periodic axes) all lie in the rows [r0, r]. */
+/* Where a thread's predictor sweep is: its cell rows [r0, r1), taken band
+ * by band (y rows [j0, j1)), plane by plane, row by row; at row (j, k). */
+typedef struct {
+	long r0, r1;
+	int j0, j1, j, k;
+} sweep;
+
+/* Whether the sweep has made the face rows (j, k) of w yet. */
 static int
-div_ready(const mv_grid *g, int j, int k, long q, long r0, long r)
+swept(const mv_grid *g, const sweep *s, int j, int k)
 {
-	int ny = g->p.cnt[1], nz = g->p.cnt[2];
-	long dep[2] = {q, q};
+	long r = j + (long)k * g->p.cnt[1];
+
+	if (r < s->r0 || r >= s->r1 || j >= s->j1)
+		return 0;
+	return j < s->j0 || k < s->k || (k == s->k && j <= s->j);
+}
+
+/* Whether the sweep has made the face rows of w that D u* on cell row
+ * (j, k) reads: (j, k), y + 1 and z + 1 (wrapped on periodic axes). */
+static int
+div_ready(const mv_grid *g, const sweep *s, int j, int k)
+{
+	int ny = g->p.cnt[1], nz = g->p.cnt[2], jn = j, kn = k;
 
 	if (j + 1 < ny)
-		dep[0] = q + 1;
+		jn = j + 1;
 	else if (g->bc[1] == MV_BC_PERIODIC)
-		dep[0] = q - j;
+		jn = 0;
 	if (g->dim == 3 && k + 1 < nz)
-		dep[1] = q + ny;
+		kn = k + 1;
 	else if (g->dim == 3 && g->bc[2] == MV_BC_PERIODIC)
-		dep[1] = j;
-	return q >= r0 && dep[0] >= r0 && dep[0] <= r && dep[1] >= r0 && dep[1] <= r;
+		kn = 0;
+	return swept(g, s, j, k) && swept(g, s, jn, k) && swept(g, s, j, kn);
 }
 
-/* The next cell row after (j, k). */
+/* D u* on cell row (j, k) now if the sweep has made what it reads (marked
+ * in div_done, so the pass after the sweep knows it is done). */
 static void
-next_row(const mv_stag *ps, int *j, int *k)
+divergence_try(mv_fluid *fl, const sweep *s, int j, int k)
 {
-	if (++*j == ps->cnt[1])
-		*j = 0, ++*k;
+	if (j >= 0 && k >= 0 && div_ready(&fl->g, s, j, k)) {
+		divergence_row(fl, j, k, 0);
+		fl->div_done[j + (long)k * fl->g.p.cnt[1]] = 1;
+	}
 }
 
-/* The predictor of every component in one sweep over the cell rows (every
- * row of unknown faces is a cell row), so the rows of u and p that the
- * components share are read from memory once.  With fuse_div (explicit
+/* Rows per band of the sweep in 3D: the five planes of u that the z
+ * stencil reads, for the rows of a band, stay in L2 (about BAND_BYTES),
+ * so each plane is fetched from memory once, not five times. */
+enum { BAND_BYTES = 160 * 1024 };
+
+static int
+band_rows(const mv_grid *g)
+{
+	int ny = g->p.cnt[1], c, b, bands;
+	long row = 0;
+
+	if (g->dim < 3)
+		return ny;
+	for (c = 0; c < 3; c++)
+		row += g->u[c].m[0] * (long)sizeof(double);
+	b = (int)(BAND_BYTES / (5 * row));
+	b = b < 4 ? 4 : b;
+	bands = (ny + b - 1) / b;
+	return (ny + bands - 1) / bands;
+}
+
+/* The predictor rows of one sweep (cell rows; every row of unknown faces
+ * is one), with D u* fused where fuse_div says: in 3D of cell row (j, k
+ * - 1) once (j, k) is made (and of the band's previous row there at a
+ * band's first row), in 2D of row j - 1. */
+static void
+sweep_rows(mv_fluid *fl, sweep *s, int any_explicit, int fuse_div)
+{
+	const mv_grid *g = &fl->g;
+	int ny = g->p.cnt[1], band = band_rows(g), three = g->dim == 3;
+	int kfirst = (int)(s->r0 / ny), klast = (int)((s->r1 - 1) / ny);
+
+	for (s->j0 = 0; s->j0 < ny; s->j0 += band) {
+		s->j1 = s->j0 + band < ny ? s->j0 + band : ny;
+		for (s->k = kfirst; s->k <= klast; s->k++)
+			for (s->j = s->j0; s->j < s->j1; s->j++) {
+				long r = s->j + (long)s->k * ny;
+				if (r < s->r0 || r >= s->r1)
+					continue;
+				for (int c = 0; c < g->dim; c++)
+					if (unknown_row(&g->u[c], s->j, s->k))
+						predictor_row(fl, c, s->j, s->k, any_explicit);
+				if (!fuse_div)
+					continue;
+				divergence_try(fl, s, three ? s->j : s->j - 1, three ? s->k - 1 : s->k);
+				if (three && s->j == s->j0)
+					divergence_try(fl, s, s->j - 1, s->k - 1);
+			}
+	}
+}
+
+/* The predictor of every component in one sweep over the cell rows, so
+ * the rows of u and p that the components share are read from memory
+ * once; in 3D band by band in y (band_rows).  With fuse_div (explicit
  * viscosity: u* is final here), D u* of each cell row follows as soon as
  * this thread has the rows it reads (a plane later, while they are in
- * cache); the few rows whose neighbours another thread makes wait for
- * the barrier.  Which rows wait depends on the thread count, their values
- * do not. */
+ * cache); the few rows whose neighbours are in the next band at the
+ * thread's last plane or another thread's wait for the barrier.  Which
+ * rows wait depends on the thread count, their values do not. */
 static void
 predictor(mv_fluid *fl, int any_explicit, int fuse_div)
 {
 	const mv_grid *g = &fl->g;
 	const mv_stag *ps = &g->p;
-	long rows = mv_grid_rows(ps), lag = g->dim == 3 ? ps->cnt[1] : 1;
+	long rows = mv_grid_rows(ps);
 
 	mv_advect_coef_init(g, -fl->rho, fl->visc == MV_VISC_IMPLICIT ? 1 : fl->mu, &fl->adv);
 #pragma omp parallel
 	{
 		long nt = omp_get_num_threads(), id = omp_get_thread_num();
-		long r0 = rows * id / nt, r1 = rows * (id + 1) / nt, r;
-		int j, k, jl, kl;   /* row r, and row r - lag once that is >= r0 */
-		mv_grid_row(ps, r0, &j, &k);
-		mv_grid_row(ps, r0, &jl, &kl);
-		for (r = r0; r < r1; r++, next_row(ps, &j, &k)) {
-			for (int c = 0; c < g->dim; c++)
-				if (unknown_row(&g->u[c], j, k))
-					predictor_row(fl, c, j, k, any_explicit);
-			if (r - lag < r0)
-				continue;
-			if (fuse_div && div_ready(g, jl, kl, r - lag, r0, r))
-				divergence_row(fl, jl, kl, 0);
-			next_row(ps, &jl, &kl);
-		}
+		sweep s = {.r0 = rows * id / nt, .r1 = rows * (id + 1) / nt};
+		if (s.r0 < s.r1)
+			sweep_rows(fl, &s, any_explicit, fuse_div);
 		if (fuse_div) {
 #pragma omp barrier
-			mv_grid_row(ps, r0, &j, &k);
-			for (r = r0; r < r1; r++, next_row(ps, &j, &k))
-				if (!(r + lag < r1 && div_ready(g, j, k, r, r0, r + lag)))
+			for (long r = s.r0; r < s.r1; r++) {
+				int j, k;
+				mv_grid_row(ps, r, &j, &k);
+				if (!fl->div_done[r])
 					divergence_row(fl, j, k, 0);
+				fl->div_done[r] = 0;
+			}
 		}
 	}
 }

@@ -46,6 +46,7 @@ typedef struct {
 	int have_old;
 	long step;
 	double *w[3], *div, *phi;  /* work; phi: last pressure increment */
+	unsigned char *div_done;   /* per cell row: D u* made in the predictor's sweep */
 	int exact;                 /* coupled solve in use (walls, implicit viscosity) */
 	int cg_iters;              /* its iterations in the last step */
 	double *cgp[3], *cgu[6];   /* its work: pressure-space and velocity-space */
