@@ -8,7 +8,10 @@
  * neighbours come from mv_grid_nbhd and the advecting velocities from
  * padded copies only where an x offset wraps, so no point reads a
  * neighbour table or a parity and every offset is a row constant. */
+#include <limits.h>
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "mv.h"
 
@@ -116,29 +119,6 @@ pass_run(const pass *ps, double *e, double *lap, int c, int dim)
 		PASS_RUN((double *)NULL);
 }
 
-/* The advecting velocities of direction d != c at the points of the pass
- * (ijk: the row's indices), from buf[0] and buf[1] where copies are due. */
-static void
-velocity_rows(const mv_grid *g, double *const *u, int c, int d, const int *ijk, int t0,
-              double (*buf)[MV_ROW_PAD], pass *ps)
-{
-	const mv_stag *sd = &g->u[d];
-	const double *ad = u[d] + ijk[1] * sd->st[1] + ijk[2] * sd->st[2];
-	long o1 = c ? sd->nb[c][1 * sd->m[c] + ijk[c]] : 0;   /* -1 along c */
-	long o2 = d ? sd->nb[d][3 * sd->m[d] + ijk[d]] : 0;   /* +1 along d */
-
-	if (c == 0) {   /* ad[t] + ad[t - 1] + ad[t + o2] + ad[t - 1 + o2] */
-		ps->P[d] = mv_grid_row_x(sd, ad, t0, ps->len, -1, 0, buf[0]);
-		ps->R[d] = mv_grid_row_x(sd, ad + o2, t0, ps->len, -1, 0, buf[1]);
-	} else if (d == 0) {   /* ad[t] + ad[t + o1] + ad[t + 1] + ad[t + o1 + 1] */
-		ps->P[d] = mv_grid_row_x(sd, ad, t0, ps->len, 0, 1, buf[0]);
-		ps->Q[d] = mv_grid_row_x(sd, ad + o1, t0, ps->len, 0, 1, buf[1]);
-	} else {   /* offsets along y, z only: the rows themselves */
-		ps->P[d] = ad + t0, ps->Q[d] = ad + o1 + t0;
-		ps->R[d] = ad + o2 + t0, ps->S[d] = ad + o1 + o2 + t0;
-	}
-}
-
 void
 mv_advect_coef_init(const mv_grid *g, double scale, double b, mv_advect_coef *co)
 {
@@ -150,40 +130,156 @@ mv_advect_coef_init(const mv_grid *g, double scale, double b, mv_advect_coef *co
 	}
 }
 
+int
+mv_advect_ring_stride(const mv_grid *g)
+{
+	int c, m = 0;
+
+	for (c = 0; c < g->dim; c++)
+		m = g->u[c].m[0] > m ? g->u[c].m[0] : m;
+	return m + 4;
+}
+
+long
+mv_advect_ring_doubles(const mv_grid *g, int band)
+{
+	return (long)g->dim * (g->dim == 3 ? 5 : 1) * (band + 4) * mv_advect_ring_stride(g);
+}
+
 void
-mv_advect_pass(const mv_grid *g, double *const *u, const mv_advect_coef *co, int c, int j, int k,
-               int t0, int len, double *e, double *lap)
+mv_advect_ring_init(mv_advect_ring *ring, const mv_grid *g, int band, double *mem)
+{
+	int c, o;
+
+	*ring = (mv_advect_ring){.stride = mv_advect_ring_stride(g), .planes = g->dim == 3 ? 5 : 1, .j0 = -1};
+	for (c = 0; c < g->dim; c++)
+		for (o = 0; o < ring->planes; o++) {
+			ring->slot[c][o] = mem + (long)(c * ring->planes + o) * (band + 4) * ring->stride;
+			ring->at[c][o] = INT_MIN;
+		}
+}
+
+/* The slot of plane kk of component c (as loaded). */
+static double *
+ring_plane(const mv_advect_ring *ring, int c, int kk)
+{
+	return ring->slot[c][((kk % ring->planes) + ring->planes) % ring->planes];
+}
+
+/* dst[t + 2] = sg u(t) for t = -2 .. m + 1 of the x row src of s: the
+ * stored points, then the four x ghosts of the tables (sg = +-1, so the
+ * products are exact and the order of the factors does not matter). */
+static void
+ring_row(const mv_stag *s, const double *src, double sg, double *dst)
+{
+	int m = s->m[0], t;
+
+	if (sg == 1)
+		memcpy(dst + 2, src, (size_t)m * sizeof *dst);
+	else
+		for (t = 0; t < m; t++)
+			dst[t + 2] = sg * src[t];
+	for (t = 0; t < 4; t++)   /* ghosts -2, -1, m, m + 1 */
+		dst[t < 2 ? t : m + t] = sg * (s->gx_sg[t] * src[s->gx_at[t]]);
+}
+
+/* Copies plane kk (a ghost plane beyond the stored ones) of u_c's rows
+ * j0 - 2 .. j1 + 1 into its slot, ghosts and parities applied. */
+static void
+ring_fill(mv_advect_ring *ring, const mv_grid *g, const double *uc, int c, int kk)
 {
 	const mv_stag *s = &g->u[c];
-	double nbuf[MV_NBHD_BUFS][MV_ROW_PAD], vbuf[4][MV_ROW_PAD];
-	int d, nb = 0, ijk[3] = {0, j, k};
+	double *dst = ring_plane(ring, c, kk), sz = 1;
+	int pz = 0, r, rows = ring->j1 - ring->j0 + 4;
+
+	if (g->dim == 3)
+		mv_grid_ghost(s, 2, kk, &pz, &sz);
+	for (r = 0; r < rows; r++, dst += ring->stride) {
+		int py = ring->j0 - 2 + r;
+		double sy = 1;
+		if (py < 0 || py >= s->m[1])
+			mv_grid_ghost(s, 1, py, &py, &sy);
+		ring_row(s, uc + py * s->st[1] + pz * s->st[2], sy * sz, dst);
+	}
+}
+
+void
+mv_advect_ring_load(mv_advect_ring *ring, const mv_grid *g, double *const *u, int j0, int j1, int k)
+{
+	int c, o, lo = ring->planes == 5 ? -2 : 0, hi = -lo;
+
+	if (j0 != ring->j0 || j1 != ring->j1) {
+		ring->j0 = j0, ring->j1 = j1;
+		for (c = 0; c < g->dim; c++)
+			for (o = 0; o < ring->planes; o++)
+				ring->at[c][o] = INT_MIN;
+	}
+	for (c = 0; c < g->dim; c++)
+		for (o = lo; o <= hi; o++) {
+			int kk = k + o, *at = &ring->at[c][((kk % ring->planes) + ring->planes) % ring->planes];
+			if (*at != kk) {
+				ring_fill(ring, g, u[c], c, kk);
+				*at = kk;
+			}
+		}
+}
+
+void
+mv_advect_band(const mv_grid *g, const mv_advect_ring *ring, const mv_advect_coef *co, int c,
+               int k, int ja, int jb, double *e, double *lap)
+{
+	const mv_stag *s = &g->u[c];
+	long S = ring->stride, first = (ja - ring->j0 + 2) * S + 2 + s->lo[0];
+	const double *own = ring_plane(ring, c, k) + first;
+	int d, o;
 	pass ps;
 
 	for (d = 0; d < 3; d++)
 		ps.ih[d] = co->ih[d], ps.ih2[d] = co->ih2[d];
-	ps.len = len;
-	mv_grid_nbhd(g, s, u[c], j, k, t0, len, 2, nbuf, &ps.n);
-	for (d = 0; d < g->dim; d++)
-		if (d != c) {
-			velocity_rows(g, u, c, d, ijk, t0, vbuf + nb, &ps);
-			nb += 2;
-		}
+	ps.len = (int)((jb - ja - 1) * S + s->cnt[0]);
+	ps.n.x = own;
+	for (o = 0; o < 5; o++) {   /* z stays the row in 2D */
+		ps.n.y[o] = own + (o - 2) * S;
+		ps.n.z[o] = g->dim == 3 ? ring_plane(ring, c, k + o - 2) + first : own;
+	}
+	for (d = 0; d < g->dim; d++) {   /* the rows of the averages of u_d (pass's comment) */
+		const double *P = ring_plane(ring, d, k) + first;
+		const double *Pc = c == 1 ? P - S : c == 2 ? ring_plane(ring, d, k - 1) + first : P;
+		long dy = d == 1 ? S : 0;   /* +1 along d = 1 within the plane; d = 2: the next plane */
+		if (d == c)
+			continue;
+		ps.P[d] = P, ps.Q[d] = Pc;
+		ps.R[d] = d == 2 ? ring_plane(ring, d, k + 1) + first : P + dy;
+		ps.S[d] = d == 2 ? ring_plane(ring, d, k + 1) + first - S : Pc + dy;
+	}
 	pass_run(&ps, e, lap, c, g->dim);
 }
 
 void
 mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out)
 {
+	const mv_stag *ps = &g->p;
+	int ny = ps->cnt[1], nz = ps->cnt[2], k, c;
+	long S = mv_advect_ring_stride(g);
+	double *mem = malloc(((size_t)mv_advect_ring_doubles(g, ny) + (size_t)ny * S) * sizeof *mem);
+	double *e = mem + mv_advect_ring_doubles(g, ny);
+	mv_advect_ring ring;
 	mv_advect_coef co;
-	int c;
 
+	if (!mem)
+		abort();
 	mv_advect_coef_init(g, scale, 0, &co);
-	for (c = 0; c < g->dim; c++) {
-		const mv_stag *s = &g->u[c];
-		int end = s->lo[0] + s->cnt[0];
-		MV_GRID_FOR_ROWS (s, j, k)
-			for (int t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK)
-				mv_advect_pass(g, u, &co, c, j, k, t0, end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK,
-				               out[c] + j * s->st[1] + k * s->st[2] + t0, NULL);
+	mv_advect_ring_init(&ring, g, ny, mem);
+	for (k = 0; k < nz; k++) {
+		mv_advect_ring_load(&ring, g, u, 0, ny, k);
+		for (c = 0; c < g->dim; c++) {
+			const mv_stag *s = &g->u[c];
+			mv_advect_band(g, &ring, &co, c, k, 0, ny, e, NULL);
+			for (int j = s->lo[1]; j < s->lo[1] + s->cnt[1]; j++)
+				if (k >= s->lo[2] && k < s->lo[2] + s->cnt[2])
+					memcpy(out[c] + j * s->st[1] + k * s->st[2] + s->lo[0], e + j * S,
+					       (size_t)s->cnt[0] * sizeof *e);
+		}
 	}
+	free(mem);
 }

@@ -65,6 +65,7 @@ mv_fluid_free(mv_fluid *fl)
 	mv_fft_free(fl->div);
 	mv_fft_free(fl->phi);
 	free(fl->div_done);
+	mv_fft_free(fl->tile_mem);
 	mv_grid_free(&fl->g);
 	*fl = (mv_fluid){0};
 }
@@ -75,6 +76,14 @@ mv_fluid_time(const mv_fluid *fl)
 	return (double)fl->step * fl->dt;
 }
 
+/* The arrays and constants of component c that the predictor's combine
+ * reads, made once per call of predictor_rows. */
+typedef struct {
+	const double *u, *f;
+	double *e, *w;
+	double a, b, rho, dt, mu, F, gs;
+} comb;
+
 /* w = the right-hand side (implicit) or u* (explicit) on one pass of a
  * row, from en = E^n and lap = L u_c (implicit) of the pass, E^{n-1} in
  * eold (replaced by E^n on the way: nothing else reads it, so one array
@@ -83,13 +92,12 @@ mv_fluid_time(const mv_fluid *fl)
  * adding the constant +0 in its place gives the same bits without
  * reading f. */
 static inline __attribute__((always_inline)) void
-combine_loop(const mv_fluid *fl, int c, long at, int len, const double *en, const double *lap,
-             const double *hi, const double *lo, double a, double b, int impl, int any_explicit,
-             int force)
+combine_loop(const comb *cb, long at, int len, const double *en, const double *lap,
+             const double *hi, const double *lo, int impl, int any_explicit, int force)
 {
-	const double *u = fl->u[c] + at, *f = fl->f[c] + at;
-	double *e = fl->eold[c] + at, *w = fl->w[c] + at, rho = fl->rho, dt = fl->dt, mu = fl->mu;
-	double F = fl->force[c], gs = (impl ? -1 : -dt / rho) / fl->g.h[c];
+	const double *u = cb->u + at, *f = cb->f + at;
+	double *e = cb->e + at, *w = cb->w + at, rho = cb->rho, dt = cb->dt, mu = cb->mu;
+	double a = cb->a, b = cb->b, F = cb->F, gs = cb->gs;
 
 #pragma omp simd
 	for (int i = 0; i < len; i++) {
@@ -106,44 +114,61 @@ combine_loop(const mv_fluid *fl, int c, long at, int len, const double *en, cons
 
 /* combine_loop with its flags made constants. */
 static inline __attribute__((always_inline)) void
-combine(const mv_fluid *fl, int c, long at, int len, const double *en, const double *lap,
-        const double *hi, const double *lo, double a, double b, int impl, int any_explicit,
-        int force)
+combine(const comb *cb, long at, int len, const double *en, const double *lap, const double *hi,
+        const double *lo, int impl, int any_explicit, int force)
 {
-	if (impl && any_explicit)
-		combine_loop(fl, c, at, len, en, lap, hi, lo, a, b, 1, 1, force);
+	if (impl && any_explicit && force)
+		combine_loop(cb, at, len, en, lap, hi, lo, 1, 1, 1);
+	else if (impl && any_explicit)
+		combine_loop(cb, at, len, en, lap, hi, lo, 1, 1, 0);
+	else if (impl && force)
+		combine_loop(cb, at, len, en, lap, hi, lo, 1, 0, 1);
 	else if (impl)
-		combine_loop(fl, c, at, len, en, lap, hi, lo, a, b, 1, 0, force);
+		combine_loop(cb, at, len, en, lap, hi, lo, 1, 0, 0);
+	else if (force)
+		combine_loop(cb, at, len, en, lap, hi, lo, 0, 1, 1);
 	else
-		combine_loop(fl, c, at, len, en, lap, hi, lo, a, b, 0, 1, force);
+		combine_loop(cb, at, len, en, lap, hi, lo, 0, 1, 0);
 }
 
-/* Row (j, k) of component c, pass by pass: E^n = -rho (u . grad) u_c
- * [+ mu L u_c with explicit viscosity] (with implicit viscosity L u_c
- * apart) into buffers of the pass, then w_c = the right-hand side
- * (implicit) or u* before the projection while they are in cache. */
+static int unknown_row(const mv_stag *s, int j, int k);
+
+/* Rows ja .. jb - 1 of component c at plane k, pass by pass: E^n = -rho
+ * (u . grad) u_c [+ mu L u_c with explicit viscosity] (with implicit
+ * viscosity L u_c apart), from erows and lrows (row j at (j - ja) stride,
+ * from mv_advect_band) with convection, else made here into buffers of
+ * the pass; then w_c = the right-hand side (implicit) or u* before the
+ * projection while they are in cache. */
 MV_SIMD_CLONES static void
-predictor_row(mv_fluid *fl, int c, int j, int k, int any_explicit)
+predictor_rows(mv_fluid *fl, int c, int k, int ja, int jb, const double *erows,
+               const double *lrows, long stride, int any_explicit)
 {
 	const mv_grid *g = &fl->g;
 	const mv_stag *s = &g->u[c];
-	double a = fl->have_old ? 1.5 : 1, b = fl->have_old ? -0.5 : 0, buf[MV_ROW_PAD];
-	double en[MV_ROW_CHUNK], lap[MV_ROW_CHUNK];
-	int impl = fl->visc == MV_VISC_IMPLICIT, t0, end = s->lo[0] + s->cnt[0];
-	long base = j * s->st[1] + k * s->st[2];
+	double buf[MV_ROW_PAD], enbuf[MV_ROW_CHUNK], lapbuf[MV_ROW_CHUNK];
+	int impl = fl->visc == MV_VISC_IMPLICIT, t0, end = s->lo[0] + s->cnt[0], j;
+	comb cb = {.u = fl->u[c], .f = fl->f[c], .e = fl->eold[c], .w = fl->w[c],
+	           .a = fl->have_old ? 1.5 : 1, .b = fl->have_old ? -0.5 : 0, .rho = fl->rho,
+	           .dt = fl->dt, .mu = fl->mu, .F = fl->force[c]};
 
-	for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {
-		int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
-		const double *hi, *lo;
-		if (fl->convect)
-			mv_advect_pass(g, fl->u, &fl->adv, c, j, k, t0, len, en, impl ? lap : NULL);
-		else
-			mv_grid_lap_pass(g, s, fl->u[c], j, k, t0, len, 0, impl ? 1 : fl->mu, impl ? lap : en);
-		mv_grid_grad_rows(g, c, fl->p, j, k, t0, len, buf, &hi, &lo);
-		if (fl->f_used)
-			combine(fl, c, base + t0, len, en, lap, hi, lo, a, b, impl, any_explicit, 1);
-		else
-			combine(fl, c, base + t0, len, en, lap, hi, lo, a, b, impl, any_explicit, 0);
+	cb.gs = (impl ? -1 : -cb.dt / cb.rho) / g->h[c];
+	for (j = ja; j < jb; j++) {
+		long base = j * s->st[1] + k * s->st[2];
+		if (!unknown_row(s, j, k))
+			continue;
+		for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {
+			int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
+			const double *hi, *lo, *en = enbuf, *lap = lapbuf;
+			if (erows) {
+				en = erows + (j - ja) * stride + (t0 - s->lo[0]);
+				lap = impl ? lrows + (j - ja) * stride + (t0 - s->lo[0]) : NULL;
+			} else {
+				mv_grid_lap_pass(g, s, fl->u[c], j, k, t0, len, 0, impl ? 1 : fl->mu,
+				                 impl ? lapbuf : enbuf);
+			}
+			mv_grid_grad_rows(g, c, fl->p, j, k, t0, len, buf, &hi, &lo);
+			combine(&cb, base + t0, len, en, lap, hi, lo, impl, any_explicit, fl->f_used);
+		}
 	}
 }
 
@@ -215,79 +240,137 @@ divergence_try(mv_fluid *fl, const sweep *s, int j, int k)
 	}
 }
 
-/* Rows per band of the sweep in 3D: the five planes of u that the z
- * stencil reads, for the rows of a band, stay in L2 (about BAND_BYTES),
- * so each plane is fetched from memory once, not five times. */
-enum { BAND_BYTES = 160 * 1024 };
+/* Rows per band of the sweep: a band's tile_bufs (the ring's planes of
+ * the components with two ghost rows either side, E and L of its rows)
+ * fit in about BAND_BYTES of L2, so each plane of u is fetched from
+ * memory once. */
+enum { BAND_BYTES = 256 * 1024 };
+
+/* Doubles per thread for tile_bufs with bands of band rows. */
+static long
+tile_doubles(const mv_grid *g, int band)
+{
+	return mv_advect_ring_doubles(g, band) + 2L * band * mv_advect_ring_stride(g);
+}
 
 static int
 band_rows(const mv_grid *g)
 {
-	int ny = g->p.cnt[1], c, b, bands;
-	long row = 0;
+	int ny = g->p.cnt[1], b = ny, bands;
 
-	if (g->dim < 3)
-		return ny;
-	for (c = 0; c < 3; c++)
-		row += g->u[c].m[0] * (long)sizeof(double);
-	b = (int)(BAND_BYTES / (5 * row));
-	b = b < 4 ? 4 : b;
+	while (b > 4 && tile_doubles(g, b) * (long)sizeof(double) > BAND_BYTES)
+		b--;
 	bands = (ny + b - 1) / b;
 	return (ny + bands - 1) / bands;
 }
 
+/* A thread's buffers for the sweep: the ring, and E and L of a tile's
+ * rows of one component (stride doubles a row). */
+typedef struct {
+	mv_advect_ring ring;
+	double *e, *lap;
+	long stride;
+} tile_bufs;
+
 /* The predictor rows of one sweep (cell rows; every row of unknown faces
- * is one), with D u* fused where fuse_div says: in 3D of cell row (j, k
- * - 1) once (j, k) is made (and of the band's previous row there at a
- * band's first row), in 2D of row j - 1. */
+ * is one), tile by tile: a band's rows at one plane.  With convection E
+ * of the tile first, per component (mv_advect_band), then row by row the
+ * rest, with D u* fused where fuse_div says: in 3D of cell row (j, k - 1)
+ * once (j, k) is made (and of the band's previous row there at a band's
+ * first row), in 2D of row j - 1. */
 static void
-sweep_rows(mv_fluid *fl, sweep *s, int any_explicit, int fuse_div)
+sweep_rows(mv_fluid *fl, sweep *s, tile_bufs *tb, int any_explicit, int fuse_div)
 {
 	const mv_grid *g = &fl->g;
-	int ny = g->p.cnt[1], band = band_rows(g), three = g->dim == 3;
+	int ny = g->p.cnt[1], band = band_rows(g), three = g->dim == 3, c;
 	int kfirst = (int)(s->r0 / ny), klast = (int)((s->r1 - 1) / ny);
+	int impl = fl->visc == MV_VISC_IMPLICIT;
 
 	for (s->j0 = 0; s->j0 < ny; s->j0 += band) {
 		s->j1 = s->j0 + band < ny ? s->j0 + band : ny;
-		for (s->k = kfirst; s->k <= klast; s->k++)
-			for (s->j = s->j0; s->j < s->j1; s->j++) {
-				long r = s->j + (long)s->k * ny;
-				if (r < s->r0 || r >= s->r1)
-					continue;
-				for (int c = 0; c < g->dim; c++)
-					if (unknown_row(&g->u[c], s->j, s->k))
-						predictor_row(fl, c, s->j, s->k, any_explicit);
-				if (!fuse_div)
-					continue;
-				divergence_try(fl, s, three ? s->j : s->j - 1, three ? s->k - 1 : s->k);
-				if (three && s->j == s->j0)
-					divergence_try(fl, s, s->j - 1, s->k - 1);
+		for (s->k = kfirst; s->k <= klast; s->k++) {
+			long kb = (long)s->k * ny;
+			int ja = s->j0 > s->r0 - kb ? s->j0 : (int)(s->r0 - kb);
+			int jb = s->j1 < s->r1 - kb ? s->j1 : (int)(s->r1 - kb);
+			if (ja >= jb)
+				continue;
+			if (fl->convect)
+				mv_advect_ring_load(&tb->ring, g, fl->u, s->j0, s->j1, s->k);
+			for (c = 0; c < g->dim; c++) {
+				if (fl->convect)
+					mv_advect_band(g, &tb->ring, &fl->adv, c, s->k, ja, jb, tb->e,
+					               impl ? tb->lap : NULL);
+				predictor_rows(fl, c, s->k, ja, jb, fl->convect ? tb->e : NULL,
+				               fl->convect && impl ? tb->lap : NULL, tb->stride,
+				               any_explicit);
 			}
+			s->j = jb - 1;   /* the tile is made */
+			for (int j = ja; fuse_div && j < jb; j++) {
+				divergence_try(fl, s, three ? j : j - 1, three ? s->k - 1 : s->k);
+				if (three && j == s->j0)
+					divergence_try(fl, s, j - 1, s->k - 1);
+			}
+		}
 	}
+}
+
+/* Makes fl's per-thread sweep buffers (once, or for more threads). */
+static int
+tile_alloc(mv_fluid *fl, int threads)
+{
+	long need = (long)threads * tile_doubles(&fl->g, band_rows(&fl->g));
+
+	if (need <= fl->tile_len)
+		return 0;
+	mv_fft_free(fl->tile_mem);
+	fl->tile_len = 0;
+	if (!(fl->tile_mem = mv_fft_alloc(need)))
+		return 1;
+	fl->tile_len = need;
+	return 0;
+}
+
+/* This thread's tile_bufs in fl's memory. */
+static void
+tile_bufs_init(mv_fluid *fl, int id, tile_bufs *tb)
+{
+	const mv_grid *g = &fl->g;
+	int band = band_rows(g);
+	double *mem = fl->tile_mem + (long)id * tile_doubles(g, band);
+
+	mv_advect_ring_init(&tb->ring, g, band, mem);
+	tb->stride = tb->ring.stride;
+	mem += mv_advect_ring_doubles(g, band);
+	tb->e = mem;
+	tb->lap = mem + (long)band * tb->stride;
 }
 
 /* The predictor of every component in one sweep over the cell rows, so
  * the rows of u and p that the components share are read from memory
- * once; in 3D band by band in y (band_rows).  With fuse_div (explicit
+ * once; band by band in y (band_rows).  With fuse_div (explicit
  * viscosity: u* is final here), D u* of each cell row follows as soon as
  * this thread has the rows it reads (a plane later, while they are in
  * cache); the few rows whose neighbours are in the next band at the
  * thread's last plane or another thread's wait for the barrier.  Which
  * rows wait depends on the thread count, their values do not. */
-static void
-predictor(mv_fluid *fl, int any_explicit, int fuse_div)
+static int
+predictor(mv_fluid *fl, int any_explicit, int fuse_div, mv_err *e)
 {
 	const mv_grid *g = &fl->g;
 	const mv_stag *ps = &g->p;
 	long rows = mv_grid_rows(ps);
 
+	if (tile_alloc(fl, omp_get_max_threads()))
+		return mv_err_set(e, "fluid: out of memory for the predictor's buffers");
 	mv_advect_coef_init(g, -fl->rho, fl->visc == MV_VISC_IMPLICIT ? 1 : fl->mu, &fl->adv);
 #pragma omp parallel
 	{
 		long nt = omp_get_num_threads(), id = omp_get_thread_num();
 		sweep s = {.r0 = rows * id / nt, .r1 = rows * (id + 1) / nt};
+		tile_bufs tb;
+		tile_bufs_init(fl, (int)id, &tb);
 		if (s.r0 < s.r1)
-			sweep_rows(fl, &s, any_explicit, fuse_div);
+			sweep_rows(fl, &s, &tb, any_explicit, fuse_div);
 		if (fuse_div) {
 #pragma omp barrier
 			for (long r = s.r0; r < s.r1; r++) {
@@ -299,6 +382,7 @@ predictor(mv_fluid *fl, int any_explicit, int fuse_div)
 			}
 		}
 	}
+	return 0;
 }
 
 /* After the pressure solve, one sweep over the cell rows: w = u* - (dt/rho)
@@ -356,7 +440,8 @@ mv_fluid_step(mv_fluid *fl, mv_err *e)
 	int c, any_explicit = fl->convect || fl->visc == MV_VISC_EXPLICIT;
 	int fuse_div = fl->visc == MV_VISC_EXPLICIT && !fl->exact;
 
-	predictor(fl, any_explicit, fuse_div);
+	if (predictor(fl, any_explicit, fuse_div, e))
+		return mv_err_prefix(e, "step %ld", fl->step + 1);
 	for (c = 0; c < g->dim; c++) {
 		if (fl->visc == MV_VISC_IMPLICIT &&
 		    mv_stokes_solve(g, &g->u[c], fl->w[c], fl->rho / fl->dt, 0.5 * fl->mu, e))

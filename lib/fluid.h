@@ -47,6 +47,8 @@ typedef struct {
 	long step;
 	double *w[3], *div, *phi;  /* work; phi: last pressure increment */
 	unsigned char *div_done;   /* per cell row: D u* made in the predictor's sweep */
+	double *tile_mem;          /* the sweep's per-thread buffers (fluid.c), tile_len doubles */
+	long tile_len;
 	int exact;                 /* coupled solve in use (walls, implicit viscosity) */
 	int cg_iters;              /* its iterations in the last step */
 	double *cgp[3], *cgu[6];   /* its work: pressure-space and velocity-space */

@@ -211,6 +211,19 @@ mv_grid_row(const mv_stag *s, long r, int *j, int *k)
 	return *j * s->st[1] + *k * s->st[2];
 }
 
+void
+mv_grid_ghost(const mv_stag *s, int d, int t, int *to, double *sign)
+{
+	int at = t < 0 ? 0 : s->m[d] - 1;
+
+	if (t >= 0 && t < s->m[d]) {
+		*to = t, *sign = 1;
+		return;
+	}
+	*to = at + (int)(NB(s, d, t - at, at) / s->st[d]);
+	*sign = SG(s, d, t - at, at);
+}
+
 /* buf[t - t0 + 2] = the row at x index t for t0 - 2 <= t < t0 + len + 2:
  * stored points as they are, beyond them the ghosts the x tables give. */
 void

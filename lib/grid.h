@@ -131,6 +131,9 @@ enum { MV_ROW_CHUNK = 256, MV_ROW_PAD = MV_ROW_CHUNK + 4 };
 			LOOP((n) - 4, (n));                     \
 		}                                           \
 	} while (0)
+/* The stored index and parity of index t (-2 .. m[d] + 1) along axis d of
+ * s: t itself inside, else the point the tables mirror or wrap it to. */
+void mv_grid_ghost(const mv_stag *s, int d, int t, int *to, double *sign);
 /* r with r[i + o] = the x neighbour o of point t0 + i of the row (row:
  * its x index 0) for o = olo..ohi (-2..2), i = 0..len-1: the row itself
  * where those are plain strides, else a copy padded with the ghosts of
