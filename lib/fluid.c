@@ -385,10 +385,12 @@ predictor(mv_fluid *fl, int any_explicit, int fuse_div, mv_err *e)
 	return 0;
 }
 
-/* After the pressure solve, one sweep over the cell rows: w = u* - (dt/rho)
- * G phi in place on the face rows (j, k) of each component (every unknown
- * face row is a cell row; in place, no line of a separate u is fetched
- * only to be overwritten), and p += phi - mu2 D u* on the cell row. */
+/* After the pressure solve, one sweep over the cell rows, a plane of
+ * them at a time (whose rows of phi the components share while in
+ * cache): w = u* - (dt/rho) G phi in place on the face rows of each
+ * component (every unknown face row is a cell row; in place, no line of a
+ * separate u is fetched only to be overwritten), and p += phi - mu2 D u*
+ * on the cell rows (one run of cells: p stores the cells only). */
 MV_SIMD_CLONES static void
 correct(mv_fluid *fl, double mu2)
 {
@@ -396,21 +398,25 @@ correct(mv_fluid *fl, double mu2)
 	const mv_stag *ps = &g->p;
 	const double *phi = fl->phi, *div = fl->div;
 	double *p = fl->p, sc = -fl->dt / fl->rho;
+	long rows = mv_grid_rows(ps), n = ps->cnt[0], ny = ps->cnt[1];
 
-	MV_GRID_FOR_ROWS (ps, j, k) {
-		int c, n = ps->cnt[0];
-		long base = j * ps->st[1] + k * ps->st[2];
-		for (c = 0; c < g->dim; c++)
-			if (unknown_row(&g->u[c], j, k))
-				mv_grid_grad_add_row(g, c, phi, sc, j, k, fl->w[c], fl->w[c]);
-		if (mu2 != 0) {
+#pragma omp parallel
+	{
+		long nt = omp_get_num_threads(), id = omp_get_thread_num();
+		long r0 = rows * id / nt, r1 = rows * (id + 1) / nt;
+		for (long ra = r0; ra < r1; ra += ny) {
+			long rb = ra + ny < r1 ? ra + ny : r1;
+			for (int c = 0; c < g->dim; c++)
+				mv_grid_grad_add_rows(g, c, phi, sc, ra, rb, fl->w[c]);
+			if (mu2 != 0) {
 #pragma omp simd
-			for (int i = 0; i < n; i++)
-				p[base + i] += phi[base + i] - mu2 * div[base + i];
-		} else {
+				for (long q = ra * n; q < rb * n; q++)
+					p[q] += phi[q] - mu2 * div[q];
+			} else {
 #pragma omp simd
-			for (int i = 0; i < n; i++)
-				p[base + i] += phi[base + i];
+				for (long q = ra * n; q < rb * n; q++)
+					p[q] += phi[q];
+			}
 		}
 	}
 }

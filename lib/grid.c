@@ -5,6 +5,7 @@
  * (p[i] - p[i-1]) / h_c at c-faces, so D G = L_p (the Neumann or periodic
  * pressure Laplacian) exactly. */
 #include <math.h>
+#include <omp.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -411,8 +412,7 @@ mv_grid_grad_rows(const mv_grid *g, int c, const double *p, int j, int k, int t0
 	}
 }
 
-/* out_c = in_c + scale G_c p on one row (j, k) of the c-faces (in = out:
- * in place; else in vector spans, MV_ROW_SPANS). */
+/* out = in + f (hi - lo) on points from .. to - 1. */
 static inline __attribute__((always_inline)) void
 grad_loop(const double *in, double *out, const double *hi, const double *lo, double f, int from,
           int to)
@@ -423,33 +423,37 @@ grad_loop(const double *in, double *out, const double *hi, const double *lo, dou
 }
 
 MV_SIMD_CLONES void
-mv_grid_grad_add_row(const mv_grid *g, int c, const double *p, double scale, int j, int k,
-                     const double *in, double *out)
+mv_grid_grad_add_rows(const mv_grid *g, int c, const double *p, double scale, long r0, long r1,
+                      double *out)
 {
 	const mv_stag *s = &g->u[c];
-	long base = j * s->st[1] + k * s->st[2];
 	double f = scale / g->h[c], buf[MV_ROW_PAD];
-	int t0, end = s->lo[0] + s->cnt[0];
+	int t0, end = s->lo[0] + s->cnt[0], ny = g->p.cnt[1];
 
-	for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {
-		int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
-		const double *hi, *lo, *ir = in + base + t0;
-		double *o = out + base + t0;
-		mv_grid_grad_rows(g, c, p, j, k, t0, len, buf, &hi, &lo);
-#define GRAD_SPAN(from, to) grad_loop(ir, o, hi, lo, f, from, to)
-		if (in == out)
-			GRAD_SPAN(0, len);
-		else
-			MV_ROW_SPANS(len, GRAD_SPAN);
-#undef GRAD_SPAN
+	for (long r = r0; r < r1; r++) {
+		int j = (int)(r % ny), k = (int)(r / ny);
+		long base = j * s->st[1] + k * s->st[2];
+		if (j < s->lo[1] || j >= s->lo[1] + s->cnt[1] || k < s->lo[2] || k >= s->lo[2] + s->cnt[2])
+			continue;
+		for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {
+			int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
+			const double *hi, *lo;
+			mv_grid_grad_rows(g, c, p, j, k, t0, len, buf, &hi, &lo);
+			grad_loop(out + base + t0, out + base + t0, hi, lo, f, 0, len);
+		}
 	}
 }
 
 void
 mv_grid_grad_add(const mv_grid *g, int c, const double *p, double scale, double *out)
 {
-	MV_GRID_FOR_ROWS (&g->u[c], j, k)
-		mv_grid_grad_add_row(g, c, p, scale, j, k, out, out);
+	long rows = mv_grid_rows(&g->p);
+
+#pragma omp parallel
+	{
+		long nt = omp_get_num_threads(), id = omp_get_thread_num();
+		mv_grid_grad_add_rows(g, c, p, scale, rows * id / nt, rows * (id + 1) / nt, out);
+	}
 }
 
 double

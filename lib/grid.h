@@ -109,9 +109,10 @@ void mv_grid_lap_row(const mv_grid *g, const mv_stag *s, const double *u, int j,
 void mv_grid_lap_pass(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, int t0,
                       int len, double a, double b, double *out);
 void mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div);
-/* (the gradient: out_c = in_c + scale G_c p on the row; in may be out) */
-void mv_grid_grad_add_row(const mv_grid *g, int c, const double *p, double scale, int j, int k,
-                          const double *in, double *out);
+/* out_c += scale G_c p on the rows of unknowns of component c among the
+ * cell rows [r0, r1) (cell row r: j = r mod ny, k = r / ny). */
+void mv_grid_grad_add_rows(const mv_grid *g, int c, const double *p, double scale, long r0, long r1,
+                           double *out);
 
 /* Row kernels work in passes of at most MV_ROW_CHUNK x points, so the row
  * copies of a pass (MV_ROW_PAD doubles: two ghosts either side) fit on
