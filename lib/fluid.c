@@ -131,8 +131,6 @@ combine(const comb *cb, long at, int len, const double *en, const double *lap, c
 		combine_loop(cb, at, len, en, lap, hi, lo, 0, 1, 0);
 }
 
-static int unknown_row(const mv_stag *s, int j, int k);
-
 /* Rows ja .. jb - 1 of component c at plane k, pass by pass: E^n = -rho
  * (u . grad) u_c [+ mu L u_c with explicit viscosity] (with implicit
  * viscosity L u_c apart), from erows and lrows (row j at (j - ja) stride,
@@ -146,16 +144,18 @@ predictor_rows(mv_fluid *fl, int c, int k, int ja, int jb, const double *erows,
 	const mv_grid *g = &fl->g;
 	const mv_stag *s = &g->u[c];
 	double buf[MV_ROW_PAD], enbuf[MV_ROW_CHUNK], lapbuf[MV_ROW_CHUNK];
-	int impl = fl->visc == MV_VISC_IMPLICIT, t0, end = s->lo[0] + s->cnt[0], j;
+	int impl = fl->visc == MV_VISC_IMPLICIT, t0, end = s->lo[0] + s->cnt[0], j, jlo, jhi;
 	comb cb = {.u = fl->u[c], .f = fl->f[c], .e = fl->eold[c], .w = fl->w[c],
 	           .a = fl->have_old ? 1.5 : 1, .b = fl->have_old ? -0.5 : 0, .rho = fl->rho,
 	           .dt = fl->dt, .mu = fl->mu, .F = fl->force[c]};
 
 	cb.gs = (impl ? -1 : -cb.dt / cb.rho) / g->h[c];
-	for (j = ja; j < jb; j++) {
+	if (k < s->lo[2] || k >= s->lo[2] + s->cnt[2])
+		return;
+	jlo = ja > s->lo[1] ? ja : s->lo[1];   /* the rows of unknowns among them */
+	jhi = jb < s->lo[1] + s->cnt[1] ? jb : s->lo[1] + s->cnt[1];
+	for (j = jlo; j < jhi; j++) {
 		long base = j * s->st[1] + k * s->st[2];
-		if (!unknown_row(s, j, k))
-			continue;
 		for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {
 			int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
 			const double *hi, *lo, *en = enbuf, *lap = lapbuf;
@@ -170,13 +170,6 @@ predictor_rows(mv_fluid *fl, int c, int k, int ja, int jb, const double *erows,
 			combine(&cb, base + t0, len, en, lap, hi, lo, impl, any_explicit, fl->f_used);
 		}
 	}
-}
-
-/* Whether (j, k) is a row of unknowns of s. */
-static int
-unknown_row(const mv_stag *s, int j, int k)
-{
-	return j >= s->lo[1] && j < s->lo[1] + s->cnt[1] && k >= s->lo[2] && k < s->lo[2] + s->cnt[2];
 }
 
 /* D u* on cell row (j, k) into phi (the pressure solve's input) and,

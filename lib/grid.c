@@ -396,22 +396,6 @@ mv_grid_div(const mv_grid *g, double *const *u, double *div)
 		mv_grid_div_row(g, u, j, k, div);
 }
 
-void
-mv_grid_grad_rows(const mv_grid *g, int c, const double *p, int j, int k, int t0, int len,
-                  double *buf, const double **hi, const double **lo)
-{
-	const mv_stag *ps = &g->p;
-	const double *pr = p + j * ps->st[1] + k * ps->st[2];
-
-	if (c == 0) {   /* the cell at x - 1: wraps on a periodic axis */
-		*hi = mv_grid_row_x(ps, pr, t0, len, -1, 0, buf);
-		*lo = *hi - 1;
-	} else {
-		*hi = pr + t0;
-		*lo = *hi + NB(ps, c, -1, c == 1 ? j : k);
-	}
-}
-
 /* out = in + f (hi - lo) on points from .. to - 1. */
 static inline __attribute__((always_inline)) void
 grad_loop(const double *in, double *out, const double *hi, const double *lo, double f, int from,
@@ -429,11 +413,12 @@ mv_grid_grad_add_rows(const mv_grid *g, int c, const double *p, double scale, lo
 	const mv_stag *s = &g->u[c];
 	double f = scale / g->h[c], buf[MV_ROW_PAD];
 	int t0, end = s->lo[0] + s->cnt[0], ny = g->p.cnt[1];
+	int j = (int)(r0 % ny), k = (int)(r0 / ny), jhi = s->lo[1] + s->cnt[1];
+	int khi = s->lo[2] + s->cnt[2];
 
-	for (long r = r0; r < r1; r++) {
-		int j = (int)(r % ny), k = (int)(r / ny);
+	for (long r = r0; r < r1; r++, j = j + 1 < ny ? j + 1 : (k++, 0)) {
 		long base = j * s->st[1] + k * s->st[2];
-		if (j < s->lo[1] || j >= s->lo[1] + s->cnt[1] || k < s->lo[2] || k >= s->lo[2] + s->cnt[2])
+		if (j < s->lo[1] || j >= jhi || k < s->lo[2] || k >= khi)
 			continue;
 		for (t0 = s->lo[0]; t0 < end; t0 += MV_ROW_CHUNK) {
 			int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;

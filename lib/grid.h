@@ -184,8 +184,21 @@ mv_grid_d2(double um, double u0, double up)
 }
 /* The pressures either side of the x points t0 + i of face row (j, k) of
  * component c: G_c p there is (hi[i] - lo[i]) / h_c (buf: a row copy). */
-void mv_grid_grad_rows(const mv_grid *g, int c, const double *p, int j, int k, int t0, int len,
-                       double *buf, const double **hi, const double **lo);
+static inline void
+mv_grid_grad_rows(const mv_grid *g, int c, const double *p, int j, int k, int t0, int len,
+                  double *buf, const double **hi, const double **lo)
+{
+	const mv_stag *ps = &g->p;
+	const double *pr = p + j * ps->st[1] + k * ps->st[2];
+
+	if (c == 0) {   /* the cell at x - 1: wraps on a periodic axis */
+		*hi = mv_grid_row_x(ps, pr, t0, len, -1, 0, buf);
+		*lo = *hi - 1;
+	} else {   /* the neighbour -1 along c from the tables */
+		*hi = pr + t0;
+		*lo = *hi + ps->nb[c][1 * ps->m[c] + (c == 1 ? j : k)];
+	}
+}
 /* max |v| over the unknowns of s, and where (stored i, j, k). */
 double mv_grid_absmax(const mv_stag *s, const double *v, int *where);
 
