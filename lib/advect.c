@@ -169,7 +169,7 @@ ring_plane(const mv_advect_ring *ring, int c, int kk)
 /* dst[t + 2] = sg u(t) for t = -2 .. m + 1 of the x row src of s: the
  * stored points, then the four x ghosts of the tables (sg = +-1, so the
  * products are exact and the order of the factors does not matter). */
-static void
+static inline void
 ring_row(const mv_stag *s, const double *src, double sg, double *dst)
 {
 	int m = s->m[0], t;
@@ -179,8 +179,10 @@ ring_row(const mv_stag *s, const double *src, double sg, double *dst)
 	else
 		for (t = 0; t < m; t++)
 			dst[t + 2] = sg * src[t];
-	for (t = 0; t < 4; t++)   /* ghosts -2, -1, m, m + 1 */
-		dst[t < 2 ? t : m + t] = sg * (s->gx_sg[t] * src[s->gx_at[t]]);
+	dst[0] = sg * s->gx_sg[0] * src[s->gx_at[0]];   /* ghosts -2, -1, m, m + 1 */
+	dst[1] = sg * s->gx_sg[1] * src[s->gx_at[1]];
+	dst[m + 2] = sg * s->gx_sg[2] * src[s->gx_at[2]];
+	dst[m + 3] = sg * s->gx_sg[3] * src[s->gx_at[3]];
 }
 
 /* Copies plane kk (a ghost plane beyond the stored ones) of u_c's rows
