@@ -2,6 +2,7 @@
 #include <math.h>
 #include <omp.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "mv.h"
 
@@ -172,18 +173,17 @@ predictor_rows(mv_fluid *fl, int c, int k, int ja, int jb, const double *erows,
 	}
 }
 
-/* D u* on cell row (j, k) into phi (the pressure solve's input) and,
- * where mu2 != 0 (the rotational term), div. */
+/* D u* on the cell rows [r0, r1) into phi (the pressure solve's input)
+ * and, where mu2 != 0 (the rotational term), div. */
 static void
-divergence_row(mv_fluid *fl, int j, int k, double mu2)
+divergence_rows(mv_fluid *fl, long r0, long r1, double mu2)
 {
-	const mv_stag *ps = &fl->g.p;
-	long base = j * ps->st[1] + k * ps->st[2];
+	long n = fl->g.p.cnt[0];
 
-	mv_grid_div_row(&fl->g, fl->w, j, k, fl->phi);
+	mv_grid_div_rows(&fl->g, fl->w, r0, r1, fl->phi);
 	if (mu2 != 0)
-		for (int i = 0; i < ps->cnt[0]; i++)
-			fl->div[base + i] = fl->phi[base + i];
+		for (long q = r0 * n; q < r1 * n; q++)
+			fl->div[q] = fl->phi[q];
 }
 
 /* Where a thread's predictor sweep is: its cell rows [r0, r1), taken band
@@ -222,14 +222,24 @@ div_ready(const mv_grid *g, const sweep *s, int j, int k)
 	return swept(g, s, j, k) && swept(g, s, jn, k) && swept(g, s, j, kn);
 }
 
-/* D u* on cell row (j, k) now if the sweep has made what it reads (marked
- * in div_done, so the pass after the sweep knows it is done). */
+/* D u* on the cell rows (j, k) for j in [ja, jb) that the sweep has made
+ * what they read for (marked in div_done, so the pass after the sweep
+ * knows they are done), in runs of consecutive rows. */
 static void
-divergence_try(mv_fluid *fl, const sweep *s, int j, int k)
+divergence_try(mv_fluid *fl, const sweep *s, int ja, int jb, int k)
 {
-	if (j >= 0 && k >= 0 && div_ready(&fl->g, s, j, k)) {
-		divergence_row(fl, j, k, 0);
-		fl->div_done[j + (long)k * fl->g.p.cnt[1]] = 1;
+	long ny = fl->g.p.cnt[1], run = -1;
+
+	for (int j = ja < 0 ? 0 : ja; k >= 0 && j <= jb; j++) {
+		int ready = j < jb && div_ready(&fl->g, s, j, k);
+		long r = j + k * ny;
+		if (ready && run < 0)
+			run = r;
+		if (!ready && run >= 0) {
+			divergence_rows(fl, run, r, 0);
+			memset(fl->div_done + run, 1, (size_t)(r - run));
+			run = -1;
+		}
 	}
 }
 
@@ -298,11 +308,10 @@ sweep_rows(mv_fluid *fl, sweep *s, tile_bufs *tb, int any_explicit, int fuse_div
 				               any_explicit);
 			}
 			s->j = jb - 1;   /* the tile is made */
-			for (int j = ja; fuse_div && j < jb; j++) {
-				divergence_try(fl, s, three ? j : j - 1, three ? s->k - 1 : s->k);
-				if (three && j == s->j0)
-					divergence_try(fl, s, j - 1, s->k - 1);
-			}
+			if (fuse_div && three)
+				divergence_try(fl, s, ja == s->j0 ? ja - 1 : ja, jb, s->k - 1);
+			else if (fuse_div)
+				divergence_try(fl, s, ja - 1, jb - 1, s->k);
 		}
 	}
 }
@@ -366,13 +375,14 @@ predictor(mv_fluid *fl, int any_explicit, int fuse_div, mv_err *e)
 			sweep_rows(fl, &s, &tb, any_explicit, fuse_div);
 		if (fuse_div) {
 #pragma omp barrier
-			for (long r = s.r0; r < s.r1; r++) {
-				int j, k;
-				mv_grid_row(ps, r, &j, &k);
-				if (!fl->div_done[r])
-					divergence_row(fl, j, k, 0);
-				fl->div_done[r] = 0;
+			for (long r = s.r0, run = -1; r <= s.r1; r++) {
+				int left = r < s.r1 && !fl->div_done[r];
+				if (left && run < 0)
+					run = r;
+				if (!left && run >= 0)
+					divergence_rows(fl, run, r, 0), run = -1;
 			}
+			memset(fl->div_done + s.r0, 0, (size_t)(s.r1 - s.r0));
 		}
 	}
 	return 0;
@@ -424,8 +434,11 @@ project(mv_fluid *fl, int have_div, mv_err *e)
 	double mu2 = fl->visc == MV_VISC_IMPLICIT ? 0.5 * fl->mu : 0;
 
 	if (!have_div)
-		MV_GRID_FOR_ROWS (ps, j, k)
-			divergence_row(fl, j, k, mu2);
+#pragma omp parallel
+	{
+		long nt = omp_get_num_threads(), id = omp_get_thread_num(), rows = mv_grid_rows(ps);
+		divergence_rows(fl, rows * id / nt, rows * (id + 1) / nt, mu2);
+	}
 	if (mv_stokes_solve(g, ps, fl->phi, 0, -fl->dt / fl->rho, e))
 		return 1;
 	correct(fl, mu2);

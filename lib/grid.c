@@ -354,46 +354,54 @@ div_loop(double *dt, const double *a, const double *b, const double *cz, long oy
 	}
 }
 
-/* D u on one row of cells (j, k): u_0 at x + 1 from a padded copy where
- * that wraps, the y, z offsets row constants. */
+/* D u on the cell rows [r0, r1), row by row: u_0 at x + 1 from a padded
+ * copy where that wraps, the y, z offsets row constants. */
 MV_SIMD_CLONES void
-mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div)
+mv_grid_div_rows(const mv_grid *g, double *const *u, long r0, long r1, double *div)
 {
 	const mv_stag *p = &g->p;
-	const double *uc[3] = {NULL, NULL, NULL};
-	long off[3] = {1, 0, 0};
-	int c, t0, n = p->cnt[0], ijk[3] = {0, j, k};
-	double buf[MV_ROW_PAD], *dr = div + j * p->st[1] + k * p->st[2];
-	double ihx = 1 / g->h[0], ihy = 1 / g->h[1], ihz = 1 / g->h[2];
+	int t0, n = p->cnt[0], ny = p->cnt[1], j = (int)(r0 % ny), k = (int)(r0 / ny);
+	double buf[MV_ROW_PAD], ihx = 1 / g->h[0], ihy = 1 / g->h[1], ihz = 1 / g->h[2];
 
-	for (c = 0; c < g->dim; c++) {
-		const mv_stag *s = &g->u[c];
-		uc[c] = u[c] + j * s->st[1] + k * s->st[2];
-		if (c)
-			off[c] = NB(s, c, 1, ijk[c]);
-	}
-	for (t0 = 0; t0 < n; t0 += MV_ROW_CHUNK) {
-		int len = n - t0 < MV_ROW_CHUNK ? n - t0 : MV_ROW_CHUNK;
-		const double *a = mv_grid_row_x(&g->u[0], uc[0], t0, len, 0, 1, buf);
-		const double *b = uc[1] + t0, *cz = g->dim == 3 ? uc[2] + t0 : NULL;
-		double *dt = dr + t0;
-		long oy = off[1], oz = off[2];
+	for (long r = r0; r < r1; r++, j = j + 1 < ny ? j + 1 : (k++, 0)) {
+		const double *uc[3] = {NULL, NULL, NULL};
+		long off[3] = {1, 0, 0};
+		int c, ijk[3] = {0, j, k};
+		double *dr = div + r * n;   /* the cells are stored row after row */
+		for (c = 0; c < g->dim; c++) {
+			const mv_stag *s = &g->u[c];
+			uc[c] = u[c] + j * s->st[1] + k * s->st[2];
+			if (c)
+				off[c] = NB(s, c, 1, ijk[c]);
+		}
+		for (t0 = 0; t0 < n; t0 += MV_ROW_CHUNK) {
+			int len = n - t0 < MV_ROW_CHUNK ? n - t0 : MV_ROW_CHUNK;
+			const double *a = mv_grid_row_x(&g->u[0], uc[0], t0, len, 0, 1, buf);
+			const double *b = uc[1] + t0, *cz = g->dim == 3 ? uc[2] + t0 : NULL;
+			double *dt = dr + t0;
+			long oy = off[1], oz = off[2];
 #define DIV3(from, to) div_loop(dt, a, b, cz, oy, oz, ihx, ihy, ihz, 1, from, to)
 #define DIV2(from, to) div_loop(dt, a, b, cz, oy, oz, ihx, ihy, ihz, 0, from, to)
-		if (g->dim == 3)
-			MV_ROW_SPANS(len, DIV3);
-		else
-			MV_ROW_SPANS(len, DIV2);
+			if (g->dim == 3)
+				MV_ROW_SPANS(len, DIV3);
+			else
+				MV_ROW_SPANS(len, DIV2);
 #undef DIV3
 #undef DIV2
+		}
 	}
 }
 
 void
 mv_grid_div(const mv_grid *g, double *const *u, double *div)
 {
-	MV_GRID_FOR_ROWS (&g->p, j, k)
-		mv_grid_div_row(g, u, j, k, div);
+	long rows = mv_grid_rows(&g->p);
+
+#pragma omp parallel
+	{
+		long nt = omp_get_num_threads(), id = omp_get_thread_num();
+		mv_grid_div_rows(g, u, rows * id / nt, rows * (id + 1) / nt, div);
+	}
 }
 
 /* out = in + f (hi - lo) on points from .. to - 1. */

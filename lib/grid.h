@@ -108,7 +108,8 @@ void mv_grid_lap_row(const mv_grid *g, const mv_stag *s, const double *u, int j,
 /* (one pass of it: x indices t0 .. t0 + len - 1, out[i] at x index t0 + i) */
 void mv_grid_lap_pass(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, int t0,
                       int len, double a, double b, double *out);
-void mv_grid_div_row(const mv_grid *g, double *const *u, int j, int k, double *div);
+/* (D u on the cell rows [r0, r1): j = r mod ny, k = r / ny) */
+void mv_grid_div_rows(const mv_grid *g, double *const *u, long r0, long r1, double *div);
 /* out_c += scale G_c p on the rows of unknowns of component c among the
  * cell rows [r0, r1) (cell row r: j = r mod ny, k = r / ny). */
 void mv_grid_grad_add_rows(const mv_grid *g, int c, const double *p, double scale, long r0, long r1,
