@@ -257,10 +257,13 @@ tile_doubles(const mv_grid *g, int band)
 }
 
 static int
-band_rows(const mv_grid *g)
+band_rows(const mv_fluid *fl)
 {
+	const mv_grid *g = &fl->g;
 	int ny = g->p.cnt[1], b = ny, bands;
 
+	if (fl->band > 0)
+		return fl->band < ny ? fl->band : ny;
 	while (b > 4 && tile_doubles(g, b) * (long)sizeof(double) > BAND_BYTES)
 		b--;
 	bands = (ny + b - 1) / b;
@@ -285,7 +288,7 @@ static void
 sweep_rows(mv_fluid *fl, sweep *s, tile_bufs *tb, int any_explicit, int fuse_div)
 {
 	const mv_grid *g = &fl->g;
-	int ny = g->p.cnt[1], band = band_rows(g), three = g->dim == 3, c;
+	int ny = g->p.cnt[1], band = band_rows(fl), three = g->dim == 3, c;
 	int kfirst = (int)(s->r0 / ny), klast = (int)((s->r1 - 1) / ny);
 	int impl = fl->visc == MV_VISC_IMPLICIT;
 
@@ -320,7 +323,7 @@ sweep_rows(mv_fluid *fl, sweep *s, tile_bufs *tb, int any_explicit, int fuse_div
 static int
 tile_alloc(mv_fluid *fl, int threads)
 {
-	long need = (long)threads * tile_doubles(&fl->g, band_rows(&fl->g));
+	long need = (long)threads * tile_doubles(&fl->g, band_rows(fl));
 
 	if (need <= fl->tile_len)
 		return 0;
@@ -337,7 +340,7 @@ static void
 tile_bufs_init(mv_fluid *fl, int id, tile_bufs *tb)
 {
 	const mv_grid *g = &fl->g;
-	int band = band_rows(g);
+	int band = band_rows(fl);
 	double *mem = fl->tile_mem + (long)id * tile_doubles(g, band);
 
 	mv_advect_ring_init(&tb->ring, g, band, mem);

@@ -47,6 +47,8 @@ typedef struct {
 	long step;
 	double *w[3], *div, *phi;  /* work; phi: last pressure increment */
 	unsigned char *div_done;   /* per cell row: D u* made in the predictor's sweep */
+	int band;                  /* rows per band of the predictor's sweep; 0 (as made):
+	                              as many as fit in L2 (fluid.c) */
 	double *tile_mem;          /* the sweep's per-thread buffers (fluid.c), tile_len doubles */
 	long tile_len;
 	int exact;                 /* coupled solve in use (walls, implicit viscosity) */

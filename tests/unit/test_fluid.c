@@ -425,6 +425,43 @@ force_skip_exact(int visc, const char *name)
 		mv_fluid_free(&fl[t]);
 }
 
+/* The predictor's sweep in bands of 4 rows (ring reloads, halo rows from
+ * the next band, divergences waiting at band edges) must give the very
+ * bits of one band, on 1 and on 3 threads (thread boundaries inside
+ * bands): u, p and the explicit terms after 6 steps. */
+static void
+bands_exact(int dim, int visc, int convect, const int *bc, const char *name)
+{
+	mv_fluid fl[2];
+	mv_err e;
+	int nt, t, c, s, same = 1;
+
+	for (nt = 1; nt <= 3; nt += 2) {
+		for (t = 0; t < 2; t++) {
+			if (mv_fft_setup(nt, 0, &e) ||
+			    make(&fl[t], dim, 14, bc, 2 * M_PI, 0.05, 0.1, convect, visc))
+				return;
+			mv_flow_taylor_green(&fl[t].g, 0, 1, 1, 1, 0.05, 0, fl[t].u);
+			fl[t].force[1] = 0.3;
+			fl[t].band = t ? 4 : 14;
+			for (s = 0; s < 6; s++)
+				if (mv_fluid_step(&fl[t], &e)) {
+					CHECK(0, "bands: step: %s", e.msg);
+					return;
+				}
+		}
+		for (c = 0; c < dim; c++) {
+			size_t n = (size_t)fl[0].g.u[c].size * sizeof(double);
+			same &= !memcmp(fl[0].u[c], fl[1].u[c], n) && !memcmp(fl[0].eold[c], fl[1].eold[c], n);
+		}
+		same &= !memcmp(fl[0].p, fl[1].p, (size_t)fl[0].g.p.size * sizeof(double));
+		for (t = 0; t < 2; t++)
+			mv_fluid_free(&fl[t]);
+	}
+	CHECK(same, "%s: bands of 4 rows or one band, 1 and 3 threads: the same bits after 6 steps", name);
+	mv_fft_setup(1, 0, &e);
+}
+
 /* Taylor-Green in the box [pi/2, 3pi/2]^2 of its plane is an exact
  * free-slip flow: wall parities, Neumann pressure and convection next to
  * walls against the exact solution, at second order. */
@@ -522,6 +559,11 @@ main(void)
 		threads_agree(MV_VISC_EXPLICIT, periodic, "explicit, periodic");
 		force_skip_exact(MV_VISC_EXPLICIT, "explicit");
 		force_skip_exact(MV_VISC_IMPLICIT, "implicit");
+		bands_exact(3, MV_VISC_EXPLICIT, 1, box, "3D explicit, walls x, y");
+		bands_exact(3, MV_VISC_IMPLICIT, 1, periodic, "3D implicit, periodic");
+		bands_exact(3, MV_VISC_EXPLICIT, 0, wall_x, "3D Stokes explicit, wall x");
+		bands_exact(2, MV_VISC_EXPLICIT, 1, box, "2D explicit, walls");
+		bands_exact(2, MV_VISC_IMPLICIT, 1, periodic, "2D implicit, periodic");
 	}
 	straightener();
 	box_walls();
