@@ -20,7 +20,8 @@ enum {
  * deterministic; 1: FFTW_MEASURE).  Plans made earlier stay cached. */
 int mv_fft_setup(int nthreads, int measure, mv_err *e);
 int mv_fft_threads(void);
-/* Arrays for transforms: SIMD-aligned, zeroed; n doubles. */
+/* Arrays for transforms: SIMD-aligned, zeroed; n doubles, each starting a
+ * different number of cache lines into its pages (fft.c). */
 double *mv_fft_alloc(long n);
 void mv_fft_free(double *p);
 /* In-place transform of the rank-dimensional block at data: axis a has
