@@ -3,11 +3,12 @@
  * derivative, and dissipative enough to stay bounded at Re ~ 3000 on
  * coarse grids (the paper's run used upwind PPM in advective form).
  *
- * Per pass of a row one vector loop over all directions, with the Laplacian of the
- * same neighbours (the explicit viscous term) in the same loop: the
- * neighbours come from mv_grid_nbhd and the advecting velocities from
- * padded copies only where an x offset wraps, so no point reads a
- * neighbour table or a parity and every offset is a row constant. */
+ * One vector loop over all directions for the rows of a band at a plane,
+ * with the Laplacian of the same neighbours (the explicit viscous term)
+ * in the same loop: the neighbours and the advecting velocities come from
+ * the ring's padded planes (advect.h), so no point reads a neighbour
+ * table or a parity and every offset is a constant of the loop; the
+ * ghost columns between rows are computed too and not used. */
 #include <limits.h>
 #include <math.h>
 #include <stdlib.h>
@@ -257,7 +258,7 @@ mv_advect_band(const mv_grid *g, const mv_advect_ring *ring, const mv_advect_coe
 	pass_run(&ps, e, lap, c, g->dim);
 }
 
-void
+int
 mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out)
 {
 	const mv_stag *ps = &g->p;
@@ -269,7 +270,7 @@ mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out)
 	mv_advect_coef co;
 
 	if (!mem)
-		abort();
+		return 1;
 	mv_advect_coef_init(g, scale, 0, &co);
 	mv_advect_ring_init(&ring, g, ny, mem);
 	for (k = 0; k < nz; k++) {
@@ -284,4 +285,5 @@ mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out)
 		}
 	}
 	free(mem);
+	return 0;
 }

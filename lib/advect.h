@@ -7,8 +7,8 @@
  * c-face, the derivative d u_c / d x_d the third-order upwind-biased
  * difference (u[-2] - 6u[-1] + 3u[0] + 2u[+1]) / 6h for a_d > 0 and its
  * mirror for a_d < 0 (central fourth order plus a |a| h^3 u'''' / 12
- * dissipation), with ghosts from the wall parities. */
-void mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out);
+ * dissipation), with ghosts from the wall parities.  1 if out of memory. */
+int mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out);
 /* The constants of mv_advect_band for scale and b below: made once a
  * step, not per call. */
 typedef struct {

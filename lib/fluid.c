@@ -187,7 +187,7 @@ divergence_rows(mv_fluid *fl, long r0, long r1, double mu2)
 }
 
 /* Where a thread's predictor sweep is: its cell rows [r0, r1), taken band
- * by band (y rows [j0, j1)), plane by plane, row by row; at row (j, k). */
+ * by band (y rows [j0, j1)), plane by plane; made up to row (j, k). */
 typedef struct {
 	long r0, r1;
 	int j0, j1, j, k;
@@ -222,9 +222,9 @@ div_ready(const mv_grid *g, const sweep *s, int j, int k)
 	return swept(g, s, j, k) && swept(g, s, jn, k) && swept(g, s, j, kn);
 }
 
-/* D u* on the cell rows (j, k) for j in [ja, jb) that the sweep has made
- * what they read for (marked in div_done, so the pass after the sweep
- * knows they are done), in runs of consecutive rows. */
+/* D u* on those cell rows (j, k), j in [ja, jb), whose inputs the sweep
+ * has made, in runs of consecutive rows (marked in div_done, so the pass
+ * after the sweep knows they are done). */
 static void
 divergence_try(mv_fluid *fl, const sweep *s, int ja, int jb, int k)
 {
@@ -350,9 +350,10 @@ tile_bufs_init(mv_fluid *fl, int id, tile_bufs *tb)
 	tb->lap = mem + (long)band * tb->stride;
 }
 
-/* The predictor of every component in one sweep over the cell rows, so
- * the rows of u and p that the components share are read from memory
- * once; band by band in y (band_rows).  With fuse_div (explicit
+/* The predictor of every component in one sweep over the cell rows, tile
+ * by tile (a band of band_rows rows at one plane: the components share
+ * the ring's planes of u and the rows of p while they are in cache).
+ * With fuse_div (explicit
  * viscosity: u* is final here), D u* of each cell row follows as soon as
  * this thread has the rows it reads (a plane later, while they are in
  * cache); the few rows whose neighbours are in the next band at the

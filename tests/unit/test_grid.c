@@ -203,7 +203,7 @@ one_grid(int dim, const int *n, const int *bc, const char *name)
 		}
 		sentinel(s, out[c]);
 	}
-	mv_advect(&g, u, 1, out);
+	CHECK(!mv_advect(&g, u, 1, out), "%s: mv_advect ran", name);
 	for (c = 0; c < dim; c++) {
 		err = compare(&g.u[c], out[c], ref[c], &kept);
 		CHECK(err <= tol && kept, "%s: (u . grad) u_%d matches the tables (rel err %.3g)", name,
