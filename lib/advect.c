@@ -160,11 +160,18 @@ mv_advect_ring_init(mv_advect_ring *ring, const mv_grid *g, int band, double *me
 		}
 }
 
+/* Which slot holds plane kk (planes k - 2 .. k + 2 take the five in turn). */
+static int
+ring_slot(const mv_advect_ring *ring, int kk)
+{
+	return ((kk % ring->planes) + ring->planes) % ring->planes;
+}
+
 /* The slot of plane kk of component c (as loaded). */
 static double *
 ring_plane(const mv_advect_ring *ring, int c, int kk)
 {
-	return ring->slot[c][((kk % ring->planes) + ring->planes) % ring->planes];
+	return ring->slot[c][ring_slot(ring, kk)];
 }
 
 /* dst[t + 2] = sg u(t) for t = -2 .. m + 1 of the x row src of s: the
@@ -186,8 +193,9 @@ ring_row(const mv_stag *s, const double *src, double sg, double *dst)
 	dst[m + 3] = sg * s->gx_sg[3] * src[s->gx_at[3]];
 }
 
-/* Copies plane kk (a ghost plane beyond the stored ones) of u_c's rows
- * j0 - 2 .. j1 + 1 into its slot, ghosts and parities applied. */
+/* Copies plane kk of u_c's rows j0 - 2 .. j1 + 1 into its slot: stored
+ * rows and planes as they are, beyond them the ghosts the tables give,
+ * with their parities. */
 static void
 ring_fill(mv_advect_ring *ring, const mv_grid *g, const double *uc, int c, int kk)
 {
@@ -219,7 +227,7 @@ mv_advect_ring_load(mv_advect_ring *ring, const mv_grid *g, double *const *u, in
 	}
 	for (c = 0; c < g->dim; c++)
 		for (o = lo; o <= hi; o++) {
-			int kk = k + o, *at = &ring->at[c][((kk % ring->planes) + ring->planes) % ring->planes];
+			int kk = k + o, *at = &ring->at[c][ring_slot(ring, kk)];
 			if (*at != kk) {
 				ring_fill(ring, g, u[c], c, kk);
 				*at = kk;
@@ -264,13 +272,13 @@ mv_advect(const mv_grid *g, double *const *u, double scale, double *const *out)
 	const mv_stag *ps = &g->p;
 	int ny = ps->cnt[1], nz = ps->cnt[2], k, c;
 	long S = mv_advect_ring_stride(g);
-	double *mem = malloc(((size_t)mv_advect_ring_doubles(g, ny) + (size_t)ny * S) * sizeof *mem);
-	double *e = mem + mv_advect_ring_doubles(g, ny);
+	double *mem = malloc(((size_t)mv_advect_ring_doubles(g, ny) + (size_t)ny * S) * sizeof *mem), *e;
 	mv_advect_ring ring;
 	mv_advect_coef co;
 
 	if (!mem)
 		return 1;
+	e = mem + mv_advect_ring_doubles(g, ny);
 	mv_advect_coef_init(g, scale, 0, &co);
 	mv_advect_ring_init(&ring, g, ny, mem);
 	for (k = 0; k < nz; k++) {
