@@ -371,10 +371,10 @@ predictor(mv_fluid *fl, int any_explicit, int fuse_div, mv_err *e)
 	mv_advect_coef_init(g, -fl->rho, fl->visc == MV_VISC_IMPLICIT ? 1 : fl->mu, &fl->adv);
 #pragma omp parallel
 	{
-		long nt = omp_get_num_threads(), id = omp_get_thread_num();
-		sweep s = {.r0 = rows * id / nt, .r1 = rows * (id + 1) / nt};
+		sweep s = {0};
 		tile_bufs tb;
-		tile_bufs_init(fl, (int)id, &tb);
+		mv_thread_rows(rows, &s.r0, &s.r1);
+		tile_bufs_init(fl, omp_get_thread_num(), &tb);
 		if (s.r0 < s.r1)
 			sweep_rows(fl, &s, &tb, any_explicit, fuse_div);
 		if (fuse_div) {
@@ -409,8 +409,8 @@ correct(mv_fluid *fl, double mu2)
 
 #pragma omp parallel
 	{
-		long nt = omp_get_num_threads(), id = omp_get_thread_num();
-		long r0 = rows * id / nt, r1 = rows * (id + 1) / nt;
+		long r0, r1;
+		mv_thread_rows(rows, &r0, &r1);
 		for (long ra = r0; ra < r1; ra += ny) {
 			long rb = ra + ny < r1 ? ra + ny : r1;
 			for (int c = 0; c < g->dim; c++)
@@ -440,8 +440,9 @@ project(mv_fluid *fl, int have_div, mv_err *e)
 	if (!have_div)
 #pragma omp parallel
 	{
-		long nt = omp_get_num_threads(), id = omp_get_thread_num(), rows = mv_grid_rows(ps);
-		divergence_rows(fl, rows * id / nt, rows * (id + 1) / nt, mu2);
+		long r0, r1;
+		mv_thread_rows(mv_grid_rows(ps), &r0, &r1);
+		divergence_rows(fl, r0, r1, mu2);
 	}
 	if (mv_stokes_solve(g, ps, fl->phi, 0, -fl->dt / fl->rho, e))
 		return 1;

@@ -315,9 +315,10 @@ mv_grid_lap_pass(const mv_grid *g, const mv_stag *s, const double *u, int j, int
 		lap_loop(&n, out, len, ih2, a, 0, 0);
 }
 
-void
-mv_grid_lap_row(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, double a,
-                double b, double *out)
+/* out = a out + b L u on one row; a = 0 overwrites. */
+static void
+lap_row(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, double a, double b,
+        double *out)
 {
 	double *orow = out + j * s->st[1] + k * s->st[2];
 	int t0, end = s->lo[0] + s->cnt[0];
@@ -332,7 +333,7 @@ mv_grid_lap_axpy(const mv_grid *g, const mv_stag *s, const double *u, double a, 
                  double *out)
 {
 	MV_GRID_FOR_ROWS (s, j, k)
-		mv_grid_lap_row(g, s, u, j, k, a, b, out);
+		lap_row(g, s, u, j, k, a, b, out);
 }
 
 void
@@ -399,19 +400,19 @@ mv_grid_div(const mv_grid *g, double *const *u, double *div)
 
 #pragma omp parallel
 	{
-		long nt = omp_get_num_threads(), id = omp_get_thread_num();
-		mv_grid_div_rows(g, u, rows * id / nt, rows * (id + 1) / nt, div);
+		long r0, r1;
+		mv_thread_rows(rows, &r0, &r1);
+		mv_grid_div_rows(g, u, r0, r1, div);
 	}
 }
 
-/* out = in + f (hi - lo) on points from .. to - 1. */
+/* out += f (hi - lo) on points 0 .. len - 1. */
 static inline __attribute__((always_inline)) void
-grad_loop(const double *in, double *out, const double *hi, const double *lo, double f, int from,
-          int to)
+grad_loop(double *out, const double *hi, const double *lo, double f, int len)
 {
 #pragma omp simd
-	for (int i = from; i < to; i++)
-		out[i] = in[i] + f * (hi[i] - lo[i]);
+	for (int i = 0; i < len; i++)
+		out[i] = out[i] + f * (hi[i] - lo[i]);
 }
 
 MV_SIMD_CLONES void
@@ -432,7 +433,7 @@ mv_grid_grad_add_rows(const mv_grid *g, int c, const double *p, double scale, lo
 			int len = end - t0 < MV_ROW_CHUNK ? end - t0 : MV_ROW_CHUNK;
 			const double *hi, *lo;
 			mv_grid_grad_rows(g, c, p, j, k, t0, len, buf, &hi, &lo);
-			grad_loop(out + base + t0, out + base + t0, hi, lo, f, 0, len);
+			grad_loop(out + base + t0, hi, lo, f, len);
 		}
 	}
 }
@@ -444,8 +445,9 @@ mv_grid_grad_add(const mv_grid *g, int c, const double *p, double scale, double 
 
 #pragma omp parallel
 	{
-		long nt = omp_get_num_threads(), id = omp_get_thread_num();
-		mv_grid_grad_add_rows(g, c, p, scale, rows * id / nt, rows * (id + 1) / nt, out);
+		long r0, r1;
+		mv_thread_rows(rows, &r0, &r1);
+		mv_grid_grad_add_rows(g, c, p, scale, r0, r1, out);
 	}
 }
 

@@ -15,6 +15,8 @@
 #ifndef MV_GRID_H
 #define MV_GRID_H
 
+#include <omp.h>
+
 enum { MV_BC_PERIODIC, MV_BC_NOSLIP, MV_BC_FREESLIP };
 
 typedef struct {
@@ -56,6 +58,15 @@ double mv_grid_wrap(const mv_grid *g, int d, double v);
 /* Number of unknowns of s, and a row decomposition for loops: rows are
  * the unknown (j, k) pairs; base index and j, k of row r. */
 long mv_grid_rows(const mv_stag *s);
+/* This thread's share [r0, r1) of rows 0 .. rows - 1 inside a parallel
+ * region: contiguous, in thread order (static, so the same each call). */
+static inline void
+mv_thread_rows(long rows, long *r0, long *r1)
+{
+	long nt = omp_get_num_threads(), id = omp_get_thread_num();
+
+	*r0 = rows * id / nt, *r1 = rows * (id + 1) / nt;
+}
 long mv_grid_row(const mv_stag *s, long r, int *j, int *k);
 /* A parallel loop over the unknowns of s: stored index q (long), axis
  * indices i (long), j, k (int), x fastest.  Usage:
@@ -100,12 +111,11 @@ void mv_grid_grad_add(const mv_grid *g, int c, const double *p, double scale, do
 #define MV_SIMD_CLONES
 #endif
 
-/* Row kernels: the stencils above on the unknowns of one x row (j, k) of
- * s (of component c for the gradient, of the cells for D), for sweeps that
- * fuse several passes per row; each is one vector loop per pass. */
-void mv_grid_lap_row(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, double a,
-                     double b, double *out);
-/* (one pass of it: x indices t0 .. t0 + len - 1, out[i] at x index t0 + i) */
+/* Row kernels: the stencils above on the unknowns of x rows of s (of
+ * component c for the gradient, of the cells for D), for sweeps that fuse
+ * several of them; each is one vector loop per pass of a row.  out = a
+ * out + b L u on one pass of row (j, k): x indices t0 .. t0 + len - 1,
+ * out[i] at x index t0 + i. */
 void mv_grid_lap_pass(const mv_grid *g, const mv_stag *s, const double *u, int j, int k, int t0,
                       int len, double a, double b, double *out);
 /* (D u on the cell rows [r0, r1): j = r mod ny, k = r / ny) */
