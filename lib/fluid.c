@@ -271,11 +271,10 @@ band_rows(const mv_fluid *fl)
 }
 
 /* A thread's buffers for the sweep: the ring, and E and L of a tile's
- * rows of one component (stride doubles a row). */
+ * rows of one component (the ring's stride a row). */
 typedef struct {
 	mv_advect_ring ring;
 	double *e, *lap;
-	long stride;
 } tile_bufs;
 
 /* The predictor rows of one sweep (cell rows; every row of unknown faces
@@ -307,7 +306,7 @@ sweep_rows(mv_fluid *fl, sweep *s, tile_bufs *tb, int any_explicit, int fuse_div
 					mv_advect_band(g, &tb->ring, &fl->adv, c, s->k, ja, jb, tb->e,
 					               impl ? tb->lap : NULL);
 				predictor_rows(fl, c, s->k, ja, jb, fl->convect ? tb->e : NULL,
-				               fl->convect && impl ? tb->lap : NULL, tb->stride,
+				               fl->convect && impl ? tb->lap : NULL, tb->ring.stride,
 				               any_explicit);
 			}
 			s->j = jb - 1;   /* the tile is made */
@@ -344,10 +343,9 @@ tile_bufs_init(mv_fluid *fl, int id, tile_bufs *tb)
 	double *mem = fl->tile_mem + (long)id * tile_doubles(g, band);
 
 	mv_advect_ring_init(&tb->ring, g, band, mem);
-	tb->stride = tb->ring.stride;
 	mem += mv_advect_ring_doubles(g, band);
 	tb->e = mem;
-	tb->lap = mem + (long)band * tb->stride;
+	tb->lap = mem + (long)band * tb->ring.stride;
 }
 
 /* The predictor of every component in one sweep over the cell rows, tile
