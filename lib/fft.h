@@ -5,6 +5,8 @@
 #ifndef MV_FFT_H
 #define MV_FFT_H
 
+#include "err.h"
+
 enum {
 	MV_FFT_R2HC,   /* periodic DFT, halfcomplex out (logical size n) */
 	MV_FFT_HC2R,   /* its inverse, unnormalised */

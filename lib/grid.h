@@ -17,6 +17,8 @@
 
 #include <omp.h>
 
+#include "err.h"
+
 enum { MV_BC_PERIODIC, MV_BC_NOSLIP, MV_BC_FREESLIP };
 
 typedef struct {
