@@ -57,6 +57,7 @@
 #include "clisolve.h"
 #include "constitute.h"
 #include "interact.h"
+#include "meter.h"
 #include "dfib.h"
 #include "ib.h"
 #include "membrane.h"
