@@ -1,6 +1,8 @@
 /* force.c: link laws read from the stream and the net link force on each
  * vertex, F_a = sum over links a-b of T(|X_b - X_a|) (X_b - X_a)/|X_b - X_a|
- * (MODEL.md section 5, the tension terms; section 6 for the collagen law). */
+ * (MODEL.md section 5, the tension terms; section 6 for the collagen law),
+ * and the target points with the periodic motion of the moving ones
+ * (MODEL.md 7.4-7.5). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -164,8 +166,179 @@ target_columns(const mv_table *t, const char *const *names, const double *col[3]
 	return have;
 }
 
+/* ---- the periodic motion (MODEL.md 7.5) ---------------------------------- */
+
+void
+mv_force_motion_free(mv_motion *m)
+{
+	free(m->t);
+	free(m->d);
+	*m = (mv_motion){0};
+}
+
+static int
+motion_alloc(mv_motion *m, long n)
+{
+	m->n = n;
+	m->t = mv_alloc((size_t)n + 1, sizeof *m->t);
+	m->d = mv_alloc(3 * (size_t)n + 1, sizeof *m->d);
+	return !m->t || !m->d;
+}
+
 int
-mv_force_targets_read(const mv_stream *s, mv_targets *t, mv_err *e)
+mv_force_motion_check(const mv_motion *m, mv_err *e)
+{
+	const double *d0 = m->d, *dn;
+	long j;
+
+	if (m->n < 2)
+		return mv_err_set(e, "motion: %ld rows: expected at least 2 (a period)", m->n);
+	if (m->t[0] != 0)
+		return mv_err_set(e, "motion: row 0: t %.17g: expected 0", m->t[0]);
+	for (j = 0; j < m->n; j++) {
+		const double *d = m->d + 3 * j;
+		if (j > 0 && !(m->t[j] > m->t[j - 1]))
+			return mv_err_set(e, "motion: row %ld: t %.17g: expected > %.17g, row %ld's "
+			                  "(t strictly increasing)", j, m->t[j], m->t[j - 1], j - 1);
+		if (!isfinite(m->t[j]) || !isfinite(d[0]) || !isfinite(d[1]) || !isfinite(d[2]))
+			return mv_err_set(e, "motion: row %ld: expected finite t dx dy dz", j);
+	}
+	dn = m->d + 3 * (m->n - 1);
+	if (dn[0] != d0[0] || dn[1] != d0[1] || dn[2] != d0[2])
+		return mv_err_set(e, "motion: row %ld: d (%.17g, %.17g, %.17g): expected row 0's "
+		                  "(%.17g, %.17g, %.17g) (the motion is periodic)", m->n - 1, dn[0],
+		                  dn[1], dn[2], d0[0], d0[1], d0[2]);
+	return 0;
+}
+
+/* The interval [t_j, t_{j+1}) holding tp, 0 <= tp <= P (P, which the wrap
+ * can round to, falls in the last one). */
+static long
+knot_interval(const mv_motion *m, double tp)
+{
+	long lo = 0, hi = m->n - 1;
+
+	while (hi - lo > 1) {
+		long mid = lo + (hi - lo) / 2;
+		if (m->t[mid] <= tp)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	return lo;
+}
+
+void
+mv_force_motion_at(const mv_motion *m, double time, double d[3], double u[3])
+{
+	double P, tp, h, f;
+	long j;
+	int c;
+
+	if (m->n < 2) {
+		d[0] = d[1] = d[2] = u[0] = u[1] = u[2] = 0;
+		return;
+	}
+	P = m->t[m->n - 1];
+	tp = fmod(time, P);
+	if (tp < 0)   /* before t = 0: the same cycle */
+		tp += P;
+	j = knot_interval(m, tp);
+	h = m->t[j + 1] - m->t[j];
+	f = (tp - m->t[j]) / h;
+	for (c = 0; c < 3; c++) {
+		double a = m->d[3 * j + c], b = m->d[3 * j + 3 + c];
+		d[c] = a + f * (b - a);
+		u[c] = (b - a) / h;
+	}
+}
+
+int
+mv_force_motion_paper(const double shift[3], const double times[5], mv_motion *m, mv_err *e)
+{
+	static const int up[5] = {0, 1, 1, 0, 0};   /* d = shift at T1 and T2, else 0 */
+	long j, lead;
+	int c;
+
+	*m = (mv_motion){0};
+	if (!(times[0] >= 0))
+		return mv_err_set(e, "papillary times: T0 %.17g: expected >= 0", times[0]);
+	for (j = 1; j < 5; j++)
+		if (!(times[j] > times[j - 1]))
+			return mv_err_set(e, "papillary times: T%ld %.17g: expected > T%ld %.17g (increasing)",
+			                  j, times[j], j - 1, times[j - 1]);
+	lead = times[0] > 0;   /* a knot at t = 0: d = 0 until the diastole starts */
+	if (motion_alloc(m, 5 + lead)) {
+		mv_force_motion_free(m);
+		return mv_err_set(e, "papillary motion: out of memory");
+	}
+	for (j = 0; j < 5; j++) {
+		m->t[lead + j] = times[j];
+		for (c = 0; c < 3; c++)   /* 0, not 0 * shift: no "-0" in the stream */
+			m->d[3 * (lead + j) + c] = up[j] ? shift[c] : 0;
+	}
+	if (mv_force_motion_check(m, e)) {
+		mv_force_motion_free(m);
+		return mv_err_prefix(e, "papillary motion");
+	}
+	return 0;
+}
+
+/* The stream's motion section, checked; none: m->n = 0. */
+static int
+read_motion(const mv_stream *s, mv_motion *m, mv_err *e)
+{
+	const mv_table *mt = mv_stream_table(s, "motion");
+	const double *t, *d[3];
+	long j;
+	int c;
+
+	if (!mt)
+		return 0;
+	t = mv_table_num(mt, "t");
+	d[0] = mv_table_num(mt, "dx"), d[1] = mv_table_num(mt, "dy"), d[2] = mv_table_num(mt, "dz");
+	if (!t || !d[0] || !d[1] || !d[2])
+		return mv_err_set(e, "motion: need number columns t dx dy dz");
+	if (motion_alloc(m, mt->n))
+		return mv_err_set(e, "motion: out of memory");
+	for (j = 0; j < mt->n; j++) {
+		m->t[j] = t[j];
+		for (c = 0; c < 3; c++)
+			m->d[3 * j + c] = d[c][j];
+	}
+	return mv_force_motion_check(m, e);
+}
+
+/* The optional moving column (0 or 1 per target; needs a motion). */
+static int
+read_moving(const mv_table *tt, mv_targets *t, mv_err *e)
+{
+	const mv_col *w = mv_table_word(tt, "moving");
+	const double *mv = mv_table_num(tt, "moving");
+	long i, any = 0;
+
+	if (w && tt->n)
+		return mv_err_set(e, "targets: row 0: moving '%s': expected 0 or 1", mv_col_str(w, 0));
+	if (!w && !mv)
+		return 0;
+	if (!t->motion.n)
+		return mv_err_set(e, "targets: column moving: expected a motion section for it");
+	for (i = 0; i < t->n; i++) {
+		if (mv[i] != 0 && mv[i] != 1)
+			return mv_err_set(e, "targets: row %ld: moving %.17g: expected 0 or 1", i, mv[i]);
+		any += mv[i] == 1;
+	}
+	if (!any)   /* none moves: the force loop need not look */
+		return 0;
+	if (!(t->moving = mv_alloc((size_t)t->n, sizeof *t->moving)))
+		return mv_err_set(e, "targets: out of memory");
+	for (i = 0; i < t->n; i++)
+		t->moving[i] = mv[i] == 1;
+	return 0;
+}
+
+static int
+targets_read(const mv_stream *s, mv_targets *t, mv_err *e)
 {
 	static const char *const pos[3] = {"tx", "ty", "tz"}, *const vel[3] = {"vx", "vy", "vz"};
 	const mv_table *tt = mv_stream_table(s, "targets"), *v = mv_stream_table(s, "vertices");
@@ -173,7 +346,8 @@ mv_force_targets_read(const mv_stream *s, mv_targets *t, mv_err *e)
 	long i;
 	int d, hp, hv;
 
-	*t = (mv_targets){0};
+	if (read_motion(s, &t->motion, e))
+		return 1;
 	if (!tt)
 		return 0;
 	vx = mv_table_num(tt, "vertex"), k = mv_table_num(tt, "k"), eta = mv_table_num(tt, "eta");
@@ -202,6 +376,17 @@ mv_force_targets_read(const mv_stream *s, mv_targets *t, mv_err *e)
 			t->V[3 * i + d] = hv ? u[d][i] : 0;
 		}
 	}
+	return read_moving(tt, t, e);
+}
+
+int
+mv_force_targets_read(const mv_stream *s, mv_targets *t, mv_err *e)
+{
+	*t = (mv_targets){0};
+	if (targets_read(s, t, e)) {
+		mv_force_targets_free(t);
+		return 1;
+	}
 	return 0;
 }
 
@@ -213,23 +398,54 @@ mv_force_targets_free(mv_targets *t)
 	free(t->eta);
 	free(t->X0);
 	free(t->V);
+	free(t->moving);
+	mv_force_motion_free(&t->motion);
 	*t = (mv_targets){0};
+}
+
+/* Target i's anchor and its velocity, the motion's d and u at this time
+ * given: the per-target part, kept inline for the force loop.  A fixed
+ * target costs X0 + t V as before. */
+static inline void
+anchor(const mv_targets *t, long i, double time, const double dm[3], const double um[3],
+       double a[3], double ua[3])
+{
+	const double *x0 = t->X0 + 3 * i, *v0 = t->V + 3 * i;
+	int c;
+
+	for (c = 0; c < 3; c++)
+		a[c] = x0[c] + time * v0[c], ua[c] = v0[c];
+	if (t->moving && t->moving[i])
+		for (c = 0; c < 3; c++)
+			a[c] += dm[c], ua[c] += um[c];
+}
+
+void
+mv_force_target_at(const mv_targets *t, long i, double time, double X[3], double U[3])
+{
+	double dm[3], um[3];
+
+	mv_force_motion_at(&t->motion, time, dm, um);
+	anchor(t, i, time, dm, um, X, U);
 }
 
 void
 mv_force_targets_add(const mv_targets *t, const double *X, const double *U, double time, double *F)
 {
+	double dm[3], um[3];
 	long i;
 	int d;
 
+	mv_force_motion_at(&t->motion, time, dm, um);   /* once: one motion for all */
 	for (i = 0; i < t->n; i++) {
 		long v = t->v[i];
-		double r[3], dv = 0, r2 = 0, c;
+		double a[3], ua[3], r[3], dv = 0, r2 = 0, c;
+		anchor(t, i, time, dm, um, a, ua);
 		for (d = 0; d < 3; d++) {
-			r[d] = t->X0[3 * i + d] + time * t->V[3 * i + d] - X[3 * v + d];
+			r[d] = a[d] - X[3 * v + d];
 			r2 += r[d] * r[d];
 			if (U)
-				dv += r[d] * (t->V[3 * i + d] - U[3 * v + d]);
+				dv += r[d] * (ua[d] - U[3 * v + d]);
 		}
 		c = t->k[i] + (r2 > 0 ? t->eta[i] * dv / r2 : 0);
 		for (d = 0; d < 3; d++)
@@ -240,14 +456,86 @@ mv_force_targets_add(const mv_targets *t, const double *X, const double *U, doub
 double
 mv_force_targets_energy(const mv_targets *t, const double *X, double time)
 {
-	double sum = 0;
+	double dm[3], um[3], sum = 0;
 	long i;
 	int d;
 
-	for (i = 0; i < t->n; i++)
+	mv_force_motion_at(&t->motion, time, dm, um);
+	for (i = 0; i < t->n; i++) {
+		double a[3], ua[3];
+		anchor(t, i, time, dm, um, a, ua);
 		for (d = 0; d < 3; d++) {
-			double r = t->X0[3 * i + d] + time * t->V[3 * i + d] - X[3 * t->v[i] + d];
+			double r = a[d] - X[3 * t->v[i] + d];
 			sum += 0.5 * t->k[i] * r * r;
 		}
+	}
 	return sum;
+}
+
+/* Removes column name from t.  stream.h has no column remover: the column
+ * is handed to a scratch table, whose free releases what it owns. */
+static int
+drop_column(mv_table *t, const char *name)
+{
+	int c = mv_table_col(t, name);
+	mv_stream *bin;
+	mv_table *b;
+
+	if (c < 0)
+		return 0;
+	if (!(bin = mv_stream_new()) || !(b = mv_stream_add_table(bin, "bin", 0)) ||
+	    !(b->col = mv_alloc(1, sizeof *b->col))) {
+		mv_stream_free(bin);
+		return 1;
+	}
+	b->col[0] = t->col[c];
+	b->ncol = 1;
+	memmove(&t->col[c], &t->col[c + 1], (size_t)(t->ncol - c - 1) * sizeof *t->col);
+	t->ncol--;
+	mv_stream_free(bin);
+	return 0;
+}
+
+static int
+write_knots(const mv_motion *m, mv_stream *s)
+{
+	mv_table *mt = mv_stream_add_table(s, "motion", 0);
+	long j;
+
+	if (!mt || mv_table_add_num(mt, "t") < 0 || mv_table_add_num(mt, "dx") < 0 ||
+	    mv_table_add_num(mt, "dy") < 0 || mv_table_add_num(mt, "dz") < 0 ||
+	    mv_table_resize(mt, m->n))
+		return 1;
+	for (j = 0; j < m->n; j++) {
+		mv_table_num(mt, "t")[j] = m->t[j];
+		mv_table_num(mt, "dx")[j] = m->d[3 * j];
+		mv_table_num(mt, "dy")[j] = m->d[3 * j + 1];
+		mv_table_num(mt, "dz")[j] = m->d[3 * j + 2];
+	}
+	return 0;
+}
+
+int
+mv_force_targets_write_motion(const mv_targets *t, mv_stream *s, mv_err *e)
+{
+	mv_table *tt = mv_stream_table(s, "targets");
+	double *mv;
+	long i;
+
+	if (t->n && (!tt || tt->n != t->n))
+		return mv_err_set(e, "targets: %ld targets, %ld rows in the stream: expected the same",
+		                  t->n, tt ? tt->n : 0);
+	if (t->motion.n && mv_force_motion_check(&t->motion, e))
+		return 1;
+	mv_stream_remove_table(s, "motion");
+	if (tt && drop_column(tt, "moving"))
+		return mv_err_set(e, "targets: out of memory");
+	if (!t->motion.n)
+		return 0;
+	if (write_knots(&t->motion, s) || (tt && mv_table_add_num(tt, "moving") < 0))
+		return mv_err_set(e, "motion: out of memory");
+	if (tt && (mv = mv_table_num(tt, "moving")))
+		for (i = 0; i < tt->n; i++)
+			mv[i] = t->moving && t->moving[i];
+	return 0;
 }

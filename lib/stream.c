@@ -30,6 +30,7 @@ static const struct section {
 	{"vertices", {"x", "y", "z", "region"}, {NULL}},
 	{"links", {"a", "b", "region", "law"}, {"a", "b"}},
 	{"targets", {"vertex"}, {"vertex"}},
+	{"motion", {"t", "dx", "dy", "dz"}, {NULL}},
 };
 
 /* Columns that hold words in any section; other columns are typed by

@@ -120,7 +120,7 @@ targets_by_hand(void)
 	long v = 0;
 	double k = 3, eta = 0.5, X0[3] = {1, 0, 0}, V[3] = {0, 0, 0}, X[3] = {0, 0, 0};
 	double U[3] = {-2, 5, 0}, F[3] = {0, 0, 0};
-	mv_targets t = {1, &v, &k, &eta, X0, V};
+	mv_targets t = {.n = 1, .v = &v, .k = &k, .eta = &eta, .X0 = X0, .V = V};
 
 	mv_force_targets_add(&t, X, U, 0, F);
 	CHECK(F[0] == 4 && F[1] == 0 && F[2] == 0, "Kelvin-Voigt: F = (k + eta r.(Ut-U)/r^2) r = (4, 0, 0), "
