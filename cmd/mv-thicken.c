@@ -12,7 +12,9 @@ static void
 usage(void)
 {
 	printf("usage: %s [--layers N] [--spacing CM] [--tie-rest CM] [--tie-stiffness K] [--run]\n"
-	       "       [--partition [--rays run|paper] [--box CM]] [file]\n"
+	       "       [--partition [--rays run|paper] [--box CM]]\n"
+	       "       [--papillary-shift DX,DY,DZ] [--papillary-times T0,...,T4] [--papillary-still]\n"
+	       "       [file]\n"
 	       "%s: %s.\n"
 	       "      --layers N           copies (default 3)\n"
 	       "      --spacing CM         layer c at z - c CM (default: metadata ds)\n"
@@ -24,6 +26,13 @@ usage(void)
 	       "      --partition          first add the chamber's partition springs in z = 0\n"
 	       "      --rays D             ray direction of the run (default) or the paper\n"
 	       "      --box CM             chamber half-width for the partition (default 3)\n"
+	       "      --papillary-shift DX,DY,DZ\n"
+	       "                           the roots' diastolic displacement, cm\n"
+	       "                           (default 1.25,0,0.25)\n"
+	       "      --papillary-times T0,T1,T2,T3,T4\n"
+	       "                           diastole start and full, systole start and\n"
+	       "                           full, cycle, s (default 0,0.1,0.46,0.5,0.8)\n"
+	       "      --papillary-still    the roots do not move (no motion section)\n"
 	       "  -q, --quiet              no partition summary on stderr\n"
 	       "  -h, --help               this help;  -V, --version  version\n"
 	       "Reads the file operand or stdin, writes stdout.  See mv-thicken(1).\n",
@@ -45,6 +54,48 @@ partition(mv_stream *s, mv_partition_opts *po, double spacing, int quiet, mv_err
 	            st.rings, st.ring_points, st.ray_points, st.net_points, st.ring_springs, st.ray_springs,
 	            st.net_springs);
 	return 0;
+}
+
+/* arg as exactly n comma-separated numbers into v; 0 or 1.  (strtok
+ * would take "1,,2" for two numbers.) */
+static int
+number_list(const char *arg, double *v, int n)
+{
+	char buf[256], *p = buf, *comma;
+	int i;
+
+	if (strlen(arg) >= sizeof buf)
+		return 1;
+	strcpy(buf, arg);
+	for (i = 0; i < n; i++, p = comma + 1) {
+		comma = strchr(p, ',');
+		if ((comma != NULL) != (i < n - 1))
+			return 1;
+		if (comma)
+			*comma = 0;
+		if (mv_opt_double(p, &v[i]))
+			return 1;
+	}
+	return 0;
+}
+
+static void
+papillary_shift(const char *arg, double shift[3])
+{
+	if (number_list(arg, shift, 3))
+		mv_cli_opterr("--papillary-shift %s: expected three numbers DX,DY,DZ (cm)", arg);
+}
+
+static void
+papillary_times(const char *arg, double times[5])
+{
+	int i, ok = !number_list(arg, times, 5) && times[0] >= 0;
+
+	for (i = 1; ok && i < 5; i++)
+		ok = times[i] > times[i - 1];
+	if (!ok)
+		mv_cli_opterr("--papillary-times %s: expected five increasing times T0,T1,T2,T3,T4 "
+		              ">= 0 (s)", arg);
 }
 
 /* Spacing and tie rest from the metadata ds where not given. */
@@ -75,7 +126,10 @@ main(int argc, char **argv)
 		{"run", no_argument, NULL, 'R'},           {"partition", no_argument, NULL, 'p'},
 		{"rays", required_argument, NULL, 'y'},    {"box", required_argument, NULL, 'b'},
 		{"quiet", no_argument, NULL, 'q'},         {"help", no_argument, NULL, 'h'},
-		{"version", no_argument, NULL, 'V'},       {NULL, 0, NULL, 0}};
+		{"version", no_argument, NULL, 'V'},
+		{"papillary-shift", required_argument, NULL, 'S'},
+		{"papillary-times", required_argument, NULL, 'T'},
+		{"papillary-still", no_argument, NULL, 'P'}, {NULL, 0, NULL, 0}};
 	mv_partition_opts po = {0, 3, 0};
 	mv_thicken_opts o;
 	mv_stream *in, *out = NULL;
@@ -113,6 +167,15 @@ main(int argc, char **argv)
 			break;
 		case 'b':
 			mv_cli_opt_positive("box", optarg, "cm", &po.box);
+			break;
+		case 'S':
+			papillary_shift(optarg, o.shift);
+			break;
+		case 'T':
+			papillary_times(optarg, o.times);
+			break;
+		case 'P':
+			o.still = 1;
 			break;
 		case 'q':
 			quiet = 1;

@@ -4,7 +4,8 @@
  * number of layers so that the layers together carry the original load,
  * and linear ties of rest length s (the authors' 2019 fix; the run used
  * 2 s) join corresponding valve vertices of neighbouring layers.  At rest
- * the ties are exactly at their rest length and carry no force. */
+ * the ties are exactly at their rest length and carry no force.  The
+ * papillary roots' targets move with the paper's periodic motion (7.5). */
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,6 +19,9 @@ mv_thicken_defaults(mv_thicken_opts *o)
 	o->tie_rest = 0;
 	o->tie_k = 0;
 	o->extra_tie = 0;
+	o->still = 0;
+	o->shift[0] = 1.25, o->shift[1] = 0, o->shift[2] = 0.25;
+	o->times[0] = 0, o->times[1] = 0.1, o->times[2] = 0.46, o->times[3] = 0.5, o->times[4] = 0.8;
 }
 
 static int
@@ -247,6 +251,35 @@ copy_targets(mv_stream *out, const mv_table *t, long nv, long layers)
 	return 0;
 }
 
+/* The paper's papillary motion: the targets at the roots (of every
+ * layer) move.  force.c writes it, as it reads it.  Still: no motion, and
+ * no moving column copied from the input either. */
+static int
+add_motion(mv_stream *s, const mv_thicken_opts *o, mv_err *e)
+{
+	const mv_table *t = mv_stream_table(s, "targets"), *v = mv_stream_table(s, "vertices");
+	const mv_col *region = mv_table_word(v, "region");
+	const double *tv = mv_table_num(t, "vertex");
+	mv_targets tg = {.n = t->n};
+	long r;
+	int rc;
+
+	if (o->still)
+		return mv_force_targets_write_motion(&tg, s, e);
+	if (mv_force_motion_paper(o->shift, o->times, &tg.motion, e))
+		return 1;
+	if (!(tg.moving = mv_alloc((size_t)t->n + 1, sizeof *tg.moving))) {
+		mv_force_motion_free(&tg.motion);
+		return mv_err_set(e, "out of memory");
+	}
+	for (r = 0; r < t->n; r++)
+		tg.moving[r] = !strcmp(mv_col_str(region, (long)tv[r]), "papillary");
+	rc = mv_force_targets_write_motion(&tg, s, e);
+	free(tg.moving);
+	mv_force_motion_free(&tg.motion);
+	return rc;
+}
+
 static int
 copy_meta(mv_stream *out, const mv_stream *in, const mv_thicken_opts *o, double tie_k)
 {
@@ -312,6 +345,10 @@ mv_thicken_build(const mv_stream *in, const mv_thicken_opts *opts, mv_stream **o
 	if (rc) {
 		mv_stream_free(s);
 		return mv_err_set(e, "out of memory");
+	}
+	if (add_motion(s, &o, e)) {
+		mv_stream_free(s);
+		return 1;
 	}
 	*out = s;
 	return 0;

@@ -11,6 +11,12 @@ typedef struct {
 	                       (dyn/cm; <= 0: 2e4 tau/(256 N)) */
 	int extra_tie;      /* the run's off-by-one: also tie the first
 	                       partition vertex (region net_*) of each layer pair */
+	int still;          /* no papillary motion: no motion section, no
+	                       moving column */
+	double shift[3];    /* the roots' systole-to-diastole displacement (cm;
+	                       1.25 0 0.25) */
+	double times[5];    /* diastole start and full, systole start and full,
+	                       cycle (s; 0 0.1 0.46 0.5 0.8), increasing */
 } mv_thicken_opts;
 
 void mv_thicken_defaults(mv_thicken_opts *o);
@@ -24,7 +30,11 @@ void mv_thicken_defaults(mv_thicken_opts *o);
  * valve vertex (regions other than net_*).  Without a targets section
  * one is made (MODEL.md 7.4): ring and net_* vertices k = 2048 tau/N^2,
  * eta = k/5000; papillary roots k = 40 tau/128, eta = k/500 (totals over
- * the layers).  Metadata layers, spacing, tie_rest, tie_kappa. */
+ * the layers).  Unless still, the papillary motion of MODEL.md 7.5
+ * (mv_force_motion_paper of shift and times) is written as the motion
+ * section and the targets at region papillary vertices are marked moving
+ * (column moving, replacing any of the input's).  Metadata layers,
+ * spacing, tie_rest, tie_kappa. */
 int mv_thicken_build(const mv_stream *in, const mv_thicken_opts *o, mv_stream **out, mv_err *e);
 
 #endif

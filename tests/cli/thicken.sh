@@ -47,6 +47,49 @@ check "--partition: partition vertices not tied" test "$(grep -c ' tie linear ' 
 check "--run --partition: n_v + 1 ties per layer pair" test "$(grep -c ' tie linear ' "$T/pr.mv")" -eq $((2 * (nv + 1)))
 expect_fail "--rays bad" 2 'mv-thicken: --rays sideways: expected run or paper' "$MVBIN/mv-thicken" --rays sideways
 
+# MODEL.md 7.5: the papillary roots' targets move (section motion, column moving)
+motion() { awk '/^motion /{n = $2; next} n > 0 && !/^#/ {print $1, $2, $3, $4; n--}' "$1"; }
+# moving targets: "count on-papillary per-layer counts"
+moving() {
+	awk '/^vertices /{s = "v"; for (i = 3; i <= NF; i++) c[$i] = i - 2; next}
+	     /^targets /{s = "t"; for (i = 3; i <= NF; i++) d[$i] = i - 2; next}
+	     /^[a-z]+ [0-9]+ /{s = ""} /^#/ {next}
+	     s == "v" {reg[nv] = $c["region"]; lay[nv++] = $c["layer"]}
+	     s == "t" && d["moving"] && $d["moving"] == 1 {n++; v = $d["vertex"]; p += reg[v] == "papillary"; per[lay[v]]++}
+	     s == "t" && reg[$d["vertex"]] == "papillary" {roots++}
+	     END {print n + 0, p + 0, per[0] + 0, per[1] + 0, per[2] + 0, roots + 0}' "$1"
+}
+motion "$T/p.mv" >"$T/mrows"
+check "--partition: a motion section with the paper's rows" \
+	awk 'NR == 1 {ok = $1 == 0 && $2 == 0 && $3 == 0 && $4 == 0} NR == 2 {ok = ok && $1 == 0.1 && $2 == 1.25 && $3 == 0 && $4 == 0.25}
+	     NR == 3 {ok = ok && $1 == 0.46 && $2 == 1.25 && $3 == 0 && $4 == 0.25} NR == 4 {ok = ok && $1 == 0.5 && $2 == 0 && $3 == 0 && $4 == 0}
+	     NR == 5 {ok = ok && $1 == 0.8 && $2 == 0 && $3 == 0 && $4 == 0} END {exit !(ok && NR == 5)}' "$T/mrows"
+set -- $(moving "$T/p.mv")
+check "--partition: 24 moving targets ($1), all papillary ($2), 8 per layer ($3 $4 $5), every root target ($6)" \
+	test "$1" -eq 24 -a "$2" -eq 24 -a "$3" -eq 8 -a "$4" -eq 8 -a "$5" -eq 8 -a "$6" -eq 24
+"$MVBIN/mv-thicken" -q --partition --papillary-still "$T/r.mv" >"$T/still.mv"
+check "--papillary-still: no motion section" sh -c "! grep -q '^motion ' '$T/still.mv'"
+check "--papillary-still: no moving column" sh -c "grep '^targets ' '$T/still.mv' | grep -vq moving"
+# the moving stream less its motion section and moving column
+grep -v '^#' "$T/still.mv" >"$T/a"
+grep -v '^#' "$T/p.mv" | awk '/^motion /{skip = 1; next} /^end/ {skip = 0} skip {next}
+	/^targets /{t = 1; sub(/ moving$/, ""); print; next} /^[a-z]+ [0-9]+ / {t = 0} t {sub(/ [01]$/, "")} {print}' >"$T/b"
+check "--papillary-still: otherwise the same stream" cmp -s "$T/a" "$T/b"
+"$MVBIN/mv-thicken" --papillary-shift 1,-2,0.5 --papillary-times 0.05,0.15,0.3,0.4,1 "$T/r.mv" >"$T/shift.mv"
+check "--papillary-shift 1,-2,0.5 --papillary-times 0.05,...,1: rows 0, T0 still, then the shift" \
+	test "$(motion "$T/shift.mv" | tr '\n' ' ')" = "0 0 0 0 0.050000000000000003 0 0 0 0.14999999999999999 1 -2 0.5 0.29999999999999999 1 -2 0.5 0.40000000000000002 0 0 0 1 0 0 0 "
+expect_fail "--papillary-times not increasing" 2 \
+	'^mv-thicken: --papillary-times 0,0.2,0.1,0.5,0.8: expected five increasing times T0,T1,T2,T3,T4 >= 0 \(s\)' \
+	"$MVBIN/mv-thicken" --papillary-times 0,0.2,0.1,0.5,0.8 "$T/r.mv"
+expect_fail "--papillary-times four" 2 '^mv-thicken: --papillary-times 0,0.1,0.46,0.5: expected five' \
+	"$MVBIN/mv-thicken" --papillary-times 0,0.1,0.46,0.5 "$T/r.mv"
+expect_fail "--papillary-times negative" 2 '^mv-thicken: --papillary-times -0.1,0.1,0.46,0.5,0.8: expected' \
+	"$MVBIN/mv-thicken" --papillary-times -0.1,0.1,0.46,0.5,0.8 "$T/r.mv"
+expect_fail "--papillary-shift two numbers" 2 '^mv-thicken: --papillary-shift 1,,2: expected three numbers DX,DY,DZ \(cm\)' \
+	"$MVBIN/mv-thicken" --papillary-shift 1,,2 "$T/r.mv"
+expect_fail "--papillary-shift four numbers" 2 '^mv-thicken: --papillary-shift 1,2,3,4: expected three' \
+	"$MVBIN/mv-thicken" --papillary-shift 1,2,3,4 "$T/r.mv"
+
 # MODEL.md 7.2-7.8 counts on the real unloaded valve, when it can be made.
 # The check values are the authors' run's, so the run's collagen law is
 # used (the paper's law moves the unloaded valve by up to 7e-8 cm, enough to

@@ -129,11 +129,137 @@ test_run_ties(void)
 	mv_stream_free(s);
 }
 
+/* Moving targets of t: their count, and whether all lie on papillary
+ * vertices, nper in each layer. */
+static long
+count_moving(const mv_stream *t, long nper, int *placed)
+{
+	const mv_table *tg = mv_stream_table(t, "targets"), *v = mv_stream_table(t, "vertices");
+	const double *mv = mv_table_num(tg, "moving"), *tv = mv_table_num(tg, "vertex");
+	const double *layer = mv_table_num(v, "layer");
+	long r, n = 0, per[3] = {0, 0, 0};
+
+	*placed = mv != NULL;
+	for (r = 0; mv && r < tg->n; r++)
+		if (mv[r] == 1) {
+			long i = (long)tv[r];
+			*placed &= !strcmp(mv_col_str(mv_table_word(v, "region"), i), "papillary");
+			per[(long)layer[i]]++, n++;
+		}
+	*placed &= per[0] == nper && per[1] == nper && per[2] == nper;
+	return n;
+}
+
+/* A copy of s with its own targets section (ring and papillary vertices)
+ * whose moving column marks one ring target, and a motion for it. */
+static mv_stream *
+with_moving_column(const mv_stream *s)
+{
+	static const double shift[3] = {1, 0, 0}, times[5] = {0, 0.1, 0.2, 0.3, 0.4};
+	const mv_col *region = mv_table_word(mv_stream_table(s, "vertices"), "region");
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *f = open_memstream(&buf, &len);
+	mv_stream *in = NULL;
+	mv_targets tg = {0};
+	mv_table *to;
+	mv_err e;
+	long i, n = 0;
+
+	mv_stream_write(s, f, NULL, &e);
+	fclose(f);
+	f = fmemopen(buf, len, "r");
+	mv_stream_read(&in, f, "<copy>", &e);
+	fclose(f);
+	free(buf);
+	to = mv_stream_add_table(in, "targets", 0);
+	mv_table_add_num(to, "vertex"), mv_table_add_num(to, "k"), mv_table_add_num(to, "eta");
+	mv_table_resize(to, mv_stream_table(s, "vertices")->n);
+	for (i = 0; i < mv_stream_table(s, "vertices")->n; i++)
+		if (!strcmp(mv_col_str(region, i), "ring") || !strcmp(mv_col_str(region, i), "papillary")) {
+			mv_table_num(to, "vertex")[n] = (double)i;
+			mv_table_num(to, "k")[n] = mv_table_num(to, "eta")[n] = 1;
+			n++;
+		}
+	mv_table_resize(to, n);
+	tg.n = n;
+	tg.moving = calloc((size_t)n, 1);
+	for (i = 0; i < n && !tg.moving[0]; i++)
+		tg.moving[i] = !strcmp(mv_col_str(region, (long)mv_table_num(to, "vertex")[i]), "ring");
+	mv_force_motion_paper(shift, times, &tg.motion, &e);
+	mv_force_targets_write_motion(&tg, in, &e);
+	free(tg.moving);
+	mv_force_motion_free(&tg.motion);
+	return in;
+}
+
+/* MODEL.md 7.5: the roots' targets move with the paper's knots unless still. */
+static void
+test_motion(void)
+{
+	static const double paper[5][4] = {
+		{0, 0, 0, 0}, {0.1, 1.25, 0, 0.25}, {0.46, 1.25, 0, 0.25}, {0.5, 0, 0, 0}, {0.8, 0, 0, 0}};
+	mv_stream *s = fx_collagen(32), *t, *in;
+	mv_thicken_opts o;
+	mv_err e;
+	mv_targets tg;
+	const mv_table *m;
+	double ds;
+	long j;
+	int placed, same = 1;
+
+	mv_remesh_default_ds(s, &ds, &e);
+	mv_remesh_split(s, ds, NULL, &e);
+	t = thick(s, 3, 0, ds);
+	m = mv_stream_table(t, "motion");
+	CHECK(m && m->n == 5, "N 32: a motion section of 5 rows");
+	for (j = 0; m && j < m->n && j < 5; j++)
+		same &= mv_table_num(m, "t")[j] == paper[j][0] && mv_table_num(m, "dx")[j] == paper[j][1] &&
+		        mv_table_num(m, "dy")[j] == paper[j][2] && mv_table_num(m, "dz")[j] == paper[j][3];
+	CHECK(m && same, "motion rows: the paper's 0 0 0 0 / 0.1 1.25 0 0.25 / 0.46 ... / 0.5 0 0 0 / 0.8 0 0 0");
+	CHECK(count_moving(t, 8, &placed) == 24 && placed, "24 moving targets, all papillary, 8 per layer");
+	CHECK(mv_force_targets_read(t, &tg, &e) == 0 && tg.moving && tg.motion.n == 5,
+	      "the thickened targets read back with their motion");
+	mv_force_targets_free(&tg);
+	mv_stream_free(t);
+	mv_thicken_defaults(&o);
+	o.spacing = ds;
+	o.still = 1;
+	CHECK(mv_thicken_build(s, &o, &t, &e) == 0 && !mv_stream_table(t, "motion") &&
+	      mv_table_col(mv_stream_table(t, "targets"), "moving") < 0, "still: no motion section, no moving column");
+	mv_stream_free(t);
+	/* an input's own moving column (a ring target) and motion */
+	in = with_moving_column(s);
+	CHECK(mv_force_targets_read(in, &tg, &e) == 0 && tg.moving && tg.motion.n == 5 && tg.n == 32 + 8,
+	      "input with its own targets, a ring target moving");
+	mv_force_targets_free(&tg);
+	CHECK(mv_thicken_build(in, &o, &t, &e) == 0 && !mv_stream_table(t, "motion") &&
+	      mv_table_col(mv_stream_table(t, "targets"), "moving") < 0, "still: the input's moving column dropped (%s)",
+	      t ? "" : e.msg);
+	mv_stream_free(t);
+	o.still = 0;
+	CHECK(mv_thicken_build(in, &o, &t, &e) == 0 && count_moving(t, 8, &placed) == 24 && placed &&
+	      mv_table_num(mv_stream_table(t, "motion"), "t")[4] == 0.8,
+	      "the input's moving column and motion replaced: the 24 roots, the paper's cycle");
+	mv_stream_free(t);
+	mv_stream_free(in);
+	o.times[0] = 0.05, o.shift[0] = -1;
+	CHECK(mv_thicken_build(s, &o, &t, &e) == 0 && (m = mv_stream_table(t, "motion")) && m->n == 6 &&
+	      mv_table_num(m, "t")[1] == 0.05 && mv_table_num(m, "dx")[2] == -1,
+	      "times 0.05,0.1,...: 6 rows, the shift's -1 at T1");
+	mv_stream_free(t);
+	o.times[2] = 0.05;
+	CHECK(mv_thicken_build(s, &o, &t, &e) == 1 && !t && strstr(e.msg, "increasing"),
+	      "times not increasing refused: %s", e.msg);
+	mv_stream_free(s);
+}
+
 int
 main(void)
 {
 	test_counts_and_forces(32);
 	test_counts_and_forces(64);
 	test_run_ties();
+	test_motion();
 	return t_done();
 }
