@@ -1,8 +1,16 @@
 /* mv-flux: the paper's flow table and Reynolds numbers from a flow series,
  * with the S1 sound and a plot on request (see mv-flux(1)). */
+#include <errno.h>
+#include <fcntl.h>
 #include <getopt.h>
+#include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "mv.h"
 
@@ -31,7 +39,9 @@ usage(void)
 	       "      --wav FILE       the S1 sound: systolic flow, 44.1 kHz 16-bit WAV\n"
 	       "      --plot FILE      flow and cumulative flow, PNG (gnuplot)\n"
 	       "  -h, --help           this help;  -V, --version  version\n"
-	       "Reads rows 't[s] dp[mmHg] Q[ml/s]' from the file operand or stdin.  See mv-flux(1).\n",
+	       "Reads the file operand or stdin: a header line '# t dp Q' names the columns\n"
+	       "(t in s, dp in mmHg, Q in ml/s; in any order among others), then rows.\n"
+	       "See mv-flux(1).\n",
 	       mv_cli_name(), mv_cli_name(), purpose);
 }
 
@@ -75,7 +85,79 @@ parse(int argc, char **argv, opts *o)
 		}
 	}
 	o->input = mv_cli_operand(argc, argv, 1);
+	if (o->plot && strpbrk(o->plot, "\"\\\n"))    /* it goes into a gnuplot string */
+		mv_cli_opterr("--plot %s: the name holds a quote, backslash or newline", o->plot);
+	if (o->wav && o->plot && !strcmp(o->wav, o->plot))
+		mv_cli_opterr("--wav and --plot name the same file %s", o->wav);
 	return mv_cli_opterrs() ? mv_cli_usage_status() : -1;
+}
+
+/* A side output (--wav, --plot) is made under a temporary name beside
+ * the one asked for and renamed into place when all went well: a kill or
+ * a full disk never leaves a truncated file under that name.  Making the
+ * temporary file first also checks, before any work, that its directory
+ * exists and takes files. */
+typedef struct {
+	const char *opt, *path;    /* the option; the name asked for (NULL: none) */
+	char tmp[4096];            /* the temporary file; "" when none is left */
+} side_file;
+
+static int
+side_open(side_file *f, const char *opt, const char *path, mv_err *e)
+{
+	struct stat st;
+	int fd;
+
+	f->opt = opt;
+	f->path = path;
+	f->tmp[0] = 0;
+	if (!path)
+		return 0;
+	if (!stat(path, &st) && S_ISDIR(st.st_mode))
+		return mv_err_set(e, "--%s %s: is a directory", opt, path);
+	if (snprintf(f->tmp, sizeof f->tmp, "%s.%ld.tmp", path, (long)getpid()) >= (int)sizeof f->tmp) {
+		f->tmp[0] = 0;
+		return mv_err_set(e, "--%s %s: the name is too long", opt, path);
+	}
+	if ((fd = open(f->tmp, O_WRONLY | O_CREAT | O_EXCL, 0666)) < 0) {
+		int err = errno;
+
+		f->tmp[0] = 0;
+		return mv_err_set(e, "--%s %s: cannot create a file there: %s", opt, path, strerror(err));
+	}
+	close(fd);
+	return 0;
+}
+
+static int
+side_commit(side_file *f, mv_err *e)
+{
+	if (!f->tmp[0])
+		return 0;
+	if (rename(f->tmp, f->path))
+		return mv_err_set(e, "--%s %s: %s", f->opt, f->path, strerror(errno));
+	f->tmp[0] = 0;
+	return 0;
+}
+
+/* Removes the temporary file of an output not committed. */
+static void
+side_drop(side_file *f)
+{
+	if (f->tmp[0])
+		remove(f->tmp);
+	f->tmp[0] = 0;
+}
+
+/* A degenerate ring (collinear vertices, radius 0) has no Reynolds number. */
+static int
+ring_usable(const opts *o, const mv_flux_ring *g, mv_err *e)
+{
+	if (isfinite(g->area) && g->area > 0 && isfinite(g->rbar) && g->rbar > 0)
+		return 0;
+	return mv_err_set(e, "%s: ring area %g cm^2, mean radius %g cm: expected both finite and > 0 "
+	                  "(a degenerate ring has no Reynolds number)",
+	                  o->ring ? o->ring : "ring", g->area, g->rbar);
 }
 
 /* The ring geometry: default ring, a ring stream or the paper's formulas
@@ -107,83 +189,268 @@ geometry(const opts *o, mv_flux_ring *g, mv_err *e)
 		g->rbar = o->rbar;
 	g->rho = o->rho;
 	g->mu = o->mu;
+	return ring_usable(o, g, e);
+}
+
+/* What the program computes before it writes anything. */
+typedef struct {
+	mv_flux_series s;
+	mv_flux_beat *b, sum;
+	long nb, used;
+	mv_flux_ring g;
+} result;
+
+enum { NCOL = 11 };
+static const char *const colname[NCOL] = {
+	"t0[s]", "t1[s]", "total[ml]", "positive[ml]", "negative[ml]", "systolic[ml]",
+	"mean[L/min]", "Qmax[ml/s]", "Qfwd[ml/s]", "Re_max", "Re_avg"};
+
+/* The numbers of one row of the table. */
+static void
+values(const mv_flux_beat *b, const mv_flux_ring *g, double v[NCOL])
+{
+	double qf = mv_flux_forward_mean(b);
+
+	v[0] = b->t0;
+	v[1] = b->t1;
+	v[2] = b->total;
+	v[3] = b->positive;
+	v[4] = b->negative;
+	v[5] = b->systolic;
+	v[6] = mv_flux_mean_lpm(b);
+	v[7] = b->qmax;
+	v[8] = qf;
+	v[9] = mv_flux_reynolds(g, b->qmax);
+	v[10] = mv_flux_reynolds(g, qf);
+}
+
+static int
+finite_row(const char *what, const mv_flux_beat *b, const mv_flux_ring *g, mv_err *e)
+{
+	double v[NCOL];
+	int k;
+
+	values(b, g, v);
+	for (k = 0; k < NCOL; k++)
+		if (!isfinite(v[k]))
+			return mv_err_set(e, "%s: %s is %g, not a number the table can hold (flows too large?)",
+			                  what, colname[k], v[k]);
 	return 0;
+}
+
+/* Every number of the table is finite, or no table is written. */
+static int
+finite_table(const result *r, mv_err *e)
+{
+	char what[32];
+	long k;
+
+	for (k = 0; k < r->nb; k++) {
+		snprintf(what, sizeof what, "beat %ld", k + 1);
+		if (finite_row(what, &r->b[k], &r->g, e))
+			return 1;
+	}
+	return finite_row("summary", &r->sum, &r->g, e);
 }
 
 static void
 row(const char *label, const mv_flux_beat *b, const mv_flux_ring *g)
 {
-	double qf = mv_flux_forward_mean(b);
+	double v[NCOL];
+	int k;
 
-	printf("%s %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g\n", label, b->t0,
-	       b->t1, b->total, b->positive, b->negative, b->systolic, mv_flux_mean_lpm(b), b->qmax, qf,
-	       mv_flux_reynolds(g, b->qmax), mv_flux_reynolds(g, qf));
+	values(b, g, v);
+	printf("%s", label);
+	for (k = 0; k < NCOL; k++)
+		printf(" %.10g", v[k]);
+	putchar('\n');
 }
 
 static void
-table(const opts *o, const mv_flux_beat *b, long nb, const mv_flux_beat *sum, long used,
-      const mv_flux_ring *g)
+table(const opts *o, const result *r)
 {
+	const mv_flux_ring *g = &r->g;
 	long k;
 
 	printf("# %s\n# period %g s; ring area %.6g cm^2, mean radius %.6g cm; rho %g g/cm^3, mu %g P\n"
-	       "# beat t0[s] t1[s] total[ml] positive[ml] negative[ml] systolic[ml] mean[L/min]"
-	       " Qmax[ml/s] Qfwd[ml/s] Re_max Re_avg\n",
+	       "# beat",
 	       mv_cli_cmdline(), o->period, g->area, g->rbar, g->rho, g->mu);
-	for (k = 0; k < nb; k++) {
+	for (k = 0; k < NCOL; k++)
+		printf(" %s", colname[k]);
+	putchar('\n');
+	for (k = 0; k < r->nb; k++) {
 		char label[32];
 
-		if (!b[k].complete)
-			printf("# partial beat: %.6g s of %g, left out of the summary\n", b[k].duration, o->period);
+		if (!r->b[k].complete)
+			printf("# partial beat: %.6g s of %g, left out of the summary\n", r->b[k].duration,
+			       o->period);
 		snprintf(label, sizeof label, "%ld", k + 1);
-		row(label, &b[k], g);
+		row(label, &r->b[k], g);
 	}
-	printf("# summary: mean per beat over %ld complete beat%s%s; Qmax the largest\n", used,
-	       used == 1 ? "" : "s", o->skip_first ? " after the first" : "");
-	row("all", sum, g);
+	printf("# summary: mean per beat over %ld complete beat%s%s; Qmax the largest\n", r->used,
+	       r->used == 1 ? "" : "s", o->skip_first ? " after the first" : "");
+	row("all", &r->sum, g);
 }
 
-/* The side outputs: sound and plot. */
+/* The S1 sound into the temporary file of --wav. */
 static int
-extras(const opts *o, const mv_flux_series *s, mv_err *e)
+sound(const mv_flux_series *s, const side_file *f, mv_err *e)
 {
 	double *x;
 	long n;
 	int rc;
 
-	if (o->wav) {
-		if (mv_flux_sound(s, 44100, &x, &n, e))
-			return 1;
-		rc = mv_wav_write(o->wav, x, n, 44100, e);
-		free(x);
-		if (rc)
-			return 1;
+	if (!f->path)
+		return 0;
+	if (mv_flux_sound(s, 44100, &x, &n, e))
+		return 1;
+	rc = mv_wav_write(f->tmp, x, n, 44100, e);
+	free(x);
+	return rc ? mv_err_prefix(e, "--wav %s", f->path) : 0;
+}
+
+/* Writes the rows "t Q cumulative" for the plot.  Long series are cut to
+ * 4096 buckets, each giving its lowest and highest Q in time order: the
+ * picture keeps every spike and gnuplot draws in a second. */
+static void
+plot_points(FILE *gp, const mv_flux_series *s, const double *cum)
+{
+	const long nb = 4096;
+	long b, i;
+
+	if (s->n <= 4 * nb) {
+		for (i = 0; i < s->n; i++)
+			fprintf(gp, "%.9g %.9g %.9g\n", s->t[i], s->q[i], cum[i]);
+		return;
 	}
-	return o->plot ? mv_flux_plot(s, o->plot, e) : 0;
+	for (b = 0; b < nb; b++) {
+		long lo = b * s->n / nb, hi = (b + 1) * s->n / nb, imin = lo, imax = lo, k;
+
+		for (i = lo; i < hi; i++) {
+			imin = s->q[i] < s->q[imin] ? i : imin;
+			imax = s->q[i] > s->q[imax] ? i : imax;
+		}
+		for (k = 0; k < 2; k++) {
+			i = (k == 0) == (imin < imax) ? imin : imax;
+			fprintf(gp, "%.9g %.9g %.9g\n", s->t[i], s->q[i], cum[i]);
+		}
+	}
+}
+
+/* What pclose said of gnuplot: 0, or 1 with e. */
+static int
+gnuplot_status(int st, const char *png, mv_err *e)
+{
+	if (st == -1)
+		return mv_err_set(e, "plot: no exit status from gnuplot: %s", strerror(errno));
+	if (WIFSIGNALED(st))
+		return mv_err_set(e, "plot: gnuplot killed by signal %d writing %s", WTERMSIG(st), png);
+	if (WEXITSTATUS(st) == 127)
+		return mv_err_set(e, "plot: cannot run gnuplot (exit status 127: is it installed?)");
+	if (WEXITSTATUS(st))
+		return mv_err_set(e, "plot: gnuplot failed writing %s (exit status %d)", png, WEXITSTATUS(st));
+	return 0;
+}
+
+/* Whether path ends as a whole PNG does, in its IEND chunk: gnuplot may
+ * exit 0 having written nothing, or part. */
+static int
+png_complete(const char *path)
+{
+	static const unsigned char iend[8] = {'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+	unsigned char b[8];
+	FILE *f = fopen(path, "rb");
+	int ok = f && !fseek(f, -8, SEEK_END) && fread(b, 1, 8, f) == 8 && !memcmp(b, iend, 8);
+
+	if (f)
+		fclose(f);
+	return ok;
+}
+
+/* Runs gnuplot to draw into f's temporary file.  Its standard output goes
+ * to /dev/null, never into the table (gnuplot writes the PNG there when
+ * it cannot open the file); SIGPIPE is ignored meanwhile so that a
+ * gnuplot that dies is reported by its status. */
+static int
+gnuplot(const mv_flux_series *s, const double *cum, const side_file *f, mv_err *e)
+{
+	void (*old)(int) = signal(SIGPIPE, SIG_IGN);
+	FILE *gp = popen("exec gnuplot >/dev/null", "w");
+	int bad, rc;
+
+	if (!gp) {
+		signal(SIGPIPE, old);
+		return mv_err_set(e, "plot: cannot run gnuplot: %s", strerror(errno));
+	}
+	fprintf(gp, "set terminal pngcairo size 1000,600\nset output \"%s\"\n"
+	            "set xlabel 't (s)'\nset ylabel 'flow (ml/s)'\nset y2label 'cumulative flow (ml)'\n"
+	            "set ytics nomirror\nset y2tics\nset grid\nset key top left\n$d << EOD\n", f->tmp);
+	plot_points(gp, s, cum);
+	fprintf(gp, "EOD\nplot $d using 1:2 with lines title 'flow', "
+	            "$d using 1:3 axes x1y2 with lines title 'cumulative flow'\n");
+	bad = ferror(gp);
+	rc = gnuplot_status(pclose(gp), f->path, e);
+	signal(SIGPIPE, old);
+	if (!rc && bad)
+		rc = mv_err_set(e, "plot: writing to gnuplot failed");
+	if (!rc && !png_complete(f->tmp))
+		rc = mv_err_set(e, "plot: gnuplot exited 0 but wrote no whole PNG for %s", f->path);
+	return rc;
+}
+
+/* Flow and cumulative flow against time into the temporary file of --plot. */
+static int
+plot(const mv_flux_series *s, const side_file *f, mv_err *e)
+{
+	double *cum;
+	long i;
+	int rc;
+
+	if (!f->path)
+		return 0;
+	if (!(cum = mv_alloc((size_t)s->n, sizeof *cum)))
+		return mv_err_set(e, "plot: out of memory");
+	mv_flux_cumulative(s, cum);
+	for (i = 0; i < s->n && isfinite(cum[i]); i++)
+		;
+	rc = i < s->n ? mv_err_set(e, "plot: the cumulative flow overflows at t = %g s", s->t[i])
+	              : gnuplot(s, cum, f, e);
+	free(cum);
+	return rc;
+}
+
+/* Everything but the writing of the table and the renaming of the files. */
+static int
+work(const opts *o, const side_file *wav, const side_file *png, result *r, mv_err *e)
+{
+	return geometry(o, &r->g, e) || mv_flux_read(&r->s, o->input, e) ||
+	       mv_flux_beats(&r->s, o->period, &r->b, &r->nb, e) ||
+	       mv_flux_summary(r->b, r->nb, o->skip_first, &r->sum, &r->used, e) || finite_table(r, e) ||
+	       sound(&r->s, wav, e) || plot(&r->s, png, e);
 }
 
 int
 main(int argc, char **argv)
 {
 	opts o = {0.8, 0, 0, 1, 0.04, NULL, NULL, NULL, 0, 0, NULL};
-	mv_flux_series s;
-	mv_flux_beat *b = NULL, sum;
-	mv_flux_ring g;
+	side_file wav = {0}, png = {0};
+	result r;
 	mv_err e;
-	long nb, used;
 	int rc;
 
+	memset(&r, 0, sizeof r);
 	mv_cli_init(argc, argv);
 	if ((rc = parse(argc, argv, &o)) >= 0)
 		return rc;
-	if (geometry(&o, &g, &e) || mv_flux_read(&s, o.input, &e))
-		return mv_cli_fail("%s", e.msg);
-	rc = mv_flux_beats(&s, o.period, &b, &nb, &e) ||
-	     mv_flux_summary(b, nb, o.skip_first, &sum, &used, &e) || extras(&o, &s, &e);
+	/* The output paths first, so that a bad one fails before any work. */
+	rc = side_open(&wav, "wav", o.wav, &e) || side_open(&png, "plot", o.plot, &e) ||
+	     work(&o, &wav, &png, &r, &e) || side_commit(&wav, &e) || side_commit(&png, &e);
+	side_drop(&wav);
+	side_drop(&png);
 	if (!rc)
-		table(&o, b, nb, &sum, used, &g);
-	free(b);
-	mv_flux_free(&s);
+		table(&o, &r);
+	free(r.b);
+	mv_flux_free(&r.s);
 	if (rc)
 		return mv_cli_fail("%s", e.msg);
 	return mv_cli_close_stdout();

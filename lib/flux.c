@@ -1,13 +1,37 @@
 /* flux.c: flow tables and Reynolds numbers (paper: flow table of section
  * "Results -- variations in driving pressures"; appendix "Reynolds
- * number"), the S1 sound and the flow plot. */
+ * number") and the S1 sound.  The plot is the program's (it runs gnuplot). */
+#include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "mv.h"
 
 /* ---- reading ------------------------------------------------------------ */
+
+#define BLANKS " \t\r\n"
+#define NAMECHARS "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ_0123456789"
+
+/* The columns read, by name, and the units a header may give them. */
+static const char *const want[3] = {"t", "dp", "Q"};
+static const char *const units[3][2] = {{"s", NULL}, {"mmHg", NULL}, {"ml/s", "cm^3/s"}};
+
+/* The reading state: the column-name header (the last '#' line of names
+ * before the first row) and where t, dp and Q sit in it. */
+typedef struct {
+	mv_text r;            /* for the stream and its name */
+	long line;
+	char *buf;
+	size_t bufcap;
+	char *hdr, **name;    /* the header's words, NUL-terminated in hdr */
+	int ncol;
+	long hline;           /* the header's line; 0: none seen */
+	int col[3];           /* where t, dp and Q are */
+	double *v;            /* one row; allocated at the first */
+	long cap;             /* of the series */
+} reader;
 
 void
 mv_flux_free(mv_flux_series *s)
@@ -41,42 +65,210 @@ push(mv_flux_series *s, long *cap, const double v[3], mv_err *e)
 	return 0;
 }
 
-/* One row: at least three numbers, the time after the last one. */
+/* A column name: a letter or '_', then letters, digits and '_', and
+ * perhaps a unit in brackets: "dp", "Q_plane", "t[s]". */
 static int
-row(mv_flux_series *s, mv_text *r, char *line, long *cap, mv_err *e)
+is_name(const char *w)
 {
-	double v[64];
-	int n = mv_text_numbers(r, line, v, 64, e);
+	size_t n = strspn(w, NAMECHARS), u;
 
-	if (n < 0)
+	if (!n || (w[0] >= '0' && w[0] <= '9'))
+		return 0;
+	if (!w[n])
 		return 1;
-	if (n < 3)
-		return mv_err_set(e, "%s:%ld: expected 't[s] dp[mmHg] Q[ml/s]', got %d column%s", r->name,
-		                  r->line, n, n == 1 ? "" : "s");
+	if (w[n] != '[')
+		return 0;
+	u = strcspn(w + n + 1, "[]");
+	return u > 0 && w[n + 1 + u] == ']' && !w[n + 2 + u];
+}
+
+/* Whether header word w names column c, with or without a unit. */
+static int
+names(const char *w, const char *c)
+{
+	size_t n = strcspn(w, "[");
+
+	return n == strlen(c) && !strncmp(w, c, n);
+}
+
+/* A '#' line before the first row: when its words are all names it is the
+ * header so far (a later one replaces it), else a free comment. */
+static int
+header_line(reader *rd, const char *text, mv_err *e)
+{
+	/* At most one word in two characters. */
+	char *dup = mv_strdup(text), **name = mv_alloc(strlen(text) / 2 + 1, sizeof *name), *tok, *save;
+	int n = 0;
+
+	if (!dup || !name) {
+		free(dup);
+		free(name);
+		return mv_err_set(e, "%s:%ld: out of memory", rd->r.name, rd->line);
+	}
+	for (tok = strtok_r(dup, BLANKS, &save); tok && is_name(tok); tok = strtok_r(NULL, BLANKS, &save))
+		name[n++] = tok;
+	if (tok || !n) {
+		free(dup);
+		free(name);
+		return 0;
+	}
+	free(rd->hdr);
+	free(rd->name);
+	rd->hdr = dup;
+	rd->name = name;
+	rd->ncol = n;
+	rd->hline = rd->line;
+	return 0;
+}
+
+/* The header's names, blank-separated, cut to fit buf. */
+static const char *
+header_text(const reader *rd, char *buf, size_t size)
+{
+	size_t len = 0;
+	int j;
+
+	buf[0] = 0;
+	for (j = 0; j < rd->ncol && len < size; j++)
+		len += (size_t)snprintf(buf + len, size - len, "%s%s", j ? " " : "", rd->name[j]);
+	return buf;
+}
+
+/* Where column c is in the header, in *at (-1: not named); 1 when the
+ * header names it twice. */
+static int
+find(const reader *rd, int c, int *at, mv_err *e)
+{
+	int j;
+
+	*at = -1;
+	for (j = 0; j < rd->ncol; j++) {
+		if (!names(rd->name[j], want[c]))
+			continue;
+		if (*at >= 0)
+			return mv_err_set(e, "%s:%ld: header names column '%s' twice (columns %d and %d)",
+			                  rd->r.name, rd->hline, want[c], *at + 1, j + 1);
+		*at = j;
+	}
+	return 0;
+}
+
+/* A unit in the header must be the one mv-flux reads. */
+static int
+check_unit(const reader *rd, int c, mv_err *e)
+{
+	const char *w = rd->name[rd->col[c]], *u = strchr(w, '[');
+	size_t n;
+	int k;
+
+	if (!u)
+		return 0;
+	n = strlen(++u) - 1;    /* without the ']' */
+	for (k = 0; k < 2 && units[c][k]; k++)
+		if (n == strlen(units[c][k]) && !strncmp(u, units[c][k], n))
+			return 0;
+	return mv_err_set(e, "%s:%ld: header gives '%s': %s is read in %s", rd->r.name, rd->hline, w, want[c],
+	                  units[c][0]);
+}
+
+/* At the first row: t, dp and Q found by name in the header. */
+static int
+columns(reader *rd, mv_err *e)
+{
+	char missing[64] = "", cols[512];
+	int c;
+
+	if (!rd->hline)
+		return mv_err_set(e, "%s:%ld: no header names the columns: expected a line '# t dp Q' "
+		                  "before the first row (among other names, in any order)", rd->r.name, rd->line);
+	for (c = 0; c < 3; c++) {
+		if (find(rd, c, &rd->col[c], e))
+			return 1;
+		if (rd->col[c] < 0)
+			snprintf(missing + strlen(missing), sizeof missing - strlen(missing), "%s'%s'",
+			         *missing ? " or " : "", want[c]);
+	}
+	if (*missing)
+		return mv_err_set(e, "%s:%ld: header names no column %s (columns: %s)", rd->r.name, rd->hline,
+		                  missing, header_text(rd, cols, sizeof cols));
+	for (c = 0; c < 3; c++)
+		if (check_unit(rd, c, e))
+			return 1;
+	if (!(rd->v = mv_alloc((size_t)rd->ncol, sizeof *rd->v)))
+		return mv_err_set(e, "%s:%ld: out of memory", rd->r.name, rd->line);
+	return 0;
+}
+
+/* One row: a finite number in each column the header names, the time
+ * after the last one. */
+static int
+data_row(reader *rd, mv_flux_series *s, char *line, mv_err *e)
+{
+	char *tok, *save, cols[512];
+	double v[3];
+	int n = 0;
+
+	for (tok = strtok_r(line, BLANKS, &save); tok; tok = strtok_r(NULL, BLANKS, &save), n++)
+		if (n < rd->ncol && mv_opt_double(tok, &rd->v[n]))
+			return mv_err_set(e, "%s:%ld: column %d (%s): expected a finite number, got '%s'",
+			                  rd->r.name, rd->line, n + 1, rd->name[n], tok);
+	if (n != rd->ncol)
+		return mv_err_set(e, "%s:%ld: expected %d columns as the header of line %ld names (%s), got %d",
+		                  rd->r.name, rd->line, rd->ncol, rd->hline,
+		                  header_text(rd, cols, sizeof cols), n);
+	v[0] = rd->v[rd->col[0]];
+	v[1] = rd->v[rd->col[1]];
+	v[2] = rd->v[rd->col[2]];
 	if (s->n && !(v[0] > s->t[s->n - 1]))
 		return mv_err_set(e, "%s:%ld: time %.17g does not follow %.17g: times must increase",
-		                  r->name, r->line, v[0], s->t[s->n - 1]);
-	return push(s, cap, v, e);
+		                  rd->r.name, rd->line, v[0], s->t[s->n - 1]);
+	return push(s, &rd->cap, v, e);
+}
+
+/* Every line: '#' lines before the first row may be the header, later
+ * ones and any text after a '#' are comments; blank lines are skipped. */
+static int
+read_lines(reader *rd, mv_flux_series *s, mv_err *e)
+{
+	int rc = 0;
+
+	while (!rc && getline(&rd->buf, &rd->bufcap, rd->r.f) >= 0) {
+		char *p = rd->buf + strspn(rd->buf, BLANKS), *hash = strchr(p, '#');
+
+		rd->line++;
+		if (hash == p) {
+			rc = rd->v ? 0 : header_line(rd, p + 1, e);
+			continue;
+		}
+		if (hash)
+			*hash = 0;
+		if (!*p)
+			continue;
+		rc = (!rd->v && columns(rd, e)) || data_row(rd, s, p, e);
+	}
+	if (!rc && ferror(rd->r.f))
+		rc = mv_err_set(e, "%s:%ld: read error: %s", rd->r.name, rd->line + 1, strerror(errno));
+	return rc;
 }
 
 int
 mv_flux_read(mv_flux_series *s, const char *path, mv_err *e)
 {
-	mv_text r;
-	char *line;
-	long cap = 0;
-	int got, rc = 0;
+	reader rd;
+	int rc;
 
 	memset(s, 0, sizeof *s);
-	if (mv_text_open(&r, path, e))
+	memset(&rd, 0, sizeof rd);
+	if (mv_text_open(&rd.r, path, e))
 		return 1;
-	while (!rc && (got = mv_text_next(&r, &line, e)) == 1)
-		rc = row(s, &r, line, &cap, e);
-	if (!rc && got)
-		rc = 1;
+	rc = read_lines(&rd, s, e);
 	if (!rc && s->n < 2)
-		rc = mv_err_set(e, "%s: %ld rows: a flow series needs at least two", r.name, s->n);
-	mv_text_close(&r);
+		rc = mv_err_set(e, "%s: %ld rows: a flow series needs at least two", rd.r.name, s->n);
+	mv_text_close(&rd.r);
+	free(rd.buf);
+	free(rd.hdr);
+	free(rd.name);
+	free(rd.v);
 	if (rc)
 		mv_flux_free(s);
 	return rc;
@@ -86,11 +278,13 @@ mv_flux_read(mv_flux_series *s, const char *path, mv_err *e)
 
 /* Adds the piece [0, h] on which Q and dp run linearly from (qa, da) to
  * (qb, db): exact integrals of Q, of its positive and negative parts and
- * of Q where dp < 0, and the time with Q > 0. */
+ * of Q where dp < 0, and the time with Q > 0.  Halves are added and zeros
+ * found from ratios so that no step overflows before the result does
+ * (qa + qb or qa - qb near DBL_MAX). */
 static void
 add_piece(mv_flux_beat *b, double h, double qa, double qb, double da, double db)
 {
-	double whole = (qa + qb) / 2 * h;
+	double whole = (qa / 2 + qb / 2) * h;
 
 	b->total += whole;
 	if (qa >= 0 && qb >= 0) {
@@ -99,7 +293,7 @@ add_piece(mv_flux_beat *b, double h, double qa, double qb, double da, double db)
 	} else if (qa <= 0 && qb <= 0) {
 		b->negative += whole;
 	} else {
-		double r = qa / (qa - qb) * h, first = qa * r / 2, second = qb * (h - r) / 2;
+		double r = h / (1 - qb / qa), first = qa / 2 * r, second = qb / 2 * (h - r);
 
 		b->positive += qa > 0 ? first : second;
 		b->negative += qa > 0 ? second : first;
@@ -108,18 +302,21 @@ add_piece(mv_flux_beat *b, double h, double qa, double qb, double da, double db)
 	if (da < 0 && db < 0) {
 		b->systolic += whole;
 	} else if ((da < 0) != (db < 0)) {
-		double r = da / (da - db) * h, qr = qa + (qb - qa) * r / h;
+		double r = h / (1 - db / da), qr = qa * (1 - r / h) + qb * (r / h);
 
-		b->systolic += da < 0 ? (qa + qr) / 2 * r : (qr + qb) / 2 * (h - r);
+		b->systolic += da < 0 ? (qa / 2 + qr / 2) * r : (qr / 2 + qb / 2) * (h - r);
 	}
 	b->qmax = fmax(b->qmax, fmax(qa, qb));
 }
 
-/* Linear interpolation of y between samples i and i + 1 at t. */
+/* Linear interpolation of y between samples i and i + 1 at t (weights,
+ * so that y[i + 1] - y[i] cannot overflow). */
 static double
 lerp(const mv_flux_series *s, const double *y, long i, double t)
 {
-	return y[i] + (y[i + 1] - y[i]) * (t - s->t[i]) / (s->t[i + 1] - s->t[i]);
+	double w = (t - s->t[i]) / (s->t[i + 1] - s->t[i]);
+
+	return y[i] * (1 - w) + y[i + 1] * w;
 }
 
 /* Integrates the beat [b->t0, b->t1], starting from sample interval *i. */
@@ -143,17 +340,20 @@ integrate_beat(const mv_flux_series *s, mv_flux_beat *b, long *i)
 int
 mv_flux_beats(const mv_flux_series *s, double period, mv_flux_beat **out, long *nbeats, mv_err *e)
 {
-	double first = s->t[0], last = s->t[s->n - 1], tol = 1e-6 * period;
+	double first = s->t[0], last = s->t[s->n - 1], tol = 1e-6 * period, beats;
 	long nb, k, i = 0;
 	mv_flux_beat *b;
 
 	if (!(period > 0))
 		return mv_err_set(e, "period %g: expected > 0", period);
-	nb = (long)ceil((last - first - tol) / period);
-	if (nb < 1)
-		nb = 1;
-	if (nb > 10000000 || !(b = mv_alloc((size_t)nb, sizeof *b)))
-		return mv_err_set(e, "%ld beats of %g s: too many", nb, period);
+	if (!isfinite(last - first))
+		return mv_err_set(e, "times %g to %g s: a span beyond the range of doubles", first, last);
+	beats = ceil((last - first - tol) / period);    /* checked before it is made a long */
+	if (beats > 1e7)
+		return mv_err_set(e, "%.0f beats of %g s: too many", beats, period);
+	nb = beats < 1 ? 1 : (long)beats;
+	if (!(b = mv_alloc((size_t)nb, sizeof *b)))
+		return mv_err_set(e, "%ld beats of %g s: out of memory", nb, period);
 	for (k = 0; k < nb; k++) {
 		b[k].t0 = first + (double)k * period;
 		b[k].t1 = fmin(b[k].t0 + period, last);
@@ -201,10 +401,11 @@ mv_flux_summary(const mv_flux_beat *b, long nb, int skip_first, mv_flux_beat *su
 	return 0;
 }
 
+/* ml/s to L/min in one factor, so that no step overflows before the result. */
 double
 mv_flux_mean_lpm(const mv_flux_beat *b)
 {
-	return b->duration > 0 ? b->total / b->duration * 60 / 1000 : 0;
+	return b->duration > 0 ? b->total / b->duration * (60.0 / 1000) : 0;
 }
 
 double
@@ -294,7 +495,7 @@ mv_flux_ring_stream(const mv_stream *s, mv_flux_ring *g, mv_err *e)
 	return n < 3 ? mv_err_set(e, "ring: %ld vertices of region ring, need at least 3", n) : 0;
 }
 
-/* ---- cumulative flow, sound, plot ---------------------------------------- */
+/* ---- cumulative flow, sound ---------------------------------------------- */
 
 void
 mv_flux_cumulative(const mv_flux_series *s, double *cum)
@@ -303,7 +504,7 @@ mv_flux_cumulative(const mv_flux_series *s, double *cum)
 
 	cum[0] = 0;
 	for (i = 1; i < s->n; i++)
-		cum[i] = cum[i - 1] + (s->q[i - 1] + s->q[i]) / 2 * (s->t[i] - s->t[i - 1]);
+		cum[i] = cum[i - 1] + (s->q[i - 1] / 2 + s->q[i] / 2) * (s->t[i] - s->t[i - 1]);
 }
 
 /* Samples Q (spline) where dp < 0 (linear) at t_0 + k / rate into x. */
@@ -324,12 +525,33 @@ sound_samples(const mv_flux_series *s, mv_spline *sp, long rate, double *x, long
 	return 0;
 }
 
+/* Scales the n samples x (at rate from t_0) so the largest |x| is 1; an
+ * overflowed sample is an error, never a silent NaN in the file. */
+static int
+normalise(const mv_flux_series *s, long rate, double *x, long n, mv_err *e)
+{
+	double peak = 0;
+	long k;
+
+	for (k = 0; k < n; k++) {
+		if (!isfinite(x[k]))
+			return mv_err_set(e, "sound: the spline of Q is not finite at t = %.9g s (flows too large)",
+			                  s->t[0] + (double)k / (double)rate);
+		peak = fmax(peak, fabs(x[k]));
+	}
+	if (!(peak > 0))
+		return mv_err_set(e, "sound: no flow while dp < 0 (no systole in the series)");
+	for (k = 0; k < n; k++)
+		x[k] /= peak;
+	return 0;
+}
+
 int
 mv_flux_sound(const mv_flux_series *s, long rate, double **x, long *n, mv_err *e)
 {
-	double span = s->t[s->n - 1] - s->t[0], peak = 0;
+	double span = s->t[s->n - 1] - s->t[0];
 	mv_spline *sp;
-	long k, m;
+	long m;
 	int rc;
 
 	if (rate < 1 || span * (double)rate > 1e9)
@@ -340,74 +562,12 @@ mv_flux_sound(const mv_flux_series *s, long rate, double **x, long *n, mv_err *e
 	rc = mv_spline_new(&sp, s->t, s->q, s->n, MV_SPLINE_NATURAL, e) ||
 	     sound_samples(s, sp, rate, *x, m, e);
 	mv_spline_free(sp);
-	for (k = 0; !rc && k < m; k++)
-		peak = fmax(peak, fabs((*x)[k]));
-	if (!rc && !(peak > 0))
-		rc = mv_err_set(e, "sound: no flow while dp < 0 (no systole in the series)");
-	for (k = 0; !rc && k < m; k++)
-		(*x)[k] /= peak;
+	rc = rc || normalise(s, rate, *x, m, e);
 	if (rc) {
 		free(*x);
 		*x = NULL;
 		return 1;
 	}
 	*n = m;
-	return 0;
-}
-
-/* Writes the rows "t Q cumulative" for the plot.  Long series are cut to
- * 4096 buckets, each giving its lowest and highest Q in time order: the
- * picture keeps every spike and gnuplot draws in a second. */
-static void
-plot_points(FILE *gp, const mv_flux_series *s, const double *cum)
-{
-	const long nb = 4096;
-	long b, i;
-
-	if (s->n <= 4 * nb) {
-		for (i = 0; i < s->n; i++)
-			fprintf(gp, "%.9g %.9g %.9g\n", s->t[i], s->q[i], cum[i]);
-		return;
-	}
-	for (b = 0; b < nb; b++) {
-		long lo = b * s->n / nb, hi = (b + 1) * s->n / nb, imin = lo, imax = lo, k;
-
-		for (i = lo; i < hi; i++) {
-			imin = s->q[i] < s->q[imin] ? i : imin;
-			imax = s->q[i] > s->q[imax] ? i : imax;
-		}
-		for (k = 0; k < 2; k++) {
-			i = (k == 0) == (imin < imax) ? imin : imax;
-			fprintf(gp, "%.9g %.9g %.9g\n", s->t[i], s->q[i], cum[i]);
-		}
-	}
-}
-
-int
-mv_flux_plot(const mv_flux_series *s, const char *png, mv_err *e)
-{
-	double *cum;
-	FILE *gp;
-	int st;
-
-	if (strpbrk(png, "\"\\\n"))
-		return mv_err_set(e, "plot: file name '%s' holds a quote, backslash or newline", png);
-	if (!(cum = mv_alloc((size_t)s->n, sizeof *cum)))
-		return mv_err_set(e, "plot: out of memory");
-	mv_flux_cumulative(s, cum);
-	if (!(gp = popen("gnuplot", "w"))) {
-		free(cum);
-		return mv_err_set(e, "plot: cannot run gnuplot");
-	}
-	fprintf(gp, "set terminal pngcairo size 1000,600\nset output \"%s\"\n"
-	            "set xlabel 't (s)'\nset ylabel 'flow (ml/s)'\nset y2label 'cumulative flow (ml)'\n"
-	            "set ytics nomirror\nset y2tics\nset grid\nset key top left\n$d << EOD\n", png);
-	plot_points(gp, s, cum);
-	fprintf(gp, "EOD\nplot $d using 1:2 with lines title 'flow', "
-	            "$d using 1:3 axes x1y2 with lines title 'cumulative flow'\n");
-	free(cum);
-	st = pclose(gp);
-	if (st != 0)
-		return mv_err_set(e, "plot: gnuplot failed writing %s (status %d)", png, st);
 	return 0;
 }

@@ -2,12 +2,12 @@
  * (section "Results -- variations in driving pressures", its flow table;
  * appendix "Reynolds number").
  *
- * A flow series has rows "t dp Q": time (s, strictly increasing), the
- * driving pressure difference dp = p_atrial - p_ventricular (mmHg) and
- * the flow through the ring Q (ml/s, positive atrium to ventricle).  It is
- * read as piecewise linear in t, and every integral below is the exact
- * integral of that interpolant (the trapezoid rule, split where Q or dp
- * changes sign).
+ * A flow series has columns named t, dp and Q: time (s, strictly
+ * increasing), the driving pressure difference dp = p_atrial -
+ * p_ventricular (mmHg) and the flow through the ring Q (ml/s, positive
+ * atrium to ventricle).  It is read as piecewise linear in t, and every
+ * integral below is the exact integral of that interpolant (the trapezoid
+ * rule, split where Q or dp changes sign).
  */
 #ifndef MV_FLUX_H
 #define MV_FLUX_H
@@ -34,15 +34,22 @@ typedef struct {
 	double mu;       /* Poise */
 } mv_flux_ring;
 
-/* Reads a flow series (path NULL or "-": stdin): rows of at least three
- * numbers, '#' comments; extra columns are ignored.  0, or 1 with e
- * naming the line. */
+/* Reads a flow series (path NULL or "-": stdin).  The columns are those
+ * the header names: the last '#' line before the first row whose words
+ * are all names (a letter or '_', then letters, digits, '_', and perhaps
+ * a unit in brackets: "t[s]"); other '#' lines and text after a '#' are
+ * comments.  t, dp and Q are found by name, once each, in any order among
+ * other columns; a unit given must be s, mmHg and ml/s (or cm^3/s).
+ * Every row has one finite number per named column.  0, or 1 with e
+ * naming the line: no header, a column missing, a short or long row, a
+ * non-number, a time that does not increase, fewer than two rows. */
 int mv_flux_read(mv_flux_series *s, const char *path, mv_err *e);
 void mv_flux_free(mv_flux_series *s);
 
 /* Splits the series into beats [t_first + k period, t_first + (k+1)
  * period]; a last beat cut short is returned with complete = 0.  *out is
- * allocated (free it).  0, or 1 with e. */
+ * allocated (free it).  0, or 1 with e.  Sums that overflow come out
+ * inf: the caller checks what it writes. */
 int mv_flux_beats(const mv_flux_series *s, double period, mv_flux_beat **out, long *nbeats, mv_err *e);
 /* The complete beats from the first (second if skip_first) on, averaged
  * per beat (qmax: the largest), into *sum; *used gets their number.
@@ -66,13 +73,12 @@ void mv_flux_ring_exact(const mv_ring_opts *o, mv_flux_ring *g);
  * (1.8706 cm for the fine default ring, 0.15% below the mean over theta). */
 int mv_flux_ring_stream(const mv_stream *s, mv_flux_ring *g, mv_err *e);
 
-/* Running integral of Q from the first sample, ml, into cum[0..n-1]. */
+/* Running integral of Q from the first sample, ml, into cum[0..n-1] (the
+ * plot's right axis). */
 void mv_flux_cumulative(const mv_flux_series *s, double *cum);
 /* The S1 sound as the paper made it: Q through a natural cubic spline,
  * sampled at rate (44100) over the whole series, kept where dp < 0 and
  * zero elsewhere, scaled so the largest |sample| is 1.  *x allocated. */
 int mv_flux_sound(const mv_flux_series *s, long rate, double **x, long *n, mv_err *e);
-/* Flow and cumulative flow against time, drawn by gnuplot into a PNG. */
-int mv_flux_plot(const mv_flux_series *s, const char *png, mv_err *e);
 
 #endif

@@ -26,7 +26,7 @@ check "summary total 60 ml" num_close "$(col all 4)" 60 1e-8
 check "summary forward mean 150 ml/s" num_close "$(col all 10)" 150 1e-6
 
 # The paper's Reynolds numbers: Q_max = 334.5 ml/s, forward mean 122.2 ml/s.
-awk 'BEGIN { print "0 1 122.2"; print "0.4 1 122.2"; print "0.40001 1 334.5"; print "0.40002 1 122.2";
+awk 'BEGIN { print "# t dp Q"; print "0 1 122.2"; print "0.4 1 122.2"; print "0.40001 1 334.5"; print "0.40002 1 122.2";
 	print "0.79999 -1 122.2"; print "0.8 -1 0" }' >"$T/re"
 $F --paper-ring "$T/re" >"$T/tab"
 check "Re_max 2706 with the paper's ring ($(col all 11))" num_close "$(col all 11)" 2706 0.5
@@ -40,27 +40,101 @@ $F --ring "$T/ring.mv" "$T/re" >"$T/tab"
 check "--ring: polygon area and arc-length mean" grep -q 'ring area 10.2562 cm^2, mean radius 1.87056 cm' "$T/tab"
 check "stdin works" sh -c "$F --rho 1.06 --mu 0.035 <'$T/re' | grep -q 'rho 1.06 g/cm^3, mu 0.035 P'"
 
+# Columns by name: the series as mv-ibsim writes it, t, dp and Q among
+# other columns in another order, comments before and after the header,
+# gives the table of the plain series row for row.
+$F --skip-first "$T/pl" | grep -v '^# mv-flux' >"$T/tab"
+awk 'BEGIN { print "# mv-ibsim --scene chamber"; print "# scene x"; print "# step Q ke t leak dp"
+	print "# viscosity implicit (mu dt / (rho h^2) = 0.3)" }
+	!/^#/ { print NR * 25, $3, 0.5, $1, 0, $2 " # a comment" }' "$T/pl" >"$T/ib"
+$F --skip-first "$T/ib" 2>"$T/err" | grep -v '^# mv-flux' >"$T/tab2"
+check "columns found by name, any order, among others: the same table" cmp -s "$T/tab" "$T/tab2"
+n=$(awk '!/^#/' "$T/tab2" | wc -l)
+check "... of 4 rows ($n)" test "$n" -eq 4
+
 # Sound and plot.
 $F --wav "$T/s1.wav" --plot "$T/flow.png" "$T/pl" >/dev/null 2>"$T/err"
 check "--wav and --plot exit 0" test $? -eq 0
 n=$(wc -c <"$T/s1.wav")
 check "WAV: 44 + 2 x 81145 bytes for 1.84 s ($n)" test "$n" -eq $((44 + 2 * 81145))
 check "PNG written" sh -c "head -c 8 '$T/flow.png' | od -An -c | grep -q 'P   N   G'"
+check "no temporary file left" test -z "$(ls "$T" | grep '\.tmp$')"
 
 # Failures: exit 1, nothing on stdout, the line named.
-printf '0 1 2\n0.2 1 2\n0.1 1 2\n' >"$T/in"
-expect_fail "non-monotone time" 1 '^mv-flux: <stdin>:3: time 0.1.* does not follow 0.2.*: times must increase' $F
-printf '0 1 2\n0.1 1\n' >"$T/in"
-expect_fail "missing column" 1 "^mv-flux: <stdin>:2: expected 't\\[s\\] dp\\[mmHg\\] Q\\[ml/s\\]', got 2 columns" $F
-printf '0 1 2\n0.1 1 NaN\n' >"$T/in"
-expect_fail "NaN" 1 "^mv-flux: <stdin>:2: expected a finite number, got 'NaN'" $F
+printf '# t dp Q\n0 1 2\n0.2 1 2\n0.1 1 2\n' >"$T/in"
+expect_fail "non-monotone time" 1 '^mv-flux: <stdin>:4: time 0.1.* does not follow 0.2.*: times must increase' $F
+printf '# t dp Q\n0 1 2\n0.1 1\n' >"$T/in"
+expect_fail "short row" 1 "^mv-flux: <stdin>:3: expected 3 columns as the header of line 1 names \(t dp Q\), got 2$" $F
+printf '# t dp Q\n0 1 2\n0.1 1 2 3\n' >"$T/in"
+expect_fail "long row" 1 "^mv-flux: <stdin>:3: expected 3 columns .*, got 4$" $F
+printf '# t dp Q\n0 1 2\n0.1 1 NaN\n' >"$T/in"
+expect_fail "NaN" 1 "^mv-flux: <stdin>:3: column 3 \(Q\): expected a finite number, got 'NaN'$" $F
+printf '# step t ke dp Q\n0 0 x 1 2\n1 0.1 0 1 2\n' >"$T/in"
+expect_fail "a word in a column not read" 1 "^mv-flux: <stdin>:2: column 3 \(ke\): expected a finite number, got 'x'$" $F
+printf '# t dp Q\n0 1 2\n0.1 1 1e999\n' >"$T/in"
+expect_fail "a number beyond doubles" 1 "^mv-flux: <stdin>:3: column 3 \(Q\): expected a finite number, got '1e999'$" $F
+printf '# mv-ibsim --scene chamber ...\n# scene chamber\n# fluid 64^3\n# step t ke umax\n0 0 0 0\n25 0.0005 1 2\n' >"$T/in"
+expect_fail "header without Q and dp" 1 "^mv-flux: <stdin>:4: header names no column 'dp' or 'Q' \(columns: step t ke umax\)$" $F
+printf '# step t dp ke umax\n0 0 1 0 0\n25 0.0005 1 1 2\n' >"$T/in"
+expect_fail "header without Q" 1 "^mv-flux: <stdin>:1: header names no column 'Q' \(columns: step t dp ke umax\)$" $F
+printf '0 1 2\n0.8 1 2\n' >"$T/in"
+expect_fail "no header" 1 "^mv-flux: <stdin>:1: no header names the columns: expected a line '# t dp Q' before the first row" $F
+printf '# t dp Q\n# period 0.8 s (a comment: not all names)\n0 1 2\n0.8 1 2\n' >"$T/in"
+check "a comment after the header" sh -c "$F <'$T/in' | grep -q '^all 0 0.8 1.6 '"
+printf '# t dp Q\n# note this\n0 1 2\n0.8 1 2\n' >"$T/in"
+expect_fail "the last line of names is the header" 1 "^mv-flux: <stdin>:2: header names no column 't' or 'dp' or 'Q' \(columns: note this\)" $F
+printf '# t dp Q Q\n0 1 2 3\n0.8 1 2 3\n' >"$T/in"
+expect_fail "Q named twice" 1 "^mv-flux: <stdin>:1: header names column 'Q' twice \(columns 3 and 4\)$" $F
+printf '# t[s] dp[dyn/cm^2] Q[ml/s]\n0 1 2\n0.8 1 2\n' >"$T/in"
+expect_fail "dp in another unit" 1 "^mv-flux: <stdin>:1: header gives 'dp\[dyn/cm\^2\]': dp is read in mmHg$" $F
 printf '# empty\n' >"$T/in"
 expect_fail "empty series" 1 'needs at least two' $F
-printf '0 1 2\n0.5 1 2\n' >"$T/in"
+printf '# t dp Q\n0 1 2\n0.5 1 2\n' >"$T/in"
 expect_fail "--skip-first with one beat" 1 'no complete beat after the first' $F --skip-first
-printf '0 1 2\n0.4 1 2\n0.8 1 2\n' >"$T/in"
+printf '# t dp Q\n0 1 2\n0.4 1 2\n0.8 1 2\n' >"$T/in"
 expect_fail "--wav without systole" 1 'no flow while dp < 0' $F --wav "$T/x.wav"
 check "... and no WAV left behind" test ! -e "$T/x.wav"
+check "... nor its temporary file" test -z "$(ls "$T" | grep '\.tmp$')"
+
+# Every number written is finite, or nothing is written.
+printf '# t dp Q\n0 1 1e308\n0.4 -1 1e308\n0.8 -1 1e308\n' >"$T/in"
+expect_fail "Q = 1e308: no inf in the table" 1 '^mv-flux: beat 1: [^ ]+ is inf, not a number the table can hold' $F
+printf '# t dp Q\n0 1 1e308\n2 -1 1e308\n4 -1 1e308\n' >"$T/in"
+expect_fail "Q = 1e308 for 4 s: the total overflows" 1 '^mv-flux: beat 1: total\[ml\] is inf' $F --period 4
+printf '# t dp Q\n0 1 5e307\n0.4 -1 5e307\n0.8 -1 5e307\n' >"$T/in"
+expect_fail "Q = 5e307: Re_max overflows" 1 '^mv-flux: beat 1: Re_max is inf' $F
+$MVBIN/mv-ring -N 16 | awk '$4 == "ring" { $2 = 0 } 1' >"$T/flat.mv"
+expect_fail "a flat ring: area 0" 1 "^mv-flux: $T/flat.mv: ring area 0 cm\^2, mean radius 0.9278.* cm: expected both finite and > 0" $F --ring "$T/flat.mv" "$T/pl"
+$MVBIN/mv-ring -N 16 | sed 's/^radius .*/radius 0/' >"$T/r0.mv"
+expect_fail "--paper-ring of radius 0" 1 "^mv-flux: $T/r0.mv: ring area 0 cm\^2, mean radius 0 cm" $F --paper-ring --ring "$T/r0.mv" "$T/pl"
+
+# Side outputs: checked before any work, never mixed into the table,
+# renamed into place only when all went well.
+expect_fail "--plot into a missing directory" 1 '^mv-flux: --plot /nonexistent/x.png: cannot create a file there: No such file or directory$' sh -c "$F --plot /nonexistent/x.png <'$T/pl'"
+expect_fail "... checked before the input is read" 1 '^mv-flux: --plot /nonexistent/x.png: ' $F --plot /nonexistent/x.png /nonexistent
+expect_fail "--wav into a directory" 1 "^mv-flux: --wav $T: is a directory$" $F --wav "$T" "$T/pl"
+expect_fail "--plot name with a quote" 2 '^mv-flux: --plot a"b.png: the name holds a quote' $F --plot 'a"b.png' "$T/pl"
+mkdir "$T/fake"
+printf '#!/bin/sh\ncat >/dev/null\necho PNGDATA\nexit 3\n' >"$T/fake/gnuplot"
+chmod +x "$T/fake/gnuplot"
+echo old >"$T/keep.wav"
+expect_fail "gnuplot failing: its exit status, its stdout not ours" 1 '^mv-flux: plot: gnuplot failed writing .*/p.png \(exit status 3\)$' env PATH="$T/fake:$PATH" $F --wav "$T/keep.wav" --plot "$T/p.png" "$T/pl"
+check "... the WAV asked for is not replaced" test "$(cat "$T/keep.wav")" = old
+check "... no PNG and no temporary file" test ! -e "$T/p.png" -a -z "$(ls "$T" | grep '\.tmp$')"
+awk 'BEGIN { print "# t dp Q"; for (i = 0; i <= 40000; i++) print i * 1e-4, -1, i % 7 }' >"$T/long"
+printf '#!/bin/sh\nexit 5\n' >"$T/fake/gnuplot"
+expect_fail "gnuplot gone before reading: no SIGPIPE death" 1 '\(exit status 5\)$' env PATH="$T/fake:$PATH" $F --plot "$T/p.png" "$T/long"
+printf '#!/bin/sh\ncat >/dev/null\n' >"$T/fake/gnuplot"
+expect_fail "gnuplot exiting 0 without a PNG" 1 '^mv-flux: plot: gnuplot exited 0 but wrote no whole PNG' env PATH="$T/fake:$PATH" $F --plot "$T/p.png" "$T/pl"
+check "... no PNG left" test ! -e "$T/p.png"
+expect_fail "no gnuplot" 1 '^mv-flux: plot: cannot run gnuplot \(exit status 127' env PATH=/nonexistent $F --plot "$T/p.png" "$T/pl"
+# A WAV cut short by the file size limit: killed (SIGXFSZ) or told (EFBIG),
+# nothing under the name asked for.
+sh -c 'ulimit -f 20; exec "$0" --wav "$1" "$2"' $F "$T/k.wav" "$T/pl" >/dev/null 2>&1
+check "a kill while writing the WAV leaves no k.wav" test ! -e "$T/k.wav"
+rm -f "$T"/k.wav.*.tmp
+expect_fail "a write error on the WAV" 1 '^mv-flux: --wav .*/k.wav: .*k.wav.[0-9]*.tmp: write error$' sh -c 'ulimit -f 20; trap "" XFSZ; exec "$0" --wav "$1" "$2"' $F "$T/k.wav" "$T/pl"
+check "... no k.wav nor temporary file" test ! -e "$T/k.wav" -a -z "$(ls "$T" | grep '\.tmp$')"
 rm -f "$T/in"
 expect_fail "bad --period" 2 '^mv-flux: --period 0: expected a number > 0 \(s\)' $F --period 0 "$T/pl"
 expect_fail "missing file" 1 '^mv-flux: /nonexistent: No such file' $F /nonexistent

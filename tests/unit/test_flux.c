@@ -170,21 +170,49 @@ test_ring_stream(void)
 	mv_stream_free(s);
 }
 
-/* Reads text as a flow series; returns the status, message in e. */
+/* Reads text as a flow series into s; returns the status, message in e. */
 static int
-read_text(const char *text, mv_err *e)
+read_series(const char *text, mv_flux_series *s, mv_err *e)
 {
 	char path[] = "/tmp/test_flux_XXXXXX";
-	mv_flux_series s;
 	int rc;
 
 	if (t_tmpfile(path, text))
 		return -1;
-	rc = mv_flux_read(&s, path, e);
+	rc = mv_flux_read(s, path, e);
 	remove(path);
+	return rc;
+}
+
+/* The status of reading text, message in e. */
+static int
+read_text(const char *text, mv_err *e)
+{
+	mv_flux_series s;
+	int rc = read_series(text, &s, e);
+
 	if (!rc)
 		mv_flux_free(&s);
 	return rc;
+}
+
+static void
+test_columns_by_name(void)
+{
+	mv_flux_series s;
+	mv_err e = {""};
+
+	if (read_series("# mv-ibsim --scene chamber\n# step Q ke t dp\n# a = 1 comment\n"
+	                "0 2 9 0 1\n25 3 9 0.1 -4 # trailing\n\n50 5 9 0.2 6\n", &s, &e)) {
+		CHECK(0, "series of named columns: %s", e.msg);
+		return;
+	}
+	CHECK(s.n == 3, "three rows (%ld)", s.n);
+	CHECK(s.t[1] == 0.1 && s.dp[1] == -4 && s.q[1] == 3, "t, dp, Q by name: %g %g %g", s.t[1], s.dp[1],
+	      s.q[1]);
+	CHECK(s.t[2] == 0.2 && s.dp[2] == 6 && s.q[2] == 5, "last row: %g %g %g", s.t[2], s.dp[2], s.q[2]);
+	mv_flux_free(&s);
+	CHECK(read_text("# t[s] dp[mmHg] Q[cm^3/s]\n0 1 2\n0.1 1 2\n", &e) == 0, "units in brackets: %s", e.msg);
 }
 
 static void
@@ -192,16 +220,63 @@ test_bad_input(void)
 {
 	mv_err e = {""};
 
-	CHECK(read_text("# t dp Q\n0 1 2\n0.1 1 2 99\n", &e) == 0, "good series, extra column: %s", e.msg);
-	CHECK(read_text("0 1 2\n0.2 1 2\n0.1 1 2\n", &e) == 1 && strstr(e.msg, ":3: time 0.1"),
+	CHECK(read_text("# t dp Q\n0 1 2\n0.2 1 2\n0.1 1 2\n", &e) == 1 && strstr(e.msg, ":4: time 0.1"),
 	      "non-monotone time: %s", e.msg);
-	CHECK(read_text("0 1 2\n0.1 1 2\n0.1 1 2\n", &e) == 1 && strstr(e.msg, "must increase"),
+	CHECK(read_text("# t dp Q\n0 1 2\n0.1 1 2\n0.1 1 2\n", &e) == 1 && strstr(e.msg, "must increase"),
 	      "repeated time: %s", e.msg);
-	CHECK(read_text("0 1 2\n0.1 1\n", &e) == 1 && strstr(e.msg, ":2: expected 't[s] dp[mmHg] Q[ml/s]'"),
-	      "missing column: %s", e.msg);
-	CHECK(read_text("0 1 2\n0.1 nan 2\n", &e) == 1 && strstr(e.msg, ":2: expected a finite number, got 'nan'"),
-	      "NaN: %s", e.msg);
-	CHECK(read_text("# nothing\n0 1 2\n", &e) == 1 && strstr(e.msg, "at least two"), "one row: %s", e.msg);
+	CHECK(read_text("# t dp Q\n0 1 2\n0.1 1\n", &e) == 1 &&
+	      strstr(e.msg, ":3: expected 3 columns as the header of line 1 names (t dp Q), got 2"),
+	      "short row: %s", e.msg);
+	CHECK(read_text("# t dp Q\n0 1 2\n0.1 1 2 99\n", &e) == 1 && strstr(e.msg, ":3: expected 3 columns"),
+	      "long row: %s", e.msg);
+	CHECK(read_text("# t dp Q\n0 1 2\n0.1 nan 2\n", &e) == 1 &&
+	      strstr(e.msg, ":3: column 2 (dp): expected a finite number, got 'nan'"), "NaN: %s", e.msg);
+	CHECK(read_text("0 1 2\n0.1 1 2\n", &e) == 1 &&
+	      strstr(e.msg, ":1: no header names the columns: expected a line '# t dp Q'"), "no header: %s", e.msg);
+	CHECK(read_text("# t dp Q\n# step t ke umax\n0 0 1 2\n1 0.1 1 2\n", &e) == 1 &&
+	      strstr(e.msg, ":2: header names no column 'dp' or 'Q' (columns: step t ke umax)"),
+	      "the last line of names is the header: %s", e.msg);
+	CHECK(read_text("# t dp dp Q\n0 1 1 2\n0.1 1 1 2\n", &e) == 1 && strstr(e.msg, "'dp' twice"),
+	      "dp twice: %s", e.msg);
+	CHECK(read_text("# t[ms] dp Q\n0 1 2\n0.1 1 2\n", &e) == 1 && strstr(e.msg, "'t[ms]': t is read in s"),
+	      "t in ms: %s", e.msg);
+	CHECK(read_text("# t dp Q\n0 1 2\n", &e) == 1 && strstr(e.msg, "at least two"), "one row: %s", e.msg);
+}
+
+/* Q from +1e308 to -1e308 (and dp likewise): the integrals near DBL_MAX
+ * are right, not lost to an overflowing difference. */
+static void
+test_huge(void)
+{
+	mv_flux_series s;
+	mv_flux_beat *b;
+	long nb;
+	mv_err e = {""};
+
+	if (read_series("# t dp Q\n0 1e308 1e308\n2 -1e308 -1e308\n", &s, &e) ||
+	    mv_flux_beats(&s, 1, &b, &nb, &e)) {
+		CHECK(0, "huge series: %s", e.msg);
+		return;
+	}
+	CHECK(nb == 2, "two beats of 1 s (%ld)", nb);
+	CHECK_REL(b[0].positive, 5e307, 1e-12, "beat 1: Q 1e308 -> 0, positive");
+	CHECK_REL(b[0].total, 5e307, 1e-12, "beat 1 total");
+	CHECK_REL(b[1].negative, -5e307, 1e-12, "beat 2: Q 0 -> -1e308, negative");
+	CHECK_REL(b[1].systolic, -5e307, 1e-12, "beat 2: all systolic");
+	CHECK_NEAR(b[0].systolic, 0, 0, "beat 1: dp > 0 all through");
+	free(b);
+	mv_flux_free(&s);
+	if (read_series("# t dp Q\n0 1e308 1e308\n1 -1e308 -1e308\n", &s, &e) ||
+	    mv_flux_beats(&s, 1, &b, &nb, &e)) {
+		CHECK(0, "huge series: %s", e.msg);
+		return;
+	}
+	CHECK_REL(b[0].positive, 2.5e307, 1e-12, "one piece through zero: positive");
+	CHECK_REL(b[0].negative, -2.5e307, 1e-12, "negative");
+	CHECK_NEAR(b[0].forward_time, 0.5, 1e-15, "forward half the time");
+	CHECK_REL(b[0].systolic, -2.5e307, 1e-12, "systolic: the second half");
+	free(b);
+	mv_flux_free(&s);
 }
 
 static double
@@ -251,7 +326,9 @@ main(void)
 	test_sinusoid();
 	test_reynolds();
 	test_ring_stream();
+	test_columns_by_name();
 	test_bad_input();
+	test_huge();
 	test_sound();
 	return t_done();
 }
