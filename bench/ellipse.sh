@@ -13,7 +13,7 @@ out=bench/results/ellipse.txt
 	for n in 32 64 128; do
 		"$MVBIN/mv-ibsim" -q -j1 --scene ellipse2d --set n=$n,$n --set stiffness=$((2 * n)) --set diag_every=0 |
 			awk -v n=$n '/^# step/ { for (i = 2; i <= NF; i++) c[$i] = i - 1; next } /^#/ { next }
-				{ if (a0 == "") a0 = $c["area"]; a = $c["area"]; dp = $c["dp"] }
+				{ if (a0 == "") a0 = $c["area"]; a = $c["area"]; dp = $c["jump"] }
 				END { printf "%-5d %-12.3e %-13.4f %.2e\n", n, (a - a0) / a0, dp, dp / 4 - 1 }'
 	done
 	echo "# The drift halves with h (first order in h)."

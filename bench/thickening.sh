@@ -15,7 +15,7 @@ trap 'rm -f "$tmp"' EXIT
 summary() {
 	awk -v T="$T" '/^# step/ { for (i = 2; i <= NF; i++) c[$i] = i - 1; next } /^#/ { next }
 		{ if (a0 == "") a0 = $c["area"]; if ($c["t"] >= T / 2 - 1e-12 && $c["umax"] > m) m = $c["umax"];
-		  u = $c["umax"]; a = $c["area"]; dp = $c["dp"] }
+		  u = $c["umax"]; a = $c["area"]; dp = $c["jump"] }
 		END { printf "%.2f %.2f %.1f %.2e\n", u, m, dp, (a - a0) / a0 }'
 }
 {

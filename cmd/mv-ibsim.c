@@ -3,8 +3,11 @@
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
+#include <poll.h>
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "mv.h"
@@ -138,88 +141,6 @@ load_scene(const options *o, mv_scene *sc, mv_err *e)
 	return mv_scene_check(sc, e);
 }
 
-static void
-header(const mv_ibsim *s)
-{
-	const mv_fluid *fl = &s->fl;
-	int i;
-
-	printf("# %s\n# scene %s\n# viscosity %s (mu dt / (rho h^2) = %.3g), convection %s\n",
-	       mv_cli_cmdline(), s->sc.source, fl->visc == MV_VISC_EXPLICIT ? "explicit" : "implicit",
-	       fl->visc_number, fl->convect ? "on" : "off");
-	if (s->ib)
-		printf("# structure: %ld points, kernel %s, dt %.6g s, IB stability estimate %.6g s\n",
-		       s->ib->n, mv_kernel_name(s->sc.kernel), fl->dt, s->dt_estimate);
-	if (s->ib && s->ib->df)
-		printf("# interpolation divfree: the spread force is divergence-free; dp adds the "
-		       "structure's load L^-1 D S F to the fluid's pressure\n");
-	putchar('#');
-	for (i = 0; i < s->ncol; i++)
-		printf(" %s", s->col[i]);
-	putchar('\n');
-}
-
-static void
-row(mv_ibsim *s)
-{
-	double v[MV_IBSIM_MAXCOL];
-	int i;
-
-	mv_ibsim_row(s, v);
-	for (i = 0; i < s->ncol; i++)
-		printf(i ? " %.10g" : "%.0f", v[i]);
-	putchar('\n');
-}
-
-/* The structure at step n as OUTPUT_n.mv (mv stream) and OUTPUT_n.vtk. */
-static int
-write_structure(mv_ibsim *s, long n, mv_err *e)
-{
-	char path[600];
-	int fmt, rc = 0;
-
-	if (mv_ib_sync(s->ib, e))
-		return 1;
-	for (fmt = 0; fmt < 2 && !rc; fmt++) {
-		FILE *f;
-		snprintf(path, sizeof path, "%s_%06ld.%s", s->sc.output, n, fmt ? "vtk" : "mv");
-		if (!(f = fopen(path, "w")))
-			return mv_err_set(e, "%s: %s", path, strerror(errno));
-		rc = fmt ? mv_vtk_write(s->ib->s, f, MV_VTK_LEGACY, e)
-		         : mv_stream_write(s->ib->s, f, mv_cli_cmdline(), e);
-		if (fclose(f) && !rc)
-			rc = mv_err_set(e, "%s: %s", path, strerror(errno));
-	}
-	return rc;
-}
-
-/* The structure's restart state beside the checkpoint, CHECKPOINT.mv,
- * written atomically like the checkpoint. */
-static int
-checkpoint_structure(mv_ibsim *s, mv_err *e)
-{
-	char path[600], tmp[610];
-	FILE *f;
-	int rc;
-
-	if (!s->ib)
-		return 0;
-	snprintf(path, sizeof path, "%s.mv", s->sc.checkpoint);
-	snprintf(tmp, sizeof tmp, "%s.tmp", path);
-	if (mv_ib_sync(s->ib, e) || mv_meta_set(s->ib->s, "dt", "%.17g", s->fl.dt))
-		return 1;
-	if (!(f = fopen(tmp, "w")))
-		return mv_err_set(e, "%s: %s", tmp, strerror(errno));
-	rc = mv_stream_write(s->ib->s, f, mv_cli_cmdline(), e);
-	if (fclose(f) && !rc)
-		rc = mv_err_set(e, "%s: %s", tmp, strerror(errno));
-	if (!rc && rename(tmp, path))
-		rc = mv_err_set(e, "%s: %s", path, strerror(errno));
-	if (rc)
-		remove(tmp);
-	return rc;
-}
-
 static long
 cells(const mv_scene *sc)
 {
@@ -231,67 +152,122 @@ cells(const mv_scene *sc)
 	return c;
 }
 
-/* Reads the structure stream when the scene asks for one (a restart: the
- * one its checkpoint left). */
+/* A structure on stdin that the scene would not read is an error, not a
+ * silent drop: a non-empty regular file, or a pipe with data waiting. */
 static int
-read_structure(const options *o, mv_scene *sc, mv_stream **st, mv_err *e)
+stdin_unread(void)
 {
-	char path[600];
+	struct stat sb;
+	struct pollfd p = {.fd = 0, .events = POLLIN};
+	char c;
 
-	*st = NULL;
-	if (o->input)
-		sc->structure = MV_STRUCT_STREAM;
-	if (sc->structure == MV_STRUCT_NONE)
+	if (isatty(0) || fstat(0, &sb))
 		return 0;
-	if (!o->restart)
-		return sc->structure == MV_STRUCT_STREAM ? mv_stream_read_path(st, o->input, e) : 0;
-	/* a restart takes the structure (and dt) its checkpoint left */
-	snprintf(path, sizeof path, "%s.mv", o->restart);
-	if (mv_stream_read_path(st, path, e) || mv_meta_double(*st, "dt", &sc->dt, e)) {
-		mv_stream_free(*st);
-		*st = NULL;
-		return mv_err_prefix(e, "--restart: structure");
+	if (S_ISREG(sb.st_mode))
+		return sb.st_size > 0;
+	if (!S_ISFIFO(sb.st_mode) && !S_ISSOCK(sb.st_mode))
+		return 0;
+	return poll(&p, 1, 0) == 1 && (p.revents & POLLIN) && read(0, &c, 1) == 1;
+}
+
+static int
+dt_given(const options *o)
+{
+	int i;
+
+	for (i = 0; i < o->nsets; i++)
+		if (!strncmp(o->sets[i], "dt=", 3) || !strncmp(o->sets[i], "dt_auto=", 8))
+			return 1;
+	return o->dt != NULL;
+}
+
+/* The structure: the STRUCTURE operand or stdin when the scene reads a
+ * stream, or, on a restart, the one its checkpoint holds (with its dt
+ * unless --dt or --set dt gives another). */
+static int
+read_structure(const options *o, mv_scene *sc, mv_checkpoint *ck, mv_stream **st, mv_err *e)
+{
+	*st = NULL;
+	if (o->restart) {
+		if (o->input)
+			return mv_err_set(e, "--restart takes the structure from its checkpoint: give no "
+			                  "STRUCTURE operand");
+		if (mv_checkpoint_open(ck, o->restart, e))
+			return 1;
+		if (!dt_given(o))
+			sc->dt = ck->dt, sc->dt_auto = 0;
+		sc->start = MV_START_RELEASED;   /* the anchors are the checkpoint's */
+		*st = ck->structure;
+		ck->structure = NULL;
+		if (*st && sc->structure != MV_STRUCT_STREAM)
+			sc->structure = MV_STRUCT_STREAM;
+		return 0;
 	}
-	sc->structure = MV_STRUCT_STREAM;
-	sc->dt_auto = 0;
+	if (o->input)   /* an operand is the structure to use, whatever the scene makes */
+		sc->structure = MV_STRUCT_STREAM;
+	if (sc->structure != MV_STRUCT_STREAM) {
+		if (stdin_unread())
+			return mv_err_set(e, "%s: the scene makes its own structure (structure %s) and would "
+			                  "ignore the stream given: set structure stream, or give none",
+			                  sc->source, sc->structure == MV_STRUCT_NONE ? "none" : "generated");
+		return 0;
+	}
+	return mv_stream_read_path(st, o->input, e);
+}
+
+/* After the run: a pipe into a scene without structure that only now
+ * delivered its stream. */
+static int
+stdin_unread_after(const options *o)
+{
+	return !o->restart && !o->input && !o->dump && stdin_unread();
+}
+
+static void
+on_signal(int sig)
+{
+	(void)sig;
+	mv_ibsim_interrupt = 1;
+}
+
+static void
+note(const char *line)
+{
+	mv_cli_note(0, "%s", line);
+}
+
+/* Steps to run: --steps, or to t_end from the current time. */
+static int
+last_step(const options *o, const mv_ibsim *s, long *last, mv_err *e)
+{
+	double n = o->steps >= 0 ? (double)s->fl.step + (double)o->steps
+	                         : (double)s->fl.step + (s->sc.t_end - mv_fluid_time(&s->fl)) / s->fl.dt;
+	if (!(n < 1e15))
+		return mv_err_set(e, "t_end %g s at dt %g s is %.3g steps: too many", s->sc.t_end,
+		                  s->fl.dt, n);
+	*last = n < (double)s->fl.step ? s->fl.step : lround(n);
 	return 0;
 }
 
-/* Step, guard, write rows, snapshots and checkpoints up to step last. */
 static int
-run(mv_ibsim *s, long last, int quiet, mv_err *e)
+setup(const options *o, mv_scene *sc, mv_ibsim *s, mv_err *e)
 {
-	const mv_scene *sc = &s->sc;
-	double t0 = mv_clock_now(), tnote = t0;
-	long first = s->fl.step;
-	char path[600];
+	mv_checkpoint ck = {0};
+	mv_stream *st;
+	int rc;
 
-	while (s->fl.step < last) {
-		long n;
-		if (mv_ibsim_step(s, e) || mv_fluid_guard(&s->fl, sc->cfl_max, e))
-			return 1;
-		n = s->fl.step;
-		if ((sc->diag_every && n % sc->diag_every == 0) || n == last)
-			row(s);
-		if (sc->output_every && n % sc->output_every == 0) {
-			snprintf(path, sizeof path, "%s_%06ld.vtk", sc->output, n);
-			if (mv_snapshot_write(&s->fl, path, sc->output_axis, sc->output_at, e))
-				return 1;
-		}
-		if (s->ib && sc->structure_every && n % sc->structure_every == 0 &&
-		    write_structure(s, n, e))
-			return 1;
-		if (sc->checkpoint_every && n % sc->checkpoint_every == 0 &&
-		    (mv_checkpoint_write(&s->fl, sc->checkpoint, e) || checkpoint_structure(s, e)))
-			return 1;
-		if (!quiet && mv_clock_now() - tnote > 2) {
-			double rate = (n - first) / (mv_clock_now() - t0);
-			tnote = mv_clock_now();
-			mv_cli_note(quiet, "step %ld/%ld, t = %.6g s, %.3g steps/s, ETA %.0f s", n, last,
-			            mv_fluid_time(&s->fl), rate, (last - n) / rate);
-		}
+	if (read_structure(o, sc, &ck, &st, e)) {
+		mv_checkpoint_close(&ck);
+		return 1;
 	}
-	return 0;
+	rc = mv_fft_setup((int)o->threads, o->measure, e) || mv_ibsim_init_structure(s, sc, st, e) ||
+	     (o->restart && mv_ibsim_restore(s, &ck, e));
+	if (!rc && o->restart && s->fl.dt != ck.dt)
+		mv_cli_note(o->quiet, "restart with dt %g s (the checkpoint's %g s): the time goes on "
+		            "from %.9g s, the first step's convection is Euler", s->fl.dt, ck.dt,
+		            mv_fluid_time(&s->fl));
+	mv_checkpoint_close(&ck);
+	return rc;
 }
 
 int
@@ -302,8 +278,8 @@ main(int argc, char **argv)
 	mv_ibsim s = {0};
 	mv_stream *st;
 	mv_err e;
-	long last;
-	int rc;
+	long last = 0;
+	int rc, structured;
 
 	mv_cli_init(argc, argv);
 	if ((rc = parse(argc, argv, &o)) >= 0)
@@ -316,39 +292,39 @@ main(int argc, char **argv)
 	}
 	if (!o.threads_set && cells(&sc) < 32768)
 		o.threads = 1;   /* small grids: thread start-up and barriers cost more than they save */
-	if (read_structure(&o, &sc, &st, &e))
-		return mv_cli_fail("%s", e.msg);
-	if (mv_fft_setup((int)o.threads, o.measure, &e) || mv_ibsim_init_structure(&s, &sc, st, &e) ||
-	    (o.restart && mv_checkpoint_read(&s.fl, o.restart, &e)) ||
-	    (o.restart && s.ib && mv_ib_restore(s.ib, &e)) ||
-	    (o.dump && s.ib && mv_ib_sync(s.ib, &e))) {
+	if (setup(&o, &sc, &s, &e)) {
 		mv_ibsim_free(&s);
 		return mv_cli_fail("%s", e.msg);
 	}
 	if (o.dump) {
-		rc = s.ib ? mv_stream_write(s.ib->s, stdout, mv_cli_cmdline(), &e)
-		          : mv_err_set(&e, "--dump-structure: the scene has no structure");
+		rc = mv_ibsim_structure(&s, &st, &e) || mv_stream_write(st, stdout, mv_cli_cmdline(), &e);
 		mv_ibsim_free(&s);
-		return rc ? mv_cli_fail("%s", e.msg) : mv_cli_close_stdout();
+		return rc ? mv_cli_fail("--dump-structure: %s", e.msg) : mv_cli_close_stdout();
 	}
-	sc.dt = s.sc.dt;
-	if (s.dt_estimate > 0 && sc.dt > sc.dt_safety * s.dt_estimate)
+	if (last_step(&o, &s, &last, &e) || mv_ibsim_check_outputs(&s, &e)) {
+		mv_ibsim_free(&s);
+		return mv_cli_fail("%s", e.msg);
+	}
+	if (s.dt_estimate > 0 && s.fl.dt > s.sc.dt_safety * s.dt_estimate)
 		mv_cli_note(0, "warning: dt %g s is beyond the suggested %.3g s (dt_safety %g x the "
-		            "explicit IB estimate %.3g s; see --dt auto)", sc.dt,
-		            sc.dt_safety * s.dt_estimate, sc.dt_safety, s.dt_estimate);
-	last = o.steps >= 0 ? s.fl.step + o.steps : lround(sc.t_end / sc.dt);
-	mv_cli_note(o.quiet, "%s: %ld steps, viscosity %s (mu dt/(rho h^2) = %.3g), %ld threads",
-	            sc.source, last - s.fl.step, s.fl.visc == MV_VISC_EXPLICIT ? "explicit" : "implicit",
-	            s.fl.visc_number, o.threads);
-	header(&s);
-	if (!o.restart)
-		row(&s);
-	rc = run(&s, last, o.quiet, &e);
+		            "explicit IB estimate %.3g s; see --dt auto)", s.fl.dt,
+		            s.sc.dt_safety * s.dt_estimate, s.sc.dt_safety, s.dt_estimate);
+	mv_cli_note(o.quiet, "%s: %ld steps of dt %.4g s, viscosity %s (mu dt/(rho h^2) = %.3g), %ld "
+	            "threads", sc.source, last - s.fl.step, s.fl.dt,
+	            s.fl.visc == MV_VISC_EXPLICIT ? "explicit" : "implicit", s.fl.visc_number, o.threads);
+	signal(SIGINT, on_signal);
+	signal(SIGTERM, on_signal);
+	s.progress = o.quiet ? NULL : note;
+	mv_ibsim_header(&s, stdout, mv_cli_cmdline());
+	rc = (!o.restart && mv_ibsim_write_row(&s, stdout, &e)) || mv_ibsim_run(&s, last, stdout, &e);
+	structured = s.ib != NULL;
 	mv_ibsim_free(&s);
 	mv_fft_cleanup();
 	if (rc) {
 		fflush(stdout);
 		return mv_cli_fail("%s", e.msg);
 	}
+	if (!structured && stdin_unread_after(&o))
+		return mv_cli_fail("the stream on stdin was not read: the scene has no structure");
 	return mv_cli_close_stdout();
 }

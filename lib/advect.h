@@ -2,6 +2,8 @@
 #ifndef MV_ADVECT_H
 #define MV_ADVECT_H
 
+#include "grid.h"
+
 /* out[c] = scale (u . grad) u_c at the unknowns of component c, advective form:
  * the advecting velocity is the 2- or 4-point average of u_d at the
  * c-face, the derivative d u_c / d x_d the third-order upwind-biased

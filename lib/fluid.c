@@ -74,7 +74,7 @@ mv_fluid_free(mv_fluid *fl)
 double
 mv_fluid_time(const mv_fluid *fl)
 {
-	return (double)fl->step * fl->dt;
+	return fl->t_base + (double)(fl->step - fl->step_base) * fl->dt;
 }
 
 /* The arrays and constants of component c that the predictor's combine
@@ -568,17 +568,20 @@ mv_fluid_flux(const mv_fluid *fl, int c, int i)
 }
 
 void
-mv_fluid_straightener(mv_fluid *fl, int axis, double at, double eta)
+mv_fluid_straightener(mv_fluid *fl, int axis, double at, double eta, double wbar)
 {
 	const mv_grid *g = &fl->g;
 	const mv_stag *sa = &g->u[axis];
-	double h = g->h[axis], L = g->n[axis] * h, wbar = 0;
+	double h = g->h[axis], L = g->n[axis] * h;
 	long q;
 	int c, periodic = g->bc[axis] == MV_BC_PERIODIC;
 
-	for (q = 0; q < sa->size; q++)
-		wbar += fl->u[axis][q];
-	wbar /= sa->size;
+	if (isnan(wbar)) {
+		wbar = 0;
+		for (q = 0; q < sa->size; q++)
+			wbar += fl->u[axis][q];
+		wbar /= sa->size;
+	}
 	fl->f_used = 1;
 	for (c = 0; c < g->dim; c++) {
 		const mv_stag *s = &g->u[c];

@@ -16,6 +16,10 @@
 #ifndef MV_FLUID_H
 #define MV_FLUID_H
 
+#include "advect.h"
+#include "err.h"
+#include "grid.h"
+
 enum { MV_VISC_AUTO, MV_VISC_IMPLICIT, MV_VISC_EXPLICIT };
 
 typedef struct {
@@ -45,6 +49,8 @@ typedef struct {
 	                              each step replaces them with its own as it goes) */
 	int have_old;
 	long step;
+	double t_base;             /* time = t_base + (step - step_base) dt: a restart with */
+	long step_base;            /* another dt goes on from its time (checkpoint.h) */
 	double *w[3], *div, *phi;  /* work; phi: last pressure increment */
 	unsigned char *div_done;   /* per cell row: D u* made in the predictor's sweep */
 	int band;                  /* rows per band of the predictor's sweep; 0 (as made):
@@ -75,8 +81,9 @@ double mv_fluid_flux(const mv_fluid *fl, int c, int i);
 /* Adds the paper's flow straightener to f: s = -eta (u - wbar e_axis)
  * scaled by (1 + cos(pi (x_axis - at) / h)) / 2 where |x_axis - at| < h
  * (h the spacing along axis, distances periodic on a periodic axis), wbar
- * the mean of u_axis.  Uses the current u (explicit in the step). */
-void mv_fluid_straightener(mv_fluid *fl, int axis, double at, double eta);
+ * the mean of u_axis when wbar is NAN, else wbar (cm/s).  Uses the
+ * current u (explicit in the step). */
+void mv_fluid_straightener(mv_fluid *fl, int axis, double at, double eta, double wbar);
 /* 0 if every velocity is finite and the CFL number is <= cfl_max; else 1
  * with e saying what, at which step, time and grid point. */
 int mv_fluid_guard(const mv_fluid *fl, double cfl_max, mv_err *e);

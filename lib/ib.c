@@ -150,6 +150,29 @@ mv_ib_step(mv_ib *ib, mv_fluid *fl, mv_err *e)
 	return prepare(ib, ib->X, ib->time, e) || velocity(ib, fl->u, 1, ib->U, ib->time, e);
 }
 
+/* The targets' anchors at t = 0 into tx ty tz: a restart must not anchor
+ * them at the moved vertices. */
+static int
+sync_targets(mv_ib *ib)
+{
+	static const char *const names[3] = {"tx", "ty", "tz"};
+	mv_table *t = mv_stream_table(ib->s, "targets");
+	long i;
+	int d;
+
+	if (!t || !ib->tg.n)
+		return 0;
+	for (d = 0; d < 3; d++) {
+		double *c;
+		if (mv_table_add_num(t, names[d]) < 0)
+			return 1;
+		c = mv_table_num(t, names[d]);
+		for (i = 0; i < ib->tg.n; i++)
+			c[i] = ib->tg.X0[3 * i + d];
+	}
+	return 0;
+}
+
 int
 mv_ib_sync(mv_ib *ib, mv_err *e)
 {
@@ -166,7 +189,7 @@ mv_ib_sync(mv_ib *ib, mv_err *e)
 		for (i = 0; i < ib->n; i++)
 			c[i] = ib->X[3 * i + d], u[i] = ib->U[3 * i + d];
 	}
-	if (mv_meta_set(ib->s, "time", "%.17g", ib->time))
+	if (mv_meta_set(ib->s, "time", "%.17g", ib->time) || sync_targets(ib))
 		return mv_err_set(e, "structure: out of memory");
 	if (!l || !l->n)
 		return 0;

@@ -16,6 +16,9 @@
 #ifndef MV_INTERACT_H
 #define MV_INTERACT_H
 
+#include "err.h"
+#include "grid.h"
+
 #define MV_INTERACT_PAD 8
 
 typedef struct {

@@ -15,6 +15,10 @@
 #ifndef MV_PRESSURE_H
 #define MV_PRESSURE_H
 
+#include <stdio.h>
+
+#include "err.h"
+
 #define MV_PRESSURE_MAXPTS 1024
 
 typedef struct {

@@ -9,7 +9,7 @@
 #include "mv.h"
 
 enum { T_INT, T_LONG, T_NUM, T_STR, T_BC, T_ONOFF, T_VISC, T_INIT, T_AXIS, T_PLANE, T_PRES,
-       T_STRUCT, T_KERNEL, T_INTERP };
+       T_STRUCT, T_KERNEL, T_INTERP, T_STRAIGHT, T_START, T_NUMS };
 
 typedef struct {
 	const char *key;
@@ -67,6 +67,13 @@ static const scene_key keys[] = {
 	K("dt_auto", T_ONOFF, 1, dt_auto),
 	K("dt_safety", T_NUM, 1, dt_safety),
 	K("structure_every", T_LONG, 1, structure_every),
+	K("meter_ring", T_ONOFF, 1, meter_ring),
+	K("straightener_flux", T_STRAIGHT, 1, straightener_flux),
+	K("start", T_START, 1, start),
+	K("papillary_shift", T_NUMS, 3, papillary_shift),
+	K("papillary_times", T_NUMS, 5, papillary_times),
+	K("link_max", T_NUM, 1, link_max),
+	K("need_partition", T_ONOFF, 1, need_partition),
 };
 #define NKEYS (sizeof keys / sizeof keys[0])
 
@@ -80,6 +87,8 @@ static const char *const pressure_words[] = {"projection", "exact", NULL};
 static const char *const struct_words[] = {"none", "stream", "membrane", "ellipse", "cylinder", NULL};
 static const char *const kernel_words[] = {"ib3", "ib4", "ib5", "ib6", NULL};
 static const char *const interp_words[] = {"standard", "divfree", NULL};
+static const char *const straight_words[] = {"mean", "ring", NULL};
+static const char *const start_words[] = {"released", "balanced", NULL};
 
 static const char *const *
 words_of(int type)
@@ -95,6 +104,8 @@ words_of(int type)
 	case T_STRUCT: return struct_words;
 	case T_KERNEL: return kernel_words;
 	case T_INTERP: return interp_words;
+	case T_STRAIGHT: return straight_words;
+	case T_START: return start_words;
 	default: return NULL;
 	}
 }
@@ -113,6 +124,10 @@ defaults(mv_scene *sc)
 	                 .dt_safety = 10};
 	for (d = 0; d < 3; d++)
 		sc->n[d] = 32, sc->size[d] = 1;
+	for (d = 0; d < 3; d++)
+		sc->papillary_shift[d] = NAN;
+	for (d = 0; d < 5; d++)
+		sc->papillary_times[d] = NAN;
 	strcpy(sc->output, "ibsim");
 	strcpy(sc->checkpoint, "ibsim.ckpt");
 }
@@ -160,6 +175,14 @@ put(mv_scene *sc, const scene_key *k, int i, const char *tok, const char *where,
 		return 0;
 	}
 	switch (k->type) {
+	case T_NUMS:
+		if (!strcmp(tok, "stream")) {
+			int j;
+			for (j = 0; j < k->max; j++)
+				((double *)base)[j] = NAN;
+			return 0;
+		}
+		/* fall through */
 	case T_NUM:
 		if (mv_opt_double(tok, &((double *)base)[i]))
 			return mv_err_set(e, "%s: %s: expected a finite number, got '%s'", where, k->key, tok);
@@ -202,6 +225,10 @@ assign(mv_scene *sc, const char *key, char *vals, const char *where, mv_err *e)
 	}
 	if (!n)
 		return mv_err_set(e, "%s: %s has no value", where, key);
+	if (keys[i].type == T_NUMS && n != keys[i].max &&
+	    !isnan(((double *)((char *)sc + keys[i].off))[0]))
+		return mv_err_set(e, "%s: %s takes the word stream or exactly %d numbers", where, key,
+		                  keys[i].max);
 	return 0;
 }
 
@@ -262,6 +289,8 @@ mv_scene_set(mv_scene *sc, const char *keyval, mv_err *e)
 	if (mv_opt_keyval(keyval, key, sizeof key, &val) || strlen(val) >= sizeof vals)
 		return mv_err_set(e, "--set %s: expected key=value", keyval);
 	strcpy(vals, val);
+	if (!strcmp(key, "dt"))
+		sc->dt_auto = 0;   /* a dt given is the dt used */
 	return assign(sc, key, vals, "--set", e);
 }
 
@@ -298,6 +327,18 @@ mv_scene_check(const mv_scene *sc, mv_err *e)
 	                                        : sc->structure >= MV_STRUCT_MEMBRANE && sc->dim != 2)
 		return mv_err_set(e, "%s: structure %s needs dim %d", src, struct_words[sc->structure],
 		                  sc->structure == MV_STRUCT_CYLINDER ? 3 : 2);
+	if (!(sc->link_max >= 0))
+		return mv_err_set(e, "%s: link_max must be >= 0 (grid cells; 0: no limit)", src);
+	if (!isnan(sc->papillary_times[0])) {
+		int j;
+		for (j = 1; j < 5; j++)
+			if (!(sc->papillary_times[j] > sc->papillary_times[j - 1]))
+				return mv_err_set(e, "%s: papillary_times must increase (diastole start, "
+				                  "diastole full, systole start, systole full, cycle)", src);
+	}
+	if (isnan(sc->papillary_shift[0]) != isnan(sc->papillary_times[0]))
+		return mv_err_set(e, "%s: give papillary_shift and papillary_times together (or both "
+		                  "stream)", src);
 	if (!(sc->straightener_eta >= 0))
 		return mv_err_set(e, "%s: straightener_eta must be >= 0", src);
 	if (((*sc->drive || sc->straightener) && (sc->drive_axis < 0 || sc->drive_axis >= sc->dim)) ||
@@ -340,7 +381,10 @@ mv_scene_print(const mv_scene *sc, FILE *f, const char *lead)
 			} else if (w) {
 				int v = ((const int *)base)[j];
 				fprintf(f, " %s", v < 0 ? "none" : w[v]);
-			} else if (k->type == T_NUM) {
+			} else if (k->type == T_NUMS && isnan(((const double *)base)[0])) {
+				fprintf(f, " stream");
+				break;
+			} else if (k->type == T_NUM || k->type == T_NUMS) {
 				/* the shortest of %.15g, %.17g that reads back exactly */
 				double v = ((const double *)base)[j];
 				char buf[40];

@@ -4,6 +4,11 @@
 #ifndef MV_SCENE_H
 #define MV_SCENE_H
 
+#include <stdio.h>
+
+#include "err.h"
+#include "fluid.h"
+
 enum { MV_INIT_REST, MV_INIT_TAYLOR_GREEN, MV_INIT_SHEAR_LAYER };
 /* Where the immersed structure comes from: none, the input stream, or
  * generated (ib.h; membrane.h). */
@@ -48,7 +53,23 @@ typedef struct {
 	int dt_auto;             /* on: dt = dt_safety x the IB stability estimate */
 	double dt_safety;
 	long structure_every;    /* Lagrangian snapshot (mv stream + VTK) every N steps */
+	/* the valve in its chamber (data/scenes/chamber.scene) */
+	int meter_ring;          /* on: Q, the flux through the valve ring (meter.h) */
+	int straightener_flux;   /* MV_STRAIGHT_*: the mean velocity the straightener keeps */
+	int start;               /* MV_START_*: target anchors as given or balanced */
+	double papillary_shift[3];  /* cm; NAN: the stream's motion */
+	double papillary_times[5];  /* s; NAN: the stream's motion */
+	double link_max;         /* refuse links longer than this many cells (0: any) */
+	int need_partition;      /* on: refuse a structure without its partition */
 } mv_scene;
+
+/* The straightener's mean axial velocity: the box mean of u_axis, or the
+ * ring's flux of the last step over the box's cross-section (the paper). */
+enum { MV_STRAIGHT_MEAN, MV_STRAIGHT_RING };
+/* Targets at t = 0: anchored where the stream puts them (default: on
+ * their vertices), or where each spring balances its vertex's link
+ * force, X_t = X - F/k, so nothing moves until the drive does. */
+enum { MV_START_RELEASED, MV_START_BALANCED };
 
 /* Defaults, then the scene name (data/scenes/NAME.scene) or path. */
 int mv_scene_load(mv_scene *sc, const char *name, mv_err *e);

@@ -6,6 +6,9 @@
 #ifndef MV_SERIES_H
 #define MV_SERIES_H
 
+#include "err.h"
+#include "pressure.h"
+
 typedef struct {
 	double *t, *v;                /* table */
 	long n;

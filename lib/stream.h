@@ -9,6 +9,10 @@
 #ifndef MV_STREAM_H
 #define MV_STREAM_H
 
+#include <stdio.h>
+
+#include "err.h"
+
 typedef struct {
 	char *name;
 	int is_word;

@@ -11,7 +11,7 @@ rel() { awk -v a="$1" -v b="$2" 'BEGIN { d = a / b - 1; print d < 0 ? -d : d }';
 
 # membrane2d, 3 layers at h/2, to t = 0.01 s (500 steps)
 $S --scene membrane2d --set layers=3 --steps 500 >$T/m3 2>$T/m3.err
-dp=$(val $T/m3 dp 500) a0=$(val $T/m3 area 0) a=$(val $T/m3 area 500) u3=$(val $T/m3 umax 500)
+dp=$(val $T/m3 jump 500) a0=$(val $T/m3 area 0) a=$(val $T/m3 area 500) u3=$(val $T/m3 umax 500)
 check "membrane2d layers=3: pressure jump $dp within 1 % of 31250" num_close "$(rel "$dp" 31250)" 0 0.01
 check "membrane2d layers=3: area drift $(rel "$a" "$a0") < 3e-3 over 0.01 s" num_close "$(rel "$a" "$a0")" 0 3e-3
 check "membrane2d: no dt warning at the scene's dt" test ! -s $T/m3.err
@@ -50,24 +50,26 @@ check "--dt beyond the suggestion warns" grep -q "warning: dt 0.0001 s is beyond
 
 # Lagrangian snapshots: an mv stream and a VTK file per frame
 $S --scene membrane2d --steps 20 --set structure_every=10 --set output=$T/snap >/dev/null
-check "structure_every: snap_000010.mv and snap_000020.vtk written" test -s $T/snap_000010.mv -a -s $T/snap_000020.vtk
-check "snapshot stream has tensions and its time" sh -c "grep -q '^time 0.0002' $T/snap_000010.mv && grep -q 'tension' $T/snap_000010.mv"
+check "structure_every: snap_valve_000010.mv and snap_valve_000020.vtp written" test -s $T/snap_valve_000010.mv -a -s $T/snap_valve_000020.vtp
+check "snapshot stream has tensions and its time" sh -c "grep -q '^time 0.0002' $T/snap_valve_000010.mv && grep -q 'tension' $T/snap_valve_000010.mv"
+check "structure_every: the index snap_valve.pvd lists both snapshots in time order" \
+	sh -c "grep -c 'DataSet timestep' $T/snap_valve.pvd | grep -qx 2 && grep -A1 'timestep=\"0.0002\"' $T/snap_valve.pvd | grep -q 'snap_valve_000020.vtp'"
 
 # 3D: the cylinder in the walled box
 $S --scene cylinder3d --steps 50 >$T/c
-dp=$(val $T/c dp 50)
+dp=$(val $T/c jump 50)
 check "cylinder3d: pressure jump $dp within 1 % of k/R = 66667" num_close "$(rel "$dp" 66666.667)" 0 0.01
 
 # the relaxing ellipse: area kept, pressure jump -> kappa / R = 4
 $S --scene ellipse2d >$T/el
-a0=$(val $T/el area 0) a=$(val $T/el area 2000) dp=$(val $T/el dp 2000)
+a0=$(val $T/el area 0) a=$(val $T/el area 2000) dp=$(val $T/el jump 2000)
 check "ellipse2d: area drift $(rel "$a" "$a0") < 3e-3 over 1 s" num_close "$(rel "$a" "$a0")" 0 3e-3
 check "ellipse2d: pressure jump $dp within 5 % of 4" num_close "$dp" 4 0.2
 
 # failures
 expect_fail "cylinder beyond the walls: exit 1, names the point" 1 "mv-ibsim: .*point 0 at .* is outside the walls at x" \
 	$S --scene cylinder3d --set radius=3.5 --steps 1
-expect_fail "restart without the structure's CHECKPOINT.mv: exit 1" 1 "--restart: structure: .*x.ckpt.mv" \
+expect_fail "restart from a missing checkpoint: exit 1 naming it" 1 "--restart .*x.ckpt: No such file" \
 	$S --scene membrane2d --restart $T/x.ckpt
 expect_fail "bad --dt" 2 "--dt fast: expected" $S --scene membrane2d --dt fast
 expect_fail "2D structure in 3D refused" 1 "structure membrane needs dim 2" $S --scene cylinder3d --set structure=membrane
@@ -78,7 +80,7 @@ $S --scene membrane2d --set interpolation=divfree --steps 500 >$T/d1
 a0=$(val $T/d1 area 0) a=$(val $T/d1 area 500) ud=$(val $T/d1 umax 500) us=$(val $T/m1 umax 500)
 check "membrane2d divfree 1 layer: area drift $(rel "$a" "$a0") < 1e-4 over 0.01 s" num_close "$(rel "$a" "$a0")" 0 1e-4
 check "membrane2d divfree 1 layer: max|u| $ud < standard's $us / 10" awk -v a="$ud" -v b="$us" 'BEGIN { exit !(a < b / 10) }'
-dp=$(val $T/d1 dp 500)
+dp=$(val $T/d1 jump 500)
 check "membrane2d divfree 1 layer: pressure jump $dp (fluid + load) within 1 % of 31250" num_close "$(rel "$dp" 31250)" 0 0.01
 $S --scene membrane2d --set interpolation=divfree --steps 100 --checkpoint-every 50 --checkpoint $T/da.ckpt >$T/dfull
 $S --scene membrane2d --set interpolation=divfree --steps 50 --checkpoint-every 50 --checkpoint $T/db.ckpt >/dev/null
@@ -97,13 +99,12 @@ expect_fail "unknown interpolation" 1 "interpolation: 'fast' is not one of stand
 $MVBIN/mv-ibsim -q -j2 --scene membrane2d --set layers=3 --steps 50 >$T/g2
 check "membrane2d: -j2 gives the -j1 rows bit for bit" test "$(grep -v '^#' $T/g)" = "$(grep -v '^#' $T/g2)"
 
-# restart: the structure's state rides in CHECKPOINT.mv; the rows continue bit for bit
+# restart: the structure's state rides in the checkpoint; the rows continue bit for bit
 $S --scene membrane2d --set layers=3 --steps 100 --checkpoint-every 50 --checkpoint $T/a.ckpt >$T/full
 $S --scene membrane2d --set layers=3 --steps 50 --checkpoint-every 50 --checkpoint $T/b.ckpt >/dev/null
 $S --scene membrane2d --set layers=3 --restart $T/b.ckpt --steps 50 --checkpoint-every 50 --checkpoint $T/b.ckpt >$T/rest
 check "restart with a structure: the step-100 row is identical" test "$(grep '^100 ' $T/full)" = "$(grep '^100 ' $T/rest)"
-check "restart with a structure: checkpoint and structure state identical" \
-	sh -c "cmp -s $T/a.ckpt $T/b.ckpt && test \"\$(grep -v '^#' $T/a.ckpt.mv)\" = \"\$(grep -v '^#' $T/b.ckpt.mv)\""
+check "restart with a structure: the checkpoints (fluid and structure) are identical" cmp -s $T/a.ckpt $T/b.ckpt
 
 # the valve of the pipeline (collagen links, ties, targets) in the paper's walled box
 $MVBIN/mv-ring -N 32 | $MVBIN/mv-mesh | $MVBIN/mv-equilibrium -q | $MVBIN/mv-constitute -q |
@@ -115,6 +116,6 @@ check "valve stream: header names its 804 points (3 layers of 268)" grep -q "^# 
 
 # grid-aligned jets: with one layer the flow's energy gathers near the axes
 $S --scene membrane2d --steps 500 --set output_every=500 --set output=$T/jet >/dev/null
-fr=$(awk -v cx=0.5 -v cy=0.5 -f tests/cli/axis.awk $T/jet_000500.vtk)
+fr=$(awk -v cx=0.5 -v cy=0.5 -f tests/cli/axis.awk $T/jet_field_000500.vtk)
 check "membrane2d 1 layer: $fr of the kinetic energy within 10 deg of an axis (> 0.3; uniform 0.222)" \
 	awk -v f="$fr" 'BEGIN { exit !(f > 0.3) }'

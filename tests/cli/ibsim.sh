@@ -65,15 +65,15 @@ $S --scene shear-layer --set n=32,32 --set dt=0.012 --set cfl_max=0.9 --checkpoi
 rc=$?
 check "guard: exit 1 ($rc) with step, time and where" \
 	sh -c "[ $rc -eq 1 ] && grep -Eq 'step [0-9]+, t = .*CFL .* > limit 0.9 .*at face' $T/g.err"
-check "guard: the last good checkpoint is kept" grep -q '^mv-checkpoint 1' $T/g.ckpt
+check "guard: the last good checkpoint is kept" grep -q '^mv-checkpoint 2' $T/g.ckpt
 
 # Snapshots: VTK image data, full field and a plane
 (cd $T && $OLDPWD/$MVBIN/mv-ibsim -q -j1 --scene taylor-green-3d --steps 2 --output-every 2 \
 	--set output=snap >/dev/null && $OLDPWD/$MVBIN/mv-ibsim -q -j1 --scene taylor-green-3d \
 	--steps 2 --output-every 2 --set output=plane --set output_axis=x --set output_at=0.2 >/dev/null)
-check "vtk: full-field snapshot has the grid's dimensions" grep -q '^DIMENSIONS 16 32 32' $T/snap_000002.vtk
-check "vtk: plane snapshot is one cell thick" grep -q '^DIMENSIONS 1 32 32' $T/plane_000002.vtk
-n=$(awk '/^SCALARS pressure/ { getline; for (i = 0; i < 1024; i++) { getline; k++ } } END { print k }' $T/plane_000002.vtk)
+check "vtk: full-field snapshot has the grid's dimensions" grep -q '^DIMENSIONS 16 32 32' $T/snap_field_000002.vtk
+check "vtk: plane snapshot is one cell thick" grep -q '^DIMENSIONS 1 32 32' $T/plane_field_000002.vtk
+n=$(awk '/^SCALARS pressure/ { getline; for (i = 0; i < 1024; i++) { getline; k++ } } END { print k }' $T/plane_field_000002.vtk)
 check "vtk: plane has 1024 pressure values ($n)" test "$n" = 1024
 
 # Failures: nothing on stdout, one line naming the problem

@@ -518,7 +518,7 @@ straightener(void)
 		return;
 	for (q = 0; q < fl.g.u[0].size; q++)
 		fl.u[0][q] = 1, fl.u[2][q] = 3;
-	mv_fluid_straightener(&fl, 2, 0.5, fl.rho / (4 * fl.dt));
+	mv_fluid_straightener(&fl, 2, 0.5, fl.rho / (4 * fl.dt), NAN);
 	if (mv_fluid_step(&fl, &e))
 		return;
 	for (q = 0; q < fl.g.u[0].size; q++)

@@ -79,12 +79,12 @@ circle(void)
 	if (!ok)
 		return;
 	for (i = 0; i < s.ncol; i++) {
-		if (!strcmp(s.col[i], "dp"))
+		if (!strcmp(s.col[i], "jump"))
 			idp = i;
 		if (!strcmp(s.col[i], "area"))
 			iarea = i;
 	}
-	CHECK(idp > 0 && iarea > 0, "membrane2d has dp and area columns");
+	CHECK(idp > 0 && iarea > 0, "membrane2d has jump and area columns");
 	mv_ibsim_row(&s, v);
 	a0 = v[iarea];
 	for (i = 0; i < 250 && ok; i++) {
