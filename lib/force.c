@@ -404,8 +404,7 @@ mv_force_targets_free(mv_targets *t)
 }
 
 /* Target i's anchor and its velocity, the motion's d and u at this time
- * given: the per-target part, kept inline for the force loop.  A fixed
- * target costs X0 + t V as before. */
+ * given. */
 static inline void
 anchor(const mv_targets *t, long i, double time, const double dm[3], const double um[3],
        double a[3], double ua[3])
@@ -415,7 +414,7 @@ anchor(const mv_targets *t, long i, double time, const double dm[3], const doubl
 
 	for (c = 0; c < 3; c++)
 		a[c] = x0[c] + time * v0[c], ua[c] = v0[c];
-	if (t->moving && t->moving[i])
+	if (t->moving && t->moving[i] == 1)
 		for (c = 0; c < 3; c++)
 			a[c] += dm[c], ua[c] += um[c];
 }
@@ -429,27 +428,50 @@ mv_force_target_at(const mv_targets *t, long i, double time, double X[3], double
 	anchor(t, i, time, dm, um, X, U);
 }
 
+/* F[3v + d] += the Kelvin-Voigt force of target i; dm, um: the motion's
+ * displacement and velocity for a moving target, NULL for a fixed one
+ * (inlined with a constant NULL, the fixed targets' loop is the plain
+ * one).  The anchor is computed as anchor() does, to the bit. */
+static inline void
+kelvin_voigt(const mv_targets *t, long i, const double *X, const double *U, double time,
+             const double *dm, const double *um, double *F)
+{
+	long v = t->v[i];
+	double r[3], dv = 0, r2 = 0, c;
+	int d;
+
+	for (d = 0; d < 3; d++) {
+		double a = t->X0[3 * i + d] + time * t->V[3 * i + d], ua = t->V[3 * i + d];
+		if (dm)
+			a += dm[d], ua += um[d];
+		r[d] = a - X[3 * v + d];
+		r2 += r[d] * r[d];
+		if (U)
+			dv += r[d] * (ua - U[3 * v + d]);
+	}
+	c = t->k[i] + (r2 > 0 ? t->eta[i] * dv / r2 : 0);
+	for (d = 0; d < 3; d++)
+		F[3 * v + d] += c * r[d];
+}
+
 void
 mv_force_targets_add(const mv_targets *t, const double *X, const double *U, double time, double *F)
 {
+	const unsigned char *mv = t->moving;
 	double dm[3], um[3];
 	long i;
-	int d;
 
-	mv_force_motion_at(&t->motion, time, dm, um);   /* once: one motion for all */
-	for (i = 0; i < t->n; i++) {
-		long v = t->v[i];
-		double a[3], ua[3], r[3], dv = 0, r2 = 0, c;
-		anchor(t, i, time, dm, um, a, ua);
-		for (d = 0; d < 3; d++) {
-			r[d] = a[d] - X[3 * v + d];
-			r2 += r[d] * r[d];
-			if (U)
-				dv += r[d] * (ua[d] - U[3 * v + d]);
-		}
-		c = t->k[i] + (r2 > 0 ? t->eta[i] * dv / r2 : 0);
-		for (d = 0; d < 3; d++)
-			F[3 * v + d] += c * r[d];
+	if (mv)
+		mv_force_motion_at(&t->motion, time, dm, um);   /* once: one motion for all */
+	for (i = 0; i < t->n;) {
+		/* the run of fixed targets up to the next moving one, found by
+		 * memchr, takes the plain loop: no flag test per target */
+		const unsigned char *next = mv ? memchr(mv + i, 1, (size_t)(t->n - i)) : NULL;
+		long end = next ? next - mv : t->n;
+		for (; i < end; i++)
+			kelvin_voigt(t, i, X, U, time, NULL, NULL, F);
+		if (i < t->n)
+			kelvin_voigt(t, i++, X, U, time, dm, um, F);
 	}
 }
 

@@ -45,7 +45,7 @@ typedef struct {
 	double *k, *eta;     /* dyn/cm, dyn s/cm */
 	double *X0, *V;      /* 3n: target at t = 0 (cm), its velocity (cm/s) */
 	mv_motion motion;    /* shared by the moving targets */
-	unsigned char *moving;   /* n flags, 1: moves with motion; NULL: none */
+	unsigned char *moving;   /* n flags 0 or 1 (moves with motion); NULL: none */
 } mv_targets;
 
 /* From the stream's targets section (columns vertex, k, eta; optional

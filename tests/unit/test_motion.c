@@ -348,6 +348,47 @@ fixed_unchanged(void)
 	mv_force_motion_free(&t.motion);
 }
 
+/* Every target, moving or fixed, wherever it stands among the others,
+ * feels the formula's force about the anchor mv_force_target_at gives. */
+static void
+mixed_order(void)
+{
+	static const unsigned char pattern[3][7] = {
+		{1, 0, 0, 1, 1, 0, 1}, {0, 0, 0, 0, 0, 0, 1}, {1, 1, 1, 1, 1, 1, 1}};
+	static long v[7] = {6, 0, 5, 1, 4, 2, 3};
+	double k[7], eta[7], X0[21], V[21], X[21], U[21];
+	unsigned char flags[7];
+	mv_targets t = {.n = 7, .v = v, .k = k, .eta = eta, .X0 = X0, .V = V, .moving = flags};
+	mv_err e;
+	int p, i, c, same = 1;
+
+	for (i = 0; i < 21; i++)
+		X0[i] = sin(i), V[i] = 0.01 * cos(i), X[i] = 0.5 * cos(3 * i), U[i] = sin(2 * i);
+	for (i = 0; i < 7; i++)
+		k[i] = 1 + i, eta[i] = 0.5 * i;
+	mv_force_motion_paper(shift, times, &t.motion, &e);
+	for (p = 0; p < 3; p++) {
+		double F[21] = {0};
+		memcpy(flags, pattern[p], sizeof flags);
+		mv_force_targets_add(&t, X, U, 0.47, F);
+		for (i = 0; i < 7; i++) {
+			double a[3], ua[3], r[3], r2 = 0, dv = 0, f;
+			mv_force_target_at(&t, i, 0.47, a, ua);
+			for (c = 0; c < 3; c++) {
+				r[c] = a[c] - X[3 * v[i] + c];
+				r2 += r[c] * r[c], dv += r[c] * (ua[c] - U[3 * v[i] + c]);
+			}
+			f = k[i] + eta[i] * dv / r2;
+			for (c = 0; c < 3; c++)
+				same &= F[3 * v[i] + c] == f * r[c];
+			same &= flags[i] == (a[0] != X0[3 * i] + 0.47 * V[3 * i]);   /* the moving ones moved */
+		}
+	}
+	CHECK(same, "moving targets first, last, in runs and alone among fixed ones: each feels "
+	      "the formula's force about its anchor, bit for bit");
+	mv_force_motion_free(&t.motion);
+}
+
 int
 main(void)
 {
@@ -357,5 +398,6 @@ main(void)
 	round_trip();
 	refusals();
 	fixed_unchanged();
+	mixed_order();
 	return t_done();
 }
