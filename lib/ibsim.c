@@ -741,6 +741,9 @@ mv_ibsim_run(mv_ibsim *s, long last, FILE *rows, mv_err *e)
 
 	if (open_indexes(s, e))
 		return 1;
+	/* a run that blows up early still leaves a state to restart from */
+	if (s->sc.checkpoint_every && s->fl.step == 0 && mv_ibsim_checkpoint(s, s->sc.checkpoint, e))
+		return 1;
 	while (s->fl.step < last) {
 		if (mv_ibsim_step(s, e) || mv_fluid_guard(&s->fl, s->sc.cfl_max, e))
 			return s->sc.checkpoint_every
