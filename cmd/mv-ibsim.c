@@ -318,6 +318,11 @@ main(int argc, char **argv)
 	mv_ibsim_header(&s, stdout, mv_cli_cmdline());
 	rc = (!o.restart && mv_ibsim_write_row(&s, stdout, &e)) || mv_ibsim_run(&s, last, stdout, &e);
 	structured = s.ib != NULL;
+	if (!o.quiet) {
+		char cost[600];
+		mv_ibsim_cost(&s, cost, sizeof cost);
+		mv_cli_note(0, "%s", cost);
+	}
 	mv_ibsim_free(&s);
 	mv_fft_cleanup();
 	if (rc) {

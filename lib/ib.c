@@ -123,31 +123,57 @@ mv_ib_force(mv_ib *ib, const double *X, const double *U, double t, double *F, mv
 	return 0;
 }
 
+/* Adds the seconds since *t0 to the cost of part k, and restarts *t0. */
+static void
+lap(mv_ib *ib, int k, double *t0)
+{
+	double now = mv_clock_now();
+
+	ib->cost[k] += now - *t0;
+	*t0 = now;
+}
+
 int
 mv_ib_step(mv_ib *ib, mv_fluid *fl, mv_err *e)
 {
-	double dt = fl->dt, th = ib->time + 0.5 * dt;
+	double dt = fl->dt, th = ib->time + 0.5 * dt, t0 = mv_clock_now();
 	long i, n3 = 3 * ib->n;
 
 	for (i = 0; i < n3; i++)
 		ib->Xh[i] = ib->X[i] + 0.5 * dt * ib->U[i];
 	if (mv_ib_force(ib, ib->Xh, ib->U, th, ib->F, e))
 		return 1;
+	lap(ib, MV_IB_COST_FORCE, &t0);
 	/* one set of weights at X^{n+1/2}: spread, then J u^n before the step
 	 * and J u^{n+1} after it (J is linear, so their mean is J of the mean) */
-	if (interp(ib, ib->Xh, fl->u, ib->Ua, th, e))
+	if (prepare(ib, ib->Xh, th, e))
 		return 1;
+	lap(ib, MV_IB_COST_WEIGHTS, &t0);
+	if (velocity(ib, fl->u, 0, ib->Ua, th, e))
+		return 1;
+	lap(ib, MV_IB_COST_INTERP, &t0);
 	fl->f_used = 1;
 	if (!ib->df)
 		mv_interact_spread(&ib->it, ib->F, fl->f);
 	else if (mv_dfib_spread(ib->df, ib->F, fl->f, e))
 		return mv_err_prefix(e, "t = %.9g s", th);
-	if (mv_fluid_step(fl, e) || velocity(ib, fl->u, 0, ib->U, th, e))
+	lap(ib, MV_IB_COST_SPREAD, &t0);
+	if (mv_fluid_step(fl, e))
+		return 1;
+	lap(ib, MV_IB_COST_FLUID, &t0);
+	if (velocity(ib, fl->u, 0, ib->U, th, e))
 		return 1;
 	for (i = 0; i < n3; i++)
 		ib->X[i] += dt * 0.5 * (ib->Ua[i] + ib->U[i]);
 	ib->time = mv_fluid_time(fl);
-	return prepare(ib, ib->X, ib->time, e) || velocity(ib, fl->u, 1, ib->U, ib->time, e);
+	lap(ib, MV_IB_COST_INTERP, &t0);
+	if (prepare(ib, ib->X, ib->time, e))
+		return 1;
+	lap(ib, MV_IB_COST_WEIGHTS, &t0);
+	if (velocity(ib, fl->u, 1, ib->U, ib->time, e))
+		return 1;
+	lap(ib, MV_IB_COST_INTERP, &t0);
+	return 0;
 }
 
 /* The targets' anchors at t = 0 into tx ty tz: a restart must not anchor

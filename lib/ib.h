@@ -12,6 +12,10 @@
 #ifndef MV_IB_H
 #define MV_IB_H
 
+/* The parts of a step whose wall time mv_ib_step adds up. */
+enum { MV_IB_COST_FORCE, MV_IB_COST_WEIGHTS, MV_IB_COST_SPREAD, MV_IB_COST_FLUID,
+       MV_IB_COST_INTERP, MV_IB_NCOST };
+
 typedef struct mv_ib {
 	mv_stream *s;              /* the structure (owned); x y z kept in step by mv_ib_sync */
 	const mv_table *links;     /* NULL: no links */
@@ -22,6 +26,7 @@ typedef struct mv_ib {
 	mv_dfib *df;               /* NULL: the standard S and J of it */
 	double *X, *U, *Xh, *F, *Ua, *T, *L;   /* 3n, except T, L: one per link */
 	double time;               /* of X and U (s) */
+	double cost[MV_IB_NCOST];  /* seconds spent in each part of the steps so far */
 } mv_ib;
 
 /* The structure of stream s (taken: freed by mv_ib_free, also on

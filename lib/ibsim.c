@@ -11,6 +11,11 @@
 
 volatile sig_atomic_t mv_ibsim_interrupt;
 
+/* s->cost: the structure's parts (ib.h's order), then the run's own. */
+enum { COST_METER = MV_IB_NCOST, COST_STRAIGHT, COST_OUTPUT, NCOST };
+static const char *const cost_names[NCOST] = {"force", "weights", "spread", "fluid", "interp",
+                                              "meter", "straightener", "output"};
+
 static void
 columns(mv_ibsim *s)
 {
@@ -407,6 +412,7 @@ int
 mv_ibsim_step(mv_ibsim *s, mv_err *e)
 {
 	const mv_scene *sc = &s->sc;
+	double t0 = mv_clock_now(), t1;
 	int d;
 
 	for (d = 0; d < sc->dim; d++)
@@ -424,11 +430,18 @@ mv_ibsim_step(mv_ibsim *s, mv_err *e)
 		mv_fluid_straightener(&s->fl, sc->drive_axis, sc->straightener_at,
 		                      sc->straightener_eta > 0 ? sc->straightener_eta : sc->rho / (4 * sc->dt),
 		                      straightener_mean(s));
+	t1 = mv_clock_now();
+	s->cost[COST_STRAIGHT] += t1 - t0;
 	if (s->ib ? mv_ib_step(s->ib, &s->fl, e) : mv_fluid_step(&s->fl, e))
 		return 1;
+	t0 = mv_clock_now();
+	if (!s->ib)
+		s->cost[MV_IB_COST_FLUID] += t0 - t1;
 	if (s->nmeter && ring_flux(s, &s->q_ring, e))
 		return 1;
 	s->q_lag = s->q_ring;
+	s->cost[COST_METER] += mv_clock_now() - t0;
+	s->cost_steps++;
 	return 0;
 }
 
@@ -733,6 +746,26 @@ interrupted(mv_ibsim *s, mv_err *e)
 	                  "--restart %s)", s->fl.step, t, sc->checkpoint, sc->checkpoint);
 }
 
+void
+mv_ibsim_cost(const mv_ibsim *s, char *buf, size_t size)
+{
+	double total = 0, c[NCOST];
+	size_t len = 0;
+	int k;
+
+	for (k = 0; k < NCOST; k++) {
+		c[k] = s->cost[k] + (s->ib && k < MV_IB_NCOST ? s->ib->cost[k] : 0);
+		total += c[k];
+	}
+	len = (size_t)snprintf(buf, size, "cost per step over %ld steps: %.3g ms", s->cost_steps,
+	                       s->cost_steps ? 1e3 * total / (double)s->cost_steps : 0.0);
+	for (k = 0; k < NCOST && len < size && s->cost_steps && total > 0; k++)
+		if (c[k] > 0)
+			len += (size_t)snprintf(buf + len, size - len, ", %s %.3g ms (%.1f %%)",
+			                        cost_names[k], 1e3 * c[k] / (double)s->cost_steps,
+			                        100 * c[k] / total);
+}
+
 int
 mv_ibsim_run(mv_ibsim *s, long last, FILE *rows, mv_err *e)
 {
@@ -750,8 +783,10 @@ mv_ibsim_run(mv_ibsim *s, long last, FILE *rows, mv_err *e)
 			               ? mv_err_prefix(e, "unstable (the last good checkpoint, %s, is kept; "
 			                               "restart from it with a smaller --dt)", s->sc.checkpoint)
 			               : 1;
+		t0 = mv_clock_now();
 		if (outputs(s, last, rows, e))
 			return 1;
+		s->cost[COST_OUTPUT] += mv_clock_now() - t0;
 		if (mv_ibsim_interrupt)
 			return interrupted(s, e);
 		progress(s, first, last, t0, &tnote);

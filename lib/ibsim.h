@@ -34,6 +34,9 @@ typedef struct {
 	double meter_sign;         /* +-1: Q forward (toward -drive_axis) */
 	double q_ring;             /* Q after the last step (ml/s, forward > 0) */
 	double q_lag;              /* the ring's Q the next step's straightener uses */
+	/* wall seconds per part, over the steps of mv_ibsim_run (MV_IBSIM_COST_*) */
+	double cost[8];
+	long cost_steps;
 	/* outputs of mv_ibsim_run */
 	mv_pvd field_index, valve_index;
 	void (*progress)(const char *line);   /* NULL: quiet */
@@ -76,6 +79,9 @@ int mv_ibsim_restore(mv_ibsim *s, const mv_checkpoint *ck, mv_err *e);
  * a checkpoint on mv_ibsim_interrupt.  On a blow-up it stops saying
  * where and when; the last good checkpoint stays. */
 int mv_ibsim_run(mv_ibsim *s, long last, FILE *rows, mv_err *e);
+/* Where the time of the run's steps went: "fluid 12.3 ms (40 %), force
+ * ..." per step, into buf. */
+void mv_ibsim_cost(const mv_ibsim *s, char *buf, size_t size);
 /* Checks before any work that the run's output files can be written. */
 int mv_ibsim_check_outputs(const mv_ibsim *s, mv_err *e);
 /* The structure at the current step as an mv stream (synced). */
