@@ -769,7 +769,7 @@ mv_ibsim_cost(const mv_ibsim *s, char *buf, size_t size)
 int
 mv_ibsim_run(mv_ibsim *s, long last, FILE *rows, mv_err *e)
 {
-	double t0 = mv_clock_now(), tnote = t0;
+	double t0 = mv_clock_now(), tnote = t0, t_out;
 	long first = s->fl.step;
 
 	if (open_indexes(s, e))
@@ -783,10 +783,10 @@ mv_ibsim_run(mv_ibsim *s, long last, FILE *rows, mv_err *e)
 			               ? mv_err_prefix(e, "unstable (the last good checkpoint, %s, is kept; "
 			                               "restart from it with a smaller --dt)", s->sc.checkpoint)
 			               : 1;
-		t0 = mv_clock_now();
+		t_out = mv_clock_now();
 		if (outputs(s, last, rows, e))
 			return 1;
-		s->cost[COST_OUTPUT] += mv_clock_now() - t0;
+		s->cost[COST_OUTPUT] += mv_clock_now() - t_out;
 		if (mv_ibsim_interrupt)
 			return interrupted(s, e);
 		progress(s, first, last, t0, &tnote);
