@@ -204,8 +204,8 @@ ring_flux(mv_ibsim *s, double *q, mv_err *e)
 }
 
 /* start balanced: each target's anchor where its spring balances the
- * link force on its vertex at t = 0, X_t = X - F/k (k summed over the
- * vertex's targets), so the structure starts at rest with the fluid. */
+ * link force on its vertex at the start, X_t = X - F/k (k summed over
+ * the vertex's targets), so the structure starts at rest with the fluid. */
 static int
 balance_targets(mv_ibsim *s, mv_err *e)
 {
@@ -228,8 +228,8 @@ balance_targets(mv_ibsim *s, mv_err *e)
 		long v = tg->v[i];
 		if (!(ksum[v] > 0))
 			continue;
-		mv_force_target_at(tg, i, 0, d0, v0);
-		for (d = 0; d < 3; d++)   /* move the anchor at t = 0, d0, onto X - F/k */
+		mv_force_target_at(tg, i, s->sc.t_start, d0, v0);
+		for (d = 0; d < 3; d++)   /* move the anchor at the start, d0, onto X - F/k */
 			tg->X0[3 * i + d] += ib->X[3 * v + d] - ib->F[3 * v + d] / ksum[v] - d0[d];
 	}
 	free(ksum);
@@ -360,6 +360,7 @@ mv_ibsim_init_structure(mv_ibsim *s, const mv_scene *sc0, mv_stream *st, mv_err 
 	mv_scene_fluid_opts(sc, &o);
 	if (mv_fluid_init(&s->fl, &o, e))
 		return 1;
+	s->fl.t_base = sc->t_start;
 	initial_field(s);
 	if (*sc->drive) {
 		if (mv_series_read(&s->drive, sc->drive, e))

@@ -28,6 +28,7 @@ static const scene_key keys[] = {
 	K("mu", T_NUM, 1, mu),
 	K("dt", T_NUM, 1, dt),
 	K("t_end", T_NUM, 1, t_end),
+	K("t_start", T_NUM, 1, t_start),
 	K("convection", T_ONOFF, 1, convection),
 	K("viscosity", T_VISC, 1, viscosity),
 	K("pressure", T_PRES, 1, pressure),
@@ -327,6 +328,9 @@ mv_scene_check(const mv_scene *sc, mv_err *e)
 	                                        : sc->structure >= MV_STRUCT_MEMBRANE && sc->dim != 2)
 		return mv_err_set(e, "%s: structure %s needs dim %d", src, struct_words[sc->structure],
 		                  sc->structure == MV_STRUCT_CYLINDER ? 3 : 2);
+	if (!(sc->t_start >= 0) || !(sc->t_end >= sc->t_start))
+		return mv_err_set(e, "%s: need 0 <= t_start <= t_end (t_start %g s, t_end %g s)", src,
+		                  sc->t_start, sc->t_end);
 	if (!(sc->link_max >= 0))
 		return mv_err_set(e, "%s: link_max must be >= 0 (grid cells; 0: no limit)", src);
 	if (!isnan(sc->papillary_times[0])) {

@@ -22,6 +22,7 @@ typedef struct {
 	int dim, n[3], bc[3];
 	double lo[3], size[3];   /* cm */
 	double rho, mu, dt, t_end;
+	double t_start;          /* the run's time at step 0 (s): a window of a beat */
 	int convection, viscosity;   /* on/off; MV_VISC_* */
 	int pressure;            /* 0 projection, 1 exact (coupled solve at walls) */
 	double explicit_limit, cfl_max;
