@@ -27,8 +27,8 @@ check "mv-flux reads the chamber's series by name (no column error)" \
 $S --drive $T/drive.txt --set t_start=0.5 --steps 10 --set diag_every=10 $T/v.mv >$T/ts
 dp5=$($MVBIN/mv-pressure --scenario normal --dt 0.1 | awk '!/^#/ && $1 == 0.5 { print $4 }')
 t0=$(val $T/ts t 0) d0=$(val $T/ts dp 0)
-check "t_start 0.5: the first row is t = $t0 with the drive's dp there ($d0 = $dp5)" \
-	sh -c "[ '$t0' = 0.5 ] && num_close '$d0' '$dp5' 1e-6"
+check "t_start 0.5: the first row is t = $t0" test "$t0" = 0.5
+check "t_start 0.5: dp there is the drive's ($d0 = $dp5)" num_close "$d0" "$dp5" 1e-6
 
 # start balanced: with the roots held and no drive nothing moves; released, the start kicks
 $S $still --steps 10 --set diag_every=10 $T/v.mv >$T/bal
