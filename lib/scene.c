@@ -5,6 +5,7 @@
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "mv.h"
 
@@ -77,6 +78,7 @@ static const scene_key keys[] = {
 	K("need_partition", T_ONOFF, 1, need_partition),
 };
 #define NKEYS (sizeof keys / sizeof keys[0])
+_Static_assert(NKEYS <= MV_SCENE_MAXKEYS, "mv_scene.given holds every key");
 
 static const char *const bc_words[] = {"periodic", "noslip", "freeslip", NULL};
 static const char *const onoff_words[] = {"off", "on", NULL};
@@ -226,6 +228,7 @@ assign(mv_scene *sc, const char *key, char *vals, const char *where, mv_err *e)
 	}
 	if (!n)
 		return mv_err_set(e, "%s: %s has no value", where, key);
+	sc->given[i] = (unsigned char)n;
 	if (keys[i].type == T_NUMS && n != keys[i].max &&
 	    !isnan(((double *)((char *)sc + keys[i].off))[0]))
 		return mv_err_set(e, "%s: %s takes the word stream or exactly %d numbers", where, key,
@@ -236,14 +239,21 @@ assign(mv_scene *sc, const char *key, char *vals, const char *where, mv_err *e)
 static int
 read_file(mv_scene *sc, const char *path, mv_err *e)
 {
-	char line[1024], where[600];
+	char *line = NULL, where[600];
+	size_t cap = 0;
+	struct stat st;
 	FILE *f = fopen(path, "r");
 	long lineno = 0;
 	int rc = 0;
 
 	if (!f)
 		return mv_err_set(e, "%s: %s", path, strerror(errno));
-	while (!rc && fgets(line, sizeof line, f)) {
+	if (fstat(fileno(f), &st) || !S_ISREG(st.st_mode)) {
+		fclose(f);
+		return mv_err_set(e, "%s: not a scene file (a directory?)", path);
+	}
+	/* whole lines, however long: a comment's tail is never a key */
+	while (!rc && getline(&line, &cap, f) >= 0) {
 		char *hash = strchr(line, '#'), *key, *rest;
 		lineno++;
 		snprintf(where, sizeof where, "%s:%ld", path, lineno);
@@ -257,6 +267,9 @@ read_file(mv_scene *sc, const char *path, mv_err *e)
 			*rest++ = 0;
 		rc = assign(sc, key, rest, where, e);
 	}
+	if (!rc && ferror(f))
+		rc = mv_err_set(e, "%s: %s", path, strerror(errno));
+	free(line);
 	fclose(f);
 	return rc;
 }
@@ -295,6 +308,22 @@ mv_scene_set(mv_scene *sc, const char *keyval, mv_err *e)
 	return assign(sc, key, vals, "--set", e);
 }
 
+/* A key with one value per axis takes exactly dim values. */
+static int
+check_counts(const mv_scene *sc, mv_err *e)
+{
+	static const char *const per_axis[] = {"n", "lo", "size", "bc", "force", "centre"};
+	size_t i, j;
+
+	for (i = 0; i < NKEYS; i++)
+		for (j = 0; j < sizeof per_axis / sizeof *per_axis; j++)
+			if (!strcmp(keys[i].key, per_axis[j]) && sc->given[i] && sc->given[i] != sc->dim)
+				return mv_err_set(e, "%s: %s: %d value%s for a %dD box: expected %d, one per axis",
+				                  sc->source, keys[i].key, sc->given[i], sc->given[i] > 1 ? "s" : "",
+				                  sc->dim, sc->dim);
+	return 0;
+}
+
 int
 mv_scene_check(const mv_scene *sc, mv_err *e)
 {
@@ -303,6 +332,8 @@ mv_scene_check(const mv_scene *sc, mv_err *e)
 
 	if (sc->dim != 2 && sc->dim != 3)
 		return mv_err_set(e, "%s: dim %d: expected 2 or 3", src, sc->dim);
+	if (check_counts(sc, e))
+		return 1;
 	for (d = 0; d < sc->dim; d++)
 		if (sc->n[d] < 4 || !(sc->size[d] > 0))
 			return mv_err_set(e, "%s: axis %c: need n >= 4 and size > 0 (n %d, size %g)", src,

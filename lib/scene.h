@@ -17,6 +17,8 @@ enum { MV_INIT_REST, MV_INIT_TAYLOR_GREEN, MV_INIT_SHEAR_LAYER };
 enum { MV_INTERP_STANDARD, MV_INTERP_DIVFREE };
 enum { MV_STRUCT_NONE, MV_STRUCT_STREAM, MV_STRUCT_MEMBRANE, MV_STRUCT_ELLIPSE, MV_STRUCT_CYLINDER };
 
+#define MV_SCENE_MAXKEYS 96
+
 typedef struct {
 	char source[512];        /* the file read */
 	int dim, n[3], bc[3];
@@ -62,6 +64,7 @@ typedef struct {
 	double papillary_times[5];  /* s; NAN: the stream's motion */
 	double link_max;         /* refuse links longer than this many cells (0: any) */
 	int need_partition;      /* on: refuse a structure without its partition */
+	unsigned char given[MV_SCENE_MAXKEYS];   /* values of each key's last setting */
 } mv_scene;
 
 /* The straightener's mean axial velocity: the box mean of u_axis, or the

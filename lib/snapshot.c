@@ -83,6 +83,7 @@ mv_snapshot_write(const mv_fluid *fl, const char *path, int axis, double at, mv_
 	const mv_grid *g = &fl->g;
 	int from[3] = {0, 0, 0}, to[3], d;
 	long cells = 1;
+	char tmp[1100];
 	FILE *f;
 
 	for (d = 0; d < 3; d++)
@@ -94,8 +95,11 @@ mv_snapshot_write(const mv_fluid *fl, const char *path, int axis, double at, mv_
 	}
 	for (d = 0; d < 3; d++)
 		cells *= to[d] - from[d];
-	if (!(f = fopen(path, "w")))
-		return mv_err_set(e, "%s: %s", path, strerror(errno));
+	/* through a temporary name: a kill or a full disk leaves no half file */
+	if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp)
+		return mv_err_set(e, "%s: path too long", path);
+	if (!(f = fopen(tmp, "w")))
+		return mv_err_set(e, "%s: %s", tmp, strerror(errno));
 	fprintf(f, "# vtk DataFile Version 3.0\nmv-ibsim step %ld t %.17g\nASCII\nDATASET STRUCTURED_POINTS\n",
 	        fl->step, mv_fluid_time(fl));
 	fprintf(f, "DIMENSIONS %d %d %d\nORIGIN", to[0] - from[0], to[1] - from[1], to[2] - from[2]);
@@ -108,7 +112,9 @@ mv_snapshot_write(const mv_fluid *fl, const char *path, int axis, double at, mv_
 	each_cell(fl, from, to, f, 1);
 	fprintf(f, "VECTORS vorticity double\n");
 	each_cell(fl, from, to, f, 2);
-	if (ferror(f) | fclose(f))
-		return mv_err_set(e, "%s: write failed", path);
+	if (ferror(f) | fclose(f) || rename(tmp, path)) {
+		remove(tmp);
+		return mv_err_set(e, "%s: write failed (disk full?)", path);
+	}
 	return 0;
 }

@@ -145,3 +145,14 @@ check "drive: the flow moves ($a cm/s)" awk -v a="$a" 'BEGIN { exit !(a * a > 0)
 w=$(awk '!/^#/ { k = int($1 / 0.0005 + 0.5); if (k % 2 == 1 && k < 200) s += -$4 * 1333.22368 / 12 * 0.001 } END { printf "%.12g", s }' $T/dp.table.full)
 check "drive: mean w $a equals the integrated force $w" \
 	num_close "$a" "$w" "$(awk -v a="$a" 'BEGIN { print (a < 0 ? -a : a) * 1e-8 }')"
+
+# scene files read whole lines; a directory is no scene; each per-axis key takes dim values
+expect_fail "a directory as the scene: refused" 1 "/tmp: not a scene file" $S --scene /tmp --steps 1
+{ printf '# note '; head -c 1100 /dev/zero | tr '\0' x; printf ' stiffness 5\n'; cat data/scenes/membrane2d.scene; } >$T/long.scene
+check "a long comment's tail sets no key" sh -c "$S --scene $T/long.scene --print-scene | grep -qx 'stiffness 1000000'"
+expect_fail "--set n=48 on a 2D scene: refused (one per axis)" 1 "n: 1 value for a 2D box: expected 2" \
+	$S --scene membrane2d --set n=48 --steps 1
+expect_fail "--set n=48,40,7 on a 2D scene: refused" 1 "n: 3 values for a 2D box" \
+	$S --scene membrane2d --set n=48,40,7 --steps 1
+expect_fail "t_end 1e300: refused, not a negative step count" 1 "too many" \
+	$S --scene taylor-green --set t_end=1e300
