@@ -46,41 +46,45 @@ put(mv_params *p, const char *key, double *vals, int n, int define, const char *
 	return 0;
 }
 
+/* One "key value ..." line (its comment already cut off); where names it. */
+static int
+params_line(mv_params *p, char *line, int define, const char *where, mv_err *e)
+{
+	double vals[MV_PARAM_MAXVAL];
+	char *key, *tok, *save;
+	int n = 0;
+
+	if (!(key = strtok_r(line, " \t\r\n", &save)))
+		return 0;
+	while ((tok = strtok_r(NULL, " \t\r\n", &save))) {
+		if (n == MV_PARAM_MAXVAL || mv_opt_double(tok, &vals[n]))
+			return mv_err_set(e, "%s: %s: expected at most %d finite numbers, got '%s'", where,
+			                  key, MV_PARAM_MAXVAL, tok);
+		n++;
+	}
+	if (!n)
+		return mv_err_set(e, "%s: %s has no value", where, key);
+	return put(p, key, vals, n, define, where, e);
+}
+
+/* Lines are read whole (mv_text, getline): a fixed buffer would read the
+ * tail of a long comment as a line of its own and change a coefficient. */
 int
 mv_params_read(mv_params *p, const char *path, int define, mv_err *e)
 {
-	char line[1024], where[600], *tok, *save;
-	FILE *f = fopen(path, "r");
-	long lineno = 0;
+	char where[600], *line;
+	mv_text r;
+	int rc;
 
-	if (!f)
-		return mv_err_set(e, "%s: %s", path, strerror(errno));
-	while (fgets(line, sizeof line, f)) {
-		double vals[MV_PARAM_MAXVAL];
-		char *hash = strchr(line, '#'), *key;
-		int n = 0;
-
-		lineno++;
-		snprintf(where, sizeof where, "%s:%ld", path, lineno);
-		if (hash)
-			*hash = 0;
-		if (!(key = strtok_r(line, " \t\r\n", &save)))
-			continue;
-		while ((tok = strtok_r(NULL, " \t\r\n", &save))) {
-			if (n == MV_PARAM_MAXVAL || mv_opt_double(tok, &vals[n])) {
-				fclose(f);
-				return mv_err_set(e, "%s: %s: expected at most %d finite numbers, got '%s'",
-				                  where, key, MV_PARAM_MAXVAL, tok);
-			}
-			n++;
-		}
-		if (!n || put(p, key, vals, n, define, where, e)) {
-			fclose(f);
-			return n ? 1 : mv_err_set(e, "%s: %s has no value", where, key);
-		}
+	if (mv_text_open(&r, path, e))
+		return 1;
+	while ((rc = mv_text_next(&r, &line, e)) > 0) {
+		snprintf(where, sizeof where, "%s:%ld", r.name, r.line);
+		if (params_line(p, line, define, where, e))
+			break;
 	}
-	fclose(f);
-	return 0;
+	mv_text_close(&r);
+	return rc != 0;
 }
 
 int

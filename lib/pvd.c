@@ -36,20 +36,22 @@ append(mv_pvd *x, double t, const char *file)
 static int
 reread(mv_pvd *x, double keep_before, mv_err *e)
 {
-	char line[1200], file[1000];
+	char *line = NULL, file[1000];
+	size_t cap = 0;
 	FILE *f = fopen(x->path, "r");
 	double t;
+	int rc = 0;
 
 	if (!f)
 		return 0;   /* none yet */
-	while (fgets(line, sizeof line, f))
+	/* whole lines (getline): a fixed buffer would split a long one */
+	while (!rc && getline(&line, &cap, f) >= 0)
 		if (sscanf(line, " <DataSet timestep=\"%lg\" file=\"%999[^\"]\"", &t, file) == 2 &&
-		    t < keep_before && append(x, t, file)) {
-			fclose(f);
-			return mv_err_set(e, "%s: out of memory", x->path);
-		}
+		    t < keep_before && append(x, t, file))
+			rc = mv_err_set(e, "%s: out of memory", x->path);
+	free(line);
 	fclose(f);
-	return 0;
+	return rc;
 }
 
 int

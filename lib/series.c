@@ -6,66 +6,73 @@
 
 #include "mv.h"
 
-/* Tokens on the first data line of f (0 if none); rewinds f. */
+/* Fields on the first data line of path (0 if none, -1 with e on error).
+ * Lines are read whole (mv_text): a fixed buffer would read the tail of a
+ * long comment as a data point. */
 static int
-first_line_tokens(FILE *f)
+first_line_fields(const char *path, mv_err *e)
 {
-	char line[512], *tok, *save;
-	int n = 0;
+	char *line, *tok, *save;
+	mv_text r;
+	int n = 0, rc;
 
-	while (!n && fgets(line, sizeof line, f)) {
-		char *hash = strchr(line, '#');
-		if (hash)
-			*hash = 0;
+	if (mv_text_open(&r, path, e))
+		return -1;
+	if ((rc = mv_text_next(&r, &line, e)) > 0)
 		for (tok = strtok_r(line, " \t\r\n", &save); tok; tok = strtok_r(NULL, " \t\r\n", &save))
 			n++;
+	mv_text_close(&r);
+	return rc < 0 ? -1 : n;
+}
+
+/* Appends one "t value" line to the table; 1 with e when it is not one. */
+static int
+table_line(mv_series *s, const mv_text *r, char *line, long *cap, mv_err *e)
+{
+	double v[2];
+
+	if (s->n == *cap) {
+		double *t = mv_grow(s->t, (size_t)(*cap ? 2 * *cap : 64), sizeof *t), *y;
+		if (t)
+			s->t = t;
+		if (!t || !(y = mv_grow(s->v, (size_t)(*cap ? 2 * *cap : 64), sizeof *y)))
+			return mv_err_set(e, "%s:%ld: out of memory", r->name, r->line);
+		s->v = y;
+		*cap = *cap ? 2 * *cap : 64;
 	}
-	rewind(f);
-	return n;
+	if (mv_text_numbers(r, line, v, 2, e) != 2 || (s->n && !(v[0] > s->t[s->n - 1])))
+		return mv_err_set(e, "%s:%ld: expected two numbers 't value' with t increasing", r->name,
+		                  r->line);
+	s->t[s->n] = v[0];
+	s->v[s->n++] = v[1];
+	return 0;
 }
 
 int
 mv_series_read(mv_series *s, const char *path, mv_err *e)
 {
-	char line[512];
-	FILE *f = fopen(path, "r");
-	long lineno = 0, cap = 0;
+	char *line;
+	long cap = 0;
+	mv_text r;
+	int rc;
 
 	*s = (mv_series){0};
-	if (!f)
-		return mv_err_set(e, "%s: %s", path, strerror(errno));
-	if (first_line_tokens(f) == 1) {
-		fclose(f);
+	if ((rc = first_line_fields(path, e)) < 0)
+		return 1;
+	if (rc == 1) {
 		s->fourier = 1;
 		return mv_pressure_series_read(&s->fs, path, e);
 	}
-	while (fgets(line, sizeof line, f)) {
-		char *hash = strchr(line, '#'), *a, *b, *extra, *save;
-		lineno++;
-		if (hash)
-			*hash = 0;
-		if (!(a = strtok_r(line, " \t\r\n", &save)))
-			continue;
-		b = strtok_r(NULL, " \t\r\n", &save);
-		extra = b ? strtok_r(NULL, " \t\r\n", &save) : NULL;
-		if (s->n == cap) {
-			cap = cap ? 2 * cap : 64;
-			s->t = mv_grow(s->t, (size_t)cap, sizeof *s->t);
-			s->v = mv_grow(s->v, (size_t)cap, sizeof *s->v);
-		}
-		if (!s->t || !s->v || !b || extra || mv_opt_double(a, &s->t[s->n]) ||
-		    mv_opt_double(b, &s->v[s->n]) || (s->n && !(s->t[s->n] > s->t[s->n - 1]))) {
-			fclose(f);
-			mv_series_free(s);
-			return mv_err_set(e, "%s:%ld: expected two numbers 't value' with t increasing", path,
-			                  lineno);
-		}
-		s->n++;
-	}
-	fclose(f);
-	if (!s->n)
+	if (mv_text_open(&r, path, e))
+		return 1;
+	while ((rc = mv_text_next(&r, &line, e)) > 0 && !table_line(s, &r, line, &cap, e))
+		;
+	mv_text_close(&r);
+	if (rc)
+		mv_series_free(s);
+	else if (!s->n)
 		return mv_err_set(e, "%s: no data lines", path);
-	return 0;
+	return rc != 0;
 }
 
 double
