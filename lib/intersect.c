@@ -121,6 +121,13 @@ index_grid(const mv_table *v, long *J, long *K, mv_err *e)
 			*J = (long)j[i] > *J ? (long)j[i] : *J;
 			*K = (long)k[i] > *K ? (long)k[i] : *K;
 		}
+	/* the reader bounds j, k by the vertex count; a grid far larger than
+	 * the mesh is still no mesh-built one, and not worth gigabytes */
+	if ((double)(*J + 1) * (double)(*K + 2) > 64.0 * (double)v->n + 4096) {
+		mv_err_set(e, "vertices: j up to %ld and k up to %ld for %ld vertices: not a mesh grid",
+		           *J, *K, v->n);
+		return NULL;
+	}
 	if (!(g = mv_alloc((size_t)(*J + 1) * (size_t)(*K + 2), sizeof *g))) {
 		mv_err_set(e, "out of memory");
 		return NULL;

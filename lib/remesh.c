@@ -37,17 +37,24 @@ count_pieces(const mv_stream *s, double ds, long *np, mv_remesh_stats *st, mv_er
 {
 	const mv_table *v = mv_stream_table(s, "vertices"), *l = mv_stream_table(s, "links");
 	const mv_col *law = mv_table_word(l, "law");
+	char row[96];
 	long r;
 
 	memset(st, 0, sizeof *st);
 	for (r = 0; r < l->n; r++) {
 		double L = mv_force_length(v, l, r), n = floor(L / ds);
+		/* n is checked as a double: a cast of 1e300 to long is undefined */
+		if (!(n <= MV_REMESH_MAXPIECES))
+			return mv_err_set(e, "%s: length %.6g cm is %.6g pieces of ds = %.6g cm: more than %d "
+			                  "(a vertex misplaced, or ds too small?)",
+			                  mv_table_row(l, r, row, sizeof row), L, n, ds, MV_REMESH_MAXPIECES);
 		np[r] = n >= 2 ? (long)n : 1;
 		if (np[r] == 1)
 			continue;
 		if (!is_collagen(mv_col_str(law, r)))
-			return mv_err_set(e, "links: row %ld: law %s, length %.6g cm >= 2 ds: only collagen "
-			                  "links can be split (run mv-constitute first)", r, mv_col_str(law, r), L);
+			return mv_err_set(e, "%s: law %s, length %.6g cm >= 2 ds: only collagen links can be "
+			                  "split (run mv-constitute first)", mv_table_row(l, r, row, sizeof row),
+			                  mv_col_str(law, r), L);
 		if (!mv_table_num(l, "rest"))
 			return mv_err_set(e, "links: collagen links need a rest column");
 		st->split++;

@@ -18,6 +18,10 @@ typedef struct {
  * region chordae for links of kind leaf or tree, else the region of a;
  * numeric columns interpolated, except j k tree node (0).  Records the
  * metadata ds.  st may be NULL. */
+/* More pieces than this for one link is a misplaced vertex or a ds far
+ * too small, not a mesh for the fluid grid: refused, naming the link. */
+#define MV_REMESH_MAXPIECES 10000
+
 int mv_remesh_split(mv_stream *s, double ds, mv_remesh_stats *st, mv_err *e);
 
 /* The run's default length: ds = 2 pi radius / N from the metadata. */

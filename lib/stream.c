@@ -26,11 +26,12 @@ static const struct section {
 	const char *name;
 	const char *required[6];
 	const char *index[3];   /* columns holding 0-based vertex indices */
+	const char *count[6];   /* grid, tree and layer numbers: 0..vertices */
 } sections[] = {
-	{"vertices", {"x", "y", "z", "region"}, {NULL}},
-	{"links", {"a", "b", "region", "law"}, {"a", "b"}},
-	{"targets", {"vertex"}, {"vertex"}},
-	{"motion", {"t", "dx", "dy", "dz"}, {NULL}},
+	{"vertices", {"x", "y", "z", "region"}, {NULL}, {"j", "k", "tree", "node", "layer"}},
+	{"links", {"a", "b", "region", "law"}, {"a", "b"}, {"tree", "gen"}},
+	{"targets", {"vertex"}, {"vertex"}, {NULL}},
+	{"motion", {"t", "dx", "dy", "dz"}, {NULL}, {NULL}},
 };
 
 /* Columns that hold words in any section; other columns are typed by
@@ -113,6 +114,7 @@ free_table(mv_table *t)
 	for (i = 0; i < t->ncol; i++)
 		free_col(&t->col[i]);
 	free(t->col);
+	free(t->line);
 	free(t->name);
 	free(t);
 }
@@ -402,7 +404,19 @@ mv_table_resize(mv_table *t, long n)
 	}
 	t->n = n;
 	t->cap = n;
+	free(t->line);   /* callers move rows after a resize */
+	t->line = NULL;
 	return 0;
+}
+
+const char *
+mv_table_row(const mv_table *t, long row, char *buf, size_t size)
+{
+	if (t->line && row >= 0 && row < t->n)
+		snprintf(buf, size, "%s row %ld (line %ld)", t->name, row + 1, t->line[row]);
+	else
+		snprintf(buf, size, "%s row %ld", t->name, row + 1);
+	return buf;
 }
 
 /* ---- word dictionaries ---------------------------------------------------- */
@@ -722,6 +736,23 @@ check_index(reader *r, const struct section *sec, mv_table *t, long row, long nv
 	return 0;
 }
 
+/* A mesh numbers its grid rows and columns, trees, tree nodes and layers
+ * by fewer than it has vertices: a larger number is a damaged stream, and
+ * one that sizes an array (j, k in lib/intersect.c) would overflow it. */
+static int
+check_count(reader *r, const struct section *sec, mv_table *t, long row, long nvert)
+{
+	int i;
+
+	for (i = 0; sec->count[i]; i++) {
+		const double *col = mv_table_num(t, sec->count[i]);
+		if (col && (col[row] != floor(col[row]) || col[row] < 0 || col[row] > (double)nvert))
+			return rd_err(r, "column %s: expected an integer in 0..%ld (the vertex count), got %.17g",
+			              sec->count[i], nvert, col[row]);
+	}
+	return 0;
+}
+
 /* Rows are gathered CHUNK lines at a time and their numbers parsed in
  * parallel (strtod dominates reading); words, indices and messages are
  * handled in order, so the first bad line is reported as if read serially. */
@@ -856,7 +887,7 @@ finish_lines(reader *r, const struct section *sec, mv_table *t, chunk *c, long c
 	for (i = 0; i < cnt; i++) {
 		char **tok = c->tok + (size_t)i * (size_t)(t->ncol + 1);
 		int n = c->nfield[i];
-		r->line = c->lineno[i];
+		r->line = t->line[row + i] = c->lineno[i];
 		if (n != t->ncol)
 			return rd_err(r, "expected %d fields, got %s%d (row %ld of %ld)", t->ncol,
 			              n > t->ncol ? "more than " : "", n > t->ncol ? t->ncol : n, row + i + 1,
@@ -870,6 +901,8 @@ finish_lines(reader *r, const struct section *sec, mv_table *t, chunk *c, long c
 		}
 		if (sec->index[0] && check_index(r, sec, t, row + i, nvert))
 			return 1;
+		if (check_count(r, sec, t, row + i, nvert))
+			return 1;
 	}
 	return 0;
 }
@@ -882,7 +915,7 @@ read_rows(reader *r, mv_stream *s, mv_table *t, const struct section *sec)
 	chunk c;
 	int k, rc = 0;
 
-	if (chunk_init(&c, t->ncol)) {
+	if (chunk_init(&c, t->ncol) || !(t->line = mv_alloc((size_t)t->n, sizeof *t->line))) {
 		chunk_free(&c);
 		return rd_err(r, "out of memory");
 	}
@@ -1127,6 +1160,7 @@ tflush(text *b, FILE *f)
 static int
 check_cells(const mv_table *t, mv_err *e)
 {
+	char row[96];
 	long r;
 	int i;
 
@@ -1134,8 +1168,8 @@ check_cells(const mv_table *t, mv_err *e)
 		const mv_col *c = &t->col[i];
 		for (r = 0; r < t->n; r++)
 			if (c->is_word ? c->code[r] < 0 : !isfinite(c->num[r]))
-				return mv_err_set(e, "%s: row %ld: column %s is %s", t->name, r, c->name,
-				                  c->is_word ? "unset" : "not finite");
+				return mv_err_set(e, "%s: column %s is %s", mv_table_row(t, r, row, sizeof row),
+				                  c->name, c->is_word ? "unset" : "not finite");
 	}
 	return 0;
 }
@@ -1171,8 +1205,6 @@ write_table(text *head, FILE *f, const mv_table *t, mv_err *e)
 	long c0, nchunk = (t->n + WCHUNK - 1) / WCHUNK;
 	int i, bad = 0;
 
-	if (check_cells(t, e))
-		return 1;
 	tstr(head, t->name);
 	snprintf(tmp, sizeof tmp, " %ld", t->n);
 	tstr(head, tmp);
@@ -1204,6 +1236,11 @@ mv_stream_write(const mv_stream *s, FILE *f, const char *provenance, mv_err *e)
 	text b = {NULL, 0, 0, 0};
 	int i, rc = 0;
 
+	/* every table is checked before the first byte: a stage that fails
+	 * leaves stdout empty, not a stream cut short for the next one */
+	for (i = 0; i < s->ntab; i++)
+		if (check_cells(s->tab[i], e))
+			return 1;
 	tstr(&b, "mv 1\n");
 	for (i = 0; i < s->ncomment; i++) {
 		tstr(&b, "# ");

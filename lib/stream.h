@@ -29,6 +29,7 @@ typedef struct {
 	long n, cap;
 	int ncol;
 	mv_col *col;
+	long *line;   /* input line of each row as read; NULL when built or resized */
 } mv_table;
 
 typedef struct {
@@ -82,6 +83,9 @@ double *mv_table_num(const mv_table *t, const char *name);     /* NULL if none *
 mv_col *mv_table_word(const mv_table *t, const char *name);    /* NULL if none */
 /* Change the row count, keeping rows; new cells 0 / unset.  0 or 1. */
 int mv_table_resize(mv_table *t, long n);
+/* "NAME row R (line L)": how every message names a row, R from 1 and the
+ * input line where the table was read; into buf, which it returns. */
+const char *mv_table_row(const mv_table *t, long row, char *buf, size_t size);
 /* Word columns. */
 int mv_col_intern(mv_col *c, const char *w);                   /* -1 on OOM */
 int mv_col_find(const mv_col *c, const char *w);               /* -1 if none */

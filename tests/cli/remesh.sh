@@ -42,7 +42,7 @@ check "--ds 0.046875: $2 new vertices" test $(($(awk '/^vertices /{print $2}' "$
 expect_fail "--ds and --dx together" 2 'mv-remesh: --ds and --dx exclude each other' "$MVBIN/mv-remesh" --ds 0.1 --dx 0.2
 expect_fail "negative ds" 2 'mv-remesh: --ds -1: expected a number > 0' "$MVBIN/mv-remesh" --ds -1
 "$MVBIN/mv-ring" -N 32 | "$MVBIN/mv-mesh" >"$T/in"
-expect_fail "design law refused" 1 '^mv-remesh: links: row [0-9]+: law decreasing.*only collagen links' "$MVBIN/mv-remesh"
+expect_fail "design law refused" 1 '^mv-remesh: links row [0-9]+ \(line [0-9]+\): law decreasing.*only collagen links' "$MVBIN/mv-remesh"
 rm -f "$T/in"
 
 # MODEL.md 7.1 counts on the real unloaded valve (run's ds = 2 pi r/N)

@@ -166,11 +166,48 @@ accepted(void)
 	fclose(f);
 }
 
+/* A bad cell in the last table fails the write before its first byte, so
+ * a failing stage leaves nothing for the next one to half-read. */
+static void
+write_all_or_nothing(void)
+{
+	mv_stream *s = mv_stream_new();
+	mv_table *v = mv_stream_add_table(s, "vertices", 2), *l = mv_stream_add_table(s, "links", 1);
+	char *buf = NULL;
+	size_t n = 0;
+	FILE *f = open_memstream(&buf, &n);
+	mv_err e = {""};
+	int k, rc;
+
+	mv_stream_comment(s, "history");
+	mv_meta_set(s, "key", "value");
+	for (k = 0; k < 3; k++)
+		mv_table_add_num(v, (const char *[]){"x", "y", "z"}[k]);
+	mv_col_set(&v->col[mv_table_add_word(v, "region")], 0, "ring");
+	mv_col_set(&v->col[mv_table_col(v, "region")], 1, "ring");
+	mv_table_add_num(l, "a");
+	mv_table_add_num(l, "b");
+	mv_table_num(l, "b")[0] = 1;
+	mv_col_set(&l->col[mv_table_add_word(l, "region")], 0, "ring");
+	mv_col_set(&l->col[mv_table_add_word(l, "law")], 0, "linear");
+	mv_table_add_num(l, "lscale");
+	mv_table_num(l, "lscale")[0] = NAN;
+	rc = mv_stream_write(s, f, "prov", &e);
+	fclose(f);
+	CHECK(rc == 1, "a non-finite link cell fails the write");
+	CHECK(n == 0, "... before any byte is written (%zu written)", n);
+	CHECK(strstr(e.msg, "links row 1: column lscale is not finite") != NULL,
+	      "... naming the row from 1 (%s)", e.msg);
+	free(buf);
+	mv_stream_free(s);
+}
+
 int
 main(void)
 {
 	round_trip();
 	rejections();
 	accepted();
+	write_all_or_nothing();
 	return t_done();
 }
