@@ -51,6 +51,8 @@ one_option(void *ctx, int c, const char *arg)
 	if (mv_clisolve_option(&o->so, c, arg))
 		return;
 	switch (c) {
+	/* the ranges keep kappa and rest lengths meaningful: a strain of 1e300
+	 * gives rests of 1e-300, a lambda of 5000 an infinite unit tension */
 	case O_LAW:
 		/* "paper" and "run" are the names for the two laws */
 		o->law.law = !strcmp(arg, "paper") ? MV_LAW_COLLAGEN
@@ -59,16 +61,16 @@ one_option(void *ctx, int c, const char *arg)
 			mv_cli_opterr("--law %s: expected collagen (paper) or collagen_run (run)", arg);
 		break;
 	case O_STRAIN:
-		if (mv_opt_double(arg, &o->law.strain) || !(o->law.strain > 0))
-			mv_cli_opterr("--strain %s: expected a positive number", arg);
+		if (mv_opt_double(arg, &o->law.strain) || !(o->law.strain > 0 && o->law.strain <= 1))
+			mv_cli_opterr("--strain %s: expected a number in (0, 1]", arg);
 		break;
 	case O_LAMBDA:
-		if (mv_opt_double(arg, &o->law.lambda) || !(o->law.lambda > 0))
-			mv_cli_opterr("--lambda %s: expected a positive number", arg);
+		if (mv_opt_double(arg, &o->law.lambda) || !(o->law.lambda > 0 && o->law.lambda <= 1000))
+			mv_cli_opterr("--lambda %s: expected a number in (0, 1000]", arg);
 		break;
 	case O_ESTAR:
-		if (mv_opt_double(arg, &o->law.estar) || !(o->law.estar > 0))
-			mv_cli_opterr("--estar %s: expected a positive number", arg);
+		if (mv_opt_double(arg, &o->law.estar) || !(o->law.estar > 0 && o->law.estar <= 1))
+			mv_cli_opterr("--estar %s: expected a number in (0, 1]", arg);
 		break;
 	case O_PDYN:
 		if (mv_opt_double(arg, &o->p))

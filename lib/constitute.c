@@ -41,6 +41,23 @@ design_state(mv_stream *s, mv_err *e)
 	return rc;
 }
 
+/* A collagen link needs a positive length, rest length, design tension
+ * and stiffness: anything else is no fiber (a negative tmax upstream, a
+ * law whose unit tension dwarfs the design tension). */
+static int
+assigned_ok(const mv_table *t, long i, double len, double ten, double rest, double kap, mv_err *e)
+{
+	char row[96];
+
+	if (!(len > 0) || !(rest > 0))
+		return mv_err_set(e, "%s: design length %.17g: expected > 0 (no rest length)",
+		                  mv_table_row(t, i, row, sizeof row), len);
+	if (!(ten > 0) || !(kap > 0) || !isfinite(kap))
+		return mv_err_set(e, "%s: design tension %.17g dyn gives kappa %.17g: expected both "
+		                  "finite and > 0", mv_table_row(t, i, row, sizeof row), ten, kap);
+	return 0;
+}
+
 int
 mv_constitute_assign(mv_stream *s, const mv_constitute_opts *o, mv_err *e)
 {
@@ -53,18 +70,21 @@ mv_constitute_assign(mv_stream *s, const mv_constitute_opts *o, mv_err *e)
 	if (!(o->strain > 0) || (o->law != MV_LAW_COLLAGEN && o->law != MV_LAW_COLLAGEN_RUN))
 		return mv_err_set(e, "constitute: need a collagen law and a positive design strain");
 	t1 = mv_law_tension(&unit, 1 + o->strain, NULL);
-	if (!(t1 > 0))
-		return mv_err_set(e, "constitute: the law carries no tension at the design strain");
+	/* an infinite unit tension makes every kappa 0 beside a finite tension */
+	if (!(t1 > 0) || !isfinite(t1))
+		return mv_err_set(e, "constitute: the law's unit tension at the design strain %g is %g: "
+		                  "expected finite and > 0 (lambda %g, estar %g)", o->strain, t1,
+		                  o->lambda, o->estar);
 	if (design_state(s, e) || mv_table_add_num(t, "kappa") < 0 || mv_table_add_num(t, "rest") < 0)
 		return 1;
 	kap = mv_table_num(t, "kappa"), rest = mv_table_num(t, "rest");
 	len = mv_table_num(t, "length"), ten = mv_table_num(t, "tension");
 	law = mv_table_word(t, "law");
 	for (i = 0; i < t->n; i++) {
-		if (!(len[i] > 0))
-			return mv_err_set(e, "links: row %ld: zero length: no rest length", i + 1);
 		rest[i] = len[i] / (1 + o->strain);
 		kap[i] = ten[i] / t1;
+		if (assigned_ok(t, i, len[i], ten[i], rest[i], kap[i], e))
+			return 1;
 		if (mv_col_set(law, i, mv_law_name(o->law)))
 			return mv_err_set(e, "out of memory");
 	}

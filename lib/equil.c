@@ -79,11 +79,12 @@ link_law(mv_law *w, const mv_table *t, long i, const char *name, double lambda, 
          mv_err *e)
 {
 	const double *k, *len;
+	char row[96];
 	int decr;
 
 	memset(w, 0, sizeof *w);
 	if ((w->law = mv_law_code(name)) < 0)
-		return mv_err_set(e, "links: row %ld: unknown law '%s'", i + 1, name);
+		return mv_err_set(e, "%s: unknown law '%s'", mv_table_row(t, i, row, sizeof row), name);
 	decr = w->law == MV_LAW_DECREASING;
 	if (!(k = need(t, decr ? "tmax" : "kappa", name, e)) ||
 	    !(len = need(t, decr ? "lscale" : "rest", name, e)))
@@ -91,9 +92,12 @@ link_law(mv_law *w, const mv_table *t, long i, const char *name, double lambda, 
 	w->k = k[i], w->len = len[i];
 	w->lambda = lambda, w->estar = estar;
 	/* a linear spring may have rest length 0; the other laws divide by it */
-	if (!(w->len > 0 || (w->law == MV_LAW_LINEAR && w->len == 0)) || !isfinite(w->k))
-		return mv_err_set(e, "links: row %ld: law %s needs a finite %s and a positive %s",
-		                  i + 1, name, decr ? "tmax" : "kappa", decr ? "lscale" : "rest");
+	/* a negative stiffness pushes where it should pull: no valve */
+	if (!(w->len > 0 || (w->law == MV_LAW_LINEAR && w->len == 0)) || !(w->k > 0) ||
+	    !isfinite(w->k) || !isfinite(w->len))
+		return mv_err_set(e, "%s: law %s needs a finite positive %s (got %.17g) and a positive "
+		                  "%s (got %.17g)", mv_table_row(t, i, row, sizeof row), name,
+		                  decr ? "tmax" : "kappa", w->k, decr ? "lscale" : "rest", w->len);
 	return 0;
 }
 
@@ -158,6 +162,7 @@ read_stencils(mv_equil *q, const mv_stream *s, mv_err *e)
 	const mv_table *v = mv_stream_table(s, "vertices");
 	const double *j = mv_table_num(v, "j"), *k = mv_table_num(v, "k");
 	mv_layout L;
+	char row[96];
 	long N, i, *g;
 	int bad = 0;
 
@@ -177,11 +182,11 @@ read_stencils(mv_equil *q, const mv_stream *s, mv_err *e)
 	for (i = 0; i < q->nv && !bad; i++)
 		if (q->uid[i] >= 0 && j[i] >= 1 && k[i] >= 1) {
 			if (!mv_layout_exists(&L, (long)j[i], (long)k[i]))
-				bad = mv_err_set(e, "vertices: row %ld: (j, k) = (%g, %g) is not a mesh point",
-				                 i + 1, j[i], k[i]);
+				bad = mv_err_set(e, "%s: (j, k) = (%g, %g) is not a mesh point",
+				                 mv_table_row(v, i, row, sizeof row), j[i], k[i]);
 			else if (stencil(q, &L, g, i, (long)j[i], (long)k[i]))
-				bad = mv_err_set(e, "vertices: row %ld: a mesh neighbour of (%g, %g) is missing",
-				                 i + 1, j[i], k[i]);
+				bad = mv_err_set(e, "%s: a mesh neighbour of (%g, %g) is missing",
+				                 mv_table_row(v, i, row, sizeof row), j[i], k[i]);
 		}
 	free(g);
 	return bad;

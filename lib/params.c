@@ -24,6 +24,28 @@ mv_params_get(const mv_params *p, const char *key)
 	return q ? q->v[0] : NAN;
 }
 
+/* Every coefficient is a tension, length or ratio: positive, and far from
+ * overflow; a papillary root (rootN) is a point within 100 cm.  0 or 1
+ * with e naming the parameter and the range. */
+#define MV_PARAM_HI 1e6
+#define MV_ROOT_HI 100
+
+static int
+in_range(const char *key, const double *v, int n, const char *where, mv_err *e)
+{
+	int root = !strncmp(key, "root", 4) && key[4] >= '0' && key[4] <= '9', i;
+
+	for (i = 0; i < n; i++) {
+		if (root && !(fabs(v[i]) <= MV_ROOT_HI))
+			return mv_err_set(e, "%s: %s %g: expected a coordinate in [-%d, %d] cm", where, key,
+			                  v[i], MV_ROOT_HI, MV_ROOT_HI);
+		if (!root && !(v[i] > 0 && v[i] <= MV_PARAM_HI))
+			return mv_err_set(e, "%s: %s %g: expected a number in (0, %g]", where, key, v[i],
+			                  MV_PARAM_HI);
+	}
+	return 0;
+}
+
 /* Stores key with values vals[0..n-1]; where names the source for errors. */
 static int
 put(mv_params *p, const char *key, double *vals, int n, int define, const char *where, mv_err *e)
@@ -35,6 +57,8 @@ put(mv_params *p, const char *key, double *vals, int n, int define, const char *
 	if (q && !define && q->n != n)
 		return mv_err_set(e, "%s: %s takes %d value%s, got %d", where, key, q->n,
 		                  q->n == 1 ? "" : "s", n);
+	if (in_range(key, vals, n, where, e))
+		return 1;
 	if (!q) {
 		if (p->n == MV_PARAM_MAX || strlen(key) >= sizeof q->key)
 			return mv_err_set(e, "%s: too many parameters or key too long", where);

@@ -63,6 +63,9 @@ points_line(mv_pressure_points *w, mv_text *r, char *line, mv_pressure_curve **c
 		return mv_err_set(e, "%s:%ld: expected 't p' (s, mmHg)", r->name, r->line);
 	if (!*cur)
 		return mv_err_set(e, "%s:%ld: point before an 'atrial' or 'ventricular' line", r->name, r->line);
+	if (!(fabs(v[1]) <= MV_PRESSURE_MAXP))
+		return mv_err_set(e, "%s:%ld: pressure %g: expected a number in [-%g, %g] (mmHg)", r->name,
+		                  r->line, v[1], MV_PRESSURE_MAXP, MV_PRESSURE_MAXP);
 	if ((*cur)->n == MV_PRESSURE_MAXPTS)
 		return mv_err_set(e, "%s:%ld: more than %d points", r->name, r->line, MV_PRESSURE_MAXPTS);
 	if ((*cur)->n && v[0] <= (*cur)->t[(*cur)->n - 1])

@@ -20,6 +20,9 @@
 #include "err.h"
 
 #define MV_PRESSURE_MAXPTS 1024
+/* |p| of a point, mmHg: far beyond any heart (300), far below overflow
+ * in the smoothing and the series (1e308 made a table of nan) */
+#define MV_PRESSURE_MAXP 1e5
 
 typedef struct {
 	int n;

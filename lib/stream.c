@@ -27,11 +27,13 @@ static const struct section {
 	const char *required[6];
 	const char *index[3];   /* columns holding 0-based vertex indices */
 	const char *count[6];   /* grid, tree and layer numbers: 0..vertices */
+	const char *coord[4];   /* positions, cm: |v| <= MV_STREAM_MAXCOORD */
 } sections[] = {
-	{"vertices", {"x", "y", "z", "region"}, {NULL}, {"j", "k", "tree", "node", "layer"}},
-	{"links", {"a", "b", "region", "law"}, {"a", "b"}, {"tree", "gen"}},
-	{"targets", {"vertex"}, {"vertex"}, {NULL}},
-	{"motion", {"t", "dx", "dy", "dz"}, {NULL}, {NULL}},
+	{"vertices", {"x", "y", "z", "region"}, {NULL}, {"j", "k", "tree", "node", "layer"},
+	 {"x", "y", "z"}},
+	{"links", {"a", "b", "region", "law"}, {"a", "b"}, {"tree", "gen"}, {NULL}},
+	{"targets", {"vertex"}, {"vertex"}, {NULL}, {NULL}},
+	{"motion", {"t", "dx", "dy", "dz"}, {NULL}, {NULL}, {NULL}},
 };
 
 /* Columns that hold words in any section; other columns are typed by
@@ -753,6 +755,22 @@ check_count(reader *r, const struct section *sec, mv_table *t, long row, long nv
 	return 0;
 }
 
+/* A position of 1e308 cm is finite, but a difference of two overflows:
+ * lengths, boxes and bucket grids would be inf or nan downstream. */
+static int
+check_coord(reader *r, const struct section *sec, mv_table *t, long row)
+{
+	int i;
+
+	for (i = 0; sec->coord[i]; i++) {
+		const double *col = mv_table_num(t, sec->coord[i]);
+		if (col && !(fabs(col[row]) <= MV_STREAM_MAXCOORD))
+			return rd_err(r, "column %s: expected a position in [-%g, %g] cm, got %.17g",
+			              sec->coord[i], MV_STREAM_MAXCOORD, MV_STREAM_MAXCOORD, col[row]);
+	}
+	return 0;
+}
+
 /* Rows are gathered CHUNK lines at a time and their numbers parsed in
  * parallel (strtod dominates reading); words, indices and messages are
  * handled in order, so the first bad line is reported as if read serially. */
@@ -901,7 +919,7 @@ finish_lines(reader *r, const struct section *sec, mv_table *t, chunk *c, long c
 		}
 		if (sec->index[0] && check_index(r, sec, t, row + i, nvert))
 			return 1;
-		if (check_count(r, sec, t, row + i, nvert))
+		if (check_count(r, sec, t, row + i, nvert) || check_coord(r, sec, t, row + i))
 			return 1;
 	}
 	return 0;

@@ -45,6 +45,10 @@ typedef struct {
 	int ntab;
 } mv_stream;
 
+/* The reader's bound on vertex positions, cm (10 km: any valve, and far
+ * from overflow in a difference or a sum of squares). */
+#define MV_STREAM_MAXCOORD 1e6
+
 mv_stream *mv_stream_new(void);
 void mv_stream_free(mv_stream *s);
 

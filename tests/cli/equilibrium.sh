@@ -60,7 +60,8 @@ expect_fail "no convergence: names step and pressure" 1 "step 3, p = 133322: no 
 expect_fail "line search failure" 1 "line search failed" \
 	"$M/mv-equilibrium" --max-halvings 2 --max-continuations 0 "$T/m32"
 awk '/^vertices/ { v = 1; print; next } v && $4 == "anterior" && !d { $1 = "1e200"; d = 1 } { print }' "$T/m32" >"$T/nan"
-expect_fail "overflow to NaN in the residual" 1 "p = 133322.*residual not finite" "$M/mv-equilibrium" "$T/nan"
+# a position that would overflow the residual is refused by the reader now
+expect_fail "a vertex at 1e200 cm is refused before the solve" 1 "nan:[0-9]+: vertices: column x: expected a position" "$M/mv-equilibrium" "$T/nan"
 awk '/^links/ { $0 = $0; sub(/ law /, " law "); } { print }' "$T/m32" | sed 's/ decreasing / springy /' >"$T/badlaw"
 expect_fail "unknown law" 1 "unknown law 'springy'" "$M/mv-equilibrium" "$T/badlaw"
 head -20 "$T/m32" >"$T/cut"

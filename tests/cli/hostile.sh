@@ -19,11 +19,12 @@ expect_fail "column j = 0.5 is refused" 1 '^mv-info: <stdin>:3: vertices: column
 cp "$T/c.mv" "$T/in"
 expect_fail "mv-remesh --dx 1e-300 is refused, naming the link" 1 \
 	'^mv-remesh: links row 1 \(line [0-9]+\): length .* more than 10000' "$B/mv-remesh" --dx 1e-300
-for x in 1e308 1e5; do
-	awk -v x=$x '/^vertices /{v=NR} v && NR == v + 1 {$1 = x} {print}' "$T/c.mv" >"$T/in"
-	expect_fail "mv-remesh: a vertex at x = $x is refused, naming the link" 1 \
-		'^mv-remesh: links row [0-9]+ \(line [0-9]+\): length .* more than 10000' "$B/mv-remesh"
-done
+awk '/^vertices /{v=NR} v && NR == v + 1 {$1 = 1e5} {print}' "$T/c.mv" >"$T/in"
+expect_fail "mv-remesh: a vertex at x = 1e5 is refused, naming the link" 1 \
+	'^mv-remesh: links row [0-9]+ \(line [0-9]+\): length .* more than 10000' "$B/mv-remesh"
+awk '/^vertices /{v=NR} v && NR == v + 1 {$1 = 1e308} {print}' "$T/c.mv" >"$T/in"
+expect_fail "mv-remesh: a vertex at x = 1e308 is refused at its line" 1 \
+	'^mv-remesh: <stdin>:[0-9]+: vertices: column x: expected a position in \[-1e\+06, 1e\+06\] cm' "$B/mv-remesh"
 rm -f "$T/in"
 
 # --- 2. a stage that fails writes nothing ---
@@ -33,5 +34,41 @@ for p in ell=0 tau_pressure=0 root_div=0 leaf_length=0; do
 	"$B/mv-mesh" -P $p <"$T/in" >"$T/out" 2>"$T/err"
 	check "mv-mesh -P $p fails ($?) with empty stdout ($(head -1 "$T/err"))" \
 		sh -c "[ -s '$T/err' ] && [ ! -s '$T/out' ]"
+done
+rm -f "$T/in"
+
+# --- 4. no non-finite or meaningless number with exit 0 ---
+sed 's/^0.06  4$/0.06  1e308/' "${MVDATA:-data}/pressure/normal.txt" >"$T/p.txt"
+expect_fail "mv-pressure: a point of 1e308 mmHg is refused at its line" 1 \
+	"^mv-pressure: $T/p.txt:15: pressure 1e\+308: expected a number in" "$B/mv-pressure" --points "$T/p.txt"
+expect_fail "mv-pressure -c: the same" 1 "^mv-pressure: $T/p.txt:15: pressure" "$B/mv-pressure" -c --points "$T/p.txt"
+"$B/mv-ring" -N 32 | "$B/mv-mesh" >"$T/m.mv"
+"$B/mv-equilibrium" -q "$T/m.mv" >"$T/eq.mv" 2>/dev/null
+expect_fail "mv-constitute --lambda 5000 is refused" 2 '^mv-constitute: --lambda 5000: expected a number in \(0, 1000\]' \
+	"$B/mv-constitute" -q --lambda 5000 --no-relax "$T/eq.mv"
+expect_fail "mv-constitute --strain 1e300 is refused" 2 '^mv-constitute: --strain 1e300: expected a number in \(0, 1\]' \
+	"$B/mv-constitute" -q --strain 1e300 "$T/eq.mv"
+expect_fail "mv-constitute --estar 2 is refused" 2 '^mv-constitute: --estar 2: expected' \
+	"$B/mv-constitute" -q --estar 2 "$T/eq.mv"
+awk '/^links /{s=1; print; next} s && !d {$5 = -$5; d = 1} {print}' "$T/eq.mv" >"$T/in"
+expect_fail "mv-constitute: a negative tmax is refused, naming its line" 1 \
+	'^mv-constitute: links row 1 \(line [0-9]+\): law decreasing needs a finite positive tmax \(got -' \
+	"$B/mv-constitute" -q --no-relax
+awk '/^links /{s=1; print; next} s && !d {$5 = -$5; d = 1} {print}' "$T/m.mv" >"$T/in"
+expect_fail "mv-equilibrium: a negative tmax is refused" 1 '^mv-equilibrium: links row 1 \(line [0-9]+\): law decreasing needs a finite positive tmax' \
+	"$B/mv-equilibrium" -q
+cp "$T/ring" "$T/in"
+for p in alpha_ant=-1 tau_pressure=-100 ell=0 a_post=1e300; do
+	expect_fail "mv-mesh -P $p is refused with the range" 2 "^mv-mesh: --param: ${p%%=*} [^:]*: expected a number in \(0, 1e\+06\]" \
+		"$B/mv-mesh" -P $p
+done
+expect_fail "mv-mesh -P root1=1e5,0,0 is refused" 2 '^mv-mesh: --param: root1 100000: expected a coordinate' \
+	"$B/mv-mesh" -P root1=1e5,0,0
+printf 'tau_pressure -100\n' >"$T/p.params"
+expect_fail "mv-mesh --params: a negative coefficient is refused at its line" 1 \
+	"^mv-mesh: $T/p.params:1: tau_pressure -100: expected a number in" "$B/mv-mesh" --params "$T/p.params"
+printf 'mv 1\nvertices 2 x y z region\n1e308 0 0 ring\n-1e308 0 0 ring\nlinks 1 a b region law\n0 1 ring linear\nend\n' >"$T/in"
+for p in mv-info mv-vtk; do
+	expect_fail "$p: a vertex at 1e308 cm is refused at its line" 1 "^$p: <stdin>:3: vertices: column x: expected a position" "$B/$p"
 done
 rm -f "$T/in"

@@ -19,7 +19,7 @@ def read_stream(path):
         if left:
             tabs[cur]["rows"].append(f)
             left -= 1
-        elif f[0] in ("vertices", "links", "targets"):
+        elif f[0] in ("vertices", "links", "targets", "motion"):
             cur, left = f[0], int(f[1])
             tabs[cur] = {"cols": f[2:], "rows": []}
         elif f[0] not in ("mv", "end"):
