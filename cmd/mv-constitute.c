@@ -83,7 +83,7 @@ one_option(void *ctx, int c, const char *arg)
 	case O_NORELAX:
 		o->no_relax = 1;
 		break;
-	default: mv_cli_opterr("bad option");
+	default: mv_cli_badopt(c);
 	}
 }
 

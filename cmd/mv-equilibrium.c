@@ -66,7 +66,7 @@ one_option(void *ctx, int c, const char *arg)
 		    (o->nested != 0 && (o->nested < 32 || !mv_opt_is_pow2(o->nested))))
 			mv_cli_opterr("--nested %s: expected 0 or a power of two >= 32", arg);
 		break;
-	default: mv_cli_opterr("bad option");
+	default: mv_cli_badopt(c);
 	}
 }
 

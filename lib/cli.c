@@ -14,13 +14,14 @@ static int nopterr;
 void
 mv_cli_init(int argc, char **argv)
 {
-	const char *slash;
+	char *slash;
 	size_t len = 0;
 	int i;
 
 	if (argc > 0 && argv[0]) {
 		slash = strrchr(argv[0], '/');
 		prog = slash ? slash + 1 : argv[0];
+		argv[0] = slash ? slash + 1 : argv[0];   /* getopt's messages name prog, not a path */
 	}
 	cmdline[0] = 0;
 	for (i = 0; i < argc; i++) {
@@ -44,11 +45,23 @@ mv_cli_cmdline(void)
 	return cmdline;
 }
 
+/* Control bytes of a quoted input (a key, a token, a path) are shown as
+ * \xHH, never sent to the terminal; other bytes (UTF-8 paths) pass. */
 static void
 vsay(const char *fmt, va_list ap)
 {
+	char msg[2048];
+	const char *p;
+
+	vsnprintf(msg, sizeof msg, fmt, ap);
 	fprintf(stderr, "%s: ", prog);
-	vfprintf(stderr, fmt, ap);
+	for (p = msg; *p; p++) {
+		unsigned char ch = (unsigned char)*p;
+		if (ch < 0x20 || ch == 0x7f)
+			fprintf(stderr, "\\x%02X", ch);
+		else
+			fputc(ch, stderr);
+	}
 	fputc('\n', stderr);
 }
 
@@ -98,8 +111,18 @@ mv_cli_standard(int c, void (*usage)(void), int *status)
 	else if (c == 'V')
 		mv_cli_version();
 	else
-		mv_cli_opterr("bad option");
+		mv_cli_badopt(c);
 	return c == 'h' || c == 'V';
+}
+
+void
+mv_cli_badopt(int c)
+{
+	/* getopt has said which option and what is wrong: count it only */
+	if (c == '?' || c == ':')
+		nopterr++;
+	else
+		mv_cli_opterr("option '%c' (%d) is not handled", c > 32 && c < 127 ? c : '?', c);
 }
 
 const char *

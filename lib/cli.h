@@ -21,6 +21,9 @@ int mv_cli_usage_status(void);
  * anything else is an option error.  Returns 1 when main should return
  * *status now. */
 int mv_cli_standard(int c, void (*usage)(void), int *status);
+/* An option getopt refused ('?': it printed "prog: unrecognized option
+ * '--x'" or the like, one line) counts as an option error. */
+void mv_cli_badopt(int c);
 /* The optional input operand after the options (NULL: stdin); more than
  * max operands (0 or 1) is an option error. */
 const char *mv_cli_operand(int argc, char **argv, int max);

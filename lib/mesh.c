@@ -480,9 +480,11 @@ check_inputs(const mv_stream *ring, const mv_params *p, const double **rx, const
 	if (vt->n != *N)
 		return mv_err_set(e, "ring stream has %ld vertices, but N = %ld", vt->n, *N);
 	for (i = 0; i < vt->n; i++)
-		if (!reg || strcmp(mv_col_str(reg, i), "ring"))
-			return mv_err_set(e, "vertex %ld: region '%s', expected a ring stream (region ring)", i,
-			                  reg ? mv_col_str(reg, i) : "");
+		if (!reg || strcmp(mv_col_str(reg, i), "ring")) {
+			char row[96];
+			return mv_err_set(e, "%s: region '%s', expected a ring stream (region ring)",
+			                  mv_table_row(vt, i, row, sizeof row), reg ? mv_col_str(reg, i) : "");
+		}
 	for (t = 1; t <= MV_NTREES; t++) {
 		char key[16];
 		const mv_param *q;

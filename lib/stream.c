@@ -545,15 +545,33 @@ next_line(reader *r)
 static int
 rd_err(reader *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
+/* src with every byte outside printable ASCII as \xHH: messages quote
+ * the input, and raw binary must not reach a terminal. */
+static void
+escape(char *dst, size_t size, const char *src)
+{
+	size_t n = 0;
+
+	for (; *src && n + 5 < size; src++) {
+		unsigned char ch = (unsigned char)*src;
+		if (ch >= 0x20 && ch < 0x7f)
+			dst[n++] = (char)ch;
+		else
+			n += (size_t)snprintf(dst + n, size - n, "\\x%02X", ch);
+	}
+	dst[n] = 0;
+}
+
 static int
 rd_err(reader *r, const char *fmt, ...)
 {
-	char msg[768];
+	char raw[768], msg[768];
 	va_list ap;
 
 	va_start(ap, fmt);
-	vsnprintf(msg, sizeof msg, fmt, ap);
+	vsnprintf(raw, sizeof raw, fmt, ap);
 	va_end(ap);
+	escape(msg, sizeof msg, raw);
 	if (r->section)
 		return mv_err_set(r->e, "%s:%ld: %s: %s", r->name, r->line, r->section, msg);
 	return mv_err_set(r->e, "%s:%ld: %s", r->name, r->line, msg);
@@ -982,17 +1000,22 @@ read_meta(reader *r, mv_stream *s, char *line)
 {
 	char *key = line, *val;
 
+	const char *c;
+
 	while (*key == ' ' || *key == '\t')
 		key++;
 	for (val = key; *val && *val != ' ' && *val != '\t'; val++)
-		if (!isalnum((unsigned char)*val) && *val != '_' && *val != '-' && *val != '.')
-			return rd_err(r, "bad metadata key '%s'", key);
+		;
 	if (*val)
 		*val++ = 0;
 	while (*val == ' ' || *val == '\t')
 		val++;
-	if (!isalpha((unsigned char)*key))
-		return rd_err(r, "bad metadata key '%s'", key);
+	for (c = key; *c; c++)
+		if (!isalnum((unsigned char)*c) && *c != '_' && *c != '-' && *c != '.')
+			break;
+	if (*c || !isalpha((unsigned char)*key))
+		return rd_err(r, "bad metadata key '%s' (expected a letter, then letters, digits, "
+		              "'_', '-' or '.')", key);
 	if (!*val)
 		return rd_err(r, "metadata '%s' has no value", key);
 	for (char *end = val + strlen(val); end > val && (end[-1] == ' ' || end[-1] == '\t');)
@@ -1043,8 +1066,13 @@ read_body(reader *r, mv_stream *s)
 			continue;
 		}
 		if (s->ntab) {
+			/* after a table's rows: most likely one row more than its count */
+			const mv_table *last = s->tab[s->ntab - 1];
 			free(copy);
-			return rd_err(r, "unknown section '%s'", tok[0]);
+			if (find_section(tok[0]) || mv_word_ok(tok[0]))
+				return rd_err(r, "unknown section '%.40s'", tok[0]);
+			return rd_err(r, "%s: %ld rows as counted, then '%.40s': expected a section or 'end' "
+			              "(row count too small?)", last->name, last->n, tok[0]);
 		}
 		n = read_meta(r, s, copy);
 		free(copy);

@@ -70,7 +70,7 @@ newer major version|1s/.*/mv 2/|<stdin>:1: format version 2 is newer than this r
 missing end|$d|<stdin>:[0-9]+: missing 'end' line
 cut mid-links|400,$d|<stdin>:399: links: end of input after 146 of 394 rows
 count too high|s/^links 394 /links 395 /|<stdin>:[0-9]+: links: 'end' after 394 of 395 rows
-count too low|s/^links 394 /links 393 /|<stdin>:[0-9]+: unknown section
+count too low|s/^links 394 /links 393 /|<stdin>:[0-9]+: links: 393 rows as counted, then '[0-9]+': expected a section or 'end' \(row count too small\?\)
 nan coordinate|13s/^[^ ]*/nan/|<stdin>:13: vertices: column x: expected a finite number, got 'nan'
 inf coordinate|14s/^\([^ ]*\) [^ ]*/\1 inf/|<stdin>:14: vertices: column y: expected a finite number, got 'inf'
 garbage number|15s/^[^ ]*/1.2.3/|<stdin>:15: vertices: column x: expected a finite number, got '1.2.3'

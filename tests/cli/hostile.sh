@@ -72,3 +72,28 @@ for p in mv-info mv-vtk; do
 	expect_fail "$p: a vertex at 1e308 cm is refused at its line" 1 "^$p: <stdin>:3: vertices: column x: expected a position" "$B/$p"
 done
 rm -f "$T/in"
+
+# --- 5. messages: counts, one row numbering, one usage line, no raw bytes ---
+"$B/mv-ring" -N 32 | "$B/mv-mesh" >"$T/m.mv"
+sed 's/^vertices 240 /vertices 239 /' "$T/m.mv" >"$T/in"
+expect_fail "a vertex count one too small names the count and what follows" 1 \
+	"^mv-info: <stdin>:252: vertices: 239 rows as counted, then '-1\.12[0-9]*': expected a section or 'end' \(row count too small\?\)" \
+	"$B/mv-info"
+awk '/^vertices/{v=NR} v && NR == v + 2 {$4 = "anterior"} {print}' "$T/ring" >"$T/in"
+expect_fail "mv-mesh numbers a ring row from 1, with its line" 1 \
+	"^mv-mesh: vertices row 2 \(line 9\): region 'anterior'" "$B/mv-mesh"
+rm -f "$T/in"
+for p in mv-ring mv-mesh mv-info mv-remesh mv-vtk mv-pressure mv-constitute mv-equilibrium; do
+	"$B/$p" --no-such-option </dev/null >"$T/out" 2>"$T/err"
+	check "$p: a bad option is one line naming it, then the hint ($(wc -l <"$T/err") lines)" \
+		sh -c "[ \$(wc -l <'$T/err') -eq 2 ] && grep -q \"^$p: unrecognized option '--no-such-option'\" '$T/err' &&
+		       sed -n 2p '$T/err' | grep -q \"^Try '$p --help'\""
+done
+"$B/mv-ring" -N </dev/null >"$T/out" 2>"$T/err"
+check "a missing option value names the option, without the program's path" \
+	sh -c "[ \$(wc -l <'$T/err') -eq 2 ] && grep -q \"^mv-ring: option requires an argument -- 'N'\" '$T/err'"
+printf 'mv 1\nke\033[31my\001\377 value\nvertices 0 x y z region\nend\n' >"$T/in"
+expect_fail "a bad metadata key is quoted with its bytes escaped" 1 \
+	"^mv-info: <stdin>:2: bad metadata key 'ke\\\\x1B\\[31my\\\\x01\\\\xFF'" "$B/mv-info"
+check "... and no control byte reaches the terminal" sh -c "! LC_ALL=C grep -q '[[:cntrl:]]' '$T/err'"
+rm -f "$T/in"
