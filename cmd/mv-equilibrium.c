@@ -1,6 +1,7 @@
 /* mv-equilibrium: the design solve: the closed, pressure-loaded valve from
  * the stream of mv-mesh, by Newton's method (see mv-equilibrium(1)). */
 #include <getopt.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -116,6 +117,9 @@ check_jacobian(const options *o, const mv_stream *s, mv_err *e)
 		eps[i] = i == 0 ? 0.1 : eps[i - 1] / 10;
 	mv_newton_random(psi, f.n, (unsigned long)o->seed);
 	rc = mv_newton_taylor(&f, x, o->p, psi, 8, eps, err, J, e);
+	for (i = 0; !rc && i < 8; i++)   /* checked before the first line is printed */
+		if (!isfinite(err[i]))
+			rc = mv_err_set(e, "--check: the Taylor error at eps %.0e is not finite", eps[i]);
 	for (i = 0; !rc && i < 8; i++)
 		printf("%.0e %.6e\n", eps[i], err[i]);
 done:
