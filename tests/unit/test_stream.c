@@ -59,11 +59,12 @@ round_trip(void)
 	reg = mv_table_word(v, "region");
 	srand(7);
 	for (i = 0; i < v->n; i++) {
-		/* awkward doubles: random mantissas over many decades, negative zero */
-		x[i] = (rand() / (double)RAND_MAX - 0.5) * pow(10, rand() % 40 - 20);
+		/* awkward doubles: random mantissas over many decades (in an
+		 * unknown column: positions are bounded), negative zero */
+		w[i] = (rand() / (double)RAND_MAX - 0.5) * pow(10, rand() % 40 - 20);
 		y[i] = i == 3 ? -0.0 : 1.0 / (double)(i + 3);
-		z[i] = (double)i * 1e10 + 0.1;
-		w[i] = (double)(i - 500);
+		z[i] = (double)i * 1e3 + 0.1;
+		x[i] = (double)(i - 500);
 		mv_col_set(reg, i, i % 3 ? "anterior" : "ring");
 	}
 	l = mv_stream_add_table(s, "links", 2);
@@ -87,9 +88,9 @@ round_trip(void)
 		return;
 	v = mv_stream_table(r, "vertices");
 	for (i = 0; i < 1000; i++)
-		bad += memcmp(&mv_table_num(v, "x")[i], &x[i], sizeof(double)) ||
+		bad += memcmp(&mv_table_num(v, "weird")[i], &w[i], sizeof(double)) ||
 		       memcmp(&mv_table_num(v, "y")[i], &y[i], sizeof(double)) ||
-		       mv_table_num(v, "z")[i] != z[i] || mv_table_num(v, "weird")[i] != w[i] ||
+		       mv_table_num(v, "z")[i] != z[i] || mv_table_num(v, "x")[i] != x[i] ||
 		       strcmp(mv_col_str(mv_table_word(v, "region"), i), i % 3 ? "anterior" : "ring");
 	CHECK(bad == 0, "every number and word round-trips bit for bit (%ld differ)", bad);
 	CHECK(mv_meta_get(r, "someday_key") && !strcmp(mv_meta_get(r, "someday_key"), "three words here"),
@@ -128,7 +129,7 @@ rejections(void)
 	bad("missing end", "mv 1\n" V2, "missing 'end' line");
 	bad("cut mid-section", "mv 1\nvertices 3 x y z region\n0 0 0 ring\n", "<test>:3: vertices: end of input after 1 of 3 rows");
 	bad("too few rows", "mv 1\nvertices 3 x y z region\n0 0 0 ring\nend\n", "<test>:4: vertices: 'end' after 1 of 3 rows");
-	bad("too many rows", "mv 1\nvertices 1 x y z region\n0 0 0 ring\n1 0 0 ring\nend\n", "<test>:4: unknown section '1'");
+	bad("too many rows", "mv 1\nvertices 1 x y z region\n0 0 0 ring\n1 0 0 ring\nend\n", "<test>:4: vertices: 1 rows as counted, then '1': expected a section or 'end'");
 	bad("nan", "mv 1\nvertices 1 x y z region\nnan 0 0 ring\nend\n", "<test>:3: vertices: column x: expected a finite number, got 'nan'");
 	bad("inf", "mv 1\nvertices 1 x y z region\n0 -inf 0 ring\nend\n", "column y: expected a finite number, got '-inf'");
 	bad("garbage number", "mv 1\nvertices 1 x y z region\n0 0 1.5e3x ring\nend\n", "column z: expected a finite number, got '1.5e3x'");
@@ -181,16 +182,20 @@ write_all_or_nothing(void)
 
 	mv_stream_comment(s, "history");
 	mv_meta_set(s, "key", "value");
+	/* columns first: adding one may move the others */
 	for (k = 0; k < 3; k++)
 		mv_table_add_num(v, (const char *[]){"x", "y", "z"}[k]);
-	mv_col_set(&v->col[mv_table_add_word(v, "region")], 0, "ring");
-	mv_col_set(&v->col[mv_table_col(v, "region")], 1, "ring");
+	mv_table_add_word(v, "region");
 	mv_table_add_num(l, "a");
 	mv_table_add_num(l, "b");
-	mv_table_num(l, "b")[0] = 1;
-	mv_col_set(&l->col[mv_table_add_word(l, "region")], 0, "ring");
-	mv_col_set(&l->col[mv_table_add_word(l, "law")], 0, "linear");
+	mv_table_add_word(l, "region");
+	mv_table_add_word(l, "law");
 	mv_table_add_num(l, "lscale");
+	mv_col_set(mv_table_word(v, "region"), 0, "ring");
+	mv_col_set(mv_table_word(v, "region"), 1, "ring");
+	mv_table_num(l, "b")[0] = 1;
+	mv_col_set(mv_table_word(l, "region"), 0, "ring");
+	mv_col_set(mv_table_word(l, "law"), 0, "linear");
 	mv_table_num(l, "lscale")[0] = NAN;
 	rc = mv_stream_write(s, f, "prov", &e);
 	fclose(f);
