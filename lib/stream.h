@@ -29,6 +29,7 @@ typedef struct {
 	long n, cap;
 	int ncol;
 	mv_col *col;
+	long *line;   /* input line of each row as read; NULL when built or resized */
 } mv_table;
 
 typedef struct {
@@ -43,6 +44,10 @@ typedef struct {
 	mv_table **tab;
 	int ntab;
 } mv_stream;
+
+/* The reader's bound on vertex positions, cm (10 km: any valve, and far
+ * from overflow in a difference or a sum of squares). */
+#define MV_STREAM_MAXCOORD 1e6
 
 mv_stream *mv_stream_new(void);
 void mv_stream_free(mv_stream *s);
@@ -82,6 +87,9 @@ double *mv_table_num(const mv_table *t, const char *name);     /* NULL if none *
 mv_col *mv_table_word(const mv_table *t, const char *name);    /* NULL if none */
 /* Change the row count, keeping rows; new cells 0 / unset.  0 or 1. */
 int mv_table_resize(mv_table *t, long n);
+/* "NAME row R (line L)": how every message names a row, R from 1 and the
+ * input line where the table was read; into buf, which it returns. */
+const char *mv_table_row(const mv_table *t, long row, char *buf, size_t size);
 /* Word columns. */
 int mv_col_intern(mv_col *c, const char *w);                   /* -1 on OOM */
 int mv_col_find(const mv_col *c, const char *w);               /* -1 if none */
