@@ -98,7 +98,7 @@ parse(int argc, char **argv, options *o)
 		case 'q': o->quiet = 1; break;
 		case 'h': usage(); return 0;
 		case 'V': return mv_cli_version();
-		default: mv_cli_opterr("bad option");
+		default: mv_cli_badopt(c);
 		}
 	}
 	if (optind < argc)
@@ -110,7 +110,7 @@ parse(int argc, char **argv, options *o)
 		if (strcmp(o->dt, "auto") && (mv_opt_double(o->dt, &v) || !(v > 0)))
 			mv_cli_opterr("--dt %s: expected a time step > 0 (s) or auto", o->dt);
 	}
-	if (!o->scene)
+	if (!o->scene && !mv_cli_opterrs())
 		mv_cli_opterr("--scene is required (e.g. --scene taylor-green)");
 	return mv_cli_opterrs() ? mv_cli_usage_status() : -1;
 }

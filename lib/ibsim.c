@@ -105,12 +105,15 @@ check_links(const mv_ibsim *s, const mv_stream *st, double h, mv_err *e)
 		if (len > lmax)
 			lmax = len, worst = r;
 	}
-	if (lmax > sc->link_max * h)
-		return mv_err_set(e, "%s: link %ld (region %s) is %.4g cm long, more than link_max %g "
-		                  "x h = %.4g cm: the structure does not suit this grid; remesh it for "
-		                  "the grid, mv-remesh --dx %g", sc->source, worst + 1,
+	if (lmax > sc->link_max * h) {
+		char row[80];
+		return mv_err_set(e, "%s: %s (region %s) is %.4g cm long, more than link_max %g x h = "
+		                  "%.4g cm: the structure does not suit this grid; remesh it for the "
+		                  "grid, mv-remesh --dx %g", sc->source,
+		                  mv_table_row(l, worst, row, sizeof row),
 		                  reg ? mv_col_str(reg, worst) : "?", lmax, sc->link_max,
 		                  sc->link_max * h, h);
+	}
 	return 0;
 }
 

@@ -95,7 +95,7 @@ check "blow-up: the kept checkpoint restarts with a smaller dt" test $? = 0
 # the structure must suit the scene
 $MVBIN/mv-thicken -q <$T/remeshed.mv >$T/nopart.mv
 expect_fail "no partition: refused" 1 "no partition .*mv-thicken --partition" $S $T/nopart.mv
-expect_fail "links longer than h: refused, names the remesh" 1 "link [0-9]+ .*longer|more than link_max.*mv-remesh --dx 0.1875" \
+expect_fail "links longer than h: refused, names the remesh" 1 "links row [0-9]+ .*more than link_max.*mv-remesh --dx 0.1875" \
 	$S --set n=32,32,64 $T/v.mv
 expect_fail "a box that is not the stream's: refused" 1 "metadata box 3.*scene's box" \
 	$S --set lo=-4,-4,-9 --set size=8,8,12 $T/v.mv
