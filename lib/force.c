@@ -43,10 +43,12 @@ link_law(const mv_stream *s, const mv_table *l, long r, mv_law *w, double cm[3],
 	const mv_col *law = mv_table_word(l, "law");
 	const char *kname, *lname;
 	const double *k, *len;
+	char row[80];
 
 	w->law = mv_law_code(mv_col_str(law, r));
 	if (w->law < 0)
-		return mv_err_set(e, "links: row %ld: unknown law '%s'", r, mv_col_str(law, r));
+		return mv_err_set(e, "%s: unknown law '%s'", mv_table_row(l, r, row, sizeof row),
+		                  mv_col_str(law, r));
 	law_columns(w->law, &kname, &lname);
 	if (!(k = mv_table_num(l, kname)) || !(len = mv_table_num(l, lname)))
 		return mv_err_set(e, "links: law %s needs columns %s and %s", mv_law_name(w->law), kname,
@@ -62,7 +64,8 @@ link_law(const mv_stream *s, const mv_table *l, long r, mv_law *w, double cm[3],
 		w->estar = cm[1];
 	}
 	if (w->law != MV_LAW_LINEAR && !(w->len > 0))
-		return mv_err_set(e, "links: row %ld: %s %.17g: expected > 0", r, lname, w->len);
+		return mv_err_set(e, "%s: %s %.17g: expected > 0", mv_table_row(l, r, row, sizeof row),
+		                  lname, w->len);
 	return 0;
 }
 
@@ -126,7 +129,9 @@ mv_force_links_at(const mv_table *l, const mv_law *w, long nv, const double *X, 
 			t = mv_law_tension(&w[r], len, NULL);
 			ratio = t / len;
 		} else if (w[r].law != MV_LAW_LINEAR || w[r].len != 0) {
-			return mv_err_set(e, "links: row %ld: vertices %ld and %ld coincide", r, i, j);
+			char row[80];
+			return mv_err_set(e, "%s: vertices %ld and %ld coincide",
+			                  mv_table_row(l, r, row, sizeof row), i, j);
 		}
 		for (c = 0; c < 3; c++) {
 			F[3 * i + c] += ratio * d[c];
@@ -316,16 +321,19 @@ read_moving(const mv_table *tt, mv_targets *t, mv_err *e)
 	const mv_col *w = mv_table_word(tt, "moving");
 	const double *mv = mv_table_num(tt, "moving");
 	long i, any = 0;
+	char row[80];
 
 	if (w && tt->n)
-		return mv_err_set(e, "targets: row 0: moving '%s': expected 0 or 1", mv_col_str(w, 0));
+		return mv_err_set(e, "%s: moving '%s': expected 0 or 1", mv_table_row(tt, 0, row, sizeof row),
+		                  mv_col_str(w, 0));
 	if (!w && !mv)
 		return 0;
 	if (!t->motion.n)
 		return mv_err_set(e, "targets: column moving: expected a motion section for it");
 	for (i = 0; i < t->n; i++) {
 		if (mv[i] != 0 && mv[i] != 1)
-			return mv_err_set(e, "targets: row %ld: moving %.17g: expected 0 or 1", i, mv[i]);
+			return mv_err_set(e, "%s: moving %.17g: expected 0 or 1",
+			                  mv_table_row(tt, i, row, sizeof row), mv[i]);
 		any += mv[i] == 1;
 	}
 	if (!any)   /* none moves: the force loop need not look */
@@ -343,6 +351,7 @@ targets_read(const mv_stream *s, mv_targets *t, mv_err *e)
 	static const char *const pos[3] = {"tx", "ty", "tz"}, *const vel[3] = {"vx", "vy", "vz"};
 	const mv_table *tt = mv_stream_table(s, "targets"), *v = mv_stream_table(s, "vertices");
 	const double *vx, *k, *eta, *p[3], *u[3], *xyz[3];
+	char row[80];
 	long i;
 	int d, hp, hv;
 
@@ -368,8 +377,8 @@ targets_read(const mv_stream *s, mv_targets *t, mv_err *e)
 	for (i = 0; i < t->n; i++) {
 		long vi = (long)vx[i];
 		if (vx[i] != vi || vi < 0 || vi >= v->n || !(k[i] >= 0) || !(eta[i] >= 0))
-			return mv_err_set(e, "targets: row %ld: need a vertex in 0..%ld and k, eta >= 0", i,
-			                  v->n - 1);
+			return mv_err_set(e, "%s: need a vertex in 0..%ld and k, eta >= 0",
+			                  mv_table_row(tt, i, row, sizeof row), v->n - 1);
 		t->v[i] = vi, t->k[i] = k[i], t->eta[i] = eta[i];
 		for (d = 0; d < 3; d++) {
 			t->X0[3 * i + d] = hp ? p[d][i] : xyz[d][vi];
