@@ -310,7 +310,7 @@ refusals(void)
 	refused("moving 2", HEAD "targets 2 vertex k eta moving\n0 1 1 1\n1 1 1 2\n"
 	        "motion 2 t dx dy dz\n0 0 0 0\n0.5 0 0 0\nend\n", "targets row 2 (line 7): moving 2", "expected 0 or 1");
 	refused("moving yes", HEAD "targets 1 vertex k eta moving\n0 1 1 yes\n"
-	        "motion 2 t dx dy dz\n0 0 0 0\n0.5 0 0 0\nend\n", "targets row 1 (line 7): moving 'yes'", "0 or 1");
+	        "motion 2 t dx dy dz\n0 0 0 0\n0.5 0 0 0\nend\n", "targets row 1 (line 6): moving 'yes'", "0 or 1");
 	refused("moving without motion", HEAD "targets 2 vertex k eta moving\n0 1 1 0\n1 1 1 0\nend\n",
 	        "targets: column moving", "motion section");
 	refused("a motion before the vertices", "mv 1\nmotion 2 t dx dy dz\n0 0 0 0\n0.5 0 0 0\nend\n",
