@@ -1,0 +1,187 @@
+# data/chamber.mk: the valve in the paper's test chamber, a study of its
+# flow under the four pressure scenarios.  GNU make, from the repository
+# root:
+#
+#   make -f data/chamber.mk                      # everything, GRID=32 into chamber-32/
+#   make chamber GRID=64 OUT=study64             # the same through the top Makefile
+#   make -f data/chamber.mk normal               # one scenario's outputs
+#   make -f data/chamber.mk -j4 THREADS=1        # the four runs side by side
+#   make -f data/chamber.mk PARAM=tree_scale=1.0 # a design coefficient changed
+#   make -f data/chamber.mk help                 # this text
+#
+# Variables:
+#   OUT        the study's directory (default chamber-GRID).
+#   GRID       32, 48, 64 or 128 (16: a test size): the grid GRID x GRID x
+#              2 GRID of the box [-3,3]^2 x [-9,3] cm, h = 6/GRID; the valve
+#              has N = 4 GRID ring points (rounded up to a power of two, as
+#              mv-mesh needs: 256 for GRID=48) and is remeshed with
+#              mv-remesh --dx h.  A beat (0.8 s) takes about an hour at 32
+#              on two cores, some 16 times that per doubling.
+#   SCENARIOS  the pressure scenarios (default normal low high
+#              no-atrial-systole; data/pressure/NAME.txt).
+#   BEATS      beats for every scenario; BEATS_NAME for one (BEATS_normal=4).
+#              Default 3 for normal, 2 for the others.  The first beat
+#              starts from rest and is left out of the summary row.
+#   PARAMS     the design parameter file (mv-mesh --params), default
+#              data/params/default.txt.
+#   PARAM      coefficient overrides key=value ..., each passed as mv-mesh -P.
+#   SET        further mv-ibsim options, e.g. SET='-S dt_safety=10'.
+#   THREADS    mv-ibsim -j (default: all cores).  Not a setting of the run:
+#              changing it reruns nothing.
+#   FRAMES     snapshots of the structure in the last beat (default 40, one
+#              every 20 ms; about 23 MB each at GRID=32, 4 times that per
+#              doubling); also the checkpoint cadence.
+#   MIDSYSTOLE the mid-systole picture's time into the last beat (0.65 s).
+#   PERIOD     the beat length, s (0.8, the drives' period).  Smaller only
+#              to try the make file at a tiny size: the drives stay 0.8 s,
+#              but the runs, mv-flux's beats and the pictures use PERIOD.
+#   MVBIN      where the programs are (bin).
+#
+# Per scenario, OUT/NAME/:
+#   flow.txt              the series of mv-ibsim (t, dp, Q, Q_plane, leak, ...)
+#   flux.txt              mv-flux's per-beat table, the first beat left out
+#                         of the summary row (all)
+#   flow.png              flow and cumulative flow (mv-flux --plot)
+#   valve-peak.png        the valve at peak filling (the snapshot nearest
+#                         the largest Q of the last beat)
+#   valve-midsystole.png  the valve at mid-systole
+#   frames/               the snapshots of the last beat, run_valve.pvd for
+#                         ParaView
+#   run.log, run.ckpt     mv-ibsim's notes; the last checkpoint
+# and OUT/valve.mv, OUT/drive-NAME.txt, OUT/summary.txt (the summary row of
+# every table).
+#
+# Targets: all (default), valve, drives, runs, tables, plots, pictures,
+# summary, NAME (one scenario), help, clean (removes OUT, runs included).
+#
+# Dependencies: the valve on PARAMS, PARAM, GRID; the drives on the pressure
+# points only; a run on the valve, its drive and its settings (BEATS,
+# PERIOD, FRAMES, SET); tables, plots and pictures on the run.  Settings
+# are recorded in OUT/valve.opts and OUT/NAME/run.opts, rewritten only when
+# they change, so a changed variable reruns what depends on it.  The
+# programs are not dependencies: a rebuilt bin/ reruns nothing (make clean
+# or touch OUT/valve.opts to force it).
+#
+# A run killed (Ctrl-C, kill) leaves its checkpoint; make again continues
+# it from there (scripts/chamber-run.sh), unless its inputs changed.
+
+.DEFAULT_GOAL := all
+MVBIN      ?= bin
+GRID       ?= 32
+OUT        ?= chamber-$(GRID)
+SCENARIOS  ?= normal low high no-atrial-systole
+PARAMS     ?= data/params/default.txt
+PARAM      ?=
+SET        ?=
+THREADS    ?=
+FRAMES     ?= 40
+MIDSYSTOLE ?= 0.65
+PERIOD     ?= 0.8
+
+N_16 = 64
+N_32 = 128
+N_48 = 256
+N_64 = 256
+N_128 = 512
+DX_16 = 0.375
+DX_32 = 0.1875
+DX_48 = 0.125
+DX_64 = 0.09375
+DX_128 = 0.046875
+N  = $(N_$(GRID))
+DX = $(DX_$(GRID))
+ifeq ($(N),)
+$(error GRID=$(GRID): expected 32, 48, 64 or 128 (or 16, a test size))
+endif
+$(foreach s,$(SCENARIOS),$(if $(wildcard data/pressure/$s.txt),,\
+  $(error SCENARIOS: '$s' is not a scenario of data/pressure/ ($(notdir $(basename $(wildcard data/pressure/*.txt)))))))
+ifeq ($(wildcard $(PARAMS)),)
+$(error PARAMS=$(PARAMS): no such file)
+endif
+ifeq ($(strip $(SCENARIOS)),)
+$(error SCENARIOS is empty)
+endif
+
+# beats NAME: BEATS_NAME, else BEATS, else 3 for normal and 2 for the others
+beats = $(or $(BEATS_$1),$(BEATS),$(if $(filter normal,$1),3,2))
+ibsim_opts = -S n=$(GRID),$(GRID),$(shell echo $$(($(GRID) * 2))) $(SET)
+
+# stamp FILE,TEXT: FILE holds TEXT, rewritten (so made newer) only when TEXT
+# changed.  Done as the make file is read, so that a second make (and make
+# -q) sees nothing to do when no setting changed; under make -n or -q
+# nothing is written and a changed stamp is only marked out of date.  Not
+# for help and clean alone.
+sq = '$(subst ','\'',$1)'
+dry := $(findstring n,$(firstword -$(MAKEFLAGS)))$(findstring q,$(firstword -$(MAKEFLAGS)))
+changed = $(shell printf '%s\n' $(call sq,$2) | cmp -s - $1 2>/dev/null || echo yes)
+stamp = $(if $(call changed,$1,$2),$(if $(dry),$(eval $1: FORCE ; @echo $1: a setting changed),$(shell mkdir -p $(dir $1) && \
+  printf '%s\n' $(call sq,$2) >$1.new && mv -f $1.new $1)))
+ifneq ($(if $(MAKECMDGOALS),$(filter-out help clean,$(MAKECMDGOALS)),all),)
+$(call stamp,$(OUT)/valve.opts,N=$(N) DX=$(DX) PARAMS=$(PARAMS) PARAM=$(PARAM))
+$(foreach s,$(SCENARIOS),$(call stamp,$(OUT)/$s/run.opts,BEATS=$(call beats,$s) PERIOD=$(PERIOD) FRAMES=$(FRAMES) GRID=$(GRID) SET=$(SET)))
+endif
+
+VALVE    = $(OUT)/valve.mv
+DRIVES   = $(SCENARIOS:%=$(OUT)/drive-%.txt)
+RUNS     = $(SCENARIOS:%=$(OUT)/%/flow.txt)
+TABLES   = $(SCENARIOS:%=$(OUT)/%/flux.txt)
+PLOTS    = $(SCENARIOS:%=$(OUT)/%/flow.png)
+PICTURES = $(SCENARIOS:%=$(OUT)/%/valve-peak.png) $(if $(filter -,$(MIDSYSTOLE)),,$(SCENARIOS:%=$(OUT)/%/valve-midsystole.png))
+
+all: $(VALVE) $(DRIVES) $(RUNS) $(TABLES) $(PLOTS) $(PICTURES) $(OUT)/summary.txt
+valve: $(VALVE)
+drives: $(DRIVES)
+runs: $(RUNS)
+tables: $(TABLES)
+plots: $(PLOTS)
+pictures: $(PICTURES)
+summary: $(OUT)/summary.txt
+$(SCENARIOS): %: $(OUT)/%/flux.txt $(OUT)/%/flow.png $(OUT)/%/valve-peak.png \
+  $(if $(filter -,$(MIDSYSTOLE)),,$(OUT)/%/valve-midsystole.png)
+
+# The valve of the README's pipeline, remeshed for the grid, with the
+# chamber's partition.  A stage that fails cuts the stream short, and the
+# next stage stops on the missing 'end' line, so the pipeline fails too.
+$(VALVE): $(PARAMS) $(OUT)/valve.opts
+	$(MVBIN)/mv-ring -N $(N) | $(MVBIN)/mv-mesh --params $(PARAMS) $(addprefix -P ,$(PARAM)) | \
+	  $(MVBIN)/mv-equilibrium -q | $(MVBIN)/mv-constitute -q | $(MVBIN)/mv-remesh -q --dx $(DX) | \
+	  $(MVBIN)/mv-thicken -q --partition >$@.tmp
+	mv $@.tmp $@
+
+$(OUT)/drive-%.txt: data/pressure/%.txt
+	$(MVBIN)/mv-pressure --scenario $* --coefficients >$@.tmp
+	mv $@.tmp $@
+
+$(OUT)/%/flow.txt: $(VALVE) $(OUT)/drive-%.txt $(OUT)/%/run.opts
+	MVBIN=$(MVBIN) sh scripts/chamber-run.sh $(OUT)/$* $(VALVE) $(OUT)/drive-$*.txt \
+	  $(call beats,$*) $(PERIOD) $(FRAMES) $(ibsim_opts) $(if $(THREADS),-j $(THREADS))
+
+$(OUT)/%/flux.txt: $(OUT)/%/flow.txt
+	$(MVBIN)/mv-flux --period $(PERIOD) $(if $(filter 1,$(call beats,$*)),,--skip-first) $< >$@.tmp
+	mv $@.tmp $@
+
+$(OUT)/%/flow.png: $(OUT)/%/flow.txt
+	$(MVBIN)/mv-flux --period $(PERIOD) --plot $@ $< >/dev/null
+
+$(OUT)/%/valve-peak.png $(OUT)/%/valve-midsystole.png: $(OUT)/%/flow.txt
+	MVBIN=$(MVBIN) sh scripts/chamber-frames.sh $(OUT)/$* $(PERIOD) $(MIDSYSTOLE) $*
+
+$(OUT)/summary.txt: $(TABLES)
+	for f in $(TABLES); do \
+	  awk -v s=$$(basename $$(dirname $$f)) '/^# *beat/ && !h++ { print "# scenario", substr($$0, 3) } \
+	    $$1 == "all" { print s, $$0 }' $$f; \
+	done >$@.tmp
+	mv $@.tmp $@
+
+help:
+	@sed -n '2,/^$$/s/^# \{0,1\}//p' data/chamber.mk
+
+clean:
+	rm -rf $(OUT)
+
+FORCE:
+
+.PHONY: all valve drives runs tables plots pictures summary help clean FORCE $(SCENARIOS)
+.SECONDARY:
+.DELETE_ON_ERROR:
+.SUFFIXES:
