@@ -80,6 +80,11 @@ demo: deps
 figures: all
 	@MVBIN=$(BIN) sh scripts/figures
 
+# the study of data/chamber.mk (its variables, OUT=, GRID=, ..., pass through)
+chamber: deps
+	@$(MAKE) --no-print-directory all
+	@$(MAKE) --no-print-directory -f data/chamber.mk MVBIN=$(BIN)
+
 lint-man:
 	mandoc -Tlint -W warning $(MAN1) $(MAN5) $(MAN7)
 
@@ -96,5 +101,5 @@ install: all
 clean:
 	rm -rf build bin lib/libmv.a demo-out figures
 
-.PHONY: all deps check all-tests bench demo figures lint-man install clean
+.PHONY: all deps check all-tests bench demo figures chamber lint-man install clean
 .SUFFIXES:

@@ -16,7 +16,8 @@
 #              has N = 4 GRID ring points (rounded up to a power of two, as
 #              mv-mesh needs: 256 for GRID=48) and is remeshed with
 #              mv-remesh --dx h.  A beat (0.8 s) takes about an hour at 32
-#              on two cores, some 16 times that per doubling.
+#              on two cores, some 25 times that per doubling (8 times the
+#              cells, 3 times the steps).
 #   SCENARIOS  the pressure scenarios (default normal low high
 #              no-atrial-systole; data/pressure/NAME.txt).
 #   BEATS      beats for every scenario; BEATS_NAME for one (BEATS_normal=4).
@@ -167,14 +168,13 @@ $(OUT)/%/valve-peak.png $(OUT)/%/valve-midsystole.png: $(OUT)/%/flow.txt
 	MVBIN=$(MVBIN) sh scripts/chamber-frames.sh $(OUT)/$* $(PERIOD) $(MIDSYSTOLE) $*
 
 $(OUT)/summary.txt: $(TABLES)
-	for f in $(TABLES); do \
-	  awk -v s=$$(basename $$(dirname $$f)) '/^# *beat/ && !h++ { print "# scenario", substr($$0, 3) } \
-	    $$1 == "all" { print s, $$0 }' $$f; \
-	done >$@.tmp
+	awk '/^# *beat/ && !h++ { print "# scenario", substr($$0, 3) } \
+	  $$1 == "all" { n = FILENAME; sub(/\/flux\.txt$$/, "", n); sub(/.*\//, "", n); print n, $$0 }' \
+	  $(TABLES) >$@.tmp
 	mv $@.tmp $@
 
 help:
-	@sed -n '2,/^$$/s/^# \{0,1\}//p' data/chamber.mk
+	@sed -n '1,/^$$/s/^# \{0,1\}//p' data/chamber.mk
 
 clean:
 	rm -rf $(OUT)

@@ -9,9 +9,10 @@
 #                             pressures); "-" for none.
 # The last beat is the last PERIOD s of the series.  On a tie the earlier
 # snapshot is taken.  LABEL (default DIR's name) starts the titles.
-# Environment: MVBIN (bin); valve-frame.sh's LAYER, TENSION, ZRANGE, SIZE.
+# Environment: MVBIN (bin), PEAK (what the first picture is called: "peak
+# filling"); valve-frame.sh's LAYER, TENSION, ZRANGE, SIZE.
 set -e
-: "${MVBIN:=bin}"
+: "${MVBIN:=bin}" "${PEAK:=peak filling}"
 [ $# -ge 3 ] || { echo "usage: chamber-frames.sh DIR PERIOD MIDSYSTOLE [LABEL]" >&2; exit 2; }
 dir=$1 period=$2 mid=$3 label=${4:-$(basename "$1")}
 die() { echo "chamber-frames: $*" >&2; exit 1; }
@@ -34,7 +35,7 @@ set -- $(awk -v p="$period" '
 		if (!k) { print "bad"; exit }
 		t0 = t[k] - p; if (t0 < t[1]) t0 = t[1]
 		for (i = 1; i <= k; i++) if (t[i] >= t0 - 1e-12 && (!best || q[i] > qm)) { best = i; qm = q[i] }
-		printf "%.17g %.17g %.6g\n", t0, t[best], qm
+		printf "%.17g %.17g %.4g\n", t0, t[best], qm
 	}' "$flow")
 [ $# -eq 3 ] || die "$flow: no header naming t and Q, or no rows"
 t0=$1 tq=$2 qmax=$3
@@ -51,7 +52,7 @@ render() {   # render TIME NAME WHAT
 	MVBIN=$MVBIN sh "$here/valve-frame.sh" "$dir/frames/$f" "$dir/valve-$2.png" "$label: $3"
 	echo "chamber-frames: $dir/valve-$2.png ($f)" >&2
 }
-render "$tq" peak "peak filling (Q max $qmax ml/s at $(awk -v t="$tq" 'BEGIN { printf "%.4f", t }') s)"
+render "$tq" peak "$PEAK (Q max $qmax ml/s at $(awk -v t="$tq" 'BEGIN { printf "%.4f", t }') s)"
 if [ "$mid" != - ]; then
 	tm=$(awk -v a="$t0" -v b="$mid" 'BEGIN { printf "%.17g", a + b }')
 	render "$tm" midsystole "mid-systole ($mid s into the last beat)"

@@ -6,7 +6,8 @@
 # and the ParaView index DIR/frames/run_valve.pvd: FRAMES snapshots of the
 # structure, evenly spaced over the last beat (the earlier beats have none:
 # a snapshot of the valve at the chamber's finest grid is 1.5 GB), the
-# checkpoint DIR/run.ckpt and mv-ibsim's notes in DIR/run.log.
+# checkpoint DIR/run.ckpt and mv-ibsim's notes and progress (steps/s, ETA)
+# in DIR/run.log.
 #
 # The time step is the scene's automatic one (dt_safety x the explicit IB
 # estimate), shortened so that a beat is a whole number of steps: every beat
@@ -40,10 +41,10 @@ ck=$dir/run.ckpt part=$dir/flow.part log=$dir/run.log
 # script's own settings win), its notes in the log; on failure the log's
 # last lines say why.
 ibsim() {
-	echo "# mv-ibsim -q --scene $SCENE --drive $drive$common $*" >>"$log"
-	if ! "$MVBIN/mv-ibsim" -q --scene "$SCENE" --drive "$drive" $common "$@" 2>>"$log"; then
+	echo "# mv-ibsim --scene $SCENE --drive $drive$common $*" >>"$log"
+	if ! "$MVBIN/mv-ibsim" --scene "$SCENE" --drive "$drive" $common "$@" 2>>"$log"; then
 		echo "chamber-run: mv-ibsim failed in $dir (from $log):" >&2
-		tail -n 3 "$log" | sed 's/^/  /' >&2
+		grep -v ', ETA ' "$log" | tail -n 3 | sed 's/^/  /' >&2
 		exit 1
 	fi
 }
@@ -71,7 +72,8 @@ every="-S checkpoint_every=$m -S checkpoint=$ck"
 again="--restart $ck -S link_max=0"
 snaps="-S structure_every=$m -S output=$dir/frames/run"
 
-newer() { for f in "$@"; do [ ! -e "$f" ] || [ "$ck" -nt "$f" ] || return 1; done; }
+# newer FILE...: the checkpoint is newer than each FILE that exists
+newer() { for f in "$@"; do [ ! -e "$f" ] || [ -n "$(find "$ck" -prune -newer "$f")" ] || return 1; done; }
 step=
 if [ -f "$ck" ] && [ -f "$part" ] && newer "$valve" "$drive" "$dir/run.opts"; then
 	step=$(head -n 3 "$ck" | sed -n 's/^step \([0-9][0-9]*\) .*/\1/p')
@@ -90,7 +92,8 @@ if [ -n "$step" ]; then
 else
 	rm -rf "$dir/frames" "$ck" "$part" "$log"
 	mkdir -p "$dir/frames"
-	echo "chamber-run: $dir: $last steps of dt $dt s ($beats beats of $period s), $frames snapshots in the last" >&2
+	[ "$beats" -eq 1 ] && b="1 beat" || b="$beats beats"
+	echo "chamber-run: $dir: $last steps of dt $dt s ($b of $period s), $frames snapshots in the last" >&2
 	if [ "$first" -gt 0 ]; then
 		ibsim --dt "$dt" --steps "$first" $every "$valve" >"$part"
 		ibsim $again --steps $((last - first)) $every $snaps >>"$part"

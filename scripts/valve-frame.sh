@@ -50,6 +50,7 @@ keep[r++] { print; drawn++ }
 END {
 	printf "time=%s\nbox=%s\ndrawn=%d\n", time, box, drawn > info
 }' "$snap" "$tmp/all" >"$tmp/seg"
+drawn=0 time='' box=''
 . "$tmp/info"
 [ "$drawn" -gt 0 ] || { echo "valve-frame: $snap: no valve link to draw in layer $LAYER" >&2; exit 1; }
 [ -n "$box" ] || box=3
