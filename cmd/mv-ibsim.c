@@ -197,6 +197,7 @@ read_structure(const options *o, mv_scene *sc, mv_checkpoint *ck, mv_stream **st
 		if (!dt_given(o))
 			sc->dt = ck->dt, sc->dt_auto = 0;
 		sc->start = MV_START_RELEASED;   /* the anchors are the checkpoint's */
+		sc->link_max = 0;   /* checked as built; a loaded valve's links stretch */
 		*st = ck->structure;
 		ck->structure = NULL;
 		if (*st && sc->structure != MV_STRUCT_STREAM)

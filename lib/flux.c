@@ -341,6 +341,11 @@ int
 mv_flux_beats(const mv_flux_series *s, double period, mv_flux_beat **out, long *nbeats, mv_err *e)
 {
 	double first = s->t[0], last = s->t[s->n - 1], tol = 1e-6 * period, beats;
+
+	/* a simulation's rows fall on its steps, not on the beat's end: half a
+	 * sample interval (at most 1e-3 of a beat) either side of it is the end */
+	if (s->n > 1 && isfinite(last - s->t[s->n - 2]))
+		tol = fmax(tol, fmin(0.5 * (last - s->t[s->n - 2]), 1e-3 * period));
 	long nb, k, i = 0;
 	mv_flux_beat *b;
 

@@ -141,3 +141,9 @@ expect_fail "missing file" 1 '^mv-flux: /nonexistent: No such file' $F /nonexist
 expect_fail "bad ring file" 1 '^mv-flux: ' $F --ring /nonexistent "$T/pl"
 $F -h >"$T/h"
 check "-h to stdout" grep -q '^usage: mv-flux' "$T/h"
+
+# a simulation's rows end a step past the beat: no partial beat of a few us
+awk 'BEGIN { print "# t dp Q"; for (i = 0; i <= 1601; i++) { t = i * 0.0009995; u = t - 0.8 * int(t / 0.8); print t, (u < 0.45 ? 5 : -100), (u < 0.45 ? 100 : -2) } }' >$T/steps
+$F $T/steps >$T/steps.out
+check "rows ending half a sample past 2 beats: 2 beats, no third" \
+	sh -c "[ \$(grep -c '^[0-9]' $T/steps.out) = 2 ] && grep -q 'over 2 complete beats' $T/steps.out"
