@@ -46,9 +46,14 @@ mv_ib_init(mv_ib *ib, mv_stream *s, int dim, mv_err *e)
 int
 mv_ib_attach(mv_ib *ib, const mv_grid *g, int kernel, double margin, mv_err *e)
 {
+	int c;
+
 	if (mv_interact_init(&ib->it, g, kernel, e))
 		return 1;
 	ib->it.margin = margin;
+	for (c = 0; c < g->dim; c++)
+		if (!(ib->um[c] = mv_grid_alloc(&g->u[c])))
+			return mv_err_set(e, "structure: out of memory for the mean velocity");
 	return 0;
 }
 
@@ -67,6 +72,8 @@ mv_ib_free(mv_ib *ib)
 	free(ib->law);
 	mv_force_targets_free(&ib->tg);
 	mv_interact_free(&ib->it);
+	for (int c = 0; c < 3; c++)
+		mv_fft_free(ib->um[c]);
 	if (ib->df)
 		mv_dfib_free(ib->df);
 	free(ib->df);
@@ -82,16 +89,15 @@ prepare(mv_ib *ib, const double *X, double t, mv_err *e)
 	return 0;
 }
 
-/* U = J u at the points of the last prepare; same_u: u is the field of
- * the last call (its divergence-free potential is reused). */
+/* U = J u at the points of the last prepare. */
 static int
-velocity(mv_ib *ib, double *const *u, int same_u, double *U, double t, mv_err *e)
+velocity(mv_ib *ib, double *const *u, double *U, double t, mv_err *e)
 {
 	if (!ib->df) {
 		mv_interact_interp(&ib->it, u, U);
 		return 0;
 	}
-	if (!same_u && mv_dfib_potential(ib->df, u, e))
+	if (mv_dfib_potential(ib->df, u, e))
 		return mv_err_prefix(e, "t = %.9g s", t);
 	mv_dfib_interp(ib->df, U);
 	return 0;
@@ -100,7 +106,7 @@ velocity(mv_ib *ib, double *const *u, int same_u, double *U, double t, mv_err *e
 static int
 interp(mv_ib *ib, const double *X, double *const *u, double *U, double t, mv_err *e)
 {
-	return prepare(ib, X, t, e) || velocity(ib, u, 0, U, t, e);
+	return prepare(ib, X, t, e) || velocity(ib, u, U, t, e);
 }
 
 int
@@ -133,6 +139,34 @@ lap(mv_ib *ib, int k, double *t0)
 	*t0 = now;
 }
 
+/* um = u: u^n, kept for the midpoint velocity. */
+static void
+keep_un(mv_ib *ib, double *const *u)
+{
+	const mv_grid *g = ib->it.g;
+
+	for (int c = 0; c < g->dim; c++)
+		memcpy(ib->um[c], u[c], (size_t)g->u[c].size * sizeof *u[c]);
+}
+
+/* um = (um + u)/2: the mean of u^n and u^{n+1}, so that one
+ * interpolation gives U^{n+1/2} (J is linear: round-off apart, the mean
+ * of the two interpolations). */
+static void
+mean_u(mv_ib *ib, double *const *u)
+{
+	const mv_grid *g = ib->it.g;
+
+	for (int c = 0; c < g->dim; c++) {
+		double *m = ib->um[c];
+		const double *v = u[c];
+		long q, size = g->u[c].size;
+#pragma omp parallel for simd schedule(static)
+		for (q = 0; q < size; q++)
+			m[q] = 0.5 * (m[q] + v[q]);
+	}
+}
+
 int
 mv_ib_step(mv_ib *ib, mv_fluid *fl, mv_err *e)
 {
@@ -144,33 +178,33 @@ mv_ib_step(mv_ib *ib, mv_fluid *fl, mv_err *e)
 	if (mv_ib_force(ib, ib->Xh, ib->U, th, ib->F, e))
 		return 1;
 	lap(ib, MV_IB_COST_FORCE, &t0);
-	/* one set of weights at X^{n+1/2}: spread, then J u^n before the step
-	 * and J u^{n+1} after it (J is linear, so their mean is J of the mean) */
+	/* one set of weights at X^{n+1/2}: the spread, then after the step
+	 * U^{n+1/2} = J (u^n + u^{n+1})/2 */
 	if (prepare(ib, ib->Xh, th, e))
 		return 1;
 	lap(ib, MV_IB_COST_WEIGHTS, &t0);
-	if (velocity(ib, fl->u, 0, ib->Ua, th, e))
-		return 1;
-	lap(ib, MV_IB_COST_INTERP, &t0);
 	fl->f_used = 1;
 	if (!ib->df)
 		mv_interact_spread(&ib->it, ib->F, fl->f);
 	else if (mv_dfib_spread(ib->df, ib->F, fl->f, e))
 		return mv_err_prefix(e, "t = %.9g s", th);
 	lap(ib, MV_IB_COST_SPREAD, &t0);
+	keep_un(ib, fl->u);
+	lap(ib, MV_IB_COST_INTERP, &t0);
 	if (mv_fluid_step(fl, e))
 		return 1;
 	lap(ib, MV_IB_COST_FLUID, &t0);
-	if (velocity(ib, fl->u, 0, ib->U, th, e))
+	mean_u(ib, fl->u);
+	if (velocity(ib, ib->um, ib->Ua, th, e))
 		return 1;
 	for (i = 0; i < n3; i++)
-		ib->X[i] += dt * 0.5 * (ib->Ua[i] + ib->U[i]);
+		ib->X[i] += dt * ib->Ua[i];
 	ib->time = mv_fluid_time(fl);
 	lap(ib, MV_IB_COST_INTERP, &t0);
 	if (prepare(ib, ib->X, ib->time, e))
 		return 1;
 	lap(ib, MV_IB_COST_WEIGHTS, &t0);
-	if (velocity(ib, fl->u, 1, ib->U, ib->time, e))
+	if (velocity(ib, fl->u, ib->U, ib->time, e))
 		return 1;
 	lap(ib, MV_IB_COST_INTERP, &t0);
 	return 0;

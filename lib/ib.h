@@ -25,6 +25,7 @@ typedef struct mv_ib {
 	mv_interact it;
 	mv_dfib *df;               /* NULL: the standard S and J of it */
 	double *X, *U, *Xh, *F, *Ua, *T, *L;   /* 3n, except T, L: one per link */
+	double *um[3];             /* grid: u^n, then (u^n + u^{n+1})/2 (mv_ib_attach) */
 	double time;               /* of X and U (s) */
 	double cost[MV_IB_NCOST];  /* seconds spent in each part of the steps so far */
 } mv_ib;
