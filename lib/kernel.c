@@ -79,28 +79,31 @@ mv_kernel_sumsq(int kind)
 	}
 }
 
-/* phi_0 of IB_5, |r| <= 1/2. */
-static double
-ib5_phi0(double r)
-{
-	double K = k5(), r2 = r * r;
-	double disc = 3123 - 6840 * K + 3600 * K * K - 12440 * r2 + 25680 * K * r2 -
-	              12600 * K * K * r2 + 8080 * r2 * r2 - 8400 * K * r2 * r2 - 1400 * r2 * r2 * r2;
-
-	return (136 - 40 * K - 40 * r2 + sqrt(2.0) * sqrt(disc)) / 280;
-}
-
+/* The fast form of IB_5 at grid coordinate s: one sqrt gives all five
+ * weights.  The polynomials are in Horner form with their constants
+ * folded and no divisions (the written form costs about three times as
+ * many instructions; they agree to round-off). */
 static void
 ib5_weights(double s, long *first, double *w)
 {
-	double n = floor(s + 0.5), r = s - n, K = k5(), p = ib5_phi0(r), r2 = r * r, r3 = r2 * r;
+	/* phi_0(r) = [136 - 40K - 40r^2 + sqrt 2 sqrt(D(r^2))]/280 (IB.md
+	 * section 1) = P0 + P1 r^2 + sqrt(Q(r^2)), Q = 2 D / 280^2 */
+	static const double K = 0.4948896022846988;   /* k5(), to the last bit */
+	static const double P0 = (136 - 40 * K) / 280, P1 = -40.0 / 280, S = 2.0 / (280.0 * 280.0);
+	static const double Q0 = S * (3123 - 6840 * K + 3600 * K * K), Q1 = S * (-12440 + 25680 * K - 12600 * K * K),
+	                    Q2 = S * (8080 - 8400 * K), Q3 = S * -1400;
+	double n = floor(s + 0.5), r = s - n, r2 = r * r;
+	double p = P0 + P1 * r2 + sqrt(Q0 + r2 * (Q1 + r2 * (Q2 + r2 * Q3)));
+	/* w_-2, w_2 = (e +- o)/12 and w_-1, w_1 = (m +- q)/6 */
+	double e = (2 * K - 2) + 2 * p + 2 * r2, o = r * ((1 - 3 * K) - r2);
+	double m = (4 - K) - 4 * p - r2, q = r * ((3 * K - 4) + r2);
 
 	*first = (long)n - 2;
-	w[0] = (-2 + 2 * p + 2 * K + r - 3 * K * r + 2 * r2 - r3) / 12;
-	w[1] = (4 - 4 * p - K - 4 * r + 3 * K * r - r2 + r3) / 6;
+	w[0] = (e + o) * (1.0 / 12);
+	w[1] = (m + q) * (1.0 / 6);
 	w[2] = p;
-	w[3] = (4 - 4 * p - K + 4 * r - 3 * K * r - r2 - r3) / 6;
-	w[4] = (-2 + 2 * p + 2 * K - r + 3 * K * r + 2 * r2 + r3) / 12;
+	w[3] = (m - q) * (1.0 / 6);
+	w[4] = (e - o) * (1.0 / 12);
 }
 
 static double
