@@ -1,9 +1,14 @@
 /* interact.c: spreading and interpolation of interact.h.  The weight of
- * grid node (i, j, k) of component c for point p is
- * w_0(i) w_1(j) w_2(k), w_d = phi(X_d/h_d - node_d)/h_d times the image
- * sign; map[c][d] turns a node index (possibly off the grid) into a stored
- * offset, so the loops never branch on the boundary. */
+ * grid node (i, j, k) of component c for point p is w_0(i) w_1(j) w_2(k)
+ * / (h_0 h_1 h_2), w_d = phi(X_d/h_d - node_d) times the image sign, from
+ * the face set along d when d = c, else the centre set; map[c][d] turns a
+ * node index (possibly off the grid) into a stored offset, so the loops
+ * never branch on the boundary.  Where a point's support is plain (no
+ * wrap, no image) on every axis, its nodes are a box of consecutive
+ * offsets and the loops run on strides instead (the same sums in the same
+ * order: the same bits). */
 #include <math.h>
+#include <omp.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -32,34 +37,60 @@ node_map(int bc, int face, int n, int i, int *to, double *sign)
 }
 
 static int
-axis_tables(mv_interact *it, int c, int d, mv_err *e)
+table_len(const mv_interact *it, int d)
+{
+	return (d < it->g->dim ? it->g->n[d] : 1) + 2 * PAD + 1;
+}
+
+/* to, sgn and plain of axis d, set f (1: faces along d). */
+static int
+set_tables(mv_interact *it, int d, int f, mv_err *e)
 {
 	const mv_grid *g = it->g;
-	const mv_stag *s = &g->u[c];
-	int len = (d < g->dim ? g->n[d] : 1) + 2 * PAD + 1, i, to;
-	double sign;
+	int len = table_len(it, d), i, j, m = d < g->dim ? (f ? g->u[d].m[d] : g->p.m[d]) : 1;
 
-	it->map[c][d] = malloc((size_t)len * sizeof(int));
-	it->sgn[c][d] = malloc((size_t)len * sizeof(double));
-	if (!it->map[c][d] || !it->sgn[c][d])
+	it->to[d][f] = malloc((size_t)len * sizeof(int));
+	it->sgn[d][f] = malloc((size_t)len * sizeof(double));
+	it->plain[d][f] = malloc((size_t)len);
+	if (!it->to[d][f] || !it->sgn[d][f] || !it->plain[d][f])
 		return mv_err_set(e, "interact: out of memory");
 	for (i = 0; i < len; i++) {
-		to = 0, sign = 1;
+		int to = 0;
+		double sign = 1;
 		if (d < g->dim) {
-			node_map(g->bc[d], d == c, g->n[d], i - PAD, &to, &sign);
-			if (to < 0 || to >= s->m[d])   /* beyond one reflection: never used */
+			node_map(g->bc[d], f, g->n[d], i - PAD, &to, &sign);
+			if (to < 0 || to >= m)   /* beyond one reflection: never used */
 				to = 0, sign = 0;
 		}
-		it->map[c][d][i] = (int)(to * s->st[d]);
-		it->sgn[c][d][i] = sign;
+		it->to[d][f][i] = to, it->sgn[d][f][i] = sign;
 	}
+	for (i = 0; i < len; i++) {
+		int ok = i + it->sup[d] <= len;
+		for (j = 0; ok && j < it->sup[d]; j++)
+			ok = it->to[d][f][i + j] == it->to[d][f][i] + j && it->sgn[d][f][i + j] == 1;
+		it->plain[d][f][i] = (unsigned char)ok;
+	}
+	return 0;
+}
+
+static int
+map_table(mv_interact *it, int c, int d, mv_err *e)
+{
+	const mv_stag *s = &it->g->u[c];
+	const int *to = it->to[d][d == c];
+	int len = table_len(it, d), i;
+
+	if (!(it->map[c][d] = malloc((size_t)len * sizeof(int))))
+		return mv_err_set(e, "interact: out of memory");
+	for (i = 0; i < len; i++)
+		it->map[c][d][i] = d < it->g->dim ? (int)(to[i] * s->st[d]) : 0;
 	return 0;
 }
 
 int
 mv_interact_init(mv_interact *it, const mv_grid *g, int kind, mv_err *e)
 {
-	int c, d;
+	int c, d, f;
 
 	*it = (mv_interact){.g = g, .kind = kind, .sorted = 1};
 	if (kind < 0 || kind >= MV_NKERNELS)
@@ -70,10 +101,16 @@ mv_interact_init(mv_interact *it, const mv_grid *g, int kind, mv_err *e)
 			return mv_err_set(e, "interact: %d cells along axis %d, the %s kernel needs %d",
 			                  g->n[d], d, mv_kernel_name(kind), it->sup[d]);
 	}
+	for (d = 0; d < 3; d++)
+		for (f = 0; f < 2; f++)
+			if (set_tables(it, d, f, e))
+				return 1;
 	for (c = 0; c < g->dim; c++)
 		for (d = 0; d < 3; d++)
-			if (axis_tables(it, c, d, e))
+			if (map_table(it, c, d, e))
 				return 1;
+	if (!(it->zslot = malloc(((size_t)g->n[g->dim - 1] + 1) * sizeof *it->zslot)))
+		return mv_err_set(e, "interact: out of memory");
 	return 0;
 }
 
@@ -82,46 +119,50 @@ mv_interact_free(mv_interact *it)
 {
 	int c, d;
 
-	for (c = 0; c < 3; c++)
-		for (d = 0; d < 3; d++) {
+	for (d = 0; d < 3; d++) {
+		for (c = 0; c < 3; c++)
 			free(it->map[c][d]);
-			free(it->sgn[c][d]);
-		}
-	free(it->first);
-	free(it->w);
-	free(it->order);
-	free(it->slab);
+		for (c = 0; c < 2; c++)
+			free(it->to[d][c]), free(it->sgn[d][c]), free(it->plain[d][c]);
+	}
+	free(it->first), free(it->w), free(it->base), free(it->order), free(it->zslot), free(it->x), free(it->cell);
 	*it = (mv_interact){0};
+}
+
+/* Grows *p to n elements of size sz; 0 when out of memory (*p kept). */
+static int
+grow(void *p, size_t n, size_t sz)
+{
+	void *q = realloc(*(void **)p, n * sz);
+
+	if (q)
+		*(void **)p = q;
+	return q != NULL;
 }
 
 static int
 reserve(mv_interact *it, long np, mv_err *e)
 {
-	int dim = it->g->dim, ns = it->g->n[dim - 1] / 8 + 1;
-	void *a, *b, *c, *d;
+	size_t n = (size_t)np + 1;
+	int ok = 1;
 
 	if (np <= it->cap)
 		return 0;
-	a = realloc(it->first, (size_t)np * dim * 3 * sizeof *it->first);
-	if (a)
-		it->first = a;
-	b = realloc(it->w, (size_t)np * dim * 3 * MAXW * sizeof *it->w);
-	if (b)
-		it->w = b;
-	c = realloc(it->order, (size_t)np * sizeof *it->order);
-	if (c)
-		it->order = c;
-	d = realloc(it->slab, (size_t)(ns + 1) * sizeof *it->slab);
-	if (d)
-		it->slab = d;
-	if (!a || !b || !c || !d)
+	ok &= grow(&it->first, n * 6, sizeof *it->first);
+	ok &= grow(&it->w, n * 6 * MAXW, sizeof *it->w);
+	ok &= grow(&it->base, n * 3, sizeof *it->base);
+	ok &= grow(&it->order, n, sizeof *it->order);
+	ok &= grow(&it->x, n * 3, sizeof *it->x);
+	ok &= grow(&it->cell, n, sizeof *it->cell);
+	if (!ok)
 		return mv_err_set(e, "interact: out of memory for %ld points", np);
 	it->cap = np;
 	return 0;
 }
 
 /* Position of point p along axis d, wrapped into a periodic box; 1 when
- * it is not finite or outside a wall (or nearer than the margin). */
+ * it is not finite or outside a wall (or nearer than the margin), with e
+ * (may be NULL) saying so. */
 static int
 coordinate(const mv_interact *it, const double *X, long p, int d, double *x, mv_err *e)
 {
@@ -143,121 +184,324 @@ coordinate(const mv_interact *it, const double *X, long p, int d, double *x, mv_
 	return 0;
 }
 
-/* Weights of slot p (a point), all components, from its wrapped
- * position x. */
-static void
-point_weights(mv_interact *it, long p, const double *x)
+/* Wrapped position and row key (the cell indices of every axis but x,
+ * the last slowest) of point p; 1 (e set) when it is not allowed. */
+static int
+locate(mv_interact *it, const double *X, long p, mv_err *e)
 {
 	const mv_grid *g = it->g;
-	int c, d, j;
+	double *x = it->x + 3 * p;
+	long key = 0;
+	int d;
 
-	for (c = 0; c < g->dim; c++)
-		for (d = 0; d < 3; d++) {
-			long at = ((long)p * g->dim + c) * 3 + d, first = 0;
-			double *w = it->w + at * MAXW;
-			if (d < g->dim) {
-				double s = (x[d] - g->lo[d]) / g->h[d] - (d == c ? 0 : 0.5);
-				mv_kernel_weights(it->kind, s, &first, w);
-				for (j = 0; j < it->sup[d]; j++)
-					w[j] *= it->sgn[c][d][first + j + PAD] / g->h[d];
-			} else {
-				w[0] = 1;
-			}
-			it->first[at] = (int)first + PAD;
-		}
+	x[2] = 0;
+	for (d = 0; d < g->dim; d++)
+		if (coordinate(it, X, p, d, &x[d], e))
+			return 1;
+	for (d = g->dim - 1; d >= 1; d--) {
+		long c = (long)floor((x[d] - g->lo[d]) / g->h[d]);
+		key = key * g->n[d] + (c < 0 ? 0 : c >= g->n[d] ? g->n[d] - 1 : c);
+	}
+	it->cell[p] = key;
+	return 0;
 }
 
-/* Counting sort of the points by their grid row (the cell indices of
- * every axis but x, the last slowest; input order when it->sorted is 0),
- * and the slab ranges of that order along the last axis. */
+/* Counting sort of the points by row key (input order when it->sorted is
+ * 0) and the slot ranges of the last-axis cells. */
 static int
-bin(mv_interact *it, const long *cell, mv_err *e)
+bin(mv_interact *it, mv_err *e)
 {
 	const mv_grid *g = it->g;
-	int n = g->n[g->dim - 1], ns = n / 8;
+	int n = g->n[g->dim - 1];
 	long p, b, per = g->dim == 3 ? g->n[1] : 1, nk = n * per;
 	long *count = calloc((size_t)nk + 1, sizeof *count);
 
 	if (!count)
 		return mv_err_set(e, "interact: out of memory");
-	if (ns % 2 && g->bc[g->dim - 1] == MV_BC_PERIODIC)
-		ns--;   /* even count: the slabs on both sides of the seam differ in parity */
-	if (ns < 2 || !it->sorted)
-		ns = 1;
-	it->nslab = ns;
 	for (p = 0; p < it->np; p++)
-		count[it->sorted ? cell[p] + 1 : 1]++;
+		count[it->sorted ? it->cell[p] + 1 : 1]++;
 	for (b = 0; b < nk; b++)
 		count[b + 1] += count[b];
-	for (b = 0; b <= ns; b++)   /* slab b starts at last-axis cell b n / ns */
-		it->slab[b] = count[b * n / ns * per];
+	for (b = 0; b <= n; b++)
+		it->zslot[b] = count[b * per];
 	for (p = 0; p < it->np; p++)
-		it->order[count[it->sorted ? cell[p] : 0]++] = p;
+		it->order[count[it->sorted ? it->cell[p] : 0]++] = p;
 	free(count);
 	return 0;
+}
+
+/* Both weight sets of every axis of slot i, from its wrapped position x
+ * (image signs folded in where the support is not plain). */
+static void
+slot_weights(mv_interact *it, long i, const double *x)
+{
+	const mv_grid *g = it->g;
+	int c, d, f, j;
+
+	for (d = 0; d < 3; d++)
+		for (f = 0; f < 2; f++) {
+			long at = (i * 3 + d) * 2 + f, first = 0;
+			double *w = it->w + at * MAXW;
+			if (d < g->dim) {
+				mv_kernel_weights(it->kind, (x[d] - g->lo[d]) / g->h[d] - (f ? 0 : 0.5), &first, w);
+				first += PAD;
+				if (!it->plain[d][f][first])
+					for (j = 0; j < it->sup[d]; j++)
+						w[j] *= it->sgn[d][f][first + j];
+			} else {
+				w[0] = 1, first = PAD;
+			}
+			it->first[at] = (int)first;
+		}
+	for (c = 0; c < 3; c++) {
+		long b = 0;
+		for (d = 0; d < 3 && c < g->dim && b >= 0; d++) {
+			int fi = it->first[(i * 3 + d) * 2 + (d == c)];
+			b = it->plain[d][d == c][fi] ? b + it->map[c][d][fi] : -1;
+		}
+		it->base[i * 3 + c] = b;
+	}
 }
 
 int
 mv_interact_prepare(mv_interact *it, long np, const double *X, mv_err *e)
 {
-	const mv_grid *g = it->g;
-	int last = g->dim - 1, bad = 0;
-	long p, i, *cell;
-	double *x;
+	long p, i;
+	int bad = 0;
 
 	if (reserve(it, np, e))
 		return 1;
-	cell = malloc(((size_t)np + 1) * sizeof *cell);
-	x = malloc((3 * (size_t)np + 1) * sizeof *x);
-	if (!cell || !x) {
-		free(cell), free(x);
-		return mv_err_set(e, "interact: out of memory");
-	}
 	it->np = np;
-	for (p = 0; p < np && !bad; p++) {
-		int d;
-		x[3 * p + 2] = 0;
-		for (d = 0; d < g->dim && !bad; d++)
-			bad = coordinate(it, X, p, d, &x[3 * p + d], e);
-		if (bad)
-			break;
-		cell[p] = 0;
-		for (d = last; d >= 1; d--) {   /* the row key, last axis slowest */
-			long c = (long)floor((x[3 * p + d] - g->lo[d]) / g->h[d]);
-			cell[p] = cell[p] * g->n[d] + (c < 0 ? 0 : c >= g->n[d] ? g->n[d] - 1 : c);
-		}
+#pragma omp parallel for schedule(static) reduction(| : bad)
+	for (p = 0; p < np; p++)
+		bad |= locate(it, X, p, NULL);
+	if (bad) {   /* the first bad point, named */
+		for (p = 0; p < np; p++)
+			if (locate(it, X, p, e))
+				return 1;
 	}
-	if (!bad)
-		bad = bin(it, cell, e);
+	if (bin(it, e))
+		return 1;
 	/* weights in slot order, so the loops read them sequentially */
-	for (i = 0; i < np && !bad; i++)
-		point_weights(it, i, x + 3 * it->order[i]);
-	free(cell), free(x);
-	return bad;
+#pragma omp parallel for schedule(static)
+	for (i = 0; i < np; i++)
+		slot_weights(it, i, it->x + 3 * it->order[i]);
+	return 0;
 }
 
-/* f_c += F w over the support of slot p, component c. */
-static inline void
-spread_point(const mv_interact *it, long p, int c, double F, double *f)
+/* The nodes of slot i, component c: weights, offset tables and strides
+ * per axis; base >= 0 (the first node's offset) when the support is plain. */
+typedef struct {
+	const double *w[3];
+	const int *m[3], *to;   /* to: stored index along the last axis */
+	long base, st[3];
+} nodes;
+
+static void
+slot_nodes(const mv_interact *it, long i, int c, nodes *nd)
 {
-	long at = ((long)p * it->g->dim + c) * 3;
-	const int *fi = it->first + at, *m0 = it->map[c][0] + fi[0], *m1 = it->map[c][1] + fi[1],
-	          *m2 = it->map[c][2] + fi[2];
-	const double *w = it->w + at * MAXW;
+	int d, last = it->g->dim - 1;
+
+	nd->base = it->base[i * 3 + c];
+	for (d = 0; d < 3; d++) {
+		long at = (i * 3 + d) * 2 + (d == c);
+		int fi = it->first[at];
+		nd->w[d] = it->w + at * MAXW;
+		nd->m[d] = it->map[c][d] + fi;
+		nd->st[d] = d < it->g->dim ? it->g->u[c].st[d] : 0;
+		if (d == last)
+			nd->to = it->to[d][d == c] + fi;
+	}
+}
+
+/* sum_kba w2[k] w1[b] w0[a] u[base + a + b s1 + k s2]: the rows' products
+ * summed per x offset first (one independent sum per lane). */
+static inline double
+gather_box(const double *u, const nodes *nd, int n0, int n1, int n2)
+{
+	double acc[MAXW] = {0}, sum = 0;
 	int a, b, k;
 
-	for (k = 0; k < it->sup[2]; k++)
-		for (b = 0; b < it->sup[1]; b++) {
-			double wk = F * w[2 * MAXW + k] * w[MAXW + b];
-			double *row = f + m2[k] + m1[b];
-			for (a = 0; a < it->sup[0]; a++)
-				row[m0[a]] += wk * w[a];
+	for (k = 0; k < n2; k++)
+		for (b = 0; b < n1; b++) {
+			const double *row = u + nd->base + k * nd->st[2] + b * nd->st[1];
+			double wkb = nd->w[2][k] * nd->w[1][b];
+			for (a = 0; a < n0; a++)
+				acc[a] += wkb * row[a];
+		}
+	for (a = 0; a < n0; a++)
+		sum += nd->w[0][a] * acc[a];
+	return sum;
+}
+
+/* The same sum through the offset tables (wraps and images). */
+static double
+gather_mapped(const double *u, const nodes *nd, const int *sup)
+{
+	double acc[MAXW] = {0}, sum = 0;
+	int a, b, k;
+
+	for (k = 0; k < sup[2]; k++)
+		for (b = 0; b < sup[1]; b++) {
+			const double *row = u + nd->m[2][k] + nd->m[1][b];
+			double wkb = nd->w[2][k] * nd->w[1][b];
+			for (a = 0; a < sup[0]; a++)
+				acc[a] += wkb * row[nd->m[0][a]];
+		}
+	for (a = 0; a < sup[0]; a++)
+		sum += nd->w[0][a] * acc[a];
+	return sum;
+}
+
+/* gather_box for IB_5 in 3D, its x loop written out (one lane each). */
+static inline double
+gather5(const double *u, long s1, long s2, const double *w0, const double *w1, const double *w2)
+{
+	double a0 = 0, a1 = 0, a2 = 0, a3 = 0, a4 = 0;
+
+	for (int k = 0; k < 5; k++)
+		for (int b = 0; b < 5; b++) {
+			const double *r = u + k * s2 + b * s1;
+			double wkb = w2[k] * w1[b];
+			a0 += wkb * r[0], a1 += wkb * r[1], a2 += wkb * r[2], a3 += wkb * r[3], a4 += wkb * r[4];
+		}
+	return w0[0] * a0 + w0[1] * a1 + w0[2] * a2 + w0[3] * a3 + w0[4] * a4;
+}
+
+/* Is the fast IB_5 box path the one for this grid? */
+static int
+box5(const mv_interact *it)
+{
+	return it->sup[0] == 5 && it->sup[1] == 5 && it->sup[2] == 5;
+}
+
+static double
+interp_slot(const mv_interact *it, long i, int c, const double *u)
+{
+	long b = it->base[i * 3 + c];
+	nodes nd;
+
+	if (b >= 0 && box5(it)) {
+		const double *w = it->w + i * 6 * MAXW;
+		return gather5(u + b, it->g->u[c].st[1], it->g->u[c].st[2], w + (c == 0) * MAXW,
+		               w + (2 + (c == 1)) * MAXW, w + (4 + (c == 2)) * MAXW);
+	}
+	slot_nodes(it, i, c, &nd);
+	if (nd.base < 0)
+		return gather_mapped(u, &nd, it->sup);
+	return gather_box(u, &nd, it->sup[0], it->sup[1], it->sup[2]);
+}
+
+void
+mv_interact_interp(const mv_interact *it, double *const *u, double *U)
+{
+	int dim = it->g->dim;
+	long i;
+
+#pragma omp parallel for schedule(static)
+	for (i = 0; i < it->np; i++) {
+		long p = it->order[i];
+		for (int c = 0; c < dim; c++)
+			U[3 * p + c] = interp_slot(it, i, c, u[c]);
+	}
+}
+
+/* f[node] += F w over the nodes of nd whose stored plane along the last
+ * axis lies in [lo, hi) (own: that test per node of the last axis). */
+static inline void
+scatter_box(double *f, const nodes *nd, double F, const unsigned char *own1,
+            const unsigned char *own2, int n0, int n1, int n2)
+{
+	int a, b, k;
+
+	for (k = 0; k < n2; k++)
+		for (b = 0; b < n1; b++) {
+			double *row = f + nd->base + k * nd->st[2] + b * nd->st[1];
+			double wkb = F * nd->w[2][k] * nd->w[1][b];
+			if (!own2[k] || !own1[b])
+				continue;
+			for (a = 0; a < n0; a++)
+				row[a] += wkb * nd->w[0][a];
 		}
 }
 
 static void
-spread_range(const mv_interact *it, long from, long to, const double *F, double *const *f)
+scatter_mapped(double *f, const nodes *nd, double F, const unsigned char *own1,
+               const unsigned char *own2, const int *sup)
 {
+	int a, b, k;
+
+	for (k = 0; k < sup[2]; k++)
+		for (b = 0; b < sup[1]; b++) {
+			double *row = f + nd->m[2][k] + nd->m[1][b];
+			double wkb = F * nd->w[2][k] * nd->w[1][b];
+			if (!own2[k] || !own1[b])
+				continue;
+			for (a = 0; a < sup[0]; a++)
+				row[nd->m[0][a]] += wkb * nd->w[0][a];
+		}
+}
+
+/* scatter_box for IB_5 in 3D on the planes k0 .. k1 - 1 of the box. */
+static inline void
+scatter5(double *f, long s1, long s2, const double *w0, const double *w1, const double *w2,
+         double F, int k0, int k1)
+{
+	for (int k = k0; k < k1; k++)
+		for (int b = 0; b < 5; b++) {
+			double *r = f + k * s2 + b * s1, wkb = F * w2[k] * w1[b];
+			r[0] += wkb * w0[0], r[1] += wkb * w0[1], r[2] += wkb * w0[2];
+			r[3] += wkb * w0[3], r[4] += wkb * w0[4];
+		}
+}
+
+/* Slot i's part of f_c += S F_c on the planes [lo, hi) of the last axis. */
+static void
+spread_slot(const mv_interact *it, long i, int c, double F, double *f, int lo, int hi)
+{
+	static const unsigned char all[MAXW] = {1, 1, 1, 1, 1, 1};
+	unsigned char own[MAXW];
+	int j, any = 0, last = it->g->dim - 1;
+	long b = it->base[i * 3 + c];
+	nodes nd;
+
+	if (b >= 0 && box5(it)) {   /* planes to0 .. to0 + 4, consecutive */
+		const double *w = it->w + i * 6 * MAXW;
+		int to0 = it->to[2][c == 2][it->first[(i * 3 + 2) * 2 + (c == 2)]];
+		int k0 = lo - to0 > 0 ? lo - to0 : 0, k1 = hi - to0 < 5 ? hi - to0 : 5;
+		scatter5(f + b, it->g->u[c].st[1], it->g->u[c].st[2], w + (c == 0) * MAXW,
+		         w + (2 + (c == 1)) * MAXW, w + (4 + (c == 2)) * MAXW, F, k0, k1);
+		return;
+	}
+	slot_nodes(it, i, c, &nd);
+	for (j = 0; j < it->sup[last]; j++)
+		any |= (own[j] = nd.to[j] >= lo && nd.to[j] < hi);
+	if (!any)
+		return;
+	const unsigned char *own1 = last == 1 ? own : all, *own2 = last == 2 ? own : all;
+	if (nd.base < 0)
+		scatter_mapped(f, &nd, F, own1, own2, it->sup);
+	else if (it->sup[0] == 5 && it->sup[2] == 5)
+		scatter_box(f, &nd, F, own1, own2, 5, 5, 5);
+	else
+		scatter_box(f, &nd, F, own1, own2, it->sup[0], it->sup[1], it->sup[2]);
+}
+
+static double
+inv_volume(const mv_grid *g)
+{
+	double vol = 1;
+
+	for (int d = 0; d < g->dim; d++)
+		vol *= g->h[d];
+	return 1 / vol;
+}
+
+static void
+spread_range(const mv_interact *it, long from, long to, const double *F, double *const *f, int lo,
+             int hi)
+{
+	double iv = inv_volume(it->g);
 	long i;
 	int c;
 
@@ -265,61 +509,75 @@ spread_range(const mv_interact *it, long from, long to, const double *F, double 
 		long p = it->order[i];
 		for (c = 0; c < it->g->dim; c++)
 			if (F[3 * p + c] != 0)
-				spread_point(it, i, c, F[3 * p + c], f[c]);
+				spread_slot(it, i, c, F[3 * p + c] * iv, f[c], lo, hi);
 	}
+}
+
+/* Does a point in last-axis cell z touch a plane in [lo, hi)?  Its nodes
+ * lie within R cells of it, R = sup/2 + 1. */
+static int
+cell_touches(const mv_interact *it, int z, int lo, int hi)
+{
+	int last = it->g->dim - 1, R = it->sup[last] / 2 + 1, j, f;
+
+	for (f = 0; f < 2; f++)
+		for (j = z - R; j <= z + R; j++) {
+			int to = it->to[last][f][j + PAD];
+			if (to >= lo && to < hi)
+				return 1;
+		}
+	return 0;
+}
+
+/* The planes [*lo, *hi) of thread t of T: about equal shares of the
+ * points' nodes (cell counts smeared over the support). */
+static void
+thread_planes(const mv_interact *it, int t, int T, int *lo, int *hi)
+{
+	int n = it->g->n[it->g->dim - 1], z, j, R = it->sup[it->g->dim - 1] / 2;
+	double total = 0, cum = 0, part[2] = {(double)t / T, (double)(t + 1) / T};
+
+	for (z = 0; z < n; z++)
+		total += it->zslot[z + 1] - it->zslot[z];
+	*lo = t == 0 ? 0 : n, *hi = t == T - 1 ? n + 1 : n;   /* n: a face plane of a wall */
+	for (z = 0; z < n; z++) {
+		double wz = 0;
+		for (j = -R; j <= R; j++) {
+			int y = z + j;
+			if (y >= 0 && y < n)
+				wz += (double)(it->zslot[y + 1] - it->zslot[y]) / (2 * R + 1);
+		}
+		if (t > 0 && *lo == n && cum + wz / 2 >= part[0] * total)
+			*lo = z;
+		if (t < T - 1 && *hi == n && cum + wz / 2 >= part[1] * total)
+			*hi = z;
+		cum += wz;
+	}
+	if (*hi < *lo)
+		*hi = *lo;
 }
 
 void
 mv_interact_spread(const mv_interact *it, const double *F, double *const *f)
 {
-	int colour, b;
+	int n = it->g->n[it->g->dim - 1];
 
-	if (it->nslab < 2) {
-		spread_range(it, 0, it->np, F, f);
+	if (!it->sorted || omp_get_max_threads() < 2) {
+		mv_interact_spread_serial(it, F, f);
 		return;
 	}
-	for (colour = 0; colour < 2; colour++) {
-#pragma omp parallel for schedule(dynamic, 1)
-		for (b = colour; b < it->nslab; b += 2)
-			spread_range(it, it->slab[b], it->slab[b + 1], F, f);
+#pragma omp parallel
+	{
+		int lo, hi;
+		thread_planes(it, omp_get_thread_num(), omp_get_num_threads(), &lo, &hi);
+		for (int z = 0; z < n && lo < hi; z++)   /* cells in order: each node's terms in slot order */
+			if (cell_touches(it, z, lo, hi))
+				spread_range(it, it->zslot[z], it->zslot[z + 1], F, f, lo, hi);
 	}
 }
 
 void
 mv_interact_spread_serial(const mv_interact *it, const double *F, double *const *f)
 {
-	spread_range(it, 0, it->np, F, f);
-}
-
-void
-mv_interact_interp(const mv_interact *it, double *const *u, double *U)
-{
-	const mv_grid *g = it->g;
-	double vol = 1;
-	long p;
-	int d;
-
-	for (d = 0; d < g->dim; d++)
-		vol *= g->h[d];
-#pragma omp parallel for schedule(static)
-	for (p = 0; p < it->np; p++) {
-		long pt = it->order[p];
-		int c, a, b, k;
-		for (c = 0; c < g->dim; c++) {
-			long at = ((long)p * g->dim + c) * 3;
-			const int *fi = it->first + at, *m0 = it->map[c][0] + fi[0],
-			          *m1 = it->map[c][1] + fi[1], *m2 = it->map[c][2] + fi[2];
-			const double *w = it->w + at * MAXW, *uc = u[c];
-			double sum = 0;
-			for (k = 0; k < it->sup[2]; k++)
-				for (b = 0; b < it->sup[1]; b++) {
-					const double *row = uc + m2[k] + m1[b];
-					double part = 0;
-					for (a = 0; a < it->sup[0]; a++)
-						part += w[a] * row[m0[a]];
-					sum += w[2 * MAXW + k] * w[MAXW + b] * part;
-				}
-			U[3 * pt + c] = sum * vol;
-		}
-	}
+	spread_range(it, 0, it->np, F, f, 0, it->g->n[it->g->dim - 1] + 1);
 }

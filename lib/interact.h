@@ -8,11 +8,14 @@
  * component and no-slip tangential velocity flip sign, free-slip tangential
  * keeps it, wall faces hold 0), so S and J are adjoint to round-off:
  * <S F, u>_h = <F, J u>.  Weights are computed once per configuration
- * (mv_interact_prepare) and shared by spread and interpolate.  Points are
- * sorted by their cell along the last axis (weights stored in that order)
- * and binned in slabs at least 8 cells wide; spreading runs slabs of one
- * parity in parallel, then the other, so no two threads touch a node and
- * the sum order does not depend on the thread count. */
+ * (mv_interact_prepare, in parallel) and shared by spread and interpolate:
+ * per point and axis one set for the nodes on its faces (the component
+ * normal to it) and one for its centres (the others).  Points are sorted
+ * by their grid row, last axis slowest (weights stored in that order).
+ * Spreading splits the planes of the last axis among the threads, each
+ * adding the contributions to its own planes in slot order, so every node
+ * sums its terms in the serial loop's order: the result is bit for bit
+ * that of mv_interact_spread_serial, for any thread count. */
 #ifndef MV_INTERACT_H
 #define MV_INTERACT_H
 
@@ -25,14 +28,21 @@ typedef struct {
 	const mv_grid *g;
 	int kind, sup[3];          /* kernel; nodes per axis (1 on unused axes) */
 	double margin;             /* cm a point must keep from a wall */
-	int sorted;                /* 1 (default): sort and bin; 0: input order, serial */
+	int sorted;                /* 1 (default): sort, parallel spread; 0: input order, serial */
 	long np, cap;
-	int *first;                /* [(i dim + c) 3 + d]: first node along d, slot i */
-	double *w;                 /* [((i dim + c) 3 + d) MAXW + j]: weight / h_d, image sign */
-	long *order, *slab;        /* slot i is point order[i]; slab b: slots slab[b] .. slab[b+1]-1 */
-	int nslab;
-	int *map[3][3];            /* map[c][d][i + PAD]: stored offset of node i along d */
-	double *sgn[3][3];         /* its image sign: 1, -1, or 0 on a wall face */
+	int *first;                /* [(i 3 + d) 2 + f]: first node along d (+ PAD), slot i;
+	                              f = 1: face set, 0: centre set */
+	double *w;                 /* [((i 3 + d) 2 + f) MAXW + j]: kernel weight, image sign */
+	long *base;                /* [i 3 + c]: offset of the first node of slot i, component c,
+	                              when its support is plain on every axis; else -1 */
+	long *order;               /* slot i is point order[i] */
+	long *zslot;               /* sorted: the slots of last-axis cell z: zslot[z] .. zslot[z+1]-1 */
+	double *x;                 /* work: wrapped positions [3p + d] */
+	long *cell;                /* work: row key of point p */
+	int *map[3][3];            /* map[c][d][i + PAD]: stored offset of node i along d, component c */
+	int *to[3][2];             /* to[d][f][i + PAD]: stored index of node i along d, set f */
+	double *sgn[3][2];         /* its image sign: 1, -1, or 0 on a wall face */
+	unsigned char *plain[3][2];   /* 1: nodes i .. i + sup - 1 are consecutive, sign 1 */
 } mv_interact;
 
 /* Tables for grid g (kept by pointer) and kernel kind (MV_KERNEL_*). */

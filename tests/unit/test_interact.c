@@ -2,8 +2,11 @@
  * sections 1 and 4): adjointness <S F, u>_h = <F, J u> to round-off in 2D
  * and 3D, periodic and next to no-slip and free-slip walls, every kernel;
  * total force and torque preserved away from walls; constants
- * interpolated exactly; odd images on a wall; the binned parallel spread
- * equal to the straight loop; points outside a wall refused. */
+ * interpolated exactly; odd images on a wall; the parallel spread equal
+ * to the straight loop bit for bit for any thread count; the strided path
+ * of plain supports equal to the mapped one; points outside a wall
+ * refused. */
+#include <omp.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -190,7 +193,6 @@ walls_3d(void)
 	}
 	mv_interact_init(&it, &fd.g, MV_KERNEL_IB5, &e);
 	mv_interact_prepare(&it, np, X, &e);
-	CHECK(it.nslab == 4, "3D: %d slabs along z (32 cells, 8 wide)", it.nslab);
 	mv_interact_spread(&it, F, fd.f);
 	mv_interact_spread_serial(&it, F, ref.f);
 	for (c = 0; c < 3; c++) {
@@ -212,6 +214,103 @@ walls_3d(void)
 	CHECK(cerr < 1e-13, "3D: constant field interpolated exactly (err %.3g)", cerr);
 	mv_interact_free(&it);
 	free(X), free(F), free(U);
+	fields_free(&fd);
+	fields_free(&ref);
+}
+
+/* The spread of F into fresh fields (zeroed first). */
+static void
+spread_fresh(mv_interact *it, fields *fd, const double *F, int serial)
+{
+	for (int c = 0; c < fd->g.dim; c++)
+		memset(fd->f[c], 0, (size_t)fd->g.u[c].size * sizeof *fd->f[c]);
+	(serial ? mv_interact_spread_serial : mv_interact_spread)(it, F, fd->f);
+}
+
+static int
+same_fields(const fields *a, const fields *b)
+{
+	int same = 1;
+
+	for (int c = 0; c < a->g.dim; c++)
+		same &= !memcmp(a->f[c], b->f[c], (size_t)a->g.u[c].size * sizeof *a->f[c]);
+	return same;
+}
+
+/* J (a + b)/2 = (J a + J b)/2 to round-off (mv_ib_step's midpoint
+ * velocity: one interpolation of the mean field); a, b: the u of fd, ref. */
+static void
+mean_case(const mv_interact *it, fields *fd, fields *ref, double *U, double *V)
+{
+	double *M = calloc(3 * (size_t)it->np, sizeof *M), worst = 0, big = 0;
+	int c, dim = fd->g.dim;
+	long q;
+
+	mv_interact_interp(it, fd->u, U);
+	mv_interact_interp(it, ref->u, V);
+	for (c = 0; c < dim; c++)
+		for (q = 0; q < fd->g.u[c].size; q++)
+			fd->f[c][q] = 0.5 * (fd->u[c][q] + ref->u[c][q]);
+	mv_interact_interp(it, fd->f, M);
+	for (q = 0; q < 3 * it->np; q++) {
+		worst = fmax(worst, fabs(M[q] - 0.5 * (U[q] + V[q])));
+		big = fmax(big, fabs(M[q]));
+	}
+	CHECK(worst <= 1e-15 * big, "%dD: J of the mean field = the mean of J (max diff %.3g of %.3g)", dim,
+	      worst, big);
+	free(M);
+}
+
+/* The parallel spread gives the straight loop's bits with 1 .. 5 threads:
+ * points in a thin sheet (few planes for many threads), across the
+ * periodic seam and next to the walls.  Then the mapped path for every
+ * point (base -1) gives the strided path's bits, spread and interpolated. */
+static void
+threads_case(int dim, const int *n, const int *bc)
+{
+	fields fd, ref;
+	mv_interact it;
+	mv_err e;
+	long np = 3000, p;
+	double *X, *F, *U, *V;
+	int t, last = dim - 1, same = 1, max = omp_get_max_threads();
+
+	fields_init(&fd, dim, n, bc);
+	fields_init(&ref, dim, n, bc);
+	X = points(&fd.g, np, 0.1 / n[0]);
+	F = calloc(3 * (size_t)np, sizeof *F);
+	U = calloc(3 * (size_t)np, sizeof *U);
+	V = calloc(3 * (size_t)np, sizeof *V);
+	for (p = 0; p < np; p++) {
+		double L = n[last] * fd.g.h[last];
+		if (p % 3 == 0)        /* a sheet */
+			X[3 * p + last] = fd.g.lo[last] + 0.4 * L + 0.02 * L * rnd();
+		else if (p % 3 == 1)   /* about the seam (or the last-axis walls) */
+			X[3 * p + last] = fd.g.lo[last] + (rnd() < 0.5 ? 0.001 : 0.97) * L + 0.02 * L * rnd();
+		for (int c = 0; c < 3; c++)
+			F[3 * p + c] = rnd() - 0.5;
+	}
+	if (mv_interact_init(&it, &fd.g, MV_KERNEL_IB5, &e) || mv_interact_prepare(&it, np, X, &e))
+		printf("interact: %s\n", e.msg);
+	spread_fresh(&it, &ref, F, 1);
+	for (t = 1; t <= 5; t++) {
+		omp_set_num_threads(t);
+		spread_fresh(&it, &fd, F, 0);
+		same &= same_fields(&fd, &ref);
+	}
+	omp_set_num_threads(max);
+	CHECK(same, "%dD: the parallel spread with 1..5 threads = the straight loop, bit for bit", dim);
+	mv_interact_interp(&it, ref.u, U);
+	for (p = 0; p < 3 * np; p++)
+		it.base[p] = -1;
+	spread_fresh(&it, &fd, F, 0);
+	mv_interact_interp(&it, ref.u, V);
+	CHECK(same_fields(&fd, &ref), "%dD: mapped spread = strided spread, bit for bit", dim);
+	CHECK(!memcmp(U, V, 3 * (size_t)np * sizeof *U), "%dD: mapped interpolation = strided, bit for bit",
+	      dim);
+	mean_case(&it, &fd, &ref, U, V);
+	mv_interact_free(&it);
+	free(X), free(F), free(U), free(V);
 	fields_free(&fd);
 	fields_free(&ref);
 }
@@ -265,6 +364,8 @@ main(void)
 	}
 	adjoint_case(3, n3, per, MV_KERNEL_IB5, 0, "periodic");
 	walls_3d();
+	threads_case(3, (int[3]){16, 16, 32}, w3);
+	threads_case(2, (int[3]){24, 32, 1}, w2);
 	on_wall();
 	return t_done();
 }
