@@ -281,6 +281,7 @@ main(int argc, char **argv)
 	long last = 0;
 	int rc, structured;
 
+	mv_cli_wait_passive(argv);
 	mv_cli_init(argc, argv);
 	if ((rc = parse(argc, argv, &o)) >= 0)
 		return rc;

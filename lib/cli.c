@@ -3,7 +3,9 @@
 #include <getopt.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "mv.h"
 
@@ -30,6 +32,17 @@ mv_cli_init(int argc, char **argv)
 			break;
 		len += (size_t)n;
 	}
+}
+
+/* Spinning threads cost most where the cores are shared: a waiting
+ * thread takes a core from the one it waits for (a 2-thread chamber run
+ * on 2 shared cores took 2.5x the time of a passive one). */
+void
+mv_cli_wait_passive(char **argv)
+{
+	if (getenv("OMP_WAIT_POLICY") || getenv("GOMP_SPINCOUNT") || setenv("OMP_WAIT_POLICY", "passive", 1))
+		return;
+	execv("/proc/self/exe", argv);
 }
 
 const char *

@@ -6,6 +6,11 @@
 
 /* Remembers the program name (basename of argv[0]) and its command line. */
 void mv_cli_init(int argc, char **argv);
+/* Unless OMP_WAIT_POLICY or GOMP_SPINCOUNT is set: sets OMP_WAIT_POLICY
+ * passive and starts the program again (libgomp reads it once, at load),
+ * so idle threads sleep instead of spinning.  Call first thing in main,
+ * before any input is read; returns (and threads spin) if that fails. */
+void mv_cli_wait_passive(char **argv);
 const char *mv_cli_name(void);
 /* The command line as one string, for the stream's provenance comment. */
 const char *mv_cli_cmdline(void);
