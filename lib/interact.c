@@ -16,6 +16,13 @@
 
 #define PAD MV_INTERACT_PAD
 #define MAXW MV_KERNEL_MAXW
+/* the point loops inline their kernels, so the AVX2 clones vectorize them */
+#define POINT_FN static inline __attribute__((always_inline))
+
+/* Four lanes (GCC and clang vector extension): two SSE2 operations, one
+ * AVX2; each lane rounds as the scalar operation would. */
+typedef double v4 __attribute__((vector_size(32)));
+#define LOAD4(v, p) memcpy(&(v), (p), sizeof(v))   /* unaligned; a function would pass v4 by value */
 
 /* Stored index and sign of node i of an axis of n cells. */
 static void
@@ -295,23 +302,26 @@ typedef struct {
 	const double *w[3];
 	const int *m[3], *to;   /* to: stored index along the last axis */
 	long base, st[3];
+	int xplain;             /* the x nodes are consecutive, sign 1 */
 } nodes;
 
-static void
+POINT_FN void
 slot_nodes(const mv_interact *it, long i, int c, nodes *nd)
 {
-	int d, last = it->g->dim - 1;
+	const int *fi = it->first + i * 6;
+	const double *w = it->w + i * 6 * MAXW;
+	const long *st = it->g->u[c].st;
+	int last = it->g->dim - 1;
 
-	nd->base = it->base[i * 3 + c];
-	for (d = 0; d < 3; d++) {
-		long at = (i * 3 + d) * 2 + (d == c);
-		int fi = it->first[at];
-		nd->w[d] = it->w + at * MAXW;
-		nd->m[d] = it->map[c][d] + fi;
-		nd->st[d] = d < it->g->dim ? it->g->u[c].st[d] : 0;
-		if (d == last)
-			nd->to = it->to[d][d == c] + fi;
+	for (int d = 0; d < 3; d++) {
+		int f = d == c;
+		nd->w[d] = w + (2 * d + f) * MAXW;
+		nd->m[d] = it->map[c][d] + fi[2 * d + f];
 	}
+	nd->to = it->to[last][last == c] + fi[2 * last + (last == c)];
+	nd->xplain = it->plain[0][c == 0][fi[c == 0]];
+	nd->base = it->base[i * 3 + c];
+	nd->st[0] = 1, nd->st[1] = st[1], nd->st[2] = it->g->dim == 3 ? st[2] : 0;
 }
 
 /* sum_kba w2[k] w1[b] w0[a] u[base + a + b s1 + k s2]: the rows' products
@@ -353,19 +363,47 @@ gather_mapped(const double *u, const nodes *nd, const int *sup)
 	return sum;
 }
 
-/* gather_box for IB_5 in 3D, its x loop written out (one lane each). */
+/* gather_mapped for IB_5 in 3D, its x loop written out (one lane each):
+ * the same sums in the same order. */
 static inline double
-gather5(const double *u, long s1, long s2, const double *w0, const double *w1, const double *w2)
+gather5(const double *u, const nodes *nd)
 {
+	const int *m0 = nd->m[0], *m1 = nd->m[1], *m2 = nd->m[2];
+	const double *w0 = nd->w[0], *w1 = nd->w[1], *w2 = nd->w[2];
+	int o0 = m0[0], o1 = m0[1], o2 = m0[2], o3 = m0[3], o4 = m0[4];
 	double a0 = 0, a1 = 0, a2 = 0, a3 = 0, a4 = 0;
 
 	for (int k = 0; k < 5; k++)
 		for (int b = 0; b < 5; b++) {
-			const double *r = u + k * s2 + b * s1;
+			const double *r = u + m2[k] + m1[b];
 			double wkb = w2[k] * w1[b];
-			a0 += wkb * r[0], a1 += wkb * r[1], a2 += wkb * r[2], a3 += wkb * r[3], a4 += wkb * r[4];
+			a0 += wkb * r[o0], a1 += wkb * r[o1], a2 += wkb * r[o2], a3 += wkb * r[o3], a4 += wkb * r[o4];
 		}
 	return w0[0] * a0 + w0[1] * a1 + w0[2] * a2 + w0[3] * a3 + w0[4] * a4;
+}
+
+/* gather5 where the x nodes are consecutive (the usual case): r[0..3]
+ * one vector loop (AVX2 where the clone runs), r[4] alone; the same
+ * sums, so the same bits. */
+static inline double
+gather5x(const double *u, const nodes *nd)
+{
+	const int *m1 = nd->m[1], *m2 = nd->m[2];
+	const double *w0 = nd->w[0], *w1 = nd->w[1], *w2 = nd->w[2];
+	v4 acc = {0, 0, 0, 0};
+	double a4 = 0;
+
+	u += nd->m[0][0];
+	for (int k = 0; k < 5; k++)
+		for (int b = 0; b < 5; b++) {
+			const double *r = u + m2[k] + m1[b];
+			double wkb = w2[k] * w1[b];
+			v4 row;
+			LOAD4(row, r);
+			acc += wkb * row;
+			a4 += wkb * r[4];
+		}
+	return w0[0] * acc[0] + w0[1] * acc[1] + w0[2] * acc[2] + w0[3] * acc[3] + w0[4] * a4;
 }
 
 /* Is the fast IB_5 box path the one for this grid? */
@@ -375,34 +413,36 @@ box5(const mv_interact *it)
 	return it->sup[0] == 5 && it->sup[1] == 5 && it->sup[2] == 5;
 }
 
-static double
+POINT_FN double
 interp_slot(const mv_interact *it, long i, int c, const double *u)
 {
-	long b = it->base[i * 3 + c];
 	nodes nd;
 
-	if (b >= 0 && box5(it)) {
-		const double *w = it->w + i * 6 * MAXW;
-		return gather5(u + b, it->g->u[c].st[1], it->g->u[c].st[2], w + (c == 0) * MAXW,
-		               w + (2 + (c == 1)) * MAXW, w + (4 + (c == 2)) * MAXW);
-	}
 	slot_nodes(it, i, c, &nd);
+	if (box5(it))
+		return nd.xplain ? gather5x(u, &nd) : gather5(u, &nd);
 	if (nd.base < 0)
 		return gather_mapped(u, &nd, it->sup);
 	return gather_box(u, &nd, it->sup[0], it->sup[1], it->sup[2]);
 }
 
+MV_SIMD_CLONES static void
+interp_range(const mv_interact *it, long from, long to, double *const *u, double *U)
+{
+	for (long i = from; i < to; i++) {
+		long p = it->order[i];
+		for (int c = 0; c < it->g->dim; c++)
+			U[3 * p + c] = interp_slot(it, i, c, u[c]);
+	}
+}
+
 void
 mv_interact_interp(const mv_interact *it, double *const *u, double *U)
 {
-	int dim = it->g->dim;
-	long i;
-
-#pragma omp parallel for schedule(static)
-	for (i = 0; i < it->np; i++) {
-		long p = it->order[i];
-		for (int c = 0; c < dim; c++)
-			U[3 * p + c] = interp_slot(it, i, c, u[c]);
+#pragma omp parallel
+	{
+		int t = omp_get_thread_num(), T = omp_get_num_threads();
+		interp_range(it, it->np * t / T, it->np * (t + 1) / T, u, U);
 	}
 }
 
@@ -442,47 +482,65 @@ scatter_mapped(double *f, const nodes *nd, double F, const unsigned char *own1,
 		}
 }
 
-/* scatter_box for IB_5 in 3D on the planes k0 .. k1 - 1 of the box. */
+/* scatter_mapped for IB_5 in 3D on the planes k with own[k]. */
 static inline void
-scatter5(double *f, long s1, long s2, const double *w0, const double *w1, const double *w2,
-         double F, int k0, int k1)
+scatter5(double *f, const nodes *nd, double F, const unsigned char *own)
 {
-	for (int k = k0; k < k1; k++)
-		for (int b = 0; b < 5; b++) {
-			double *r = f + k * s2 + b * s1, wkb = F * w2[k] * w1[b];
-			r[0] += wkb * w0[0], r[1] += wkb * w0[1], r[2] += wkb * w0[2];
-			r[3] += wkb * w0[3], r[4] += wkb * w0[4];
+	const int *m0 = nd->m[0], *m1 = nd->m[1], *m2 = nd->m[2];
+	const double *w0 = nd->w[0], *w1 = nd->w[1], *w2 = nd->w[2];
+	int o0 = m0[0], o1 = m0[1], o2 = m0[2], o3 = m0[3], o4 = m0[4];
+
+	for (int k = 0; k < 5; k++)
+		for (int b = 0; b < 5 && own[k]; b++) {
+			double *r = f + m2[k] + m1[b], wkb = F * w2[k] * w1[b];
+			r[o0] += wkb * w0[0], r[o1] += wkb * w0[1], r[o2] += wkb * w0[2];
+			r[o3] += wkb * w0[3], r[o4] += wkb * w0[4];
+		}
+}
+
+/* scatter5 where the x nodes are consecutive: r[0..3] one vector loop. */
+static inline void
+scatter5x(double *f, const nodes *nd, double F, const unsigned char *own)
+{
+	const int *m1 = nd->m[1], *m2 = nd->m[2];
+	const double *w0 = nd->w[0], *w1 = nd->w[1], *w2 = nd->w[2];
+	v4 w4;
+
+	LOAD4(w4, w0);
+
+	f += nd->m[0][0];
+	for (int k = 0; k < 5; k++)
+		for (int b = 0; b < 5 && own[k]; b++) {
+			double *r = f + m2[k] + m1[b], wkb = F * w2[k] * w1[b];
+			v4 sum;
+			LOAD4(sum, r);
+			sum += wkb * w4;
+			memcpy(r, &sum, sizeof sum);
+			r[4] += wkb * w0[4];
 		}
 }
 
 /* Slot i's part of f_c += S F_c on the planes [lo, hi) of the last axis. */
-static void
+POINT_FN void
 spread_slot(const mv_interact *it, long i, int c, double F, double *f, int lo, int hi)
 {
 	static const unsigned char all[MAXW] = {1, 1, 1, 1, 1, 1};
 	unsigned char own[MAXW];
 	int j, any = 0, last = it->g->dim - 1;
-	long b = it->base[i * 3 + c];
 	nodes nd;
 
-	if (b >= 0 && box5(it)) {   /* planes to0 .. to0 + 4, consecutive */
-		const double *w = it->w + i * 6 * MAXW;
-		int to0 = it->to[2][c == 2][it->first[(i * 3 + 2) * 2 + (c == 2)]];
-		int k0 = lo - to0 > 0 ? lo - to0 : 0, k1 = hi - to0 < 5 ? hi - to0 : 5;
-		scatter5(f + b, it->g->u[c].st[1], it->g->u[c].st[2], w + (c == 0) * MAXW,
-		         w + (2 + (c == 1)) * MAXW, w + (4 + (c == 2)) * MAXW, F, k0, k1);
-		return;
-	}
 	slot_nodes(it, i, c, &nd);
 	for (j = 0; j < it->sup[last]; j++)
 		any |= (own[j] = nd.to[j] >= lo && nd.to[j] < hi);
 	if (!any)
 		return;
 	const unsigned char *own1 = last == 1 ? own : all, *own2 = last == 2 ? own : all;
-	if (nd.base < 0)
+	if (box5(it) && nd.xplain)
+		scatter5x(f, &nd, F, own);
+	else if (box5(it))
+		scatter5(f, &nd, F, own);
+	else if (nd.base < 0)
 		scatter_mapped(f, &nd, F, own1, own2, it->sup);
-	else if (it->sup[0] == 5 && it->sup[2] == 5)
-		scatter_box(f, &nd, F, own1, own2, 5, 5, 5);
 	else
 		scatter_box(f, &nd, F, own1, own2, it->sup[0], it->sup[1], it->sup[2]);
 }
@@ -497,7 +555,7 @@ inv_volume(const mv_grid *g)
 	return 1 / vol;
 }
 
-static void
+MV_SIMD_CLONES static void
 spread_range(const mv_interact *it, long from, long to, const double *F, double *const *f, int lo,
              int hi)
 {
