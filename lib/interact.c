@@ -170,7 +170,7 @@ reserve(mv_interact *it, long np, mv_err *e)
 /* Position of point p along axis d, wrapped into a periodic box; 1 when
  * it is not finite or outside a wall (or nearer than the margin), with e
  * (may be NULL) saying so. */
-static int
+POINT_FN int
 coordinate(const mv_interact *it, const double *X, long p, int d, double *x, mv_err *e)
 {
 	const mv_grid *g = it->g;
@@ -178,8 +178,8 @@ coordinate(const mv_interact *it, const double *X, long p, int d, double *x, mv_
 
 	if (!isfinite(v))
 		return mv_err_set(e, "point %ld: coordinate %c is not finite", p, "xyz"[d]);
-	if (g->bc[d] == MV_BC_PERIODIC) {
-		*x = mv_grid_wrap(g, d, v);
+	if (g->bc[d] == MV_BC_PERIODIC) {   /* inside: what mv_grid_wrap gives, without its floor */
+		*x = v >= lo && v < lo + L ? v : mv_grid_wrap(g, d, v);
 		return 0;
 	}
 	if (v < lo + it->margin || v > lo + L - it->margin)
@@ -193,7 +193,7 @@ coordinate(const mv_interact *it, const double *X, long p, int d, double *x, mv_
 
 /* Wrapped position and row key (the cell indices of every axis but x,
  * the last slowest) of point p; 1 (e set) when it is not allowed. */
-static int
+POINT_FN int
 locate(mv_interact *it, const double *X, long p, mv_err *e)
 {
 	const mv_grid *g = it->g;
@@ -237,20 +237,32 @@ bin(mv_interact *it, mv_err *e)
 	return 0;
 }
 
+/* Is the fast IB_5 box path the one for this grid? */
+static int
+box5(const mv_interact *it)
+{
+	return it->sup[0] == 5 && it->sup[1] == 5 && it->sup[2] == 5;
+}
+
 /* Both weight sets of every axis of slot i, from its wrapped position x
- * (image signs folded in where the support is not plain). */
-static void
+ * (image signs folded in where the support is not plain), and base
+ * (which the IB_5 3D loops do without). */
+POINT_FN void
 slot_weights(mv_interact *it, long i, const double *x)
 {
 	const mv_grid *g = it->g;
 	int c, d, f, j;
 
-	for (d = 0; d < 3; d++)
+	for (d = 0; d < 3; d++) {
+		double s = d < g->dim ? (x[d] - g->lo[d]) / g->h[d] : 0;
 		for (f = 0; f < 2; f++) {
 			long at = (i * 3 + d) * 2 + f, first = 0;
 			double *w = it->w + at * MAXW;
 			if (d < g->dim) {
-				mv_kernel_weights(it->kind, (x[d] - g->lo[d]) / g->h[d] - (f ? 0 : 0.5), &first, w);
+				if (it->kind == MV_KERNEL_IB5)
+					mv_kernel_ib5(s - (f ? 0 : 0.5), &first, w);
+				else
+					mv_kernel_weights(it->kind, s - (f ? 0 : 0.5), &first, w);
 				first += PAD;
 				if (!it->plain[d][f][first])
 					for (j = 0; j < it->sup[d]; j++)
@@ -260,7 +272,8 @@ slot_weights(mv_interact *it, long i, const double *x)
 			}
 			it->first[at] = (int)first;
 		}
-	for (c = 0; c < 3; c++) {
+	}
+	for (c = 0; c < 3 && !box5(it); c++) {
 		long b = 0;
 		for (d = 0; d < 3 && c < g->dim && b >= 0; d++) {
 			int fi = it->first[(i * 3 + d) * 2 + (d == c)];
@@ -270,29 +283,52 @@ slot_weights(mv_interact *it, long i, const double *x)
 	}
 }
 
+/* locate for points from .. to - 1 (no message): 1 if one is bad. */
+MV_SIMD_CLONES static int
+locate_range(mv_interact *it, const double *X, long from, long to)
+{
+	int bad = 0;
+
+	for (long p = from; p < to; p++)
+		bad |= locate(it, X, p, NULL);
+	return bad;
+}
+
+/* slot_weights for slots from .. to - 1 (the AVX2 clone rounds with
+ * roundsd, not a call to floor). */
+MV_SIMD_CLONES static void
+weights_range(mv_interact *it, long from, long to)
+{
+	for (long i = from; i < to; i++)
+		slot_weights(it, i, it->x + 3 * it->order[i]);
+}
+
 int
 mv_interact_prepare(mv_interact *it, long np, const double *X, mv_err *e)
 {
-	long p, i;
 	int bad = 0;
 
 	if (reserve(it, np, e))
 		return 1;
 	it->np = np;
-#pragma omp parallel for schedule(static) reduction(| : bad)
-	for (p = 0; p < np; p++)
-		bad |= locate(it, X, p, NULL);
+#pragma omp parallel reduction(| : bad)
+	{
+		int t = omp_get_thread_num(), T = omp_get_num_threads();
+		bad |= locate_range(it, X, np * t / T, np * (t + 1) / T);
+	}
 	if (bad) {   /* the first bad point, named */
-		for (p = 0; p < np; p++)
+		for (long p = 0; p < np; p++)
 			if (locate(it, X, p, e))
 				return 1;
 	}
 	if (bin(it, e))
 		return 1;
 	/* weights in slot order, so the loops read them sequentially */
-#pragma omp parallel for schedule(static)
-	for (i = 0; i < np; i++)
-		slot_weights(it, i, it->x + 3 * it->order[i]);
+#pragma omp parallel
+	{
+		int t = omp_get_thread_num(), T = omp_get_num_threads();
+		weights_range(it, np * t / T, np * (t + 1) / T);
+	}
 	return 0;
 }
 
@@ -320,7 +356,7 @@ slot_nodes(const mv_interact *it, long i, int c, nodes *nd)
 	}
 	nd->to = it->to[last][last == c] + fi[2 * last + (last == c)];
 	nd->xplain = it->plain[0][c == 0][fi[c == 0]];
-	nd->base = it->base[i * 3 + c];
+	nd->base = box5(it) ? -1 : it->base[i * 3 + c];
 	nd->st[0] = 1, nd->st[1] = st[1], nd->st[2] = it->g->dim == 3 ? st[2] : 0;
 }
 
@@ -404,13 +440,6 @@ gather5x(const double *u, const nodes *nd)
 			a4 += wkb * r[4];
 		}
 	return w0[0] * acc[0] + w0[1] * acc[1] + w0[2] * acc[2] + w0[3] * acc[3] + w0[4] * a4;
-}
-
-/* Is the fast IB_5 box path the one for this grid? */
-static int
-box5(const mv_interact *it)
-{
-	return it->sup[0] == 5 && it->sup[1] == 5 && it->sup[2] == 5;
 }
 
 POINT_FN double

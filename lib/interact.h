@@ -33,7 +33,7 @@ typedef struct {
 	int *first;                /* [(i 3 + d) 2 + f]: first node along d (+ PAD), slot i;
 	                              f = 1: face set, 0: centre set */
 	double *w;                 /* [((i 3 + d) 2 + f) MAXW + j]: kernel weight, image sign */
-	long *base;                /* [i 3 + c]: offset of the first node of slot i, component c,
+	long *base;                /* [i 3 + c] (not IB_5 in 3D): offset of the first node of slot i, c,
 	                              when its support is plain on every axis; else -1 */
 	long *order;               /* slot i is point order[i] */
 	long *zslot;               /* sorted: the slots of last-axis cell z: zslot[z] .. zslot[z+1]-1 */

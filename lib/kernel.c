@@ -79,33 +79,6 @@ mv_kernel_sumsq(int kind)
 	}
 }
 
-/* The fast form of IB_5 at grid coordinate s: one sqrt gives all five
- * weights.  The polynomials are in Horner form with their constants
- * folded and no divisions (the written form costs about three times as
- * many instructions; they agree to round-off). */
-static void
-ib5_weights(double s, long *first, double *w)
-{
-	/* phi_0(r) = [136 - 40K - 40r^2 + sqrt 2 sqrt(D(r^2))]/280 (IB.md
-	 * section 1) = P0 + P1 r^2 + sqrt(Q(r^2)), Q = 2 D / 280^2 */
-	static const double K = 0.4948896022846988;   /* k5(), to the last bit */
-	static const double P0 = (136 - 40 * K) / 280, P1 = -40.0 / 280, S = 2.0 / (280.0 * 280.0);
-	static const double Q0 = S * (3123 - 6840 * K + 3600 * K * K), Q1 = S * (-12440 + 25680 * K - 12600 * K * K),
-	                    Q2 = S * (8080 - 8400 * K), Q3 = S * -1400;
-	double n = floor(s + 0.5), r = s - n, r2 = r * r;
-	double p = P0 + P1 * r2 + sqrt(Q0 + r2 * (Q1 + r2 * (Q2 + r2 * Q3)));
-	/* w_-2, w_2 = (e +- o)/12 and w_-1, w_1 = (m +- q)/6 */
-	double e = (2 * K - 2) + 2 * p + 2 * r2, o = r * ((1 - 3 * K) - r2);
-	double m = (4 - K) - 4 * p - r2, q = r * ((3 * K - 4) + r2);
-
-	*first = (long)n - 2;
-	w[0] = (e + o) * (1.0 / 12);
-	w[1] = (m + q) * (1.0 / 6);
-	w[2] = p;
-	w[3] = (m - q) * (1.0 / 6);
-	w[4] = (e - o) * (1.0 / 12);
-}
-
 static double
 ib4_phi(double r)
 {
@@ -310,7 +283,7 @@ mv_kernel_weights(int kind, double s, long *first, double w[MV_KERNEL_MAXW])
 			w[j] = ib4_phi(s - (f - 1 + j));
 		return;
 	case MV_KERNEL_IB5:
-		ib5_weights(s, first, w);
+		mv_kernel_ib5(s, first, w);
 		return;
 	default:
 		ib6_weights(s, first, w);
