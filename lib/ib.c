@@ -157,11 +157,12 @@ mean_u(mv_ib *ib, double *const *u)
 {
 	const mv_grid *g = ib->it.g;
 
+#pragma omp parallel   /* one region for all components: each start wakes the threads */
 	for (int c = 0; c < g->dim; c++) {
 		double *m = ib->um[c];
 		const double *v = u[c];
 		long q, size = g->u[c].size;
-#pragma omp parallel for simd schedule(static)
+#pragma omp for simd schedule(static) nowait
 		for (q = 0; q < size; q++)
 			m[q] = 0.5 * (m[q] + v[q]);
 	}
