@@ -63,10 +63,13 @@ check "restart with --dt 1e-5 (was $dt0): applied, time goes on ($t40 + 1e-4 = $
 	awk -v a="$t40" -v b="$t50" 'BEGIN { d = b - a - 1e-4; exit !(d < 1e-12 && d > -1e-12) }'
 
 # SIGTERM: the step finishes, a checkpoint is written, exit non-zero, rows complete
+# (stopped soon after its step-40 row, not after a fixed time: a faster
+# run got to where a link exceeds link_max h, which a restart refuses)
 $MVBIN/mv-ibsim -j1 --scene chamber --set n=16,16,32 --drive $T/drive.txt --steps 100000 \
 	--checkpoint $T/sig.ckpt $T/v.mv >$T/sig 2>$T/sig.err &
 pid=$!
-sleep 3
+i=0
+while [ "$(grep -c '^[0-9]' $T/sig)" -lt 3 ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i + 1)); done
 kill -TERM $pid
 wait $pid
 rc=$?
