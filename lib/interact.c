@@ -431,6 +431,7 @@ gather5x(const double *u, const nodes *nd)
 
 	u += nd->m[0][0];
 	for (int k = 0; k < 5; k++)
+#pragma GCC unroll 5   /* w1 and m1 stay in registers */
 		for (int b = 0; b < 5; b++) {
 			const double *r = u + m2[k] + m1[b];
 			double wkb = w2[k] * w1[b];
@@ -538,8 +539,11 @@ scatter5x(double *f, const nodes *nd, double F, const unsigned char *own)
 	LOAD4(w4, w0);
 
 	f += nd->m[0][0];
-	for (int k = 0; k < 5; k++)
-		for (int b = 0; b < 5 && own[k]; b++) {
+	for (int k = 0; k < 5; k++) {
+		if (!own[k])
+			continue;
+#pragma GCC unroll 5
+		for (int b = 0; b < 5; b++) {
 			double *r = f + m2[k] + m1[b], wkb = F * w2[k] * w1[b];
 			v4 sum;
 			LOAD4(sum, r);
@@ -547,6 +551,7 @@ scatter5x(double *f, const nodes *nd, double F, const unsigned char *own)
 			memcpy(r, &sum, sizeof sum);
 			r[4] += wkb * w0[4];
 		}
+	}
 }
 
 /* Slot i's part of f_c += S F_c on the planes [lo, hi) of the last axis. */
