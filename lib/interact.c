@@ -108,6 +108,7 @@ mv_interact_init(mv_interact *it, const mv_grid *g, int kind, mv_err *e)
 			return mv_err_set(e, "interact: %d cells along axis %d, the %s kernel needs %d",
 			                  g->n[d], d, mv_kernel_name(kind), it->sup[d]);
 	}
+	it->box5 = it->sup[0] == 5 && it->sup[1] == 5 && it->sup[2] == 5;
 	for (d = 0; d < 3; d++)
 		for (f = 0; f < 2; f++)
 			if (set_tables(it, d, f, e))
@@ -238,10 +239,10 @@ bin(mv_interact *it, mv_err *e)
 }
 
 /* Is the fast IB_5 box path the one for this grid? */
-static int
+static inline int
 box5(const mv_interact *it)
 {
-	return it->sup[0] == 5 && it->sup[1] == 5 && it->sup[2] == 5;
+	return it->box5;
 }
 
 /* Both weight sets of every axis of slot i, from its wrapped position x

@@ -27,6 +27,7 @@
 typedef struct {
 	const mv_grid *g;
 	int kind, sup[3];          /* kernel; nodes per axis (1 on unused axes) */
+	int box5;                  /* IB_5 in 3D: the written-out loops */
 	double margin;             /* cm a point must keep from a wall */
 	int sorted;                /* 1 (default): sort, parallel spread; 0: input order, serial */
 	long np, cap;
