@@ -108,9 +108,25 @@ mv_force_links(const mv_stream *s, const mv_law *w, double *F, double *T, double
 	return rc;
 }
 
-int
-mv_force_links_at(const mv_table *l, const mv_law *w, long nv, const double *X, double *F,
-                  double *T, double *L, mv_err *e)
+/* Tension *t and length *len of link r (ends i, j) at X; 1 when its ends
+ * coincide and its law needs a direction. */
+static inline int
+link_at(const mv_law *w, long r, const double *X, long i, long j, double *t, double *len)
+{
+	const double *xi = X + 3 * i, *xj = X + 3 * j;
+	double d[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
+
+	*len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), *t = 0;
+	if (*len > 0)
+		*t = mv_law_tension(&w[r], *len, NULL);
+	else if (w[r].law != MV_LAW_LINEAR || w[r].len != 0)
+		return 1;
+	return 0;
+}
+
+/* F = sum of t d/len over the links, in link order (the serial sum). */
+static void
+links_sum(const mv_table *l, long nv, const double *X, const double *T, const double *L, double *F)
 {
 	const double *a = mv_table_num(l, "a"), *b = mv_table_num(l, "b");
 	long r;
@@ -119,24 +135,42 @@ mv_force_links_at(const mv_table *l, const mv_law *w, long nv, const double *X, 
 	for (r = 0; r < l->n; r++) {
 		long i = (long)a[r], j = (long)b[r];
 		const double *xi = X + 3 * i, *xj = X + 3 * j;
-		double d[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
-		double len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), t = 0, ratio = 0;
-		int c;
-		if (len > 0) {
-			t = mv_law_tension(&w[r], len, NULL);
-			ratio = t / len;
-		} else if (w[r].law != MV_LAW_LINEAR || w[r].len != 0) {
-			return mv_err_set(e, "links: row %ld: vertices %ld and %ld coincide", r, i, j);
+		double ratio = L[r] > 0 ? T[r] / L[r] : 0;
+		for (int c = 0; c < 3; c++) {
+			double dc = xj[c] - xi[c];
+			F[3 * i + c] += ratio * dc;
+			F[3 * j + c] -= ratio * dc;
 		}
-		for (c = 0; c < 3; c++) {
-			F[3 * i + c] += ratio * d[c];
-			F[3 * j + c] -= ratio * d[c];
-		}
-		if (T)
-			T[r] = t;
-		if (L)
-			L[r] = len;
 	}
+}
+
+int
+mv_force_links_at(const mv_table *l, const mv_law *w, long nv, const double *X, double *F,
+                  double *T, double *L, mv_err *e)
+{
+	const double *a = mv_table_num(l, "a"), *b = mv_table_num(l, "b");
+	double *tl = NULL;
+	long r, n = l->n;
+	int bad = 0;
+
+	if (!T || !L) {   /* a buffer for what the caller does not keep */
+		if (!(tl = malloc(2 * ((size_t)n + 1) * sizeof *tl)))
+			return mv_err_set(e, "links: out of memory");
+		T = T ? T : tl, L = L ? L : tl + n + 1;
+	}
+	/* the tensions (laws, square roots) in parallel; the sum into F, whose
+	 * rows many links share, serial in link order: the same bits */
+#pragma omp parallel for schedule(static) reduction(| : bad)
+	for (r = 0; r < n; r++)
+		bad |= link_at(w, r, X, (long)a[r], (long)b[r], &T[r], &L[r]);
+	for (r = 0; bad && r < n; r++)
+		if (link_at(w, r, X, (long)a[r], (long)b[r], &T[r], &L[r])) {
+			free(tl);
+			return mv_err_set(e, "links: row %ld: vertices %ld and %ld coincide", r, (long)a[r],
+			                  (long)b[r]);
+		}
+	links_sum(l, nv, X, T, L, F);
+	free(tl);
 	return 0;
 }
 
