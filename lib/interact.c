@@ -117,7 +117,7 @@ mv_interact_init(mv_interact *it, const mv_grid *g, int kind, mv_err *e)
 		for (d = 0; d < 3; d++)
 			if (map_table(it, c, d, e))
 				return 1;
-	if (!(it->zslot = malloc(((size_t)g->n[g->dim - 1] + 1) * sizeof *it->zslot)))
+	if (!(it->rowslot = malloc(((size_t)g->n[1] * (g->dim == 3 ? g->n[2] : 1) + 1) * sizeof *it->rowslot)))
 		return mv_err_set(e, "interact: out of memory");
 	return 0;
 }
@@ -133,7 +133,7 @@ mv_interact_free(mv_interact *it)
 		for (c = 0; c < 2; c++)
 			free(it->to[d][c]), free(it->sgn[d][c]), free(it->plain[d][c]);
 	}
-	free(it->first), free(it->w), free(it->base), free(it->order), free(it->zslot), free(it->x), free(it->cell);
+	free(it->first), free(it->w), free(it->base), free(it->order), free(it->rowslot), free(it->x), free(it->cell);
 	*it = (mv_interact){0};
 }
 
@@ -215,7 +215,7 @@ locate(mv_interact *it, const double *X, long p, mv_err *e)
 }
 
 /* Counting sort of the points by row key (input order when it->sorted is
- * 0) and the slot ranges of the last-axis cells. */
+ * 0) and the slot ranges of the rows. */
 static int
 bin(mv_interact *it, mv_err *e)
 {
@@ -230,8 +230,8 @@ bin(mv_interact *it, mv_err *e)
 		count[it->sorted ? it->cell[p] + 1 : 1]++;
 	for (b = 0; b < nk; b++)
 		count[b + 1] += count[b];
-	for (b = 0; b <= n; b++)
-		it->zslot[b] = count[b * per];
+	for (b = 0; b <= nk; b++)
+		it->rowslot[b] = count[b];
 	for (p = 0; p < it->np; p++)
 		it->order[count[it->sorted ? it->cell[p] : 0]++] = p;
 	free(count);
@@ -337,7 +337,7 @@ mv_interact_prepare(mv_interact *it, long np, const double *X, mv_err *e)
  * per axis; base >= 0 (the first node's offset) when the support is plain. */
 typedef struct {
 	const double *w[3];
-	const int *m[3], *to;   /* to: stored index along the last axis */
+	const int *m[3], *to;   /* to: stored index along y */
 	long base, st[3];
 	int xplain;             /* the x nodes are consecutive, sign 1 */
 } nodes;
@@ -348,14 +348,12 @@ slot_nodes(const mv_interact *it, long i, int c, nodes *nd)
 	const int *fi = it->first + i * 6;
 	const double *w = it->w + i * 6 * MAXW;
 	const long *st = it->g->u[c].st;
-	int last = it->g->dim - 1;
-
 	for (int d = 0; d < 3; d++) {
 		int f = d == c;
 		nd->w[d] = w + (2 * d + f) * MAXW;
 		nd->m[d] = it->map[c][d] + fi[2 * d + f];
 	}
-	nd->to = it->to[last][last == c] + fi[2 * last + (last == c)];
+	nd->to = it->to[1][c == 1] + fi[2 + (c == 1)];
 	nd->xplain = it->plain[0][c == 0][fi[c == 0]];
 	nd->base = box5(it) ? -1 : it->base[i * 3 + c];
 	nd->st[0] = 1, nd->st[1] = st[1], nd->st[2] = it->g->dim == 3 ? st[2] : 0;
@@ -477,11 +475,10 @@ mv_interact_interp(const mv_interact *it, double *const *u, double *U)
 	}
 }
 
-/* f[node] += F w over the nodes of nd whose stored plane along the last
- * axis lies in [lo, hi) (own: that test per node of the last axis). */
+/* f[node] += F w over the nodes of nd whose stored y index lies in
+ * [lo, hi) (own: that test per y node). */
 static inline void
-scatter_box(double *f, const nodes *nd, double F, const unsigned char *own1,
-            const unsigned char *own2, int n0, int n1, int n2)
+scatter_box(double *f, const nodes *nd, double F, const unsigned char *own, int n0, int n1, int n2)
 {
 	int a, b, k;
 
@@ -489,7 +486,7 @@ scatter_box(double *f, const nodes *nd, double F, const unsigned char *own1,
 		for (b = 0; b < n1; b++) {
 			double *row = f + nd->base + k * nd->st[2] + b * nd->st[1];
 			double wkb = F * nd->w[2][k] * nd->w[1][b];
-			if (!own2[k] || !own1[b])
+			if (!own[b])
 				continue;
 			for (a = 0; a < n0; a++)
 				row[a] += wkb * nd->w[0][a];
@@ -497,8 +494,7 @@ scatter_box(double *f, const nodes *nd, double F, const unsigned char *own1,
 }
 
 static void
-scatter_mapped(double *f, const nodes *nd, double F, const unsigned char *own1,
-               const unsigned char *own2, const int *sup)
+scatter_mapped(double *f, const nodes *nd, double F, const unsigned char *own, const int *sup)
 {
 	int a, b, k;
 
@@ -506,14 +502,14 @@ scatter_mapped(double *f, const nodes *nd, double F, const unsigned char *own1,
 		for (b = 0; b < sup[1]; b++) {
 			double *row = f + nd->m[2][k] + nd->m[1][b];
 			double wkb = F * nd->w[2][k] * nd->w[1][b];
-			if (!own2[k] || !own1[b])
+			if (!own[b])
 				continue;
 			for (a = 0; a < sup[0]; a++)
 				row[nd->m[0][a]] += wkb * nd->w[0][a];
 		}
 }
 
-/* scatter_mapped for IB_5 in 3D on the planes k with own[k]. */
+/* scatter_mapped for IB_5 in 3D on the y planes b with own[b]. */
 static inline void
 scatter5(double *f, const nodes *nd, double F, const unsigned char *own)
 {
@@ -522,8 +518,10 @@ scatter5(double *f, const nodes *nd, double F, const unsigned char *own)
 	int o0 = m0[0], o1 = m0[1], o2 = m0[2], o3 = m0[3], o4 = m0[4];
 
 	for (int k = 0; k < 5; k++)
-		for (int b = 0; b < 5 && own[k]; b++) {
+		for (int b = 0; b < 5; b++) {
 			double *r = f + m2[k] + m1[b], wkb = F * w2[k] * w1[b];
+			if (!own[b])
+				continue;
 			r[o0] += wkb * w0[0], r[o1] += wkb * w0[1], r[o2] += wkb * w0[2];
 			r[o3] += wkb * w0[3], r[o4] += wkb * w0[4];
 		}
@@ -541,12 +539,12 @@ scatter5x(double *f, const nodes *nd, double F, const unsigned char *own)
 
 	f += nd->m[0][0];
 	for (int k = 0; k < 5; k++) {
-		if (!own[k])
-			continue;
 #pragma GCC unroll 5
 		for (int b = 0; b < 5; b++) {
 			double *r = f + m2[k] + m1[b], wkb = F * w2[k] * w1[b];
 			v4 sum;
+			if (!own[b])
+				continue;
 			LOAD4(sum, r);
 			sum += wkb * w4;
 			memcpy(r, &sum, sizeof sum);
@@ -555,29 +553,27 @@ scatter5x(double *f, const nodes *nd, double F, const unsigned char *own)
 	}
 }
 
-/* Slot i's part of f_c += S F_c on the planes [lo, hi) of the last axis. */
+/* Slot i's part of f_c += S F_c on the y planes [lo, hi). */
 POINT_FN void
 spread_slot(const mv_interact *it, long i, int c, double F, double *f, int lo, int hi)
 {
-	static const unsigned char all[MAXW] = {1, 1, 1, 1, 1, 1};
 	unsigned char own[MAXW];
-	int j, any = 0, last = it->g->dim - 1;
+	int j, any = 0;
 	nodes nd;
 
 	slot_nodes(it, i, c, &nd);
-	for (j = 0; j < it->sup[last]; j++)
+	for (j = 0; j < it->sup[1]; j++)
 		any |= (own[j] = nd.to[j] >= lo && nd.to[j] < hi);
 	if (!any)
 		return;
-	const unsigned char *own1 = last == 1 ? own : all, *own2 = last == 2 ? own : all;
 	if (box5(it) && nd.xplain)
 		scatter5x(f, &nd, F, own);
 	else if (box5(it))
 		scatter5(f, &nd, F, own);
 	else if (nd.base < 0)
-		scatter_mapped(f, &nd, F, own1, own2, it->sup);
+		scatter_mapped(f, &nd, F, own, it->sup);
 	else
-		scatter_box(f, &nd, F, own1, own2, it->sup[0], it->sup[1], it->sup[2]);
+		scatter_box(f, &nd, F, own, it->sup[0], it->sup[1], it->sup[2]);
 }
 
 static double
@@ -606,54 +602,68 @@ spread_range(const mv_interact *it, long from, long to, const double *F, double 
 	}
 }
 
-/* Does a point in last-axis cell z touch a plane in [lo, hi)?  Its nodes
- * lie within R cells of it, R = sup/2 + 1. */
+/* Does a point in y cell y touch a y plane in [lo, hi)?  Its nodes lie
+ * within R cells of it, R = sup/2 + 1. */
 static int
-cell_touches(const mv_interact *it, int z, int lo, int hi)
+row_touches(const mv_interact *it, int y, int lo, int hi)
 {
-	int last = it->g->dim - 1, R = it->sup[last] / 2 + 1, j, f;
+	int R = it->sup[1] / 2 + 1, j, f;
 
 	for (f = 0; f < 2; f++)
-		for (j = z - R; j <= z + R; j++) {
-			int to = it->to[last][f][j + PAD];
+		for (j = y - R; j <= y + R; j++) {
+			int to = it->to[1][f][j + PAD];
 			if (to >= lo && to < hi)
 				return 1;
 		}
 	return 0;
 }
 
-/* The planes [*lo, *hi) of thread t of T: about equal shares of the
+/* Points in y cell y (all z cells). */
+static double
+y_count(const mv_interact *it, int y)
+{
+	int ny = it->g->n[1], nz = it->g->dim == 3 ? it->g->n[2] : 1;
+	long sum = 0;
+
+	for (int z = 0; z < nz; z++)
+		sum += it->rowslot[(long)z * ny + y + 1] - it->rowslot[(long)z * ny + y];
+	return (double)sum;
+}
+
+/* The y planes [*lo, *hi) of thread t of T: about equal shares of the
  * points' nodes (cell counts smeared over the support). */
 static void
 thread_planes(const mv_interact *it, int t, int T, int *lo, int *hi)
 {
-	int n = it->g->n[it->g->dim - 1], z, j, R = it->sup[it->g->dim - 1] / 2;
+	int n = it->g->n[1], y, j, R = it->sup[1] / 2;
 	double total = 0, cum = 0, part[2] = {(double)t / T, (double)(t + 1) / T};
 
-	for (z = 0; z < n; z++)
-		total += it->zslot[z + 1] - it->zslot[z];
+	for (y = 0; y < n; y++)
+		total += y_count(it, y);
 	*lo = t == 0 ? 0 : n, *hi = t == T - 1 ? n + 1 : n;   /* n: a face plane of a wall */
-	for (z = 0; z < n; z++) {
-		double wz = 0;
-		for (j = -R; j <= R; j++) {
-			int y = z + j;
-			if (y >= 0 && y < n)
-				wz += (double)(it->zslot[y + 1] - it->zslot[y]) / (2 * R + 1);
-		}
-		if (t > 0 && *lo == n && cum + wz / 2 >= part[0] * total)
-			*lo = z;
-		if (t < T - 1 && *hi == n && cum + wz / 2 >= part[1] * total)
-			*hi = z;
-		cum += wz;
+	for (y = 0; y < n; y++) {
+		double wy = 0;
+		for (j = y - R; j <= y + R; j++)
+			if (j >= 0 && j < n)
+				wy += y_count(it, j) / (2 * R + 1);
+		if (t > 0 && *lo == n && cum + wy / 2 >= part[0] * total)
+			*lo = y;
+		if (t < T - 1 && *hi == n && cum + wy / 2 >= part[1] * total)
+			*hi = y;
+		cum += wy;
 	}
 	if (*hi < *lo)
 		*hi = *lo;
 }
 
+/* In parallel: thread t owns the y planes [lo, hi) (the points sit in
+ * sheets across z in the chamber: y splits them evenly) and takes the
+ * rows whose points can reach them, in row order (each node's terms in
+ * slot order). */
 void
 mv_interact_spread(const mv_interact *it, const double *F, double *const *f)
 {
-	int n = it->g->n[it->g->dim - 1];
+	int ny = it->g->n[1], nz = it->g->dim == 3 ? it->g->n[2] : 1;
 
 	if (!it->sorted || omp_get_max_threads() < 2) {
 		mv_interact_spread_serial(it, F, f);
@@ -663,14 +673,17 @@ mv_interact_spread(const mv_interact *it, const double *F, double *const *f)
 	{
 		int lo, hi;
 		thread_planes(it, omp_get_thread_num(), omp_get_num_threads(), &lo, &hi);
-		for (int z = 0; z < n && lo < hi; z++)   /* cells in order: each node's terms in slot order */
-			if (cell_touches(it, z, lo, hi))
-				spread_range(it, it->zslot[z], it->zslot[z + 1], F, f, lo, hi);
+		for (int z = 0; z < nz && lo < hi; z++)
+			for (int y = 0; y < ny; y++) {
+				long r = (long)z * ny + y;
+				if (it->rowslot[r + 1] > it->rowslot[r] && row_touches(it, y, lo, hi))
+					spread_range(it, it->rowslot[r], it->rowslot[r + 1], F, f, lo, hi);
+			}
 	}
 }
 
 void
 mv_interact_spread_serial(const mv_interact *it, const double *F, double *const *f)
 {
-	spread_range(it, 0, it->np, F, f, 0, it->g->n[it->g->dim - 1] + 1);
+	spread_range(it, 0, it->np, F, f, 0, it->g->n[1] + 1);
 }

@@ -12,10 +12,10 @@
  * per point and axis one set for the nodes on its faces (the component
  * normal to it) and one for its centres (the others).  Points are sorted
  * by their grid row, last axis slowest (weights stored in that order).
- * Spreading splits the planes of the last axis among the threads, each
- * adding the contributions to its own planes in slot order, so every node
- * sums its terms in the serial loop's order: the result is bit for bit
- * that of mv_interact_spread_serial, for any thread count. */
+ * Spreading splits the y planes among the threads, each adding the
+ * contributions to its own planes in slot order, so every node sums its
+ * terms in the serial loop's order: the result is bit for bit that of
+ * mv_interact_spread_serial, for any thread count. */
 #ifndef MV_INTERACT_H
 #define MV_INTERACT_H
 
@@ -37,7 +37,8 @@ typedef struct {
 	long *base;                /* [i 3 + c] (not IB_5 in 3D): offset of the first node of slot i, c,
 	                              when its support is plain on every axis; else -1 */
 	long *order;               /* slot i is point order[i] */
-	long *zslot;               /* sorted: the slots of last-axis cell z: zslot[z] .. zslot[z+1]-1 */
+	long *rowslot;             /* sorted: the slots of row key r = y + n_1 z (cells):
+	                              rowslot[r] .. rowslot[r+1]-1 */
 	double *x;                 /* work: wrapped positions [3p + d] */
 	long *cell;                /* work: row key of point p */
 	int *map[3][3];            /* map[c][d][i + PAD]: stored offset of node i along d, component c */

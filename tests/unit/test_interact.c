@@ -262,8 +262,8 @@ mean_case(const mv_interact *it, fields *fd, fields *ref, double *U, double *V)
 }
 
 /* The parallel spread gives the straight loop's bits with 1 .. 5 threads:
- * points in a thin sheet (few planes for many threads), across the
- * periodic seam and next to the walls.  Then the mapped path for every
+ * points in a thin sheet and about the seam (or walls) of the last axis,
+ * anywhere in y (the threads' split), next to the walls.  Then the mapped path for every
  * point (base -1) gives the strided path's bits, spread and interpolated. */
 static void
 threads_case(int dim, const int *n, const int *bc)
@@ -365,6 +365,7 @@ main(void)
 	adjoint_case(3, n3, per, MV_KERNEL_IB5, 0, "periodic");
 	walls_3d();
 	threads_case(3, (int[3]){16, 16, 32}, w3);
+	threads_case(3, (int[3]){16, 12, 16}, per);   /* the y seam */
 	threads_case(2, (int[3]){24, 32, 1}, w2);
 	on_wall();
 	return t_done();
