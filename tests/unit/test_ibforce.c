@@ -97,6 +97,15 @@ structure_gradient(void)
 		t.X0[3 * i] += 0.3, t.X0[3 * i + 1] -= 0.2;
 		t.V[3 * i + 2] = 0.4;
 	}
+	{   /* tensions and lengths whether the caller keeps both, one or none */
+		double T2[NL], L2[NL], T1[NL], L1[NL], F2[15];
+		long nl = (long)NL;
+		mv_force_links_at(l, w, 5, X, F2, T2, L2, &e);
+		mv_force_links_at(l, w, 5, X, F, T1, NULL, &e);
+		mv_force_links_at(l, w, 5, X, F, NULL, L1, &e);
+		CHECK(!memcmp(T1, T2, (size_t)nl * sizeof *T1) && !memcmp(L1, L2, (size_t)nl * sizeof *L1),
+		      "links: T alone and L alone as with both");
+	}
 	mv_force_links_at(l, w, 5, X, F, NULL, NULL, &e);
 	mv_force_targets_add(&t, X, NULL, 0.25, F);
 	for (i = 0; i < 15; i++) {
