@@ -79,30 +79,6 @@ mv_kernel_sumsq(int kind)
 	}
 }
 
-/* phi_0 of IB_5, |r| <= 1/2. */
-static double
-ib5_phi0(double r)
-{
-	double K = k5(), r2 = r * r;
-	double disc = 3123 - 6840 * K + 3600 * K * K - 12440 * r2 + 25680 * K * r2 -
-	              12600 * K * K * r2 + 8080 * r2 * r2 - 8400 * K * r2 * r2 - 1400 * r2 * r2 * r2;
-
-	return (136 - 40 * K - 40 * r2 + sqrt(2.0) * sqrt(disc)) / 280;
-}
-
-static void
-ib5_weights(double s, long *first, double *w)
-{
-	double n = floor(s + 0.5), r = s - n, K = k5(), p = ib5_phi0(r), r2 = r * r, r3 = r2 * r;
-
-	*first = (long)n - 2;
-	w[0] = (-2 + 2 * p + 2 * K + r - 3 * K * r + 2 * r2 - r3) / 12;
-	w[1] = (4 - 4 * p - K - 4 * r + 3 * K * r - r2 + r3) / 6;
-	w[2] = p;
-	w[3] = (4 - 4 * p - K + 4 * r - 3 * K * r - r2 - r3) / 6;
-	w[4] = (-2 + 2 * p + 2 * K - r + 3 * K * r + 2 * r2 + r3) / 12;
-}
-
 static double
 ib4_phi(double r)
 {
@@ -307,7 +283,7 @@ mv_kernel_weights(int kind, double s, long *first, double w[MV_KERNEL_MAXW])
 			w[j] = ib4_phi(s - (f - 1 + j));
 		return;
 	case MV_KERNEL_IB5:
-		ib5_weights(s, first, w);
+		mv_kernel_ib5(s, first, w);
 		return;
 	default:
 		ib6_weights(s, first, w);
