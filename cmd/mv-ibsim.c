@@ -6,6 +6,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -317,6 +318,8 @@ main(int argc, char **argv)
 	signal(SIGINT, on_signal);
 	signal(SIGTERM, on_signal);
 	s.progress = o.quiet ? NULL : note;
+	if (getenv("MV_IBSIM_STOP_AFTER"))   /* a stop on a signal, at a known step (tests) */
+		s.stop_after = atol(getenv("MV_IBSIM_STOP_AFTER"));
 	mv_ibsim_header(&s, stdout, mv_cli_cmdline());
 	rc = (!o.restart && mv_ibsim_write_row(&s, stdout, &e)) || mv_ibsim_run(&s, last, stdout, &e);
 	structured = s.ib != NULL;

@@ -791,7 +791,7 @@ mv_ibsim_run(mv_ibsim *s, long last, FILE *rows, mv_err *e)
 		if (outputs(s, last, rows, e))
 			return 1;
 		s->cost[COST_OUTPUT] += mv_clock_now() - t_out;
-		if (mv_ibsim_interrupt)
+		if (mv_ibsim_interrupt || (s->stop_after > 0 && s->fl.step == s->stop_after))
 			return interrupted(s, e);
 		progress(s, first, last, t0, &tnote);
 	}

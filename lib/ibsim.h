@@ -40,6 +40,7 @@ typedef struct {
 	/* outputs of mv_ibsim_run */
 	mv_pvd field_index, valve_index;
 	void (*progress)(const char *line);   /* NULL: quiet */
+	long stop_after;           /* > 0: stop as on a signal after this step (tests) */
 } mv_ibsim;
 
 /* Set (by a signal handler) to stop mv_ibsim_run after the current step

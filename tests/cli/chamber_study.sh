@@ -70,28 +70,19 @@ R=$T/r
 run1() { mk OUT="$1" PERIOD=0.002 SCENARIOS=normal BEATS=2 runs; }
 run1 "$T/ref" >"$T/log" 2>&1
 check "an uninterrupted run of 2 beats of 2 ms" test -s "$T/ref/normal/flow.txt"
-if command -v pgrep >/dev/null; then
-	run1 "$R" >"$T/log" 2>&1 &
-	mk_pid=$!
-	i=0 last=0
-	while [ $i -lt 300 ] && [ "$last" -lt 100 ] && kill -0 $mk_pid 2>/dev/null; do
-		sleep 0.1; i=$((i + 1))
-		last=$(awk '!/^#/ { s = $1 } END { print s + 0 }' "$R/normal/flow.part" 2>/dev/null || echo 0)
-	done
-	pid=$(pgrep -f "mv-ibsim .*$R/normal/run.ckpt" | head -1)
-	[ -n "$pid" ] && kill -INT "$pid"
-	wait $mk_pid
-	rc=$?
-	check "SIGINT stops the run (make exit $rc) and leaves flow.part" sh -c "[ $rc -ne 0 ] && [ -s '$R/normal/flow.part' ] && [ ! -e '$R/normal/flow.txt' ]"
-	check "... with mv-ibsim's checkpoint" grep -q 'state saved in' "$R/normal/run.log"
-	run1 "$R" >"$T/log" 2>&1
-	check "the next make resumes" grep -q "resuming at step" "$T/log"
-	grep -v '^#' "$T/ref/normal/flow.txt" >"$T/ref.rows"
-	grep -v '^#' "$R/normal/flow.txt" >"$T/r.rows" 2>/dev/null
-	check "... to the rows of the uninterrupted run, bit for bit" cmp -s "$T/r.rows" "$T/ref.rows"
-else
-	ok "resume after SIGINT: skipped (no pgrep)"
-fi
+# (the stop comes at step 50 of 72, in the last beat, through MV_IBSIM_STOP_AFTER, the path SIGINT
+# takes, so the test does not race the run)
+export MV_IBSIM_STOP_AFTER=50
+run1 "$R" >"$T/log" 2>&1
+rc=$?
+unset MV_IBSIM_STOP_AFTER
+check "a stop at step 50 ends make (exit $rc) and leaves flow.part" sh -c "[ $rc -ne 0 ] && [ -s '$R/normal/flow.part' ] && [ ! -e '$R/normal/flow.txt' ]"
+check "... with mv-ibsim's checkpoint" grep -q 'state saved in' "$R/normal/run.log"
+run1 "$R" >"$T/log" 2>&1
+check "the next make resumes" grep -q "resuming at step" "$T/log"
+grep -v '^#' "$T/ref/normal/flow.txt" >"$T/ref.rows"
+grep -v '^#' "$R/normal/flow.txt" >"$T/r.rows" 2>/dev/null
+check "... to the rows of the uninterrupted run, bit for bit" cmp -s "$T/r.rows" "$T/ref.rows"
 
 # Bad settings fail at once, saying which.
 expect_fail "GRID=20 is refused" 2 'GRID=20: expected 32, 48, 64 or 128' mk OUT="$T/bad" GRID=20
