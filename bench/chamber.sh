@@ -2,7 +2,7 @@
 # driving pressures (data/chamber.mk does the work: valve, drives, runs of
 # several beats, mv-flux's tables, plots, pictures), and the flow table
 # from the second beat on beside the paper's.  Hours of runs at the
-# default GRID=32 (a beat about an hour on two cores); make resumes a
+# default GRID=32 (a beat about 15 minutes on two cores); make resumes a
 # stopped study.  GRID, BEATS_*, SET as for data/chamber.mk.
 # Writes bench/results/chamber-study.txt (the study's pictures and plots
 # stay in bench/work/chamber-GRID/).
