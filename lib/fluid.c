@@ -567,6 +567,32 @@ mv_fluid_flux(const mv_fluid *fl, int c, int i)
 	return sum * area;
 }
 
+/* The straightener on component c: only the planes normal to axis within
+ * h of at carry it (two or three of them), so only those are visited.
+ * L > 0: the axis is periodic with that length. */
+static void
+straighten(mv_fluid *fl, int c, int axis, double at, double eta, double ref, double L)
+{
+	const mv_grid *g = &fl->g;
+	const mv_stag *s = &g->u[c];
+	double h = g->h[axis], *u = fl->u[c], *f = fl->f[c];
+	int b = (axis + 1) % 3, e = (axis + 2) % 3, a;
+
+	for (a = s->lo[axis]; a < s->lo[axis] + s->cnt[axis]; a++) {
+		double d = mv_grid_coord(g, s, axis, a) - at, w;
+		if (L > 0)
+			d -= L * floor(d / L + 0.5);
+		if (!(fabs(d) < h))
+			continue;
+		w = eta * 0.5 * (1 + cos(M_PI * d / h));
+		for (int ie = s->lo[e]; ie < s->lo[e] + s->cnt[e]; ie++)
+			for (int ib = s->lo[b]; ib < s->lo[b] + s->cnt[b]; ib++) {
+				long q = a * s->st[axis] + ib * s->st[b] + ie * s->st[e];
+				f[q] -= w * (u[q] - ref);
+			}
+	}
+}
+
 void
 mv_fluid_straightener(mv_fluid *fl, int axis, double at, double eta, double wbar)
 {
@@ -583,18 +609,8 @@ mv_fluid_straightener(mv_fluid *fl, int axis, double at, double eta, double wbar
 		wbar /= sa->size;
 	}
 	fl->f_used = 1;
-	for (c = 0; c < g->dim; c++) {
-		const mv_stag *s = &g->u[c];
-		double *u = fl->u[c], *f = fl->f[c], ref = c == axis ? wbar : 0;
-		MV_GRID_FOR (s, q2, i, j, k) {
-			int ijk[3] = {(int)i, j, k};
-			double d = mv_grid_coord(g, s, axis, ijk[axis]) - at;
-			if (periodic)
-				d -= L * floor(d / L + 0.5);
-			if (fabs(d) < h)
-				f[q2] -= eta * 0.5 * (1 + cos(M_PI * d / h)) * (u[q2] - ref);
-		}
-	}
+	for (c = 0; c < g->dim; c++)
+		straighten(fl, c, axis, at, eta, c == axis ? wbar : 0, periodic ? L : 0);
 }
 
 int
