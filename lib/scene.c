@@ -209,7 +209,7 @@ put(mv_scene *sc, const scene_key *k, int i, const char *tok, const char *where,
 
 /* key and its values (whitespace- or comma-separated in vals). */
 static int
-assign(mv_scene *sc, const char *key, char *vals, const char *where, mv_err *e)
+assign(mv_scene *sc, const char *key, char *vals, const char *where, int line, mv_err *e)
 {
 	char *tok, *save;
 	size_t i;
@@ -229,6 +229,7 @@ assign(mv_scene *sc, const char *key, char *vals, const char *where, mv_err *e)
 	if (!n)
 		return mv_err_set(e, "%s: %s has no value", where, key);
 	sc->given[i] = (unsigned char)n;
+	sc->line[i] = line;
 	if (keys[i].type == T_NUMS && n != keys[i].max &&
 	    !isnan(((double *)((char *)sc + keys[i].off))[0]))
 		return mv_err_set(e, "%s: %s takes the word stream or exactly %d numbers", where, key,
@@ -265,7 +266,7 @@ read_file(mv_scene *sc, const char *path, mv_err *e)
 		rest = key + strcspn(key, " \t\r\n");
 		if (*rest)
 			*rest++ = 0;
-		rc = assign(sc, key, rest, where, e);
+		rc = assign(sc, key, rest, where, (int)lineno, e);
 	}
 	if (!rc && ferror(f))
 		rc = mv_err_set(e, "%s: %s", path, strerror(errno));
@@ -305,7 +306,7 @@ mv_scene_set(mv_scene *sc, const char *keyval, mv_err *e)
 	strcpy(vals, val);
 	if (!strcmp(key, "dt"))
 		sc->dt_auto = 0;   /* a dt given is the dt used */
-	return assign(sc, key, vals, "--set", e);
+	return assign(sc, key, vals, "--set", -1, e);
 }
 
 /* A key with one value per axis takes exactly dim values. */
@@ -324,10 +325,57 @@ check_counts(const mv_scene *sc, mv_err *e)
 	return 0;
 }
 
+/* Where key was set, for a message: "--set", "FILE:LINE" or "FILE (default)". */
+static const char *
+key_where(const mv_scene *sc, const char *key, char *buf, size_t size)
+{
+	size_t i;
+
+	for (i = 0; i < NKEYS && strcmp(keys[i].key, key); i++)
+		;
+	if (i < NKEYS && sc->line[i] < 0)
+		snprintf(buf, size, "--set");
+	else if (i < NKEYS && sc->line[i] > 0)
+		snprintf(buf, size, "%s:%d", sc->source, sc->line[i]);
+	else
+		snprintf(buf, size, "%s (default)", sc->source);
+	return buf;
+}
+
+/* Number keys and their ranges: value > lo (strict) or >= lo. */
+static int
+check_ranges(const mv_scene *sc, mv_err *e)
+{
+	static const struct {
+		const char *key;
+		double lo;
+		int strict;
+	} r[] = {{"rho", 0, 1}, {"mu", 0, 0}, {"dt", 0, 1}, {"t_end", 0, 0}, {"cfl_max", 0, 1},
+	         {"explicit_limit", 0, 0}, {"spacing", 0, 1}, {"ds", 0, 1}, {"radius", 0, 1},
+	         {"stiffness", 0, 0}, {"wall_margin", 0, 0}, {"dt_safety", 0, 1}};
+	char buf[600];
+	size_t i, k;
+
+	for (i = 0; i < sizeof r / sizeof r[0]; i++) {
+		double v;
+		for (k = 0; k < NKEYS && strcmp(keys[k].key, r[i].key); k++)
+			;
+		v = *(const double *)((const char *)sc + keys[k].off);
+		if (r[i].strict ? !(v > r[i].lo) : !(v >= r[i].lo))
+			return mv_err_set(e, "%s: %s %g: expected %s %g", key_where(sc, r[i].key, buf, sizeof buf),
+			                  r[i].key, v, r[i].strict ? ">" : ">=", r[i].lo);
+	}
+	if (!(sc->radius[1] >= 0))
+		return mv_err_set(e, "%s: radius: the second semi-axis must be >= 0",
+		                  key_where(sc, "radius", buf, sizeof buf));
+	return 0;
+}
+
 int
 mv_scene_check(const mv_scene *sc, mv_err *e)
 {
 	const char *src = sc->source;
+	char buf[600];
 	int d;
 
 	if (sc->dim != 2 && sc->dim != 3)
@@ -338,10 +386,8 @@ mv_scene_check(const mv_scene *sc, mv_err *e)
 		if (sc->n[d] < 4 || !(sc->size[d] > 0))
 			return mv_err_set(e, "%s: axis %c: need n >= 4 and size > 0 (n %d, size %g)", src,
 			                  "xyz"[d], sc->n[d], sc->size[d]);
-	if (!(sc->rho > 0) || !(sc->mu >= 0) || !(sc->dt > 0) || !(sc->t_end >= 0) ||
-	    !(sc->cfl_max > 0) || !(sc->explicit_limit >= 0))
-		return mv_err_set(e, "%s: need rho > 0, mu >= 0, dt > 0, t_end >= 0, cfl_max > 0, "
-		                  "explicit_limit >= 0", src);
+	if (check_ranges(sc, e))
+		return 1;
 	if (sc->init != MV_INIT_REST) {
 		int a = sc->plane[0], b = sc->plane[1];
 		if (a < 0 || a >= sc->dim || b >= sc->dim)
@@ -350,11 +396,9 @@ mv_scene_check(const mv_scene *sc, mv_err *e)
 			return mv_err_set(e, "%s: init %s needs a periodic square in its plane", src,
 			                  init_words[sc->init]);
 	}
-	if (sc->layers < 1 || sc->layers > 64 || !(sc->spacing > 0) || !(sc->ds > 0) ||
-	    !(sc->radius[0] > 0) || !(sc->radius[1] >= 0) || !(sc->stiffness >= 0) ||
-	    !(sc->wall_margin >= 0) || !(sc->dt_safety > 0))
-		return mv_err_set(e, "%s: need layers 1..64, spacing, ds, radius > 0, stiffness, "
-		                  "wall_margin >= 0, dt_safety > 0", src);
+	if (sc->layers < 1 || sc->layers > 64)
+		return mv_err_set(e, "%s: layers %ld: expected 1 .. 64", key_where(sc, "layers", buf,
+		                  sizeof buf), sc->layers);
 	if (sc->structure == MV_STRUCT_CYLINDER ? sc->dim != 3
 	                                        : sc->structure >= MV_STRUCT_MEMBRANE && sc->dim != 2)
 		return mv_err_set(e, "%s: structure %s needs dim %d", src, struct_words[sc->structure],

@@ -65,6 +65,7 @@ typedef struct {
 	double link_max;         /* refuse links longer than this many cells (0: any) */
 	int need_partition;      /* on: refuse a structure without its partition */
 	unsigned char given[MV_SCENE_MAXKEYS];   /* values of each key's last setting */
+	int line[MV_SCENE_MAXKEYS];   /* where it was set: the file's line, -1 --set, 0 default */
 } mv_scene;
 
 /* The straightener's mean axial velocity: the box mean of u_axis, or the

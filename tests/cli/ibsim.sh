@@ -156,3 +156,8 @@ expect_fail "--set n=48,40,7 on a 2D scene: refused" 1 "n: 3 values for a 2D box
 	$S --scene membrane2d --set n=48,40,7 --steps 1
 expect_fail "t_end 1e300: refused, not a negative step count" 1 "too many" \
 	$S --scene taylor-green --set t_end=1e300
+expect_fail "--set dt=0: names --set and the key, not the scene file" 1 "^mv-ibsim: --set: dt 0: expected > 0" \
+	$S --scene taylor-green --set dt=0
+printf 'dim 2\nn 16 16\nsize 1 1\nrho -1\n' >$T/rho.scene
+expect_fail "a range error in a scene file names its line and key" 1 "rho.scene:4: rho -1: expected > 0" \
+	$S --scene $T/rho.scene
