@@ -12,7 +12,7 @@ usage(void)
 {
 	printf("usage: %s [-N points] [--radius cm] [--dip d] [--anterior-angle deg]\n"
 	       "%s: %s.\n"
-	       "  -N, --points N          ring points, even, >= 4 (default 128)\n"
+	       "  -N, --points N          ring points, even, 4 .. 16777216 (default 128)\n"
 	       "      --radius CM         ring radius r (default 2.1885241 cm)\n"
 	       "      --dip D             anterior dip rho_dip (default 0.75)\n"
 	       "      --anterior-angle DEG  angle the anterior leaflet spans (default 150)\n"
@@ -41,7 +41,7 @@ main(int argc, char **argv)
 		switch (c) {
 		case 'N':
 			if (mv_opt_long(optarg, &o.N) || o.N < 4 || o.N % 2 || o.N > 1L << 24)
-				mv_cli_opterr("-N %s: expected an even number of points >= 4", optarg);
+				mv_cli_opterr("-N %s: expected an even number of points, 4 .. %ld", optarg, 1L << 24);
 			break;
 		case 'r':
 			if (mv_opt_double(optarg, &o.radius) || o.radius <= 0)
