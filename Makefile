@@ -69,6 +69,11 @@ check: deps
 
 all-tests: all $(TESTS)
 
+# the readers' fuzzer at length (make check runs 300 cases per reader)
+fuzz: deps
+	@$(MAKE) --no-print-directory all $(O)/tests/test_fuzz
+	@MV_FUZZ_CASES=$${MV_FUZZ_CASES:-20000} $(O)/tests/test_fuzz
+
 bench: deps
 	@$(MAKE) --no-print-directory all $(BENCHES)
 	@MVBIN=$(BIN) MVBENCHBIN=$(O)/bench sh bench/run
@@ -101,5 +106,5 @@ install: all
 clean:
 	rm -rf build bin lib/libmv.a demo-out figures
 
-.PHONY: all deps check all-tests bench demo figures chamber lint-man install clean
+.PHONY: all deps check all-tests fuzz bench demo figures chamber lint-man install clean
 .SUFFIXES:
