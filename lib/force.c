@@ -232,19 +232,19 @@ mv_force_motion_check(const mv_motion *m, mv_err *e)
 	if (m->n < 2)
 		return mv_err_set(e, "motion: %ld rows: expected at least 2 (a period)", m->n);
 	if (m->t[0] != 0)
-		return mv_err_set(e, "motion: row 0: t %.17g: expected 0", m->t[0]);
+		return mv_err_set(e, "motion row 1: t %.17g: expected 0", m->t[0]);
 	for (j = 0; j < m->n; j++) {
 		const double *d = m->d + 3 * j;
 		if (j > 0 && !(m->t[j] > m->t[j - 1]))
-			return mv_err_set(e, "motion: row %ld: t %.17g: expected > %.17g, row %ld's "
-			                  "(t strictly increasing)", j, m->t[j], m->t[j - 1], j - 1);
+			return mv_err_set(e, "motion row %ld: t %.17g: expected > %.17g, row %ld's "
+			                  "(t strictly increasing)", j + 1, m->t[j], m->t[j - 1], j);
 		if (!isfinite(m->t[j]) || !isfinite(d[0]) || !isfinite(d[1]) || !isfinite(d[2]))
-			return mv_err_set(e, "motion: row %ld: expected finite t dx dy dz", j);
+			return mv_err_set(e, "motion row %ld: expected finite t dx dy dz", j + 1);
 	}
 	dn = m->d + 3 * (m->n - 1);
 	if (dn[0] != d0[0] || dn[1] != d0[1] || dn[2] != d0[2])
-		return mv_err_set(e, "motion: row %ld: d (%.17g, %.17g, %.17g): expected row 0's "
-		                  "(%.17g, %.17g, %.17g) (the motion is periodic)", m->n - 1, dn[0],
+		return mv_err_set(e, "motion row %ld: d (%.17g, %.17g, %.17g): expected row 1's "
+		                  "(%.17g, %.17g, %.17g) (the motion is periodic)", m->n, dn[0],
 		                  dn[1], dn[2], d0[0], d0[1], d0[2]);
 	return 0;
 }

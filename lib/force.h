@@ -68,7 +68,7 @@ double mv_force_targets_energy(const mv_targets *t, const double *X, double time
  * when t has no motion, removes both.  0 or 1. */
 int mv_force_targets_write_motion(const mv_targets *t, mv_stream *s, mv_err *e);
 
-/* The rules of mv_motion; 1 naming the first bad knot ("motion: row j"). */
+/* The rules of mv_motion; 1 naming the first bad knot ("motion row j", from 1). */
 int mv_force_motion_check(const mv_motion *m, mv_err *e);
 /* d(t mod P) into d[3] (cm) and its slope on the knot interval
  * [t_j, t_{j+1}) holding t mod P into u[3] (cm/s); zeros without motion. */

@@ -300,11 +300,11 @@ refusals(void)
 	mv_force_targets_free(&t);
 	refused("t not increasing", HEAD "targets 1 vertex k eta moving\n0 1 1 1\n"
 	        "motion 4 t dx dy dz\n0 0 0 0\n0.2 1 0 0\n0.2 1 0 0\n0.5 0 0 0\nend\n",
-	        "motion: row 2: t 0.2", "strictly increasing");
+	        "motion row 3: t 0.2", "strictly increasing");
 	refused("t[0] = 0.1", HEAD "targets 1 vertex k eta moving\n0 1 1 1\n"
-	        "motion 2 t dx dy dz\n0.1 0 0 0\n0.5 0 0 0\nend\n", "motion: row 0: t 0.1", "expected 0");
+	        "motion 2 t dx dy dz\n0.1 0 0 0\n0.5 0 0 0\nend\n", "motion row 1: t 0.1", "expected 0");
 	refused("d(end) != d(0)", HEAD "targets 1 vertex k eta moving\n0 1 1 1\n"
-	        "motion 3 t dx dy dz\n0 0 0 0\n0.2 1 0 0\n0.5 0 0 1e-12\nend\n", "motion: row 2: d (0, 0, 9.9",
+	        "motion 3 t dx dy dz\n0 0 0 0\n0.2 1 0 0\n0.5 0 0 1e-12\nend\n", "motion row 3: d (0, 0, 9.9",
 	        "periodic");
 	refused("one row", HEAD "motion 1 t dx dy dz\n0 0 0 0\nend\n", "motion: 1 rows", "at least 2");
 	refused("moving 2", HEAD "targets 2 vertex k eta moving\n0 1 1 1\n1 1 1 2\n"
