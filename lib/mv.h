@@ -63,5 +63,6 @@
 #include "membrane.h"
 #include "coupled.h"
 #include "krylov.h"
+#include "ibamr.h"
 
 #endif
