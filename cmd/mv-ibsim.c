@@ -284,6 +284,9 @@ main(int argc, char **argv)
 	int rc, structured;
 
 	mv_cli_wait_passive(argv);
+	/* from the start: a stop during setup becomes a stop after the first step */
+	signal(SIGINT, on_signal);
+	signal(SIGTERM, on_signal);
 	mv_cli_init(argc, argv);
 	if ((rc = parse(argc, argv, &o)) >= 0)
 		return rc;
@@ -315,8 +318,6 @@ main(int argc, char **argv)
 	mv_cli_note(o.quiet, "%s: %ld steps of dt %.4g s, viscosity %s (mu dt/(rho h^2) = %.3g), %ld "
 	            "threads", sc.source, last - s.fl.step, s.fl.dt,
 	            s.fl.visc == MV_VISC_EXPLICIT ? "explicit" : "implicit", s.fl.visc_number, o.threads);
-	signal(SIGINT, on_signal);
-	signal(SIGTERM, on_signal);
 	s.progress = o.quiet ? NULL : note;
 	if (getenv("MV_IBSIM_STOP_AFTER"))   /* a stop on a signal, at a known step (tests) */
 		s.stop_after = atol(getenv("MV_IBSIM_STOP_AFTER"));
