@@ -79,14 +79,7 @@ parse(int argc, char **argv, options *o)
 static int
 load_scene(const options *o, mv_scene *sc, mv_err *e)
 {
-	int i;
-
-	if (mv_scene_load(sc, o->scene, e))
-		return 1;
-	for (i = 0; i < o->nsets; i++)
-		if (mv_scene_set(sc, o->sets[i], e))
-			return 1;
-	return mv_scene_check(sc, e);
+	return mv_scene_load_set(sc, o->scene, o->sets, o->nsets, e) || mv_scene_check(sc, e);
 }
 
 static void

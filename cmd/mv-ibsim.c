@@ -119,13 +119,8 @@ parse(int argc, char **argv, options *o)
 static int
 load_scene(const options *o, mv_scene *sc, mv_err *e)
 {
-	int i;
-
-	if (mv_scene_load(sc, o->scene, e))
+	if (mv_scene_load_set(sc, o->scene, o->sets, o->nsets, e))
 		return 1;
-	for (i = 0; i < o->nsets; i++)
-		if (mv_scene_set(sc, o->sets[i], e))
-			return 1;
 	if (o->ckpt_every >= 0)
 		sc->checkpoint_every = o->ckpt_every;
 	if (o->out_every >= 0)

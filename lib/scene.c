@@ -296,6 +296,19 @@ mv_scene_load(mv_scene *sc, const char *name, mv_err *e)
 }
 
 int
+mv_scene_load_set(mv_scene *sc, const char *name, const char *const *sets, int nsets, mv_err *e)
+{
+	int i;
+
+	if (mv_scene_load(sc, name, e))
+		return 1;
+	for (i = 0; i < nsets; i++)
+		if (mv_scene_set(sc, sets[i], e))
+			return 1;
+	return 0;
+}
+
+int
 mv_scene_set(mv_scene *sc, const char *keyval, mv_err *e)
 {
 	char key[64], vals[1024];

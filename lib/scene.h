@@ -78,6 +78,9 @@ enum { MV_START_RELEASED, MV_START_BALANCED };
 
 /* Defaults, then the scene name (data/scenes/NAME.scene) or path. */
 int mv_scene_load(mv_scene *sc, const char *name, mv_err *e);
+/* mv_scene_load, then the nsets "key=value" overrides sets[] in order. */
+int mv_scene_load_set(mv_scene *sc, const char *name, const char *const *sets, int nsets,
+                      mv_err *e);
 /* One "key=value" override (values separated by commas or blanks). */
 int mv_scene_set(mv_scene *sc, const char *keyval, mv_err *e);
 /* Cross-key checks (counts against dim, positive sizes, ...). */
