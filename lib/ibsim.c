@@ -661,29 +661,28 @@ write_valve(mv_ibsim *s, long n, mv_err *e)
 	return rc || mv_pvd_add(&s->valve_index, mv_fluid_time(&s->fl), path, e);
 }
 
+/* Can a file named prefix.tmp be made (the directory exists, is writable)? */
+static int
+probe(const char *prefix, const char *key, mv_err *e)
+{
+	char path[600];
+	FILE *f;
+
+	snprintf(path, sizeof path, "%s.tmp", prefix);
+	if (!(f = fopen(path, "w")))
+		return mv_err_set(e, "cannot write %s: %s (scene key %s)", path, strerror(errno), key);
+	fclose(f);
+	remove(path);
+	return 0;
+}
+
 int
 mv_ibsim_check_outputs(const mv_ibsim *s, mv_err *e)
 {
 	const mv_scene *sc = &s->sc;
-	char path[600];
-	FILE *f;
 
-	if (sc->checkpoint_every || sc->output_every || sc->structure_every) {
-		snprintf(path, sizeof path, "%s.tmp", sc->checkpoint_every ? sc->checkpoint : sc->output);
-		if (!(f = fopen(path, "w")))
-			return mv_err_set(e, "cannot write %s: %s (scene keys %s)", path, strerror(errno),
-			                  sc->checkpoint_every ? "checkpoint" : "output");
-		fclose(f);
-		remove(path);
-	}
-	if ((sc->output_every || sc->structure_every) && sc->checkpoint_every) {
-		snprintf(path, sizeof path, "%s.tmp", sc->output);
-		if (!(f = fopen(path, "w")))
-			return mv_err_set(e, "cannot write %s: %s (scene key output)", path, strerror(errno));
-		fclose(f);
-		remove(path);
-	}
-	return 0;
+	return (sc->checkpoint_every && probe(sc->checkpoint, "checkpoint", e)) ||
+	       ((sc->output_every || sc->structure_every) && probe(sc->output, "output", e));
 }
 
 static int
