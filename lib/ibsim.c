@@ -729,8 +729,8 @@ progress(mv_ibsim *s, long first, long last, double t0, double *tnote)
 		return;
 	rate = (double)(n - first) / (now - t0);
 	*tnote = now;
-	snprintf(line, sizeof line, "step %ld/%ld, t = %.6g s, %.3g steps/s, ETA %.0f s%s", n, last,
-	         mv_fluid_time(&s->fl), rate, (double)(last - n) / rate, "");
+	snprintf(line, sizeof line, "step %ld/%ld, t = %.6g s, %.3g steps/s, ETA %.0f s", n, last,
+	         mv_fluid_time(&s->fl), rate, (double)(last - n) / rate);
 	if (s->nmeter)
 		snprintf(line + strlen(line), sizeof line - strlen(line), ", Q = %.4g ml/s", s->q_ring);
 	s->progress(line);
