@@ -23,8 +23,8 @@ mkdir -p "$work" bench/results
 valve() { # grid -> $work/valve-G.mv
 	f=$work/valve-$1.mv
 	[ -s "$f" ] && return 0
-	"$MVBIN/mv-ring" -N $((4 * $1)) | "$MVBIN/mv-mesh" | "$MVBIN/mv-equilibrium" -q \
-		--nested 32 --tol 1e-6 --polish 0 --krylov 20 --refine 0 |
+	n=32; while [ $n -lt $((4 * $1)) ]; do n=$((2 * n)); done # mv-mesh: a power of two
+	"$MVBIN/mv-ring" -N $n | "$MVBIN/mv-mesh" | "$MVBIN/mv-equilibrium" -q |
 		"$MVBIN/mv-constitute" -q |
 		"$MVBIN/mv-remesh" -q --dx "$(awk -v g=$1 'BEGIN { print 6 / g }')" |
 		"$MVBIN/mv-thicken" -q --partition >"$f.tmp" && mv "$f.tmp" "$f"

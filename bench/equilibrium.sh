@@ -59,7 +59,7 @@ printf '%5s %-9s %7s %8s %9s %4s %8s %8s %8s %8s %8s %8s %6s\n' N mode unknowns 
 for N in $sizes; do
 	for mode in recipe stall2; do
 		opt=""; [ "$mode" = stall2 ] && opt="--stall 2"
-		OPENBLAS_NUM_THREADS=1 "$MVBIN/mv-equilibrium" $opt "$W/m$N" >"$W/s$N.$mode" 2>"$W/log$N.$mode" ||
+		OPENBLAS_NUM_THREADS=1 "$MVBIN/mv-equilibrium" --recipe $opt "$W/m$N" >"$W/s$N.$mode" 2>"$W/log$N.$mode" ||
 			echo "# N = $N $mode FAILED: $(tail -1 "$W/log$N.$mode")" >>"$out"
 		speed_row "$N" "$mode" "$W/log$N.$mode" >>"$out"
 	done
@@ -77,7 +77,7 @@ printf '%5s %4s %8s %10s %10s   %s\n' N it seconds cumulative '|dX|' 'direct: it
 cum=0; prev=""
 for N in $sizes; do
 	g=""; [ -n "$prev" ] && g="--guess $prev"
-	OPENBLAS_NUM_THREADS=1 "$MVBIN/mv-equilibrium" --polish 1 $g "$W/m$N" \
+	OPENBLAS_NUM_THREADS=1 "$MVBIN/mv-equilibrium" --recipe --polish 1 $g "$W/m$N" \
 		>"$W/n$N" 2>"$W/nlog$N" || { echo "# N = $N FAILED: $(tail -1 "$W/nlog$N")" >>"$out"; break; }
 	t=$(field total "$W/nlog$N"); cum=$(awk -v a="$cum" -v b="$t" 'BEGIN { print a + b }')
 	dx=$(paste "$W/n$N" "$W/s$N.stall2" | awk '/^vertices/ { v = $2; next } v > 0 { v--; for (i = 1; i <= 3; i++) { d = $i - $(i + 8); if (d < 0) d = -d; if (d > m) m = d } } END { printf "%.2e", m }')
@@ -96,7 +96,7 @@ printf '%-8s %-12s %-12s %4s %10s %10s %8s %8s %8s\n' ordering strategy used it 
 } >>"$out"
 for o in amd metis cholmod best; do
 	for st in auto unsymmetric; do
-		OPENBLAS_NUM_THREADS=1 "$MVBIN/mv-equilibrium" --stall 2 --ordering $o --strategy $st "$W/m$ob" \
+		OPENBLAS_NUM_THREADS=1 "$MVBIN/mv-equilibrium" --recipe --stall 2 --ordering $o --strategy $st "$W/m$ob" \
 			>/dev/null 2>"$W/olog" || { echo "# $o $st FAILED" >>"$out"; continue; }
 		printf '%-8s %-12s %-12s %4s %10s %10s %8s %8s %8s\n' $o $st \
 			"$(field ordering "$W/olog")/$(field strategy "$W/olog")" "$(field iterations "$W/olog")" \
@@ -112,7 +112,7 @@ printf '%-28s %8s %8s %6s\n' BLAS numeric total it
 } >>"$out"
 for b in "reference:$BLAS_REF:1" "openblas-1-thread:$BLAS_OPEN:1" "openblas-2-threads:$BLAS_OPEN:2"; do
 	name=${b%%:*}; rest=${b#*:}; dir=${rest%:*}; th=${rest##*:}
-	LD_LIBRARY_PATH=$dir OPENBLAS_NUM_THREADS=$th "$MVBIN/mv-equilibrium" --stall 2 "$W/m$ob" \
+	LD_LIBRARY_PATH=$dir OPENBLAS_NUM_THREADS=$th "$MVBIN/mv-equilibrium" --recipe --stall 2 "$W/m$ob" \
 		>/dev/null 2>"$W/blog" || { echo "# $name FAILED" >>"$out"; continue; }
 	printf '%-28s %8s %8s %6s\n' "$name" "$(field numeric "$W/blog")" "$(field total "$W/blog")" \
 		"$(field iterations "$W/blog")" >>"$out"
@@ -204,7 +204,7 @@ fi
 # run LABEL FILE OPTIONS...: one solve under a time limit; prints one row
 run() {
 	label=$1 file=$2; shift 2
-	timeout 300 "$MVBIN/mv-equilibrium" "$@" "$file" >/dev/null 2>"$W/slog"
+	timeout 300 "$MVBIN/mv-equilibrium" --recipe "$@" "$file" >/dev/null 2>"$W/slog"
 	rc=$?
 	if [ $rc -eq 0 ]; then
 		printf '%-34s ok   %4s %4s %s\n' "$label" "$(field iterations "$W/slog")" \

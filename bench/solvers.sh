@@ -62,7 +62,7 @@ for N in 64 128 512; do [ "$N" -le "$nmax" ] && sizes="$sizes $N"; done
 for N in $sizes; do
 	"$MVBIN/mv-ring" -N "$N" | "$MVBIN/mv-mesh" >"$W/m$N"
 done
-[ "$nmax" -ge 512 ] && "$MVBIN/mv-ring" -N 256 | "$MVBIN/mv-mesh" | "$MVBIN/mv-equilibrium" -q --stall 2 >"$W/g256"
+[ "$nmax" -ge 512 ] && "$MVBIN/mv-ring" -N 256 | "$MVBIN/mv-mesh" | "$MVBIN/mv-equilibrium" -q --recipe --stall 2 >"$W/g256"
 
 # ---- mv-equilibrium ------------------------------------------------------
 eqsizes=""
@@ -70,15 +70,15 @@ for N in 64 512; do [ "$N" -le "$nmax" ] && eqsizes="$eqsizes $N"; done
 r=0
 while [ "$r" -lt "$reps" ]; do
 	for N in $eqsizes; do
-		run mv-equilibrium "$N" recipe "$W/m$N"
-		run mv-equilibrium "$N" refine0 "$W/m$N" --refine 0
-		run mv-equilibrium "$N" krylov20 "$W/m$N" --refine 0 --krylov 20
-		run mv-equilibrium "$N" stall2 "$W/m$N" --stall 2
-		run mv-equilibrium "$N" stall2+refine0 "$W/m$N" --stall 2 --refine 0
-		run mv-equilibrium "$N" stall2+krylov20 "$W/m$N" --stall 2 --refine 0 --krylov 20
-		[ "$N" = 512 ] && run mv-equilibrium "$N" guess256+krylov20 "$W/m$N" --guess "$W/g256" --polish 1 --refine 0 --krylov 20
-		run mv-equilibrium "$N" nested32+stall2 "$W/m$N" --nested 32 --stall 2
-		run mv-equilibrium "$N" nested32+tol6+krylov20 "$W/m$N" --nested 32 --tol 1e-6 --polish 0 --refine 0 --krylov 20
+		run mv-equilibrium "$N" recipe "$W/m$N" --recipe
+		run mv-equilibrium "$N" refine0 "$W/m$N" --recipe --refine 0
+		run mv-equilibrium "$N" krylov20 "$W/m$N" --recipe --refine 0 --krylov 20
+		run mv-equilibrium "$N" stall2 "$W/m$N" --recipe --stall 2
+		run mv-equilibrium "$N" stall2+refine0 "$W/m$N" --recipe --stall 2 --refine 0
+		run mv-equilibrium "$N" stall2+krylov20 "$W/m$N" --recipe --stall 2 --refine 0 --krylov 20
+		[ "$N" = 512 ] && run mv-equilibrium "$N" guess256+krylov20 "$W/m$N" --recipe --guess "$W/g256" --polish 1 --refine 0 --krylov 20
+		run mv-equilibrium "$N" nested32+stall2 "$W/m$N" --recipe --nested 32 --stall 2
+		run mv-equilibrium "$N" nested32+tol6+krylov20 "$W/m$N" --recipe --nested 32 --tol 1e-6 --polish 0 --refine 0 --krylov 20
 	done
 	r=$((r + 1))
 done
@@ -101,7 +101,7 @@ echo "# goal: N = 512 < 5 s, N = 64 < 0.1 s on 2 cores."
 
 # ---- mv-constitute -------------------------------------------------------
 for N in $sizes; do
-	cp "$W/out.$N.recipe" "$W/l$N" 2>/dev/null || "$MVBIN/mv-equilibrium" -q --stall 2 --refine 0 --krylov 20 "$W/m$N" >"$W/l$N"
+	cp "$W/out.$N.recipe" "$W/l$N" 2>/dev/null || "$MVBIN/mv-equilibrium" -q --recipe --stall 2 --refine 0 --krylov 20 "$W/m$N" >"$W/l$N"
 done
 r=0
 while [ "$r" -lt "$reps" ]; do

@@ -13,10 +13,19 @@ static const char purpose[] = "solve the valve's equations of equilibrium under 
 typedef struct {
 	double p;              /* dyn/cm^2 */
 	mv_clisolve so;
-	int check;
+	int check, recipe;
 	long seed, nested;   /* nested: coarsest N of the nested iteration (0: off) */
 	const char *input, *guess;
+	/* which of the options the fast route sets were given */
+	int given_tol, given_polish, given_krylov, given_refine, given_nested;
 } options;
+
+/* The fast route, the default: nested iteration from N = 32, stop at
+ * 1e-6 dyn with no polish, GMRES on the last factors instead of
+ * refinement.  The same solution as the recipe's (within 1e-13 cm at
+ * N = 512, bench/results/equilibrium-full.txt) in a third of the time. */
+enum { FAST_NESTED = 32, FAST_POLISH = 0, FAST_KRYLOV = 20, FAST_REFINE = 0 };
+static const double FAST_TOL = 1e-6;
 
 static void
 usage(const void *ctx)
@@ -29,22 +38,32 @@ usage(const void *ctx)
 	       "      --pressure-dyn P        load in dyn/cm^2\n",
 	       mv_cli_name(), mv_cli_name(), purpose);
 	mv_clisolve_usage(&o->so);
-	printf("      --guess FILE            start from a solution at another N (interpolated)\n"
+	printf("      --recipe                the reference run's recipe instead of the fast\n"
+	       "                              route: --nested 0 --tol 1e-3 --polish 10 --krylov 0\n"
+	       "                              --refine 2 (each of these given wins)\n"
+	       "      --guess FILE            start from a solution at another N (interpolated)\n"
 	       "      --nested N0             solve at N0, 2 N0, ... N/2 first, each solution the\n"
-	       "                              next one's guess (0: off)\n"
+	       "                              next one's guess (0: off; %ld)\n",
+	       o->nested);
+	printf(
 	       "      --check-jacobian        print the Taylor test (eps, error), no solve\n"
 	       "      --seed N                random direction of the Taylor test (1)\n"
 	       "  -h, --help                  this help;  -V, --version  version\n"
 	       "Reads the mesh stream from the file operand or stdin.  See mv-equilibrium(1).\n");
 }
 
-enum { O_PDYN = 256, O_CHECK, O_SEED, O_GUESS, O_NESTED };
+enum { O_PDYN = 256, O_CHECK, O_SEED, O_GUESS, O_NESTED, O_RECIPE };
 
 static void
 one_option(void *ctx, int c, const char *arg)
 {
 	options *o = ctx;
 
+	o->given_tol |= c == MV_SO_TOL;
+	o->given_polish |= c == MV_SO_POLISH;
+	o->given_krylov |= c == MV_SO_KRYLOV;
+	o->given_refine |= c == MV_SO_REFINE;
+	o->given_nested |= c == O_NESTED;
 	if (mv_clisolve_option(&o->so, c, arg))
 		return;
 	switch (c) {
@@ -61,6 +80,7 @@ one_option(void *ctx, int c, const char *arg)
 			mv_cli_opterr("--seed %s: expected an integer >= 0", arg);
 		break;
 	case O_CHECK: o->check = 1; break;
+	case O_RECIPE: o->recipe = 1; break;
 	case O_GUESS: o->guess = arg; break;
 	case O_NESTED:
 		if (mv_opt_long(arg, &o->nested) ||
@@ -82,6 +102,7 @@ parse(options *o, int argc, char **argv)
 		{"seed", required_argument, NULL, O_SEED},
 		{"guess", required_argument, NULL, O_GUESS},
 		{"nested", required_argument, NULL, O_NESTED},
+		{"recipe", no_argument, NULL, O_RECIPE},
 		{"help", no_argument, NULL, 'h'},
 		{"version", no_argument, NULL, 'V'},
 		MV_CLISOLVE_LONGOPTS,
@@ -90,8 +111,34 @@ parse(options *o, int argc, char **argv)
 	memset(o, 0, sizeof *o);
 	o->p = 100 * MV_MMHG;
 	o->seed = 1;
-	mv_clisolve_defaults(&o->so, 20, 0);
+	mv_clisolve_defaults(&o->so, 20, 0);   /* the recipe, then the fast route */
+	o->so.nw.tol = FAST_TOL;
+	o->so.nw.polish = FAST_POLISH;
+	o->so.nw.krylov = FAST_KRYLOV;
+	o->so.refine = FAST_REFINE;
+	o->nested = FAST_NESTED;
 	return mv_clisolve_parse(argc, argv, "p:qhV", longopts, one_option, usage, o, &o->input);
+}
+
+/* --recipe: the recipe for every option of the fast route not given. */
+static void
+recipe(options *o)
+{
+	mv_clisolve r;
+
+	if (!o->recipe)
+		return;
+	mv_clisolve_defaults(&r, 20, 0);
+	if (!o->given_tol)
+		o->so.nw.tol = r.nw.tol;
+	if (!o->given_polish)
+		o->so.nw.polish = r.nw.polish;
+	if (!o->given_krylov)
+		o->so.nw.krylov = r.nw.krylov;
+	if (!o->given_refine)
+		o->so.refine = r.refine;
+	if (!o->given_nested)
+		o->nested = 0;
 }
 
 /* The Taylor test table on stdout, at the stream's positions. */
@@ -155,6 +202,9 @@ main(int argc, char **argv)
 	mv_cli_init(argc, argv);
 	if ((rc = parse(&o, argc, argv)))
 		return rc == 1 ? 0 : mv_cli_usage_status();
+	recipe(&o);
+	if (o.guess && !o.given_nested)
+		o.nested = 0;   /* a start from --guess is its own nested step */
 	if (o.guess && o.nested)
 		mv_cli_opterr("--guess and --nested exclude each other");
 	if (o.guess)
@@ -162,7 +212,7 @@ main(int argc, char **argv)
 	if (mv_cli_opterrs())
 		return mv_cli_usage_status();
 	rc = mv_stream_read_path(&s, o.input, &e) || (o.guess && start_from(o.guess, s, &e)) ||
-	     (o.nested && !o.check && mv_clisolve_nested(&o.so, s, o.p, o.nested, &e)) ||
+	     (o.nested && !o.check && mv_clisolve_nested(&o.so, s, o.p, o.nested, o.given_nested, &e)) ||
 	     (o.check ? check_jacobian(&o, s, &e)
 	              : mv_clisolve_stream(&o.so, s, o.p, &e) ||
 	                    mv_stream_write(s, stdout, mv_cli_cmdline(), &e));

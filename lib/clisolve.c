@@ -274,17 +274,17 @@ check_rebuild(const mv_stream *s, long N, mv_err *e)
 	int ok;
 
 	if (rebuilt_mesh(s, N, &m, e))
-		return mv_err_prefix(e, "--nested: rebuilding the mesh");
+		return mv_err_prefix(e, "rebuilding the mesh");
 	ok = same_column(s, m, "links", "tmax") && same_column(s, m, "links", "lscale");
 	mv_stream_free(m);
 	if (!ok)
-		return mv_err_set(e, "--nested: the default coefficients do not rebuild this mesh's "
+		return mv_err_set(e, "the default coefficients do not rebuild this mesh's "
 		                     "(made with --params or --param?)");
 	return 0;
 }
 
 int
-mv_clisolve_nested(mv_clisolve *c, mv_stream *s, double p, long nmin, mv_err *e)
+mv_clisolve_nested(mv_clisolve *c, mv_stream *s, double p, long nmin, int strict, mv_err *e)
 {
 	long N, lv[16], k, n = 0;
 	mv_stream *prev = NULL, *m = NULL;
@@ -296,8 +296,14 @@ mv_clisolve_nested(mv_clisolve *c, mv_stream *s, double p, long nmin, mv_err *e)
 		return mv_err_prefix(e, "--nested");
 	for (k = N; k % 2 == 0 && k / 2 >= nmin && n < 16; k /= 2)
 		lv[n++] = k / 2;
-	if (!n || check_rebuild(s, N, e))
-		return n ? 1 : 0;
+	if (!n)
+		return 0;
+	if (check_rebuild(s, N, e)) {
+		if (strict)
+			return mv_err_prefix(e, "--nested");
+		mv_cli_note(c->quiet, "no nested iteration (%s): solving at N = %ld alone", e->msg, N);
+		return 0;
+	}
 	c->smooth = 0;   /* the coarsest level starts from the mesh's own guess */
 	/* a guess needs no digits below the levels' difference (1e-2 cm): stop
 	 * the coarse solves at 1 dyn, no polish */

@@ -71,7 +71,9 @@ int mv_clisolve_stream(mv_clisolve *c, mv_stream *s, double p, mv_err *e);
  * a stream they do not rebuild is refused), each level started from the
  * coarser solution interpolated and smoothed, and leaves s at the N/2
  * solution interpolated, c->smooth set for the solve of s itself.  A
- * stream with no coarser level (N/2 < nmin) is left alone. */
-int mv_clisolve_nested(mv_clisolve *c, mv_stream *s, double p, long nmin, mv_err *e);
+ * stream with no coarser level (N/2 < nmin) is left alone, and so is one
+ * the default coefficients do not rebuild unless strict (then: refused). */
+int mv_clisolve_nested(mv_clisolve *c, mv_stream *s, double p, long nmin, int strict,
+                       mv_err *e);
 
 #endif
