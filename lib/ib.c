@@ -358,12 +358,57 @@ mv_ib_pressure_jump(mv_ib *ib, const mv_fluid *fl, double band)
 	return nin && nout ? in / nin - out / nout : NAN;
 }
 
+/* The stiffness link r adds to each of its ends (dyn/cm): dT/dL, and T/L
+ * (a stretched link is also stiff sideways); its length into *L. */
+static double
+link_stiffness(const mv_ib *ib, const double *la, const double *lb, long r, double *L)
+{
+	const double *p = ib->X + 3 * (long)la[r], *q = ib->X + 3 * (long)lb[r];
+	double dT, t;
+
+	*L = sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) +
+	          (q[2] - p[2]) * (q[2] - p[2]));
+	t = mv_law_tension(&ib->law[r], *L, &dT);
+	return fmax(dT, *L > 0 ? t / *L : dT);
+}
+
+/* The limiting vertex's stiffness by element: its targets, and its links
+ * by their kind (the kind word column; "links" without one). */
+static void
+dt_limit(const mv_ib *ib, long v, double K, mv_ib_dt_limit *lim)
+{
+	const double *la = ib->law ? mv_table_num(ib->links, "a") : NULL;
+	const double *lb = ib->law ? mv_table_num(ib->links, "b") : NULL;
+	const mv_col *kind = ib->law ? mv_table_word(ib->links, "kind") : NULL;
+	double share[64] = {0}, L;
+	int nk = kind ? (kind->ndict < 64 ? kind->ndict : 64) : 1, best = -1;
+	long r;
+
+	lim->vertex = v, lim->k_total = K, lim->k_targets = 0, lim->k_kind = 0;
+	snprintf(lim->kind, sizeof lim->kind, "none");
+	for (r = 0; r < ib->tg.n; r++)
+		if (ib->tg.v[r] == v)
+			lim->k_targets += ib->tg.k[r];
+	for (r = 0; la && r < ib->links->n; r++) {
+		int c = kind ? kind->code[r] : 0;
+		if ((long)la[r] == v || (long)lb[r] == v)
+			share[c >= 0 && c < nk ? c : 0] += link_stiffness(ib, la, lb, r, &L);
+	}
+	for (int c = 0; la && c < nk; c++)
+		if (share[c] > 0 && (best < 0 || share[c] > share[best]))
+			best = c;
+	if (best >= 0) {
+		lim->k_kind = share[best];
+		snprintf(lim->kind, sizeof lim->kind, "%s", kind ? kind->dict[best] : "links");
+	}
+}
+
 double
-mv_ib_dt_estimate(const mv_ib *ib, double rho, double h, int dim)
+mv_ib_dt_estimate(const mv_ib *ib, double rho, double h, int dim, mv_ib_dt_limit *lim)
 {
 	double *K = mv_alloc((size_t)ib->n + 1, sizeof *K), *ds = mv_alloc((size_t)ib->n + 1, sizeof *ds);
-	double best = INFINITY;
-	long *deg = mv_alloc((size_t)ib->n + 1, sizeof *deg), r, i;
+	double best = INFINITY, L;
+	long *deg = mv_alloc((size_t)ib->n + 1, sizeof *deg), r, i, at = -1;
 
 	if (!K || !ds || !deg) {
 		free(K), free(ds), free(deg);
@@ -373,12 +418,7 @@ mv_ib_dt_estimate(const mv_ib *ib, double rho, double h, int dim)
 		const double *la = mv_table_num(ib->links, "a"), *lb = mv_table_num(ib->links, "b");
 		for (r = 0; r < ib->links->n; r++) {
 			long ends[2] = {(long)la[r], (long)lb[r]};
-			const double *p = ib->X + 3 * ends[0], *q = ib->X + 3 * ends[1];
-			double L = sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) +
-			                (q[2] - p[2]) * (q[2] - p[2])), dT;
-			double t = mv_law_tension(&ib->law[r], L, &dT);
-			/* a stretched link is also stiff sideways: T/L */
-			double k = fmax(dT, L > 0 ? t / L : dT);
+			double k = link_stiffness(ib, la, lb, r, &L);
 			for (int j = 0; j < 2; j++)
 				K[ends[j]] += k, ds[ends[j]] += L, deg[ends[j]]++;
 		}
@@ -387,9 +427,13 @@ mv_ib_dt_estimate(const mv_ib *ib, double rho, double h, int dim)
 		K[ib->tg.v[r]] += ib->tg.k[r];
 	for (i = 0; i < ib->n; i++) {
 		double s = deg[i] ? fmin(ds[i] / deg[i], h) : h, m = rho * pow(h, dim) * pow(s / h, dim - 1);
-		if (K[i] > 0)
-			best = fmin(best, sqrt(m / (4 * K[i])));
+		if (K[i] > 0 && sqrt(m / (4 * K[i])) < best)
+			best = sqrt(m / (4 * K[i])), at = i;
 	}
+	if (lim && at >= 0)
+		dt_limit(ib, at, K[at], lim);
+	else if (lim)
+		lim->vertex = -1;
 	free(K), free(ds), free(deg);
 	return best;
 }

@@ -70,6 +70,14 @@ double mv_ib_pressure_jump(mv_ib *ib, const mv_fluid *fl, double band);
 /* The explicit stability estimate dt = min_i sqrt(m_i / (4 K_i)): K_i the
  * stiffness dT/dL (and target k) at vertex i, m_i = rho h^d (ds_i/h)^(d-1)
  * the fluid mass a point of spacing ds_i carries (s). */
-double mv_ib_dt_estimate(const mv_ib *ib, double rho, double h, int dim);
+typedef struct {
+	long vertex;         /* the limiting vertex, from 0; -1: none */
+	double k_total;      /* its stiffness K_i (dyn/cm) */
+	double k_targets;    /* of it, its target springs' */
+	char kind[32];       /* the link kind with the largest share ("none") */
+	double k_kind;       /* that share */
+} mv_ib_dt_limit;
+/* lim (may be NULL): where the estimate comes from. */
+double mv_ib_dt_estimate(const mv_ib *ib, double rho, double h, int dim, mv_ib_dt_limit *lim);
 
 #endif

@@ -265,16 +265,24 @@ scene_motion(mv_ibsim *s, mv_err *e)
 	return mv_force_targets_write_motion(tg, s->ib->s, e);
 }
 
+/* The finest grid spacing (cm): what the structure's spacing is held to. */
+static double
+grid_h(const mv_scene *sc)
+{
+	double h = INFINITY;
+
+	for (int d = 0; d < sc->dim; d++)
+		h = fmin(h, sc->size[d] / sc->n[d]);
+	return h;
+}
+
 /* The generated structure, or the stream st (taken). */
 static int
 structure(mv_ibsim *s, mv_stream *st, mv_err *e)
 {
 	const mv_scene *sc = &s->sc;
-	double h = INFINITY;
-	int d;
+	double h = grid_h(sc);
 
-	for (d = 0; d < sc->dim; d++)
-		h = fmin(h, sc->size[d] / sc->n[d]);
 	if (sc->structure >= MV_STRUCT_MEMBRANE) {
 		mv_stream_free(st);
 		if (mv_membrane_build(sc, &st, &s->ncurves, e)) {
@@ -313,7 +321,7 @@ structure(mv_ibsim *s, mv_stream *st, mv_err *e)
 	}
 	if (sc->start == MV_START_BALANCED && balance_targets(s, e))
 		return 1;
-	s->dt_estimate = mv_ib_dt_estimate(s->ib, sc->rho, h, sc->dim);
+	s->dt_estimate = mv_ib_dt_estimate(s->ib, sc->rho, h, sc->dim, NULL);
 	if (sc->dt_auto) {
 		if (!isfinite(s->dt_estimate))
 			return mv_err_set(e, "dt auto: the structure has no stiffness to estimate from");
@@ -503,6 +511,21 @@ mv_ibsim_row(mv_ibsim *s, double *vals)
 	}
 }
 
+/* Which vertex and which of its elements the dt estimate comes from, at
+ * the positions the run starts from. */
+static void
+dt_limit_line(const mv_ibsim *s, FILE *f)
+{
+	mv_ib_dt_limit l;
+
+	mv_ib_dt_estimate(s->ib, s->sc.rho, grid_h(&s->sc), s->sc.dim, &l);
+	if (l.vertex >= 0)
+		fprintf(f, "# dt estimate limited at vertex %ld: stiffness %.4g dyn/cm, %.0f %% from "
+		           "its targets, %.0f %% from its %s links\n",
+		        l.vertex + 1, l.k_total, 100 * l.k_targets / l.k_total, 100 * l.k_kind / l.k_total,
+		        l.kind);
+}
+
 void
 mv_ibsim_header(const mv_ibsim *s, FILE *f, const char *cmdline)
 {
@@ -515,6 +538,8 @@ mv_ibsim_header(const mv_ibsim *s, FILE *f, const char *cmdline)
 	if (s->ib)
 		fprintf(f, "# structure: %ld points, kernel %s, dt %.6g s, IB stability estimate %.6g s\n",
 		        s->ib->n, mv_kernel_name(s->sc.kernel), fl->dt, s->dt_estimate);
+	if (s->ib)
+		dt_limit_line(s, f);
 	if (s->ib && s->ib->df)
 		fprintf(f, "# interpolation divfree: the spread force is divergence-free; jump adds the "
 		           "structure's load L^-1 D S F to the fluid's pressure\n");

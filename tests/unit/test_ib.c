@@ -114,20 +114,65 @@ estimate_scaling(void)
 	mv_scene_load(&sc, "membrane2d", &e);
 	mv_membrane_build(&sc, &st, &nc, &e);
 	mv_ib_init(&ib, st, 2, &e);
-	d1 = mv_ib_dt_estimate(&ib, 1, 1.0 / 64, 2);
+	d1 = mv_ib_dt_estimate(&ib, 1, 1.0 / 64, 2, NULL);
 	mv_ib_free(&ib);
 	mv_scene_set(&sc, "stiffness=4e6", &e);
 	mv_membrane_build(&sc, &st, &nc, &e);
 	mv_ib_init(&ib, st, 2, &e);
-	d2 = mv_ib_dt_estimate(&ib, 1, 1.0 / 64, 2);
+	d2 = mv_ib_dt_estimate(&ib, 1, 1.0 / 64, 2, NULL);
 	mv_ib_free(&ib);
 	mv_scene_set(&sc, "n=128,128", &e);
 	mv_membrane_build(&sc, &st, &nc, &e);
 	mv_ib_init(&ib, st, 2, &e);
-	d3 = mv_ib_dt_estimate(&ib, 1, 1.0 / 128, 2);
+	d3 = mv_ib_dt_estimate(&ib, 1, 1.0 / 128, 2, NULL);
 	mv_ib_free(&ib);
 	CHECK_REL(d1 / d2, 2, 0.01, "dt estimate ~ 1/sqrt(k)");
 	CHECK_REL(d2 / d3, 2, 0.02, "dt estimate ~ h");
+}
+
+/* A line of three vertices, a soft and a stiff link (kinds "soft",
+ * "stiff") and a target of stiffness k on vertex 1 (from 1): the limit
+ * names the stiffest vertex and its largest share. */
+static void
+limit_case(double k, long want_vertex, const char *want_kind, double want_targets)
+{
+	char text[512];
+	FILE *f;
+	mv_stream *st = NULL;
+	mv_ib ib;
+	mv_err e;
+	mv_ib_dt_limit l;
+	double dt;
+
+	snprintf(text, sizeof text,
+	         "mv 1\nvertices 3 x y z region\n0 0 0 a\n1 0 0 a\n2 0 0 a\n"
+	         "links 2 a b region law kappa rest kind\n0 1 a linear 10 1 soft\n1 2 a linear 1000 1 stiff\n"
+	         "targets 1 vertex k eta\n0 %g 0\nend\n", k);
+	f = fmemopen(text, strlen(text), "r");
+	if (!f || mv_stream_read(&st, f, "limit", &e) || mv_ib_init(&ib, st, 3, &e)) {
+		CHECK(0, "dt limit case: %s", e.msg);
+		if (f)
+			fclose(f);
+		return;
+	}
+	fclose(f);
+	dt = mv_ib_dt_estimate(&ib, 1, 0.5, 3, &l);
+	CHECK(l.vertex == want_vertex, "target k %g: the limit is at vertex %ld (%ld)", k, l.vertex + 1,
+	      want_vertex + 1);
+	CHECK(!strcmp(l.kind, want_kind), "target k %g: the largest link share is %s (%s)", k, l.kind,
+	      want_kind);
+	CHECK(l.k_targets == want_targets, "target k %g: the targets' share %g (%g)", k, l.k_targets,
+	      want_targets);
+	/* h = 0.5 < every spacing: m = rho h^3, dt = sqrt(m / (4 K)) */
+	CHECK_REL(dt, sqrt(0.125 / (4 * l.k_total)), 1e-14, "dt from the limit's K");
+	mv_ib_free(&ib);
+}
+
+static void
+estimate_limit(void)
+{
+	limit_case(50, 1, "stiff", 0);       /* vertex 2: 10 + 1000 */
+	limit_case(5000, 0, "soft", 5000);   /* vertex 1: 10 + 5000 */
 }
 
 /* Largest |a_i - b_i| over n values. */
@@ -213,6 +258,7 @@ main(void)
 	circle();
 	midpoint_level();
 	estimate_scaling();
+	estimate_limit();
 	mv_fft_cleanup();
 	return t_done();
 }
