@@ -9,11 +9,14 @@
 # systolic flow (ml, t_start..t_end) and the closing transient (the most
 # negative Q).  Then the largest stable dt, by bisection on log dt to
 # 10 %, beside --dt auto's.  A long bench (hours at 64 x 64 x 128):
-# GRIDS (default "32"), T_END (0.8), DT_GRID (the grid of the dt study,
-# default the first of GRIDS; none: skip), DT_END (0.62), THREADS (2).
-# Writes bench/results/chamber-closure.txt.
-out=bench/results/chamber-closure.txt
-: "${GRIDS:=32}" "${T_END:=0.8}" "${THREADS:=2}" "${DT_END:=0.62}"
+# GRIDS (default "32"; none: no closure runs), T_END (0.8), DT_GRID (the
+# grids of the dt study, default the first of GRIDS; none: skip), DT_END
+# (0.62), DT_TOL (the bisection's end, 1.1: 10 %), THREADS (2), OUT
+# (bench/results/chamber-closure.txt).  The dt study takes --dt auto as
+# stable when the grid's closure run of this work directory got past
+# DT_END, and runs it first otherwise.
+out=${OUT:-bench/results/chamber-closure.txt}
+: "${GRIDS:=32}" "${T_END:=0.8}" "${THREADS:=2}" "${DT_END:=0.62}" "${DT_TOL:=1.1}"
 : "${DT_GRID:=${GRIDS%% *}}"
 : "${OMP_WAIT_POLICY:=passive}"; export OMP_WAIT_POLICY
 work=${MV_BENCH_WORK:-bench/work/closure}
@@ -40,22 +43,28 @@ summary() { # series -> "systolic_ml min_Q"
 	       if (q < m) m = q }
 	     END { printf "%.4f %.2f", v, m }' "$1"
 }
-dt_study() {
-	g=$DT_GRID
+dt_study() { # grid
+	g=$1
+	valve $g || { echo "# grid $g: valve failed"; return 0; }
+	[ -s "$work/closure-$g.txt" ] || run $g "" 0.5 "closure-$g" # the header: dt auto, the estimate
 	est=$(awk '/^# structure/ { print $13; exit }' "$work/closure-$g.txt")
 	auto=$(awk '/^# structure/ { print $8; exit }' "$work/closure-$g.txt")
 	echo "#"
-	echo "# largest stable dt at ${g}x${g}x$((2 * g)) through the closure (to t = $DT_END s), bisection on log dt:"
+	echo "# largest stable dt at ${g}x${g}x$((2 * g)) through the closure (to t = $DT_END s), bisection on log dt to $DT_TOL:"
 	echo "# dt[s]      stable  systolic[ml] min Q[ml/s]"
 	lo=$auto hi=$(awk -v a="$auto" 'BEGIN { print 8 * a }')
-	run $g "--dt $lo" "$DT_END" "dt-lo" && echo "$lo ok $(summary "$work/dt-lo.txt")" ||
-		{ echo "$lo unstable"; return 0; }
-	while awk -v a="$lo" -v b="$hi" 'BEGIN { exit !(b / a > 1.1) }'; do
+	if awk -v e="$DT_END" '!/^#/ { t = $2 } END { exit !(t + 0 >= e) }' "$work/closure-$g.txt"; then
+		echo "$lo ok (the closure run at --dt auto)"
+	else
+		run $g "--dt $lo" "$DT_END" "dt-lo-$g" && echo "$lo ok $(summary "$work/dt-lo-$g.txt")" ||
+			{ echo "$lo unstable"; return 0; }
+	fi
+	while awk -v a="$lo" -v b="$hi" -v t="$DT_TOL" 'BEGIN { exit !(b / a > t) }'; do
 		mid=$(awk -v a="$lo" -v b="$hi" 'BEGIN { printf "%.4g", sqrt(a * b) }')
-		if run $g "--dt $mid" "$DT_END" "dt-$mid"; then
-			echo "$mid ok $(summary "$work/dt-$mid.txt")"; lo=$mid
+		if run $g "--dt $mid" "$DT_END" "dt-$g-$mid"; then
+			echo "$mid ok $(summary "$work/dt-$g-$mid.txt")"; lo=$mid
 		else
-			echo "$mid unstable: $(tail -1 "$work/dt-$mid.err" | cut -c1-100)"; hi=$mid
+			echo "$mid unstable: $(tail -1 "$work/dt-$g-$mid.err" | cut -c1-100)"; hi=$mid
 		fi
 	done
 	awk -v l="$lo" -v a="$auto" -v e="$est" 'BEGIN {
@@ -68,6 +77,7 @@ dt_study() {
 	echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), -j$THREADS"
 	echo "# date: $(date -u +%Y-%m-%dT%H:%MZ); command: make bench BENCH=chamber-closure GRIDS=\"$GRIDS\""
 	echo "# grid        points  dt[s]      steps  wall[s]  wall/sim-s[s]  systolic[ml]  min Q[ml/s]"
+	[ "$GRIDS" = none ] && GRIDS=""
 	for g in $GRIDS; do
 		valve $g || { echo "# grid $g: valve failed"; continue; }
 		t0=$(date +%s)
@@ -83,6 +93,6 @@ dt_study() {
 			echo "# grid $g: --dt auto unstable: $(tail -1 "$work/closure-$g.err")"
 		fi
 	done
-	[ "$DT_GRID" = none ] || dt_study
+	[ "$DT_GRID" = none ] || for g in $DT_GRID; do dt_study $g; done
 } >"$out"
 cat "$out"
