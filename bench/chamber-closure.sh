@@ -57,14 +57,16 @@ dt_study() { # grid
 		echo "$lo ok (the closure run at --dt auto)"
 	else
 		run $g "--dt $lo" "$DT_END" "dt-lo-$g" && echo "$lo ok $(summary "$work/dt-lo-$g.txt")" ||
-			{ echo "$lo unstable"; return 0; }
+			{ echo "$lo failed: $(tail -1 "$work/dt-lo-$g.err")"; return 1; }
 	fi
 	while awk -v a="$lo" -v b="$hi" -v t="$DT_TOL" 'BEGIN { exit !(b / a > t) }'; do
 		mid=$(awk -v a="$lo" -v b="$hi" 'BEGIN { printf "%.4g", sqrt(a * b) }')
 		if run $g "--dt $mid" "$DT_END" "dt-$g-$mid"; then
 			echo "$mid ok $(summary "$work/dt-$g-$mid.txt")"; lo=$mid
-		else
+		elif grep -Eq "unstable|CFL|not finite|wall" "$work/dt-$g-$mid.err"; then
 			echo "$mid unstable: $(tail -1 "$work/dt-$g-$mid.err" | cut -c1-100)"; hi=$mid
+		else # not the physics: stop the study and say why
+			echo "# the run at dt $mid failed: $(tail -1 "$work/dt-$g-$mid.err")"; return 1
 		fi
 	done
 	awk -v l="$lo" -v a="$auto" -v e="$est" 'BEGIN {
