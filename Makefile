@@ -33,39 +33,42 @@ TEST_SRC = $(sort $(wildcard tests/unit/test_*.c))
 TESTS    = $(TEST_SRC:tests/unit/%.c=$(O)/tests/%)
 BENCH_SRC = $(sort $(wildcard bench/*.c))
 BENCHES  = $(BENCH_SRC:bench/%.c=$(O)/bench/%)
-HDRS     = $(wildcard lib/*.h) $(wildcard tests/unit/*.h)
 MAN1     = $(wildcard man/*.1)
 MAN5     = $(wildcard man/*.5)
 MAN7     = $(wildcard man/*.7)
 
 all: $(LIB_A) $(PROGS)
 
-$(O)/lib/%.o: lib/%.c $(HDRS)
+$(O)/lib/%.o: lib/%.c
 	@mkdir -p $(@D)
-	$(CC) $(MV_CFLAGS) $(CFLAGS) -c -o $@ $<
+	$(CC) $(MV_CFLAGS) $(CFLAGS) -MMD -MP -c -o $@ $<
 
 $(LIB_A): $(LIB_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
 
-$(BIN)/%: cmd/%.c $(LIB_A) $(HDRS)
-	@mkdir -p $(@D)
-	$(CC) $(MV_CFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB_A) $(MV_LIBS)
+$(BIN)/%: cmd/%.c $(LIB_A)
+	@mkdir -p $(@D) $(O)/cmd
+	$(CC) $(MV_CFLAGS) $(CFLAGS) $(LDFLAGS) -MMD -MP -MF $(O)/cmd/$*.d -MT $@ -o $@ $< $(LIB_A) $(MV_LIBS)
 
-$(O)/tests/%: tests/unit/%.c $(LIB_A) $(HDRS)
+$(O)/tests/%: tests/unit/%.c $(LIB_A)
 	@mkdir -p $(@D)
-	$(CC) $(MV_CFLAGS) $(CFLAGS) $(LDFLAGS) -Itests/unit -o $@ $< $(LIB_A) $(MV_LIBS)
+	$(CC) $(MV_CFLAGS) $(CFLAGS) $(LDFLAGS) -MMD -MP -MF $@.d -MT $@ -Itests/unit -o $@ $< $(LIB_A) $(MV_LIBS)
 
-$(O)/bench/%: bench/%.c $(LIB_A) $(HDRS)
+$(O)/bench/%: bench/%.c $(LIB_A)
 	@mkdir -p $(@D)
-	$(CC) $(MV_CFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB_A) $(MV_LIBS)
+	$(CC) $(MV_CFLAGS) $(CFLAGS) $(LDFLAGS) -MMD -MP -MF $@.d -MT $@ -o $@ $< $(LIB_A) $(MV_LIBS)
+
+# each object and program depends on the headers it includes: the
+# compiler's dependency files (-MMD -MP) beside the objects
+-include $(wildcard $(O)/lib/*.d $(O)/cmd/*.d $(O)/tests/*.d $(O)/bench/*.d)
 
 deps:
 	@sh scripts/deps
 
 check: deps
 	@$(MAKE) --no-print-directory all-tests
-	@MVBIN=$(BIN) MVTESTBIN=$(O)/tests sh tests/run
+	@MVBIN=$(BIN) MVTESTBIN=$(O)/tests MVCC="$(CC)" MVCFLAGS="$(MV_CFLAGS) $(CFLAGS)" sh tests/run
 
 all-tests: all $(TESTS)
 

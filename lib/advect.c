@@ -14,7 +14,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "advect.h"
+#include "advect_ring.h"
+#include "grid.h"
+#include "grid_rows.h"
+#include "simd.h"
 
 /* The upwind-biased a d u / d x_d at one point from the five values
  * along d, as ih (s cen + |s| dis) for the advecting velocity a = s / 4

@@ -10,6 +10,7 @@
 #include "checkpoint.h"
 #include "err.h"
 #include "fluid.h"
+#include "grid.h"
 #include "stream.h"
 
 /* Everything the fluid state's meaning depends on, but dt (a restart may

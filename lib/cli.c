@@ -7,7 +7,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "mv.h"
+#include "cli.h"
+#include "opt.h"
+#include "version.h"
 
 static const char *prog = "mv";
 static char cmdline[4096];

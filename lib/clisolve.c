@@ -5,7 +5,19 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "cli.h"
+#include "clisolve.h"
+#include "clock.h"
+#include "equil.h"
+#include "err.h"
+#include "mesh.h"
+#include "newton.h"
+#include "opt.h"
+#include "params.h"
+#include "ring.h"
+#include "sparse.h"
+#include "stream.h"
+#include "uv.h"
 
 void
 mv_clisolve_defaults(mv_clisolve *c, long maxcont, double p_easy)

@@ -5,6 +5,11 @@
 #ifndef MV_CLISOLVE_H
 #define MV_CLISOLVE_H
 
+#include "equil.h"
+#include "err.h"
+#include "newton.h"
+#include "stream.h"
+
 struct option;   /* <getopt.h> */
 
 typedef struct {

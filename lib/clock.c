@@ -1,7 +1,7 @@
 /* clock.c: a monotonic clock (POSIX clock_gettime). */
 #include <time.h>
 
-#include "mv.h"
+#include "clock.h"
 
 double
 mv_clock_now(void)

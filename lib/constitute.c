@@ -6,7 +6,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "constitute.h"
+#include "equil.h"
+#include "err.h"
+#include "law.h"
+#include "stream.h"
 
 void
 mv_constitute_defaults(mv_constitute_opts *o)

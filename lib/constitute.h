@@ -11,6 +11,9 @@
 #ifndef MV_CONSTITUTE_H
 #define MV_CONSTITUTE_H
 
+#include "err.h"
+#include "stream.h"
+
 typedef struct {
 	int law;        /* MV_LAW_COLLAGEN (default) or MV_LAW_COLLAGEN_RUN */
 	double lambda;  /* 49.9643 */

@@ -2,7 +2,11 @@
 #include <math.h>
 #include <string.h>
 
-#include "mv.h"
+#include "coupled.h"
+#include "err.h"
+#include "fluid.h"
+#include "grid.h"
+#include "stokes.h"
 
 static double
 dot(const mv_stag *s, const double *a, const double *b)

@@ -10,6 +10,9 @@
 #ifndef MV_COUPLED_H
 #define MV_COUPLED_H
 
+#include "err.h"
+#include "fluid.h"
+
 #define MV_COUPLED_MAXIT 50
 
 /* u* in fl->w, p^{n-1/2} in fl->p -> u^{n+1} in fl->w, p^{n+1/2}; sets

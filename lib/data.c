@@ -1,10 +1,12 @@
 /* data.c: finding data/ files from a build tree or an installation. */
 #include <limits.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
-#include "mv.h"
+#include "data.h"
+#include "err.h"
 
 #ifndef MV_DATADIR
 #define MV_DATADIR "/usr/local/share/mvtools"

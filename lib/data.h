@@ -3,6 +3,10 @@
 #ifndef MV_DATA_H
 #define MV_DATA_H
 
+#include <stddef.h>
+
+#include "err.h"
+
 /* Resolves rel (e.g. "params/default.txt") under, in order: $MV_DATA;
  * the data/ folder beside the program's bin/ (a build tree); the installed
  * MV_DATADIR.  Writes the first existing path to buf; 0 or 1 with e. */

@@ -12,7 +12,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "dfib.h"
+#include "err.h"
+#include "fft.h"
+#include "grid.h"
+#include "kernel.h"
+#include "stokes.h"
 
 #define MAXW MV_KERNEL_MAXW
 

@@ -24,6 +24,9 @@
 #ifndef MV_DFIB_H
 #define MV_DFIB_H
 
+#include "err.h"
+#include "grid.h"
+
 typedef struct {
 	const mv_grid *g;
 	int kind, sup;             /* kernel, nodes per axis */

@@ -13,7 +13,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "equil.h"
+#include "err.h"
+#include "law.h"
+#include "mesh.h"
+#include "newton.h"
+#include "opt.h"
+#include "sparse.h"
+#include "stream.h"
+#include "uv.h"
 
 enum { S_SELF, S_JP, S_JM, S_KP, S_KM };
 

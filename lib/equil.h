@@ -14,6 +14,10 @@
 #ifndef MV_EQUIL_H
 #define MV_EQUIL_H
 
+#include "err.h"
+#include "newton.h"
+#include "stream.h"
+
 typedef struct mv_equil mv_equil;
 
 typedef struct {

@@ -1,10 +1,11 @@
 /* err.c: error messages and checked allocation. */
 #include <stdarg.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
 
 int
 mv_err_set(mv_err *e, const char *fmt, ...)

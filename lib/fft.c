@@ -10,7 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "fft.h"
 
 typedef struct {
 	int rank, n[3], kind[3], align, threads;

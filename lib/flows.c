@@ -1,7 +1,8 @@
 /* flows.c: Taylor-Green and shear-layer fields sampled on the MAC grid. */
 #include <math.h>
 
-#include "mv.h"
+#include "flows.h"
+#include "grid.h"
 
 /* Calls fn(x, comp) for every stored point of every component; stores. */
 typedef double field_fn(const double *x, int c, const double *par);

@@ -2,6 +2,8 @@
 #ifndef MV_FLOWS_H
 #define MV_FLOWS_H
 
+#include "grid.h"
+
 /* Taylor-Green vortex in the plane of axes a, b (a != b < dim):
  *   u_a = -U cos(k xa) sin(k xb) E,  u_b = U sin(k xa) cos(k xb) E,
  *   E = exp(-2 nu k^2 t),  other components 0,

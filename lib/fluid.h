@@ -16,7 +16,6 @@
 #ifndef MV_FLUID_H
 #define MV_FLUID_H
 
-#include "advect.h"
 #include "err.h"
 #include "grid.h"
 
@@ -40,7 +39,6 @@ typedef struct {
 	double *u[3];              /* velocity at t = step dt (cm/s) */
 	double *p;                 /* pressure at t - dt/2 (dyn/cm^2) */
 	double *f[3];              /* body force density the step adds (dyn/cm^3) */
-	mv_advect_coef adv;        /* the advection's constants, made each step */
 	int f_used;                /* 0 (as made): f is all zero and the step reads none
 	                              of it; whoever writes f sets it (mv_fluid_straightener
 	                              and mv_ib_step do) */
@@ -52,11 +50,7 @@ typedef struct {
 	double t_base;             /* time = t_base + (step - step_base) dt: a restart with */
 	long step_base;            /* another dt goes on from its time (checkpoint.h) */
 	double *w[3], *div, *phi;  /* work; phi: last pressure increment */
-	unsigned char *div_done;   /* per cell row: D u* made in the predictor's sweep */
-	int band;                  /* rows per band of the predictor's sweep; 0 (as made):
-	                              as many as fit in L2 (fluid.c) */
-	double *tile_mem;          /* the sweep's per-thread buffers (fluid.c), tile_len doubles */
-	long tile_len;
+	struct mv_predict *pred;   /* the predictor's sweep state (predict.c) */
 	int exact;                 /* coupled solve in use (walls, implicit viscosity) */
 	int cg_iters;              /* its iterations in the last step */
 	double *cgp[3], *cgu[6];   /* its work: pressure-space and velocity-space */

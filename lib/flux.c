@@ -7,7 +7,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "flux.h"
+#include "opt.h"
+#include "ring.h"
+#include "spline.h"
+#include "stream.h"
+#include "text.h"
 
 /* ---- reading ------------------------------------------------------------ */
 

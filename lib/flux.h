@@ -12,6 +12,10 @@
 #ifndef MV_FLUX_H
 #define MV_FLUX_H
 
+#include "err.h"
+#include "ring.h"
+#include "stream.h"
+
 typedef struct {
 	long n;
 	double *t, *dp, *q;

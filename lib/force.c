@@ -7,7 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "force.h"
+#include "law.h"
+#include "stream.h"
 
 double
 mv_force_length(const mv_table *v, const mv_table *l, long r)

@@ -4,6 +4,10 @@
 #ifndef MV_FORCE_H
 #define MV_FORCE_H
 
+#include "err.h"
+#include "law.h"
+#include "stream.h"
+
 /* The law of each link from its columns: law decreasing reads tmax and
  * lscale; collagen, collagen_run and linear read kappa and rest; collagen
  * also reads the metadata lambda and estar.  *out is an array of

@@ -4,7 +4,8 @@
 #include <fftw3.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "fourier.h"
 
 int
 mv_fourier_coeffs(const double *x, long m, long nkeep, double *re, double *im, mv_err *e)

@@ -4,6 +4,8 @@
 #ifndef MV_FOURIER_H
 #define MV_FOURIER_H
 
+#include "err.h"
+
 /* Complex coefficients c_j = (1/m) sum_{k<m} x_k exp(-2 pi i j k / m) for
  * j = 0..nkeep of m real samples x (nkeep <= m/2), into re[0..nkeep] and
  * im[0..nkeep].  For x_k = f(kT/m), f = a0 + sum a_j cos + b_j sin, this

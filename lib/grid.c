@@ -9,7 +9,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "fft.h"
+#include "grid.h"
+#include "grid_rows.h"
+#include "simd.h"
 
 #define NB(s, d, o, i) ((s)->nb[d][((o) + 2) * (s)->m[d] + (i)])
 #define SG(s, d, o, i) ((s)->sg[d][((o) + 2) * (s)->m[d] + (i)])

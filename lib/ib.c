@@ -3,7 +3,18 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "clock.h"
+#include "dfib.h"
+#include "err.h"
+#include "fft.h"
+#include "fluid.h"
+#include "force.h"
+#include "grid.h"
+#include "ib.h"
+#include "interact.h"
+#include "law.h"
+#include "stokes.h"
+#include "stream.h"
 
 static int
 alloc_arrays(mv_ib *ib, mv_err *e)

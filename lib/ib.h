@@ -12,6 +12,15 @@
 #ifndef MV_IB_H
 #define MV_IB_H
 
+#include "dfib.h"
+#include "err.h"
+#include "fluid.h"
+#include "force.h"
+#include "grid.h"
+#include "interact.h"
+#include "law.h"
+#include "stream.h"
+
 /* The parts of a step whose wall time mv_ib_step adds up. */
 enum { MV_IB_COST_FORCE, MV_IB_COST_WEIGHTS, MV_IB_COST_SPREAD, MV_IB_COST_FLUID,
        MV_IB_COST_INTERP, MV_IB_NCOST };

@@ -18,10 +18,15 @@
 #include <unistd.h>
 
 #include "err.h"
+#include "force.h"
+#include "grid.h"
 #include "ibamr.h"
 #include "kernel.h"
-#include "grid.h"
+#include "law.h"
 #include "opt.h"
+#include "pressure.h"
+#include "scene.h"
+#include "stream.h"
 
 #define FMT_FILE_NAME 32   /* longest fixed file name suffix */
 

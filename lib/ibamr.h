@@ -6,11 +6,10 @@
 #define MV_IBAMR_H
 
 #include "err.h"
-#include "law.h"
-#include "stream.h"
 #include "force.h"
 #include "pressure.h"
 #include "scene.h"
+#include "stream.h"
 
 #define MV_IBAMR_PAPER_DT 1.5e-6   /* s, the paper's run (appendix) */
 #define MV_IBAMR_TRACERS 1024      /* 8 x 8 x 16 passive tracers (MODEL.md 7.7) */

@@ -4,10 +4,29 @@
  * (atrium to ventricle) runs toward -drive_axis. */
 #include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "checkpoint.h"
+#include "clock.h"
+#include "err.h"
+#include "flows.h"
+#include "fluid.h"
+#include "force.h"
+#include "grid.h"
+#include "ib.h"
+#include "ibsim.h"
+#include "kernel.h"
+#include "membrane.h"
+#include "meter.h"
+#include "opt.h"
+#include "pvd.h"
+#include "scene.h"
+#include "series.h"
+#include "snapshot.h"
+#include "stream.h"
+#include "vtk.h"
 
 volatile sig_atomic_t mv_ibsim_interrupt;
 

@@ -11,6 +11,7 @@
 #include "checkpoint.h"
 #include "err.h"
 #include "fluid.h"
+#include "ib.h"
 #include "pvd.h"
 #include "scene.h"
 #include "series.h"
@@ -24,7 +25,7 @@ typedef struct {
 	mv_series drive;
 	int have_drive, meter_index, ncol;
 	const char *col[MV_IBSIM_MAXCOL];
-	struct mv_ib *ib;          /* the immersed structure (ib.h), NULL: none */
+	mv_ib *ib;                 /* the immersed structure (ib.h), NULL: none */
 	long ncurves;              /* closed curves of a generated structure */
 	double dt_estimate;        /* explicit IB stability estimate (s), 0: none */
 	/* the valve ring meter (meter_ring on): layer 0's partition ring 1 */

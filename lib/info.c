@@ -3,10 +3,13 @@
  * tension, strain where present) per region. */
 #include <float.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "info.h"
+#include "stream.h"
 
 typedef struct {
 	long n;

@@ -12,7 +12,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "grid.h"
+#include "interact.h"
+#include "kernel.h"
+#include "simd.h"
 
 #define PAD MV_INTERACT_PAD
 #define MAXW MV_KERNEL_MAXW

@@ -7,7 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "intersect.h"
+#include "stream.h"
 
 static void
 sub(double *r, const double *a, const double *b)

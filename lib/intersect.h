@@ -3,6 +3,9 @@
 #ifndef MV_INTERSECT_H
 #define MV_INTERSECT_H
 
+#include "err.h"
+#include "stream.h"
+
 typedef struct {
 	long pairs;              /* crossing (anterior, posterior) triangle pairs */
 	long tri_ant, tri_post;  /* triangles tested on each leaflet */

@@ -13,7 +13,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "mv.h"
+#include "kernel.h"
 
 static const char *names[MV_NKERNELS] = {"ib3", "ib4", "ib5", "ib6"};
 

@@ -9,7 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "krylov.h"
+#include "sparse.h"
 
 struct mv_krylov {
 	long n, m;

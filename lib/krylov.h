@@ -7,6 +7,9 @@
 #ifndef MV_KRYLOV_H
 #define MV_KRYLOV_H
 
+#include "err.h"
+#include "sparse.h"
+
 typedef struct mv_krylov mv_krylov;
 
 /* Workspace for order n and at most m iterations (no restart). */

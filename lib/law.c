@@ -3,7 +3,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "mv.h"
+#include "law.h"
 
 static const char *names[MV_NLAWS] = {"decreasing", "collagen", "collagen_run", "linear"};
 

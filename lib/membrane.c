@@ -1,7 +1,11 @@
 /* membrane.c: the generated structures of membrane.h. */
 #include <math.h>
+#include <stddef.h>
 
-#include "mv.h"
+#include "err.h"
+#include "membrane.h"
+#include "scene.h"
+#include "stream.h"
 
 typedef struct {
 	double a, b, c[3], kappa;

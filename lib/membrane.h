@@ -3,6 +3,10 @@
 #ifndef MV_MEMBRANE_H
 #define MV_MEMBRANE_H
 
+#include "err.h"
+#include "scene.h"
+#include "stream.h"
+
 /* Builds the scene's structure (membrane, ellipse, cylinder; scene.h).
  * Each layer l = 0 .. layers-1 is the curve (a + o_l) cos t, (b + o_l)
  * sin t about the centre, o_l = (l - (layers-1)/2) spacing h, with

@@ -9,10 +9,15 @@
  * generation (appendix "Scaling of coefficients in the trees").
  */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "mesh.h"
+#include "opt.h"
+#include "params.h"
+#include "stream.h"
 
 static long
 lmax(long a, long b)

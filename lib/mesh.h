@@ -6,6 +6,10 @@
 #ifndef MV_MESH_H
 #define MV_MESH_H
 
+#include "err.h"
+#include "params.h"
+#include "stream.h"
+
 typedef struct {
 	long N;
 	long mr;      /* hoop rows: max(1, N/64) */

@@ -9,7 +9,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "clock.h"
+#include "err.h"
+#include "krylov.h"
+#include "newton.h"
+#include "sparse.h"
 
 /* GMRES tolerance of a tangent: the predictor's error then lies far below
  * the corrector's first step. */

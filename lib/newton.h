@@ -15,6 +15,9 @@
 #ifndef MV_NEWTON_H
 #define MV_NEWTON_H
 
+#include "err.h"
+#include "sparse.h"
+
 typedef struct {
 	long n;   /* unknowns */
 	/* F(x; p) into F[n].  0, or 1 with e. */

@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "num.h"
 
 typedef unsigned __int128 u128;
 

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "opt.h"
 
 int
 mv_opt_double(const char *s, double *v)

@@ -2,6 +2,8 @@
 #ifndef MV_OPT_H
 #define MV_OPT_H
 
+#include <stddef.h>
+
 /* The run's mmHg-to-dyn/cm^2 factor, exactly (MODEL.md section 3). */
 #define MV_MMHG 1333.22368
 

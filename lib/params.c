@@ -1,9 +1,14 @@
 /* params.c: parameter files, "key value [value ...]" lines. */
 #include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
-#include "mv.h"
+#include "data.h"
+#include "err.h"
+#include "opt.h"
+#include "params.h"
+#include "text.h"
 
 const mv_param *
 mv_params_find(const mv_params *p, const char *key)

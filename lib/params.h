@@ -3,6 +3,8 @@
 #ifndef MV_PARAMS_H
 #define MV_PARAMS_H
 
+#include "err.h"
+
 #define MV_PARAM_MAXVAL 4
 #define MV_PARAM_MAX 96
 

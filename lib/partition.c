@@ -7,7 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "force.h"
+#include "partition.h"
+#include "stream.h"
 
 enum { NET_RING, NET_RAY, NET_GRID };
 static const char *const region_names[] = {"net_ring", "net_ray", "net_grid"};

@@ -3,6 +3,9 @@
 #ifndef MV_PARTITION_H
 #define MV_PARTITION_H
 
+#include "err.h"
+#include "stream.h"
+
 typedef struct {
 	double ds;       /* spacing of every family (cm) */
 	double box;      /* box half-width L in x and y (cm; 3) */

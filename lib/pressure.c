@@ -3,10 +3,16 @@
  * periodic piecewise-linear interpolant, its convolution with the cos^2
  * bump in closed form, and the truncated Fourier series. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "data.h"
+#include "err.h"
+#include "fourier.h"
+#include "pressure.h"
+#include "stream.h"
+#include "text.h"
 
 void
 mv_pressure_defaults(mv_pressure_opts *o)

@@ -9,7 +9,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "force.h"
+#include "remesh.h"
+#include "stream.h"
 
 int
 mv_remesh_default_ds(const mv_stream *s, double *ds, mv_err *e)

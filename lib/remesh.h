@@ -3,6 +3,9 @@
 #ifndef MV_REMESH_H
 #define MV_REMESH_H
 
+#include "err.h"
+#include "stream.h"
+
 typedef struct {
 	long split;       /* links split */
 	long added;       /* new vertices */

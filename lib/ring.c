@@ -6,8 +6,11 @@
  * which dips the anterior part (x > 0) toward the centre: a lima bean.
  * The posterior is a semicircle-and-more centred on the origin. */
 #include <math.h>
+#include <stddef.h>
 
-#include "mv.h"
+#include "err.h"
+#include "ring.h"
+#include "stream.h"
 
 void
 mv_ring_defaults(mv_ring_opts *o)

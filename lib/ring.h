@@ -3,6 +3,9 @@
 #ifndef MV_RING_H
 #define MV_RING_H
 
+#include "err.h"
+#include "stream.h"
+
 typedef struct {
 	long N;               /* points, even */
 	double radius;        /* r, cm */

@@ -3,11 +3,18 @@
 #include <errno.h>
 #include <math.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
-#include "mv.h"
+#include "data.h"
+#include "err.h"
+#include "fluid.h"
+#include "grid.h"
+#include "kernel.h"
+#include "opt.h"
+#include "scene.h"
 
 enum { T_INT, T_LONG, T_NUM, T_STR, T_BC, T_ONOFF, T_VISC, T_INIT, T_AXIS, T_PLANE, T_PRES,
        T_STRUCT, T_KERNEL, T_INTERP, T_STRAIGHT, T_START, T_NUMS };

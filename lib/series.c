@@ -4,7 +4,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "pressure.h"
+#include "series.h"
+#include "text.h"
 
 /* Fields on the first data line of path (0 if none, -1 with e on error).
  * Lines are read whole (mv_text): a fixed buffer would read the tail of a

@@ -4,9 +4,13 @@
  * ghosts from the wall parities (second order). */
 #include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "fluid.h"
+#include "grid.h"
+#include "snapshot.h"
 
 #define NB(s, d, o, i) ((s)->nb[d][((o) + 2) * (s)->m[d] + (i)])
 #define SG(s, d, o, i) ((s)->sg[d][((o) + 2) * (s)->m[d] + (i)])

@@ -27,7 +27,9 @@
 #include <omp.h>
 #include <umfpack.h>
 
-#include "mv.h"
+#include "clock.h"
+#include "err.h"
+#include "sparse.h"
 
 typedef SuiteSparse_long sp_int;   /* UMFPACK's index type, hidden here */
 typedef int32_t tr_int;            /* triplet rows, columns and slots */

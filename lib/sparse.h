@@ -11,6 +11,8 @@
 #ifndef MV_SPARSE_H
 #define MV_SPARSE_H
 
+#include "err.h"
+
 /* Orderings; auto: AMD below MV_ORDER_AUTO_N unknowns (its analysis is
  * cheaper and its fill no worse there), METIS above (half AMD's flops at
  * N = 512). */

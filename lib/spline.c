@@ -5,7 +5,8 @@
 #include <gsl/gsl_spline.h>
 #include <stdlib.h>
 
-#include "mv.h"
+#include "err.h"
+#include "spline.h"
 
 struct mv_spline {
 	gsl_spline *sp;

@@ -2,6 +2,8 @@
 #ifndef MV_SPLINE_H
 #define MV_SPLINE_H
 
+#include "err.h"
+
 typedef struct mv_spline mv_spline;
 
 enum { MV_SPLINE_NATURAL, MV_SPLINE_PERIODIC };

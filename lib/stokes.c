@@ -3,7 +3,12 @@
  * With T the product of the per-axis transforms of s, T L T^-1 is
  * diagonal with entries sum_d lam_d[k_d]; so y = T^-1 diag(1 / (a - b
  * sum lam)) T x, T^-1 being the backward kinds divided by s->norm. */
-#include "mv.h"
+#include "err.h"
+#include "fft.h"
+#include "grid.h"
+#include "grid_rows.h"
+#include "simd.h"
+#include "stokes.h"
 
 int
 mv_stokes_transform(const mv_grid *g, const mv_stag *s, double *x, int forward, mv_err *e)

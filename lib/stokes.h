@@ -5,6 +5,9 @@
 #ifndef MV_STOKES_H
 #define MV_STOKES_H
 
+#include "err.h"
+#include "grid.h"
+
 /* Solves (a - b L) y = x in place on the unknowns of s; other points of x
  * are untouched.  Fails only if FFTW cannot plan. */
 int mv_stokes_solve(const mv_grid *g, const mv_stag *s, double *x, double a, double b,

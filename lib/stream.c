@@ -15,10 +15,14 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "num.h"
+#include "opt.h"
+#include "stream.h"
 
 /* The sections this reader knows; a new section is one entry here and a
  * paragraph in mv-format(5). */

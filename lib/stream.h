@@ -13,6 +13,10 @@
 
 #include "err.h"
 
+/* The stream format's major version (mv-format(5)): a reader refuses a
+ * newer one. */
+#define MV_FORMAT_MAJOR 1
+
 typedef struct {
 	char *name;
 	int is_word;

@@ -1,9 +1,12 @@
 /* text.c: reading blank-separated plain-text tables line by line. */
 #include <errno.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "opt.h"
+#include "text.h"
 
 int
 mv_text_open(mv_text *r, const char *path, mv_err *e)

@@ -4,6 +4,10 @@
 #ifndef MV_TEXT_H
 #define MV_TEXT_H
 
+#include <stdio.h>
+
+#include "err.h"
+
 typedef struct {
 	FILE *f;
 	const char *name;     /* for messages: the path or "<stdin>" */

@@ -9,7 +9,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "force.h"
+#include "stream.h"
+#include "thicken.h"
 
 void
 mv_thicken_defaults(mv_thicken_opts *o)

@@ -3,6 +3,9 @@
 #ifndef MV_THICKEN_H
 #define MV_THICKEN_H
 
+#include "err.h"
+#include "stream.h"
+
 typedef struct {
 	long layers;        /* copies, >= 1 (3) */
 	double spacing;     /* s: layer c lies at z - c s (cm, > 0) */

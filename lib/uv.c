@@ -3,7 +3,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "mesh.h"
+#include "ring.h"
+#include "stream.h"
+#include "uv.h"
 
 long *
 mv_uv_grid(const mv_layout *L, const double *j, const double *k, long nv)

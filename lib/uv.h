@@ -12,6 +12,10 @@
 #ifndef MV_UV_H
 #define MV_UV_H
 
+#include "err.h"
+#include "mesh.h"
+#include "stream.h"
+
 /* grid[(k - 1) N + j - 1] = the vertex at mesh point (j, k), -1 where
  * none, from the j, k columns of nv vertices; NULL when out of memory. */
 long *mv_uv_grid(const mv_layout *L, const double *j, const double *k, long nv);

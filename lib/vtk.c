@@ -1,10 +1,17 @@
 /* vtk.c: VTK PolyData writers (the legacy ASCII format, version 3.0, and
  * the XML .vtp format in ascii mode) and a segment table for gnuplot.
  * Both VTK formats carry the same arrays, gathered once. */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "force.h"
+#include "law.h"
+#include "opt.h"
+#include "stream.h"
+#include "version.h"
+#include "vtk.h"
 
 typedef struct {
 	const char *name;

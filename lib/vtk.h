@@ -3,6 +3,11 @@
 #ifndef MV_VTK_H
 #define MV_VTK_H
 
+#include <stdio.h>
+
+#include "err.h"
+#include "stream.h"
+
 enum { MV_VTK_LEGACY, MV_VTK_XML, MV_VTK_SEGMENTS };
 
 /* Writes s in format fmt: vertices as points, links as lines; point data

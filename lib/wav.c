@@ -3,9 +3,11 @@
 #include <errno.h>
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "wav.h"
 
 static void
 put16(unsigned char *b, unsigned v)

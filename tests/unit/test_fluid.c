@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "mv.h"
+#include "predict.h"
 #include "t.h"
 
 static int
@@ -443,7 +444,8 @@ bands_exact(int dim, int visc, int convect, const int *bc, const char *name)
 				return;
 			mv_flow_taylor_green(&fl[t].g, 0, 1, 1, 1, 0.05, 0, fl[t].u);
 			fl[t].force[1] = 0.3;
-			fl[t].band = t ? 4 : 14;
+			if (mv_fluid_predict_band(&fl[t], t ? 4 : 14))
+				return;
 			for (s = 0; s < 6; s++)
 				if (mv_fluid_step(&fl[t], &e)) {
 					CHECK(0, "bands: step: %s", e.msg);
@@ -459,6 +461,41 @@ bands_exact(int dim, int visc, int convect, const int *bc, const char *name)
 			mv_fluid_free(&fl[t]);
 	}
 	CHECK(same, "%s: bands of 4 rows or one band, 1 and 3 threads: the same bits after 6 steps", name);
+	mv_fft_setup(1, 0, &e);
+}
+
+/* The blocked sweep (bands of 4 rows, 3 threads) and the plain per-row
+ * reference predictor must give the same bits: u, p and the explicit
+ * terms after 6 steps. */
+static void
+reference_exact(int dim, int visc, int convect, const int *bc, const char *name)
+{
+	mv_fluid fl[2];
+	mv_err e;
+	int t, c, s, same = 1;
+
+	if (mv_fft_setup(3, 0, &e))
+		return;
+	for (t = 0; t < 2; t++) {
+		if (make(&fl[t], dim, 14, bc, 2 * M_PI, 0.05, 0.1, convect, visc) ||
+		    mv_fluid_predict_band(&fl[t], 4))
+			return;
+		mv_flow_taylor_green(&fl[t].g, 0, 1, 1, 1, 0.05, 0, fl[t].u);
+		fl[t].force[1] = 0.3;
+		for (s = 0; s < 6; s++)
+			if (mv_fluid_step_with(&fl[t], t ? mv_fluid_predict_ref : mv_fluid_predict, &e)) {
+				CHECK(0, "reference: step: %s", e.msg);
+				return;
+			}
+	}
+	for (c = 0; c < dim; c++) {
+		size_t n = (size_t)fl[0].g.u[c].size * sizeof(double);
+		same &= !memcmp(fl[0].u[c], fl[1].u[c], n) && !memcmp(fl[0].eold[c], fl[1].eold[c], n);
+	}
+	same &= !memcmp(fl[0].p, fl[1].p, (size_t)fl[0].g.p.size * sizeof(double));
+	for (t = 0; t < 2; t++)
+		mv_fluid_free(&fl[t]);
+	CHECK(same, "%s: the blocked sweep and the per-row reference predictor: the same bits after 6 steps", name);
 	mv_fft_setup(1, 0, &e);
 }
 
@@ -564,6 +601,12 @@ main(void)
 		bands_exact(3, MV_VISC_EXPLICIT, 0, wall_x, "3D Stokes explicit, wall x");
 		bands_exact(2, MV_VISC_EXPLICIT, 1, box, "2D explicit, walls");
 		bands_exact(2, MV_VISC_IMPLICIT, 1, periodic, "2D implicit, periodic");
+		reference_exact(3, MV_VISC_EXPLICIT, 1, box, "3D explicit, walls x, y");
+		reference_exact(3, MV_VISC_IMPLICIT, 1, periodic, "3D implicit, periodic");
+		reference_exact(3, MV_VISC_EXPLICIT, 0, wall_x, "3D Stokes explicit, wall x");
+		reference_exact(3, MV_VISC_IMPLICIT, 0, box, "3D Stokes implicit, walls x, y");
+		reference_exact(2, MV_VISC_EXPLICIT, 1, box, "2D explicit, walls");
+		reference_exact(2, MV_VISC_IMPLICIT, 1, periodic, "2D implicit, periodic");
 	}
 	straightener();
 	box_walls();
