@@ -1,4 +1,4 @@
-# bench ellipse: the relaxing ellipse (IB.md section 4; scene ellipse2d):
+# bench ellipse: the relaxing ellipse (mv-fluid(7) section 4; scene ellipse2d):
 # the relative drift of the enclosed area over 1 s and the final pressure
 # jump (exact 4 dyn/cm^2) on 32^2, 64^2, 128^2 (link stiffness kappa/ds
 # = 2 n dyn/cm, ds = h/2).  Writes bench/results/ellipse.txt.

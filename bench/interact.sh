@@ -15,7 +15,7 @@ B="$MVBENCHBIN/interact"
 	echo "# load average at start: $(cut -d" " -f1-3 /proc/loadavg) (other users share the cores); OMP_WAIT_POLICY=$OMP_WAIT_POLICY"
 	echo "# 3D: 64^3 grid, walls in x and y (odd images), periodic z; 2D: 256^2 periodic."
 	echo "# points: box = uniform in the box, sheet = a thin slab z in [0.5, 0.51] (a valve-like surface)"
-	echo "# IB.md section 5: a naive IB_5 spread or interpolation costs 0.6-2.4 us per point."
+	echo "# mv-fluid(7) section 5: a naive IB_5 spread or interpolation costs 0.6-2.4 us per point."
 	echo "# grid      points   where threads  weights  straight:spread  interp  binned:spread  interp"
 	for th in 1 2; do
 		"$B" 3 64 "$np" $th 9

@@ -1,5 +1,5 @@
 # bench thickening: the paper's thin-versus-thickened membrane study
-# (section "Thickening the structure", its table of max |u|; IB.md
+# (section "Thickening the structure", its table of max |u|; mv-fluid(7)
 # section 4): membrane2d for layers 1..5 x spacing h/2, h, 2h.  Reports
 # max |u_c| at t = 0.05 s (umax, cm/s; the exact answer is 0), the
 # pressure jump (exact 31 250 dyn/cm^2) and the relative drift of the

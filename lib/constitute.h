@@ -1,5 +1,5 @@
 /* constitute.h: the collagen constitutive law assigned to a loaded valve
- * (paper: "Constitutive law", equation (constitutive_summary); MODEL.md
+ * (paper: "Constitutive law", equation (constitutive_summary); mv-model(7)
  * section 6).
  *
  * Every link of the loaded (design) configuration gets the exponential-

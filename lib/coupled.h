@@ -1,4 +1,4 @@
-/* coupled.h: the exact coupled Stokes step with walls (IB.md section 3).
+/* coupled.h: the exact coupled Stokes step with walls (mv-fluid(7) section 3).
  * With A = rho/dt - (mu/2) L (velocity, wall parities) the step solves
  *   A u + G dp = A u*,  D u = 0
  * for the pressure increment dp by preconditioned conjugate gradients on

@@ -1,5 +1,5 @@
 /* equil.c: residual and analytic Jacobian of the equilibrium equations
- * (equil.h; MODEL.md section 5).
+ * (equil.h; mv-model(7) section 5).
  *
  * Link a-b with tension T(L), d = X_b - X_a, e = d/L: the force on a is
  * T e, on b -T e; its Jacobian block B = T'(L) e e^T + (T/L)(I - e e^T)

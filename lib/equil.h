@@ -1,5 +1,5 @@
 /* equil.h: the equilibrium equations of the design problem (paper:
- * "Discretization", "Model trees of chordae tendineae"; MODEL.md section 5),
+ * "Discretization", "Model trees of chordae tendineae"; mv-model(7) section 5),
  * built from any stream's vertices and links.
  *
  * Unknowns: the positions of all vertices not in region ring or papillary,

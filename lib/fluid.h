@@ -1,5 +1,5 @@
 /* fluid.h: the incompressible Navier-Stokes time step on the MAC grid
- * (IB.md section 2 step 4):
+ * (mv-fluid(7) section 2 step 4):
  *   rho (u* - u^n)/dt = -G p^{n-1/2} + (mu/2) L (u* + u^n) + AB2(E) + f + F
  *   L_p phi = (rho/dt) D u*,  u^{n+1} = u* - (dt/rho) G phi,
  *   p^{n+1/2} = p^{n-1/2} + phi - (mu/2) D u*,

@@ -1,8 +1,8 @@
 /* force.c: link laws read from the stream and the net link force on each
  * vertex, F_a = sum over links a-b of T(|X_b - X_a|) (X_b - X_a)/|X_b - X_a|
- * (MODEL.md section 5, the tension terms; section 6 for the collagen law),
+ * (mv-model(7) section 5, the tension terms; section 6 for the collagen law),
  * and the target points with the periodic motion of the moving ones
- * (MODEL.md 7.4-7.5). */
+ * (mv-model(7) section 7.4-7.5). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -207,7 +207,7 @@ target_columns(const mv_table *t, const char *const *names, const double *col[3]
 	return have;
 }
 
-/* ---- the periodic motion (MODEL.md 7.5) ---------------------------------- */
+/* ---- the periodic motion (mv-model(7) section 7.5) ------------------- */
 
 void
 mv_force_motion_free(mv_motion *m)

@@ -1,6 +1,6 @@
 /* force.h: the tension law of every link of a stream, and the net link
  * force on every vertex (the tension part of the equilibrium equations,
- * MODEL.md sections 5 and 6). */
+ * mv-model(7) sections 5 and 6). */
 #ifndef MV_FORCE_H
 #define MV_FORCE_H
 
@@ -29,7 +29,7 @@ int mv_force_links_at(const mv_table *l, const mv_law *w, long nv, const double 
 /* Stored energy of the links at X (erg): sum of mv_law_energy. */
 double mv_force_energy(const mv_table *l, const mv_law *w, const double *X);
 
-/* A periodic piecewise-linear displacement d(t) (MODEL.md 7.5, the
+/* A periodic piecewise-linear displacement d(t) (mv-model(7) section 7.5, the
  * papillary roots' motion): knots (t_j, d_j), j = 0 ... n-1, t_0 = 0,
  * t strictly increasing, period P = t_{n-1}, d_{n-1} = d_0.  n = 0: none. */
 typedef struct {
@@ -38,7 +38,7 @@ typedef struct {
 	double *d;           /* 3n displacements (cm) */
 } mv_motion;
 
-/* Target points (MODEL.md 7.4-7.5, IB.md section 2): vertex v tied to its
+/* Target points (mv-model(7) section 7.4-7.5, mv-fluid(7) section 2): vertex v tied to its
  * target X_t(t) = X0 + t V (+ d(t mod P) if it moves) by the Kelvin-Voigt
  * element
  *   F = (k + eta (X_t - X).(U_t - U) / |X_t - X|^2) (X_t - X),  U_t = dX_t/dt,
@@ -77,7 +77,7 @@ int mv_force_motion_check(const mv_motion *m, mv_err *e);
 /* d(t mod P) into d[3] (cm) and its slope on the knot interval
  * [t_j, t_{j+1}) holding t mod P into u[3] (cm/s); zeros without motion. */
 void mv_force_motion_at(const mv_motion *m, double time, double d[3], double u[3]);
-/* The paper's papillary motion (MODEL.md 7.5) from shift[3] (cm) and
+/* The paper's papillary motion (mv-model(7) section 7.5) from shift[3] (cm) and
  * times[5] (s): diastole start, diastole full, systole start, systole full,
  * cycle, 0 <= T0 < T1 < T2 < T3 < T4.  d = 0 until T0, rises linearly to
  * shift at T1, holds it to T2, falls back to 0 at T3, stays 0 to T4 = P

@@ -11,7 +11,7 @@
  * pressure and free-slip tangential), so stencils never branch on walls;
  * the row kernels that read the tables are in grid_rows.h (private).
  * The transform kinds and eigenvalues of the 1D second difference per
- * unknown follow IB.md section 3.
+ * unknown follow mv-fluid(7) section 3.
  */
 #ifndef MV_GRID_H
 #define MV_GRID_H

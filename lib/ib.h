@@ -1,4 +1,4 @@
-/* ib.h: the immersed structure and the explicit midpoint IB step (IB.md
+/* ib.h: the immersed structure and the explicit midpoint IB step (mv-fluid(7)
  * section 2, the paper's runs):
  *   X~ = X^n + dt U^n,  X^{n+1/2} = (X^n + X~)/2
  *   F = links + targets at X^{n+1/2}, t^{n+1/2} (dashpots use U^n)

@@ -1,11 +1,11 @@
-/* ibamr.c: MODEL.md 7.5-7.8.  The authors ran the chamber on IBAMR; a
+/* ibamr.c: mv-model(7) section 7.5-7.8.  The authors ran the chamber on IBAMR; a
  * run past one machine is best handed back to it.  IBStandardInitializer
  * reads a structure NAME from NAME.vertex (count, x y z), NAME.spring
  * (count, i j kappa rest function), NAME.target (count, i k eta; each
  * target anchored where its vertex starts) and NAME.inst (the flow
  * meter); the authors' application adds NAME.papillary (the moving
  * roots) and reads the drive as a Fourier file.  Everything is written
- * in the stream's order, which mv-thicken makes MODEL.md 7.8's, with its
+ * in the stream's order, which mv-thicken makes mv-model(7) section 7.8's, with its
  * number formats, so files can be compared line by line. */
 #include <dirent.h>
 #include <errno.h>
@@ -226,7 +226,7 @@ load(model *m, const mv_stream *s, const mv_scene *sc, mv_err *e)
 	       scene_motion(m, sc, e) || (sc->start == MV_START_BALANCED && balance(m, s, sc->t_start, e));
 }
 
-/* ---- the structure files (MODEL.md 7.8) ---------------------------- */
+/* ---- the structure files (mv-model(7) section 7.8) ------------------- */
 
 void
 mv_ibamr_tracer(const mv_scene *sc, long q, double X[3])
@@ -271,7 +271,7 @@ layer_of(const model *m, long i)
 	return m->layer ? (long)m->layer[i] : 0;
 }
 
-/* MODEL.md 7.8: chordae; circumferential rows k and radial columns j
+/* mv-model(7) section 7.8: chordae; circumferential rows k and radial columns j
  * every s_l; in layer 0 rings m every s_m and rays j every s_l. */
 static int
 spring_flag(const model *m, flags *fl, long r)
@@ -345,7 +345,7 @@ write_positions(FILE *f, const model *m)
 }
 
 /* One block per layer, its partition ring 1 in j order; IBAMR reads the
- * first (MODEL.md 7.6). */
+ * first (mv-model(7) section 7.6). */
 static long
 write_inst(FILE *f, const model *m)
 {
@@ -383,7 +383,7 @@ mv_ibamr_trapezoid(const mv_motion *mo, double shift[3], double times[5])
 	return mo->n && !ok;
 }
 
-/* The roots (MODEL.md 7.5): the moving targets, or without motion the
+/* The roots (mv-model(7) section 7.5): the moving targets, or without motion the
  * targets at papillary vertices; each with its anchor. */
 static int
 write_papillary(FILE *f, const model *m, long *roots, mv_err *e)
@@ -432,7 +432,7 @@ mv_ibamr_last_pair(const mv_pressure_series *s)
 }
 
 /* The authors' reader takes a count N, the period, a0, then N - 1 pairs:
- * N counts a0, so n + 1 keeps all n harmonics (MODEL.md 8). */
+ * N counts a0, so n + 1 keeps all n harmonics (mv-model(7) section 8). */
 static void
 write_fourier(FILE *f, const mv_pressure_series *s)
 {
@@ -471,7 +471,7 @@ input_parameters(FILE *f, const mv_scene *sc, double dt)
 	fprintf(f, "\n// time stepping\nSTART_TIME = %.17g\nEND_TIME   = %.17g\nDT         = %.17g\n", sc->t_start,
 	        sc->t_end, dt);
 	fprintf(f, "DELTA_FUNCTION      = \"%s\"\nSOLVER_TYPE         = \"STAGGERED\"\n"
-	        "TIME_STEPPING_TYPE  = \"MIDPOINT_RULE\"   // IB.md section 2\n"
+	        "TIME_STEPPING_TYPE  = \"MIDPOINT_RULE\"   // mv-fluid(7) section 2\n"
 	        "NUM_CYCLES          = 1\nCONVECTIVE_TS_TYPE  = \"ADAMS_BASHFORTH\"\n"
 	        "CONVECTIVE_OP_TYPE  = \"PPM\"\nCONVECTIVE_FORM     = \"ADVECTIVE\"\n"
 	        "CREEPING_FLOW       = %s\nNORMALIZE_PRESSURE  = FALSE\nCFL_MAX             = 0.3\n"

@@ -1,4 +1,4 @@
-/* ibamr.h: the chamber handed to IBAMR (MODEL.md section 7.8, IB.md):
+/* ibamr.h: the chamber handed to IBAMR (mv-model(7) section 7.8, mv-fluid(7)):
  * the structure of a thickened stream as IBStandardInitializer's files,
  * the drive as the Fourier file the authors' application reads, and an
  * input database for the scene, written into one directory at once. */
@@ -12,7 +12,7 @@
 #include "stream.h"
 
 #define MV_IBAMR_PAPER_DT 1.5e-6   /* s, the paper's run (appendix) */
-#define MV_IBAMR_TRACERS 1024      /* 8 x 8 x 16 passive tracers (MODEL.md 7.7) */
+#define MV_IBAMR_TRACERS 1024      /* 8 x 8 x 16 passive tracers (mv-model(7) section 7.7) */
 
 typedef struct {
 	const char *name;   /* structure name, the files' stem */
@@ -51,7 +51,7 @@ int mv_ibamr_trapezoid(const mv_motion *m, double shift[3], double times[5]);
 double mv_ibamr_last_pair(const mv_pressure_series *s);
 
 /* Tracer q (0 ... 1023) of the scene's box: 8 x 8 x 16 cell centres,
- * x outer, z inner (MODEL.md 7.7), into X[3] (cm). */
+ * x outer, z inner (mv-model(7) section 7.7), into X[3] (cm). */
 void mv_ibamr_tracer(const mv_scene *sc, long q, double X[3]);
 
 #endif

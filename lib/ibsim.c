@@ -102,7 +102,7 @@ has_region(const mv_table *t, const char *region)
 /* The longest valve link must be at most link_max cells: a longer one
  * lets fluid through the structure between its points.  The partition
  * (regions net_*) is not remeshed: its outer rings' links reach 1.06 h at
- * every resolution of MODEL.md 7.2, and every one of its points is held
+ * every resolution of mv-model(7) section 7.2, and every one of its points is held
  * by a target. */
 static int
 check_links(const mv_ibsim *s, const mv_stream *st, double h, mv_err *e)

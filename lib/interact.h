@@ -1,5 +1,5 @@
 /* interact.h: immersed boundary spreading and interpolation on the MAC
- * grid (IB.md section 1; the paper's section 5):
+ * grid (mv-fluid(7) section 1; the paper's section 5):
  *   f_c(x) = sum_p F_pc delta_h(x - X_p)        (spread, S)
  *   U_pc   = sum_x u_c(x) delta_h(x - X_p) h^d   (interpolate, J)
  * each velocity component on the nodes of its own staggering, delta_h the

@@ -1,4 +1,4 @@
-/* kernel.c: IB delta kernels, IB.md section 1.
+/* kernel.c: IB delta kernels, mv-fluid(7) section 1.
  *
  * IB_3, IB_4 and IB_5 have closed forms (one square root gives all the
  * weights of a point).  IB_6 is defined by its conditions: with d_j the

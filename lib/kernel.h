@@ -1,5 +1,5 @@
 /* kernel.h: immersed boundary delta kernels phi(r), r in grid units
- * (IB.md section 1): IB_3, IB_4 (Peskin 2002), IB_5 (the paper's; Bao,
+ * (mv-fluid(7) section 1): IB_3, IB_4 (Peskin 2002), IB_5 (the paper's; Bao,
  * Kaiser, Kaye, Peskin), IB_6.  A d-dimensional weight is the product of
  * 1D weights divided by h^d. */
 #ifndef MV_KERNEL_H
@@ -27,7 +27,7 @@ void mv_kernel_dweights(int kind, double s, long *first, double w[MV_KERNEL_MAXW
 /* IB_5's weights as mv_kernel_weights gives them, inline for the point
  * loops: the fast form (one sqrt gives all five), its polynomials in
  * Horner form with the constants folded and no divisions (the written
- * form of IB.md costs about three times as many instructions; they agree
+ * form of mv-fluid(7) costs about three times as many instructions; they agree
  * to round-off).  phi_0(r) = [136 - 40K - 40r^2 + sqrt 2 sqrt(D(r^2))]/280
  * = P0 + P1 r^2 + sqrt(Q(r^2)), Q = 2 D / 280^2; w_-2, w_2 = (e +- o)/12,
  * w_-1, w_1 = (m +- q)/6. */

@@ -5,7 +5,7 @@
  *   collagen     E = L/rest - 1; T = 0 (E < 0), kappa (e^{lambda E} - 1)
  *                (E < estar), kappa ((e^{lambda estar} - 1) +
  *                lambda e^{lambda estar} (E - estar)) above: C^1 at estar
- *   collagen_run the authors' affine variant (MODEL.md section 6):
+ *   collagen_run the authors' affine variant (mv-model(7) section 6):
  *                kappa 4643.4 (e^{49.9643 E} - 1) below E = 0.145,
  *                kappa 3.25e8 (E - 0.125) above, 0 for E < 0
  *   linear       T = kappa (L - rest)  (may be negative: compression)

@@ -1,4 +1,4 @@
-/* membrane.h: structures the scenes generate (IB.md section 4): closed
+/* membrane.h: structures the scenes generate (mv-fluid(7) section 4): closed
  * curves of zero-rest-length linear links, concentric layers of them. */
 #ifndef MV_MEMBRANE_H
 #define MV_MEMBRANE_H

@@ -1,4 +1,4 @@
-/* mesh.c: the design problem of MODEL.md sections 2-4.
+/* mesh.c: the design problem of mv-model(7) sections 2-4.
  *
  * Leaflets: a quadrilateral fiber mesh of columns j = 1..N (anterior
  * j <= N/2) and rows k up to the ring row kR.  Circumferential fibers run
@@ -337,7 +337,7 @@ add_link(builder *b, long va, long vb, const char *region, const char *kind, dou
 	       mv_col_set(b->lkind, l, kind);
 }
 
-/* Circumferential link owned by (j, k): MODEL.md section 2 rules 1-4. */
+/* Circumferential link owned by (j, k): mv-model(7) section 2 rules 1-4. */
 static int
 circ_link(builder *b, long j, long k, long va, long vb)
 {
@@ -438,7 +438,7 @@ tree_links(builder *b)
 	return 0;
 }
 
-/* All links in the order of MODEL.md 7.8: per leaflet point in vertex
+/* All links in the order of mv-model(7) section 7.8: per leaflet point in vertex
  * order its leaf link, circumferential, radial; then the trees. */
 static int
 all_links(builder *b)

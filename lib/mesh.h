@@ -1,7 +1,7 @@
 /* mesh.h: the leaflet fiber mesh, chordae trees and coefficients of the
  * design problem (paper: "Construction of the model mitral valve",
  * appendix "Further details of discretization", "Scaling of coefficients
- * in the trees"; MODEL.md sections 2-4).  Indices j (column, 1..N) and
+ * in the trees"; mv-model(7) sections 2-4).  Indices j (column, 1..N) and
  * k (row) are 1-based as in the paper. */
 #ifndef MV_MESH_H
 #define MV_MESH_H
@@ -35,7 +35,7 @@ typedef struct {
 } mv_tree_info;
 
 #define MV_NTREES 8
-/* The eight trees of MODEL.md section 4 at this N. */
+/* The eight trees of mv-model(7) section 4 at this N. */
 void mv_mesh_trees(long N, mv_tree_info tr[MV_NTREES]);
 
 /* Link coefficients of tree links: gamma (dyn) and c (cm) of the link
@@ -49,7 +49,7 @@ double mv_mesh_tau(const mv_params *p);
 /* Reads the ring stream and builds the complete design problem: vertices
  * (regions ring, anterior, posterior, chordae, papillary; columns j k
  * tree node) and links (law decreasing, columns tmax lscale kind tree
- * gen), with the initial guess of MODEL.md sections 2 and 4. */
+ * gen), with the initial guess of mv-model(7) sections 2 and 4. */
 int mv_mesh_build(const mv_stream *ring, const mv_params *p, mv_stream **out, mv_err *e);
 
 #endif

@@ -1,4 +1,4 @@
-/* meter.c: the flow meter of meter.h (IB.md section 6).  Each patch's
+/* meter.c: the flow meter of meter.h (mv-fluid(7) section 6).  Each patch's
  * velocity is the trilinear interpolant of the staggered components; the
  * two nodes bracketing a point along an axis are found directly from the
  * boundary kind (no tables), so a call allocates nothing. */

@@ -1,4 +1,4 @@
-/* meter.h: the flow meter on the valve ring (IB.md section 6, IBAMR's
+/* meter.h: the flow meter on the valve ring (mv-fluid(7) section 6, IBAMR's
  * instrument method).  The closed polygon of the ring's perimeter points
  * is covered by a web of small patches: rings k = 0 .. n_web - 1 of quads
  * between each perimeter edge and the centroid, the last ring triangles.

@@ -1,6 +1,6 @@
 /* newton.h: Newton's method with a line search and continuation in a load
  * parameter p, over any residual/Jacobian pair (paper: appendix "Numerical
- * method for construction of the model mitral valve"; MODEL.md section 5).
+ * method for construction of the model mitral valve"; mv-model(7) section 5).
  *
  * The default options are the reference run's recipe: converged once
  * |F|_2 < tol, then at most `polish` further steps; each step solves

@@ -4,7 +4,7 @@
 
 #include <stddef.h>
 
-/* The run's mmHg-to-dyn/cm^2 factor, exactly (MODEL.md section 3). */
+/* The run's mmHg-to-dyn/cm^2 factor, exactly (mv-model(7) section 3). */
 #define MV_MMHG 1333.22368
 
 /* Whole string, finite.  Return 0 on success, 1 on failure (v untouched). */

@@ -1,8 +1,8 @@
-/* partition.c: MODEL.md 7.2.  The valve ring alone would let fluid leak
+/* partition.c: mv-model(7) section 7.2.  The valve ring alone would let fluid leak
  * round it; a web of stiff springs in the plane of the ring, held by
  * target points, closes the chamber around it.  Points are first
  * collected, then appended to the stream's tables in the order of
- * MODEL.md 7.8: rings, rays, net; ring springs, ray springs, net springs. */
+ * mv-model(7) section 7.8: rings, rays, net; ring springs, ray springs, net springs. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

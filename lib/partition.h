@@ -1,5 +1,5 @@
 /* partition.h: the springs that hold the chamber's plane z = 0 around the
- * valve ring (MODEL.md section 7.2; paper, appendix "Simulation setup"). */
+ * valve ring (mv-model(7) section 7.2; paper, appendix "Simulation setup"). */
 #ifndef MV_PARTITION_H
 #define MV_PARTITION_H
 
@@ -18,7 +18,7 @@ typedef struct {
 } mv_partition_stats;
 
 /* Appends to a valve stream (ring vertices with columns j, k) the three
- * spring families of MODEL.md 7.2, all in z = 0 and none joined to the
+ * spring families of mv-model(7) section 7.2, all in z = 0 and none joined to the
  * valve except the rays, which start at the ring vertices:
  *   rings (region net_ring): max(1, floor((L - r)/ds)) rings, ring m the
  *     points P_j + (m - 1) ds P_j/|P_j| (P_j the ring vertices), springs

@@ -1,5 +1,5 @@
 /* pressure.c: driving pressure waveforms (paper: "Driving pressures",
- * appendix "Driving pressures"; MODEL.md section 8): points files, the
+ * appendix "Driving pressures"; mv-model(7) section 8): points files, the
  * periodic piecewise-linear interpolant, its convolution with the cos^2
  * bump in closed form, and the truncated Fourier series. */
 #include <math.h>

@@ -1,5 +1,5 @@
 /* pressure.h: the driving pressures (paper: "Driving pressures", main text
- * and appendix; MODEL.md section 8).
+ * and appendix; mv-model(7) section 8).
  *
  * A waveform is given by points (t_i, p_i), 0 <= t_1 < ... < t_n <= T.
  * Its periodic piecewise-linear interpolant runs linearly between points

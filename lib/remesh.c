@@ -1,4 +1,4 @@
-/* remesh.c: MODEL.md section 7.1.  A link a->b of length L is cut into
+/* remesh.c: mv-model(7) section 7.1.  A link a->b of length L is cut into
  * n = floor(L/ds) pieces when n >= 2; the pieces are equal, so with the
  * collagen law tau(E), E = L/R - 1, every piece of rest R/n has the strain
  * and so the tension of the whole link: the forces at the original

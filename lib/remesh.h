@@ -1,4 +1,4 @@
-/* remesh.h: splitting long links for the fluid (MODEL.md section 7.1;
+/* remesh.h: splitting long links for the fluid (mv-model(7) section 7.1;
  * paper, appendix "Simulation setup"). */
 #ifndef MV_REMESH_H
 #define MV_REMESH_H

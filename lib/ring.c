@@ -1,4 +1,4 @@
-/* ring.c: the valve ring, MODEL.md section 1.
+/* ring.c: the valve ring, mv-model(7) section 1.
  *
  *   X(theta) = r (cos theta - rho_dip phi(theta), sin theta, 0),
  *   phi = cos^2 theta for cos theta > 0, else 0,

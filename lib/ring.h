@@ -1,5 +1,5 @@
 /* ring.h: the lima-bean valve ring (paper: "Boundary conditions for the
- * ring"; MODEL.md section 1). */
+ * ring"; mv-model(7) section 1). */
 #ifndef MV_RING_H
 #define MV_RING_H
 

@@ -1,6 +1,6 @@
 /* stokes.h: fast solves on the MAC grid: (a - b L) y = x on the unknowns
  * of one staggering, by the real-to-real transforms that diagonalise L
- * (IB.md section 3).  Poisson is a = 0, b = -1; its null mode (periodic
+ * (mv-fluid(7) section 3).  Poisson is a = 0, b = -1; its null mode (periodic
  * or Neumann constants) is set to zero. */
 #ifndef MV_STOKES_H
 #define MV_STOKES_H

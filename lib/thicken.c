@@ -1,4 +1,4 @@
-/* thicken.c: MODEL.md 7.3-7.4.  The fluid sees a membrane better when it
+/* thicken.c: mv-model(7) section 7.3-7.4.  The fluid sees a membrane better when it
  * is a few grid cells thick: layer c is the structure shifted by -c s in
  * z, every stiffness (link kappa, target k and eta) is divided by the
  * number of layers so that the layers together carry the original load,
@@ -189,7 +189,7 @@ copy_links(mv_stream *out, const mv_stream *in, const mv_thicken_opts *o, double
 	return 0;
 }
 
-/* MODEL.md 7.4 totals of a target at a vertex of this region; 0 if none. */
+/* mv-model(7) section 7.4 totals of a target at a vertex of this region; 0 if none. */
 static int
 target_constants(const char *region, double tau, double N, double *k, double *eta)
 {
@@ -206,7 +206,7 @@ target_constants(const char *region, double tau, double N, double *k, double *et
 	return 0;
 }
 
-/* A targets table for the single-layer input (MODEL.md 7.4). */
+/* A targets table for the single-layer input (mv-model(7) section 7.4). */
 static int
 make_targets(const mv_stream *in, mv_stream *tmp, mv_err *e)
 {

@@ -1,4 +1,4 @@
-/* thicken.h: the layered structure for the fluid (MODEL.md sections 7.3
+/* thicken.h: the layered structure for the fluid (mv-model(7) sections 7.3
  * and 7.4; paper, appendix "Thickening the structure"). */
 #ifndef MV_THICKEN_H
 #define MV_THICKEN_H
@@ -31,9 +31,9 @@ void mv_thicken_defaults(mv_thicken_opts *o);
  * of the targets (k, eta divided by layers).  Ties are linear links
  * (region and kind tie) between vertex i of layers c - 1 and c for every
  * valve vertex (regions other than net_*).  Without a targets section
- * one is made (MODEL.md 7.4): ring and net_* vertices k = 2048 tau/N^2,
+ * one is made (mv-model(7) section 7.4): ring and net_* vertices k = 2048 tau/N^2,
  * eta = k/5000; papillary roots k = 40 tau/128, eta = k/500 (totals over
- * the layers).  Unless still, the papillary motion of MODEL.md 7.5
+ * the layers).  Unless still, the papillary motion of mv-model(7) section 7.5
  * (mv_force_motion_paper of shift and times) is written as the motion
  * section and the targets at region papillary vertices are marked moving
  * (column moving, replacing any of the input's).  Metadata layers,

@@ -1,6 +1,6 @@
 # collagen.awk: test fixture.  Turns a design stream (law decreasing, e.g.
 # mv-mesh output) into a collagen stream at its current geometry, as
-# mv-constitute does at the loaded one (MODEL.md section 6): rest =
+# mv-constitute does at the loaded one (mv-model(7) section 6): rest =
 # L/(1 + E0), kappa such that tau(E0) = the link's design tension
 # T = tmax L^2/(lscale^2 + L^2); columns kappa rest strain, metadata
 # lambda estar strain.  Usage: awk -f collagen.awk [-v E0=0.16] < design.mv

@@ -21,7 +21,7 @@ check "metadata pressure 0, lambda, estar, strain" \
 check "links carry law collagen and columns kappa rest strain" \
 	awk '/^links/ { h = ($0 ~ / kappa / && $0 ~ / rest / && $0 ~ / strain/); n = $2; next }
 	     n > 0 { n--; if ($4 != "collagen") bad = 1 } END { exit !(h && !bad) }' "$T/u32"
-check "recipe log: start |F| 2.104426e+05 (MODEL.md 6)" grep -q "0 2.104426e+05" "$T/rlog"
+check "recipe log: start |F| 2.104426e+05 (mv-model(7) section 6)" grep -q "0 2.104426e+05" "$T/rlog"
 "$M/mv-info" "$T/u32" >/dev/null
 check "mv-info accepts the unloaded stream" [ $? -eq 0 ]
 "$M/mv-constitute" -q --law collagen_run "$T/l32" >"$T/r32"

@@ -26,3 +26,9 @@ for src in cmd/mv-*.c; do
 	grep -q -- "$p" README
 	check "README mentions $p" [ $? -eq 0 ]
 done
+# the paper's first author is Alexander D. Kaiser
+check "no page or README names the first author D. M. or D. A. Kaiser" \
+	sh -c "! grep -n 'D\. [AM]\. Kaiser' man/*.[157] README"
+# the model's reference is in the project: nothing cites the developers' notes
+check "no source, page or data file cites MODEL.md or IB.md" \
+	sh -c "! grep -rlI 'MODEL\.md\|IB\.md' lib cmd man data tests scripts README | grep -v '^tests/cli/docs.sh$'"

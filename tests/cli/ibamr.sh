@@ -1,5 +1,5 @@
 # mv-ibamr: with the run's options the files' counts, order and indices
-# are MODEL.md section 7's check tables at N = 32, 64, 128; with the
+# are mv-model(7) section 7's check tables at N = 32, 64, 128; with the
 # defaults they are the structure mv-ibsim --scene chamber simulates (read
 # back and compared with --dump-structure); the drive's Fourier file, the
 # input database; refusals that leave nothing behind.
@@ -55,7 +55,7 @@ check "tracers: 1024 after the layers, i outer, k inner, 0.75 cm apart" \
 	test "$(sed -n 1352p $D/valve.vertex)" = "-2.62500000000000	 -2.62500000000000	 -8.62500000000000" -a \
 	     "$(sed -n 1353p $D/valve.vertex)" = "-2.62500000000000	 -2.62500000000000	 -7.87500000000000" -a \
 	     "$(tail -1 $D/valve.vertex)" = "2.62500000000000	 2.62500000000000	 2.62500000000000"
-check ".papillary: the shift and the times of MODEL.md 7.5" \
+check ".papillary: the shift and the times of mv-model(7) section 7.5" \
 	test "$(sed -n 2,3p $D/valve.papillary | tr '\n' '|')" = "1.25 0 0.25|0 0.1 0.46 0.5 0.8|"
 check "released start: the roots' anchors are their vertices" \
 	test "$(sed -n 4p $D/valve.papillary | awk '{ print $2, $3, $4 }')" = "$(sed -n 210p $D/valve.vertex | awk '{ print $1, $2, $3 }')"

@@ -1,6 +1,6 @@
-# mv-remesh: MODEL.md 7.1 on a collagen stream: piece lengths, counts,
+# mv-remesh: mv-model(7) section 7.1 on a collagen stream: piece lengths, counts,
 # a second pass changes nothing, --dx = 2 --ds, and its failures.  The
-# count table of MODEL.md 7.1 needs the real unloaded valve: that part
+# count table of mv-model(7) section 7.1 needs the real unloaded valve: that part
 # runs when bin/mv-constitute exists, else the counts are checked on the
 # synthetic collagen stream against an independent awk count.
 . tests/cli/lib.sh
@@ -45,13 +45,13 @@ expect_fail "negative ds" 2 'mv-remesh: --ds -1: expected a number > 0' "$MVBIN/
 expect_fail "design law refused" 1 '^mv-remesh: links row [0-9]+ \(line [0-9]+\): law decreasing.*only collagen links' "$MVBIN/mv-remesh"
 rm -f "$T/in"
 
-# MODEL.md 7.1 counts on the real unloaded valve (run's ds = 2 pi r/N)
+# mv-model(7) section 7.1 counts on the real unloaded valve (run's ds = 2 pi r/N)
 if [ -x "$MVBIN/mv-constitute" ] && [ -x "$MVBIN/mv-equilibrium" ]; then
 	for case in "32 24 28" "64 87 162"; do
 		set -- $case
 		"$MVBIN/mv-ring" -N "$1" | "$MVBIN/mv-mesh" | "$MVBIN/mv-equilibrium" | "$MVBIN/mv-constitute" |
 			"$MVBIN/mv-remesh" 2>"$T/note$1" >/dev/null
-		check "N $1 unloaded valve: $2 links split, $3 new points (MODEL.md 7.1)" \
+		check "N $1 unloaded valve: $2 links split, $3 new points (mv-model(7) section 7.1)" \
 			grep -q ": $2 links split, $3 new vertices" "$T/note$1"
 	done
 else

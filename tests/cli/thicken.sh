@@ -16,7 +16,7 @@ check "layer 1 is shifted by -ds in z" num_close "$(z "$T/t.mv" $((nv + 5)))" "$
 check "layer 2 by -2 ds" num_close "$(z "$T/t.mv" $((2 * nv + 5)))" "$(awk -v z="$(z "$T/t.mv" 5)" 'BEGIN {printf "%.17g", z - 2 * 0.42971570217276334}')" 1e-14
 tie() { awk '/^links /{s=1; for (i = 3; i <= NF; i++) c[$i] = i - 2; next} s && $c["region"] == "tie" {print $c["kappa"], $c["rest"]; exit}' "$1"; }
 set -- $(tie "$T/t.mv")
-check "tie kappa 2e4 tau/(256 N)/3 = 1.9726912879e6 at N = 32 (MODEL.md 7.3)" num_close "$1" 1972691.2879 0.01
+check "tie kappa 2e4 tau/(256 N)/3 = 1.9726912879e6 at N = 32 (mv-model(7) section 7.3)" num_close "$1" 1972691.2879 0.01
 check "tie rest = spacing" num_close "$2" 0.42971570217276334 1e-15
 "$MVBIN/mv-thicken" --run "$T/r.mv" >"$T/run.mv"
 set -- $(tie "$T/run.mv")
@@ -36,7 +36,7 @@ rm -f "$T/in"
 expect_fail "--layers 0" 2 'mv-thicken: --layers 0: expected an integer in 1..1000' "$MVBIN/mv-thicken" --layers 0
 expect_fail "--spacing x" 2 'mv-thicken: --spacing x: expected a number > 0' "$MVBIN/mv-thicken" --spacing x
 
-# --partition (MODEL.md 7.2): every partition point a target, the run's
+# --partition (mv-model(7) section 7.2): every partition point a target, the run's
 # extra tie at the first partition vertex
 "$MVBIN/mv-thicken" -q --partition "$T/r.mv" >"$T/p.mv"
 np=$(awk '/^vertices /{s=1; for (i = 3; i <= NF; i++) if ($i == "region") c = i - 2; next} /^links /{s=0} s && $c ~ /^net_/ {n++} END {print n / 3}' "$T/p.mv")
@@ -47,7 +47,7 @@ check "--partition: partition vertices not tied" test "$(grep -c ' tie linear ' 
 check "--run --partition: n_v + 1 ties per layer pair" test "$(grep -c ' tie linear ' "$T/pr.mv")" -eq $((2 * (nv + 1)))
 expect_fail "--rays bad" 2 'mv-thicken: --rays sideways: expected run or paper' "$MVBIN/mv-thicken" --rays sideways
 
-# MODEL.md 7.5: the papillary roots' targets move (section motion, column moving)
+# mv-model(7) section 7.5: the papillary roots' targets move (section motion, column moving)
 motion() { awk '/^motion /{n = $2; next} n > 0 && !/^#/ {print $1, $2, $3, $4; n--}' "$1"; }
 # moving targets: "count on-papillary per-layer counts"
 moving() {
@@ -90,10 +90,10 @@ expect_fail "--papillary-shift two numbers" 2 '^mv-thicken: --papillary-shift 1,
 expect_fail "--papillary-shift four numbers" 2 '^mv-thicken: --papillary-shift 1,2,3,4: expected three' \
 	"$MVBIN/mv-thicken" --papillary-shift 1,2,3,4 "$T/r.mv"
 
-# MODEL.md 7.2-7.8 counts on the real unloaded valve, when it can be made.
+# mv-model(7) section 7.2-7.8 counts on the real unloaded valve, when it can be made.
 # The check values are the authors' run's, so the run's collagen law is
 # used (the paper's law moves the unloaded valve by up to 7e-8 cm, enough to
-# move the first ray point by 1e-9 cm).  MODEL.md's paper-direction ray
+# move the first ray point by 1e-9 cm).  mv-model(7)'s paper-direction ray
 # counts come from an independent implementation that we do not match
 # exactly (113/487 here against 115/469, with the same angle statistics
 # between the two directions, max 6.6 and mean 2.4 degrees): those counts

@@ -1,7 +1,7 @@
 /* fixture.h: test streams built with the library.  fx_collagen(N) is the
  * mv-mesh design stream (initial guess) turned into a collagen stream at
  * its own geometry by mv_constitute_assign, as mv-constitute does at the
- * loaded one (MODEL.md section 6).  Its forces are then those of the
+ * loaded one (mv-model(7) section 6).  Its forces are then those of the
  * design law. */
 #ifndef MV_FIXTURE_H
 #define MV_FIXTURE_H

@@ -1,4 +1,4 @@
-/* test_constitute.c: the collagen law of MODEL.md section 6 on the loaded
+/* test_constitute.c: the collagen law of mv-model(7) section 6 on the loaded
  * valve: tau(E0) equals each link's design tension, |F| at the start of
  * the p = 0 solve against the reference (N = 32, 64, 128), the unloaded
  * solve converging, and the residual strains at N = 64. */
@@ -126,7 +126,7 @@ main(void)
 	mv_law w = {MV_LAW_COLLAGEN_RUN, 1, 1, 0, 0};
 
 	mv_constitute_defaults(&o);
-	CHECK(o.lambda == 49.9643 && o.estar == 0.145 && o.strain == 0.16, "defaults of MODEL.md 6");
+	CHECK(o.lambda == 49.9643 && o.estar == 0.145 && o.strain == 0.16, "defaults of mv-model(7) section 6");
 	CHECK_REL(mv_law_tension(&w, 1.16, NULL), 1.1375e7, 1e-12, "run law at E0: 1.1375e7 kappa");
 	case_N(32, 2.104426e5);
 	case_N(64, 1.182461e5);

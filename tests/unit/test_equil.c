@@ -1,4 +1,4 @@
-/* test_equil.c: the equilibrium equations of MODEL.md section 5: problem
+/* test_equil.c: the equilibrium equations of mv-model(7) section 5: problem
  * sizes and nnz(J), the initial residual norms, the Taylor test of the
  * analytic Jacobian, the reference Newton history at N = 32 and 64, and a
  * linear-spring chain whose solution is known exactly. */
@@ -21,7 +21,7 @@ count_region(const mv_stream *s, const char *region)
 	return n;
 }
 
-/* Sizes, nnz(J) and |F(x0)| against MODEL.md section 5. */
+/* Sizes, nnz(J) and |F(x0)| against mv-model(7) section 5. */
 static void
 sizes_and_residual(long N, long leaflet, long ring, long tree, long unknowns, long nnz,
                    double res0)
@@ -57,7 +57,7 @@ sizes_and_residual(long N, long leaflet, long ring, long tree, long unknowns, lo
 	mv_sparse_get_stats(J, &st);
 	CHECK(st.nnz == nnz, "N = %ld: nnz(J) = %ld (want %ld)", N, st.nnz, nnz);
 	f.residual(f.ctx, x, 100 * MV_MMHG, F, &e);
-	/* MODEL.md prints 7 digits: half a unit of the last is 0.05 dyn here */
+	/* mv-model(7) prints 7 digits: half a unit of the last is 0.05 dyn here */
 	CHECK_NEAR(mv_newton_norm(F, f.n), res0, 0.05, "|F(x0)| at 100 mmHg to 7 digits");
 	mv_sparse_free(J);
 	free(x);

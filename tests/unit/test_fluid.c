@@ -2,7 +2,7 @@
  * Taylor-Green decays by the exact discrete Crank-Nicolson factor with
  * convection off, converges at second order in space and time with it on
  * (2D, and 3D in each coordinate plane); D u stays at round-off; the
- * square duct starts up as IB.md section 4 tabulates, at second order;
+ * square duct starts up as mv-fluid(7) section 4 tabulates, at second order;
  * walls leave O(dt^2) slip and the coupled solve none; a no-slip box with
  * convection self-converges; the straightener acts as specified. */
 #include <stdlib.h>
@@ -146,7 +146,7 @@ tg_time_order(void)
 }
 
 /* Square duct [-1, 1]^2 x periodic z, mu = rho = G = 1, from rest: the
- * mean axial velocity at nu t / a^2 = 0.05 and 0.25 (IB.md section 4). */
+ * mean axial velocity at nu t / a^2 = 0.05 and 0.25 (mv-fluid(7) section 4). */
 static void
 duct(int n, double *rel05, double *rel25)
 {

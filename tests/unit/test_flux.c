@@ -146,8 +146,8 @@ test_reynolds(void)
 	g.rbar = 1.78;
 	CHECK_REL(mv_flux_reynolds(&g, 334.5), 2706, 2e-3, "Re_max with the rounded A, rbar");
 	mv_flux_ring_exact(&o, &g);
-	CHECK_NEAR(g.area, 10.2575, 1e-4, "continuous ring area (MODEL.md 1)");
-	CHECK_NEAR(g.rbar, 1.8733, 1e-4, "continuous ring mean distance (MODEL.md 1)");
+	CHECK_NEAR(g.area, 10.2575, 1e-4, "continuous ring area (mv-model(7) section 1)");
+	CHECK_NEAR(g.rbar, 1.8733, 1e-4, "continuous ring mean distance (mv-model(7) section 1)");
 }
 
 static void

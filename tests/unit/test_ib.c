@@ -141,7 +141,7 @@ maxdiff(const double *a, const double *b, long n)
 	return m;
 }
 
-/* IB.md section 2 step 5 recomputed outside ib.c: after a step of
+/* mv-fluid(7) section 2 step 5 recomputed outside ib.c: after a step of
  * membrane2d (past start-up, so u^n != u^{n+1}), X^{n+1} = X^n + dt
  * J[X^{n+1/2}] (u^n + u^{n+1})/2 with X^{n+1/2} = X^n + dt/2 U^n, and
  * U^{n+1} = J[X^{n+1}] u^{n+1}; weights at X^n instead must differ. */

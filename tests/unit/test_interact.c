@@ -1,4 +1,4 @@
-/* test_interact: spreading and interpolation on the MAC grid (IB.md
+/* test_interact: spreading and interpolation on the MAC grid (mv-fluid(7)
  * sections 1 and 4): adjointness <S F, u>_h = <F, J u> to round-off in 2D
  * and 3D, periodic and next to no-slip and free-slip walls, every kernel;
  * total force and torque preserved away from walls; constants

@@ -1,4 +1,4 @@
-/* test_kernel: IB kernels against IB.md section 1: reference values, the
+/* test_kernel: IB kernels against mv-fluid(7) section 1: reference values, the
  * fast IB_5 weights, partition of unity, moments, sums of squares; the
  * derivative weights against central differences, their moments, their
  * continuity where the node range shifts, and the smoothness each kernel

@@ -1,5 +1,5 @@
 /* test_mesh: counts, invariants, coefficients and initial guess of the
- * design problem against MODEL.md sections 2-5. */
+ * design problem against mv-model(7) sections 2-5. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -67,7 +67,7 @@ check_counts(void)
 	}
 }
 
-/* MODEL.md section 2: links per family. */
+/* mv-model(7) section 2: links per family. */
 static void
 check_families(void)
 {
@@ -267,7 +267,7 @@ check_initial_guess(void)
 			badroot += strcmp(mv_col_str(reg, w[i].roots[k]), "papillary") ||
 			           mv_table_num(v, "tree")[w[i].roots[k]] != (double)(k + 1);
 		if (w[i].roots[0])
-			CHECK(badroot == 0, "N = %ld: root vertices at the indices of MODEL.md 7.5", w[i].N);
+			CHECK(badroot == 0, "N = %ld: root vertices at the indices of mv-model(7) section 7.5", w[i].N);
 		mv_stream_free(s);
 	}
 }

@@ -1,4 +1,4 @@
-/* test_meter: the flow meter on the valve ring (IB.md section 6).
+/* test_meter: the flow meter on the valve ring (mv-fluid(7) section 6).
  * Trilinear interpolation reproduces linear fields on every staggering
  * (across the periodic seam too), vanishes on a no-slip wall and mirrors
  * evenly at a free-slip one; a uniform flow through a still polygon (a

@@ -1,4 +1,4 @@
-/* test_motion: the periodic motion of moving targets (force.h, MODEL.md
+/* test_motion: the periodic motion of moving targets (force.h, mv-model(7)
  * 7.5): anchors and anchor velocities against the paper's formula over
  * three cycles, the dashpot's U_t, the energy's moving anchor, the
  * paper's knots, the stream round trip and the reader's refusals. */
@@ -10,7 +10,7 @@
 
 static const double shift[3] = {1.25, 0, 0.25}, times[5] = {0, 0.1, 0.46, 0.5, 0.8};
 
-/* MODEL.md 7.5 written out: frac(t') and its slope, t' = t mod 0.8. */
+/* mv-model(7) section 7.5 written out: frac(t') and its slope, t' = t mod 0.8. */
 static double
 paper_frac(double t, double *slope)
 {

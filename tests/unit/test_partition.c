@@ -1,6 +1,6 @@
-/* test_partition: MODEL.md 7.2 on the remeshed collagen fixture: ring and
+/* test_partition: mv-model(7) section 7.2 on the remeshed collagen fixture: ring and
  * Cartesian counts (they depend on the ring and ds only) against the
- * table of MODEL.md, spring constants, rays inside the box in z = 0. */
+ * table of mv-model(7), spring constants, rays inside the box in z = 0. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

@@ -1,5 +1,5 @@
 /* test_pressure: the driving pressures against closed forms, quadrature,
- * the smoothed triangle wave's exact series and MODEL.md section 8. */
+ * the smoothed triangle wave's exact series and mv-model(7) section 8. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

@@ -1,4 +1,4 @@
-/* test_remesh: MODEL.md 7.1 invariants on a collagen fixture: pieces
+/* test_remesh: mv-model(7) section 7.1 invariants on a collagen fixture: pieces
  * shorter than 2 ds, total rest length and forces at the original vertices
  * unchanged, new vertices in equilibrium, a second pass changes nothing. */
 #include <math.h>

@@ -1,4 +1,4 @@
-/* test_ring: the valve ring of MODEL.md section 1. */
+/* test_ring: the valve ring of mv-model(7) section 1. */
 #include <stdlib.h>
 
 #include "mv.h"

@@ -1,4 +1,4 @@
-/* test_thicken: MODEL.md 7.3-7.4 on a remeshed collagen fixture: counts,
+/* test_thicken: mv-model(7) section 7.3-7.4 on a remeshed collagen fixture: counts,
  * stiffness divided so that the layers sum to the original, ties free of
  * force at rest (and the run's compressed ties), target constants. */
 #include <math.h>
@@ -81,7 +81,7 @@ test_counts_and_forces(long N)
 }
 
 /* The run's ties: spacing ds/2, rest ds, kappa 2e4 tau/(256 N)/3 as
- * written (MODEL.md 7.3: 1.9726912879e6 dyn/cm at N = 32), and the extra
+ * written (mv-model(7) section 7.3: 1.9726912879e6 dyn/cm at N = 32), and the extra
  * tie only where a partition vertex exists. */
 static void
 test_run_ties(void)
@@ -193,7 +193,7 @@ with_moving_column(const mv_stream *s)
 	return in;
 }
 
-/* MODEL.md 7.5: the roots' targets move with the paper's knots unless still. */
+/* mv-model(7) section 7.5: the roots' targets move with the paper's knots unless still. */
 static void
 test_motion(void)
 {
