@@ -38,12 +38,6 @@ mv_fft_setup(int threads, int measure, mv_err *e)
 	return 0;
 }
 
-int
-mv_fft_threads(void)
-{
-	return nthreads;
-}
-
 /* Grid arrays are large and often a power of two long, each mapped on
  * its own pages, so they would all start at one offset in a page and the
  * same index of several arrays (the streams of one stencil loop) would
@@ -182,4 +176,23 @@ mv_fft_cleanup(void)
 	if (threads_ready)
 		fftw_cleanup_threads();
 	threads_ready = 0;
+}
+
+int
+mv_fft_r2c(const double *x, long m, long nkeep, double *re, double *im)
+{
+	double *in = fftw_malloc((size_t)m * sizeof *in);
+	fftw_complex *out = fftw_malloc((size_t)(m / 2 + 1) * sizeof *out);
+	fftw_plan plan = in && out ? fftw_plan_dft_r2c_1d((int)m, in, out, FFTW_ESTIMATE) : NULL;
+
+	if (plan) {
+		memcpy(in, x, (size_t)m * sizeof *in);
+		fftw_execute(plan);
+		for (long j = 0; j <= nkeep; j++)
+			re[j] = out[j][0], im[j] = out[j][1];
+		fftw_destroy_plan(plan);
+	}
+	fftw_free(in);
+	fftw_free(out);
+	return !plan;
 }

@@ -21,7 +21,6 @@ enum {
  * the planner (measure = 0: FFTW_ESTIMATE,
  * deterministic; 1: FFTW_MEASURE).  Plans made earlier stay cached. */
 int mv_fft_setup(int nthreads, int measure, mv_err *e);
-int mv_fft_threads(void);
 /* Arrays for transforms: SIMD-aligned, zeroed; n doubles, each starting a
  * different number of cache lines into its pages (fft.c). */
 double *mv_fft_alloc(long n);
@@ -32,6 +31,11 @@ int mv_fft_r2r(int rank, const int *n, const long *stride, const int *kind, doub
                mv_err *e);
 /* Logical size of a kind on n points (the factor forward∘inverse gives). */
 double mv_fft_logical(int kind, int n);
+/* The unnormalised complex transform X_j = sum_{k<m} x_k exp(-2 pi i j k
+ * / m) of m real samples x, j = 0 .. nkeep (<= m/2), into re and im: a
+ * plan of its own per call (FFTW_ESTIMATE: it never overwrites x and
+ * gives the same result run to run).  1 if it cannot be planned. */
+int mv_fft_r2c(const double *x, long m, long nkeep, double *re, double *im);
 /* Frees every cached plan. */
 void mv_fft_cleanup(void);
 

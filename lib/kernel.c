@@ -17,17 +17,6 @@
 
 static const char *names[MV_NKERNELS] = {"ib3", "ib4", "ib5", "ib6"};
 
-int
-mv_kernel_code(const char *name)
-{
-	int i;
-
-	for (i = 0; i < MV_NKERNELS; i++)
-		if (!strcmp(names[i], name))
-			return i;
-	return -1;
-}
-
 const char *
 mv_kernel_name(int kind)
 {

@@ -10,8 +10,7 @@
 enum { MV_KERNEL_IB3, MV_KERNEL_IB4, MV_KERNEL_IB5, MV_KERNEL_IB6, MV_NKERNELS };
 #define MV_KERNEL_MAXW 6
 
-/* Kernel code of "ib3" .. "ib6", -1 if unknown. */
-int mv_kernel_code(const char *name);
+/* The name of kernel kind: "ib3" .. "ib6", "?" if unknown. */
 const char *mv_kernel_name(int kind);
 /* Number of grid nodes a point touches per direction (3, 4, 5, 6). */
 int mv_kernel_support(int kind);

@@ -9,12 +9,13 @@
 #include "err.h"
 #include "fluid.h"
 
+/* The initial field. */
 enum { MV_INIT_REST, MV_INIT_TAYLOR_GREEN, MV_INIT_SHEAR_LAYER };
-/* Where the immersed structure comes from: none, the input stream, or
- * generated (ib.h; membrane.h). */
 /* Spreading and interpolation: the paper's (interact.h) or the
  * divergence-free pair (dfib.h). */
 enum { MV_INTERP_STANDARD, MV_INTERP_DIVFREE };
+/* Where the immersed structure comes from: none, the input stream, or
+ * generated (ib.h; membrane.h). */
 enum { MV_STRUCT_NONE, MV_STRUCT_STREAM, MV_STRUCT_MEMBRANE, MV_STRUCT_ELLIPSE, MV_STRUCT_CYLINDER };
 
 #define MV_SCENE_MAXKEYS 96

@@ -219,21 +219,6 @@ mv_meta_set_double(mv_stream *s, const char *key, double v)
 	return mv_meta_set(s, key, "%.17g", v);
 }
 
-void
-mv_meta_remove(mv_stream *s, const char *key)
-{
-	int i;
-
-	for (i = 0; i < s->nmeta; i++)
-		if (!strcmp(s->meta[i].key, key)) {
-			free(s->meta[i].key);
-			free(s->meta[i].val);
-			memmove(&s->meta[i], &s->meta[i + 1], (size_t)(s->nmeta - i - 1) * sizeof *s->meta);
-			s->nmeta--;
-			return;
-		}
-}
-
 int
 mv_meta_double(const mv_stream *s, const char *key, double *v, mv_err *e)
 {

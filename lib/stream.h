@@ -76,7 +76,6 @@ int mv_meta_set_double(mv_stream *s, const char *key, double v);
 /* Numeric metadata: 0 ok; 1 with "metadata KEY: ..." when missing or bad. */
 int mv_meta_double(const mv_stream *s, const char *key, double *v, mv_err *e);
 int mv_meta_long(const mv_stream *s, const char *key, long *v, mv_err *e);
-void mv_meta_remove(mv_stream *s, const char *key);
 
 /* Tables. */
 mv_table *mv_stream_table(const mv_stream *s, const char *name);
