@@ -46,10 +46,34 @@ typedef struct {
 	int len;
 } pass;
 
-#define SUM4(d)                                                             \
-	(c == 0    ? P##d[i] + P##d[i - 1] + R##d[i] + R##d[i - 1]                 \
-	 : d == 0 ? P##d[i] + Q##d[i] + P##d[i + 1] + Q##d[i + 1]                  \
-	          : P##d[i] + Q##d[i] + R##d[i] + S##d[i])
+/* That average for direction d != c from its rows p, q, r, s, in the
+ * order above. */
+static inline __attribute__((always_inline)) double
+avg4(int c, int d, const double *p, const double *q, const double *r, const double *s, int i)
+{
+	if (c == 0)
+		return p[i] + p[i - 1] + r[i] + r[i - 1];
+	if (d == 0)
+		return p[i] + q[i] + p[i + 1] + q[i + 1];
+	return p[i] + q[i] + r[i] + s[i];
+}
+
+/* The rows of u_d that avg4 reads for component c (the others NULL, so
+ * no specialised loop loads them). */
+typedef struct {
+	const double *p, *q, *r, *s;
+} avg_rows;
+
+static inline __attribute__((always_inline)) avg_rows
+avg_rows_of(const pass *ps, int c, int d, int dim)
+{
+	int on = d != c && d < dim;
+
+	return (avg_rows){.p = on ? ps->P[d] : NULL,
+	                  .q = on && c != 0 ? ps->Q[d] : NULL,
+	                  .r = on && (c == 0 || d != 0) ? ps->R[d] : NULL,
+	                  .s = on && c != 0 && d != 0 ? ps->S[d] : NULL};
+}
 
 /* The vector loop of points from .. to - 1 of one pass: e = scale
  * (u . grad) u_c + b L u_c, or with lap, e = the first and lap = the
@@ -58,15 +82,8 @@ typedef struct {
 static inline __attribute__((always_inline)) void
 pass_loop(const pass *ps, double *e, double *lap, int c, int dim, int from, int to)
 {
-	/* only the ones the formula of (c, d) reads are set */
-#define USED(d, q) ((d) != c && (d) < dim && ((q) == 'P' || ((q) == 'Q' && c != 0) ||  \
-	                ((q) == 'R' && (c == 0 || (d) != 0)) || ((q) == 'S' && c != 0 && (d) != 0)))
-#define VEL(q, d) (USED(d, #q[0]) ? ps->q[d] : NULL)
-	const double *P0 = VEL(P, 0), *Q0 = VEL(Q, 0), *R0 = VEL(R, 0), *S0 = VEL(S, 0);
-	const double *P1 = VEL(P, 1), *Q1 = VEL(Q, 1), *R1 = VEL(R, 1), *S1 = VEL(S, 1);
-	const double *P2 = VEL(P, 2), *Q2 = VEL(Q, 2), *R2 = VEL(R, 2), *S2 = VEL(S, 2);
-#undef VEL
-#undef USED
+	avg_rows a0 = avg_rows_of(ps, c, 0, dim), a1 = avg_rows_of(ps, c, 1, dim);
+	avg_rows a2 = avg_rows_of(ps, c, 2, dim);
 	const double *x = ps->n.x, *y0 = ps->n.y[0], *y1 = ps->n.y[1], *y3 = ps->n.y[3];
 	const double *y4 = ps->n.y[4], *z0 = ps->n.z[0], *z1 = ps->n.z[1], *z3 = ps->n.z[3];
 	const double *z4 = ps->n.z[4];
@@ -77,10 +94,10 @@ pass_loop(const pass *ps, double *e, double *lap, int c, int dim, int from, int 
 	for (int i = from; i < to; i++) {
 		double u0 = x[i], u2 = 2 * u0, u6 = 6 * u0, sx, sy, sz = 0, v, l;
 		/* the own velocity as 4 u: the same 1/4 as the averages */
-		v = upwind(x[i - 2], x[i - 1], u6, x[i + 1], x[i + 2], c == 0 ? 4 * u0 : SUM4(0), ih0, &sx);
-		v += upwind(y0[i], y1[i], u6, y3[i], y4[i], c == 1 ? 4 * u0 : SUM4(1), ih1, &sy);
+		v = upwind(x[i - 2], x[i - 1], u6, x[i + 1], x[i + 2], c == 0 ? 4 * u0 : avg4(c, 0, a0.p, a0.q, a0.r, a0.s, i), ih0, &sx);
+		v += upwind(y0[i], y1[i], u6, y3[i], y4[i], c == 1 ? 4 * u0 : avg4(c, 1, a1.p, a1.q, a1.r, a1.s, i), ih1, &sy);
 		if (dim == 3)
-			v += upwind(z0[i], z1[i], u6, z3[i], z4[i], c == 2 ? 4 * u0 : SUM4(2), ih2, &sz);
+			v += upwind(z0[i], z1[i], u6, z3[i], z4[i], c == 2 ? 4 * u0 : avg4(c, 2, a2.p, a2.q, a2.r, a2.s, i), ih2, &sz);
 		l = hx * (sx - u2) + hy * (sy - u2);
 		if (dim == 3)
 			l += hz * (sz - u2);
@@ -92,36 +109,40 @@ pass_loop(const pass *ps, double *e, double *lap, int c, int dim, int from, int 
 	}
 }
 
-/* The pass in vector loops with no scalar tail (MV_ROW_SPANS). */
+/* The pass in vector loops with no scalar tail (mv_row_spans). */
 static inline __attribute__((always_inline)) void
 pass_spans(const pass *ps, double *e, double *lap, int c, int dim)
 {
-#define PASS_SPAN(from, to) pass_loop(ps, e, lap, c, dim, from, to)
-	MV_ROW_SPANS(ps->len, PASS_SPAN);
-#undef PASS_SPAN
+	int from[2], to[2], n = mv_row_spans(ps->len, from, to);
+
+	for (int s = 0; s < n; s++)
+		pass_loop(ps, e, lap, c, dim, from[s], to[s]);
 }
 
-#define PASS_RUN(lap)                                  \
-	do {                                               \
-		if (dim == 2 && c == 0)                        \
-			pass_spans(ps, e, lap, 0, 2);               \
-		else if (dim == 2)                             \
-			pass_spans(ps, e, lap, 1, 2);               \
-		else if (c == 0)                               \
-			pass_spans(ps, e, lap, 0, 3);               \
-		else if (c == 1)                               \
-			pass_spans(ps, e, lap, 1, 3);               \
-		else                                           \
-			pass_spans(ps, e, lap, 2, 3);               \
-	} while (0)
+/* pass_spans with c, dim and whether lap is given made constants: one
+ * specialised loop per case. */
+static inline __attribute__((always_inline)) void
+pass_cases(const pass *ps, double *e, double *lap, int c, int dim)
+{
+	if (dim == 2 && c == 0)
+		pass_spans(ps, e, lap, 0, 2);
+	else if (dim == 2)
+		pass_spans(ps, e, lap, 1, 2);
+	else if (c == 0)
+		pass_spans(ps, e, lap, 0, 3);
+	else if (c == 1)
+		pass_spans(ps, e, lap, 1, 3);
+	else
+		pass_spans(ps, e, lap, 2, 3);
+}
 
 MV_SIMD_CLONES static void
 pass_run(const pass *ps, double *e, double *lap, int c, int dim)
 {
 	if (lap)
-		PASS_RUN(lap);
+		pass_cases(ps, e, lap, c, dim);
 	else
-		PASS_RUN((double *)NULL);
+		pass_cases(ps, e, NULL, c, dim);
 }
 
 void

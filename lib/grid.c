@@ -385,14 +385,12 @@ mv_grid_div_rows(const mv_grid *g, double *const *u, long r0, long r1, double *d
 			const double *b = uc[1] + t0, *cz = g->dim == 3 ? uc[2] + t0 : NULL;
 			double *dt = dr + t0;
 			long oy = off[1], oz = off[2];
-#define DIV3(from, to) div_loop(dt, a, b, cz, oy, oz, ihx, ihy, ihz, 1, from, to)
-#define DIV2(from, to) div_loop(dt, a, b, cz, oy, oz, ihx, ihy, ihz, 0, from, to)
-			if (g->dim == 3)
-				MV_ROW_SPANS(len, DIV3);
-			else
-				MV_ROW_SPANS(len, DIV2);
-#undef DIV3
-#undef DIV2
+			int from[2], to[2], spans = mv_row_spans(len, from, to);
+			for (int sp = 0; sp < spans; sp++)
+				if (g->dim == 3)
+					div_loop(dt, a, b, cz, oy, oz, ihx, ihy, ihz, 1, from[sp], to[sp]);
+				else
+					div_loop(dt, a, b, cz, oy, oz, ihx, ihy, ihz, 0, from[sp], to[sp]);
 		}
 	}
 }

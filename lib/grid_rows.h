@@ -46,20 +46,24 @@ void mv_grid_grad_add_rows(const mv_grid *g, int c, const double *p, double scal
  * copies of a pass (MV_ROW_PAD doubles: two ghosts either side) fit on
  * the stack. */
 enum { MV_ROW_CHUNK = 256, MV_ROW_PAD = MV_ROW_CHUNK + 4 };
-/* LOOP(from, to) over [0, n) in spans that are whole vectors of 4 (2 in
- * SSE2): a row whose length is no multiple of 4 has its last 4 points
- * done twice instead of a scalar tail.  Only for loops whose outputs are
- * none of their inputs (then the second time writes the same bits). */
-#define MV_ROW_SPANS(n, LOOP)                       \
-	do {                                            \
-		int tail_ = (n) % 4;                        \
-		if (tail_ == 0 || (n) < 4) {                \
-			LOOP(0, (n));                           \
-		} else {                                    \
-			LOOP(0, (n) - tail_);                   \
-			LOOP((n) - 4, (n));                     \
-		}                                           \
-	} while (0)
+/* The spans of [0, n) that are whole vectors of 4 (2 in SSE2): [from[s],
+ * to[s]) for s below the count returned (1 or 2).  A row whose length is
+ * no multiple of 4 has its last 4 points done twice instead of a scalar
+ * tail: only for loops whose outputs are none of their inputs (then the
+ * second time writes the same bits). */
+static inline int
+mv_row_spans(int n, int *from, int *to)
+{
+	int tail = n % 4;
+
+	from[0] = 0;
+	if (tail == 0 || n < 4) {
+		to[0] = n;
+		return 1;
+	}
+	to[0] = n - tail, from[1] = n - 4, to[1] = n;
+	return 2;
+}
 /* The stored index and parity of index t (-2 .. m[d] + 1) along axis d of
  * s: t itself inside, else the point the tables mirror or wrap it to. */
 void mv_grid_ghost(const mv_stag *s, int d, int t, int *to, double *sign);
