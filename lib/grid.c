@@ -18,13 +18,17 @@
 #define NB(s, d, o, i) ((s)->nb[d][((o) + 2) * (s)->m[d] + (i)])
 #define SG(s, d, o, i) ((s)->sg[d][((o) + 2) * (s)->m[d] + (i)])
 
-/* The stored index and parity of neighbour t = i + o along a boundary. */
-static void
-mirror(int wall, int face, int n, double par, int t, int *to, double *sign)
+/* One rule for ghosts and wall reflections, used three ways: this file
+ * tabulates it two deep for the stencils (nb, sg, and the x ghosts
+ * gx_at, gx_sg), the advection ring copies its ghosts from those tables
+ * (mv_grid_ghost), and interact.c tabulates it as deep as a kernel
+ * reaches, there with the wall faces themselves weighted 0. */
+void
+mv_grid_mirror(int bc, int face, int n, double par, int t, int *to, double *sign)
 {
 	*to = t;
 	*sign = 1;
-	if (!wall) {
+	if (bc == MV_BC_PERIODIC) {
 		*to = (t % n + n) % n;
 	} else if (face && (t < 0 || t > n)) {
 		*to = t < 0 ? -t : 2 * n - t;
@@ -125,7 +129,7 @@ stag_init(mv_stag *s, const mv_grid *g, int face, mv_err *e)
 				int to = i;
 				double sign = 1;
 				if (d < g->dim)
-					mirror(wall, isface, n, par, i + o, &to, &sign);
+					mv_grid_mirror(g->bc[d], isface, n, par, i + o, &to, &sign);
 				s->nb[d][(o + 2) * s->m[d] + i] = (long)(to - i);
 				s->sg[d][(o + 2) * s->m[d] + i] = sign;
 			}

@@ -52,6 +52,12 @@ int mv_grid_init(mv_grid *g, int dim, const int *n, const double *h, const doubl
 void mv_grid_free(mv_grid *g);
 /* A zeroed array for one staggering (mv_fft_alloc). */
 double *mv_grid_alloc(const mv_stag *s);
+/* The stored index *to and parity *sign of index t (any) along an axis
+ * of n cells with boundary bc: face says whether the points are the
+ * faces along it (0 .. n stored at a wall), par the parity across a wall
+ * of points that are not (-1 no-slip velocity, 1 pressure and free-slip).
+ * Periodic axes wrap; walls reflect, once. */
+void mv_grid_mirror(int bc, int face, int n, double par, int t, int *to, double *sign);
 /* Coordinate along axis d of stored index i of staggering s. */
 double mv_grid_coord(const mv_grid *g, const mv_stag *s, int d, int i);
 /* Coordinate v (cm) along periodic axis d wrapped into [lo, lo + n h). */

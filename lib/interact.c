@@ -28,23 +28,17 @@
 typedef double v4 __attribute__((vector_size(32)));
 #define LOAD4(v, p) memcpy(&(v), (p), sizeof(v))   /* unaligned; a function would pass v4 by value */
 
-/* Stored index and sign of node i of an axis of n cells. */
+/* Stored index and sign of node i of an axis of n cells: the grid's rule
+ * (mv_grid_mirror), except that the wall faces themselves get sign 0
+ * (no unknown there: a force spread onto one is dropped, and u is 0 on
+ * it).  A table of its own because a kernel reaches deeper than the
+ * grid's two-deep stencil tables. */
 static void
 node_map(int bc, int face, int n, int i, int *to, double *sign)
 {
-	double par = bc == MV_BC_FREESLIP && !face ? 1 : -1;
-
-	*to = i, *sign = 1;
-	if (bc == MV_BC_PERIODIC) {
-		*to = (i % n + n) % n;
-	} else if (face) {
-		if (i <= 0 || i >= n)
-			*sign = i == 0 || i == n ? 0 : -1;
-		*to = i < 0 ? -i : i > n ? 2 * n - i : i;
-	} else if (i < 0 || i >= n) {
-		*to = i < 0 ? -1 - i : 2 * n - 1 - i;
-		*sign = par;
-	}
+	mv_grid_mirror(bc, face, n, bc == MV_BC_FREESLIP ? 1 : -1, i, to, sign);
+	if (face && bc != MV_BC_PERIODIC && (i == 0 || i == n))
+		*sign = 0;
 }
 
 static int
