@@ -15,6 +15,7 @@
 
 #include "equil.h"
 #include "err.h"
+#include "force.h"
 #include "law.h"
 #include "mesh.h"
 #include "newton.h"
@@ -71,79 +72,25 @@ read_vertices(mv_equil *q, const mv_table *v, mv_err *e)
 	return 0;
 }
 
-/* Column c of t, or an error naming the law that needs it. */
-static const double *
-need(const mv_table *t, const char *c, const char *law, mv_err *e)
-{
-	const double *v = mv_table_num(t, c);
-
-	if (!v)
-		mv_err_set(e, "links: law %s needs a number column %s", law, c);
-	return v;
-}
-
-static int
-link_law(mv_law *w, const mv_table *t, long i, const char *name, double lambda, double estar,
-         mv_err *e)
-{
-	const double *k, *len;
-	char row[96];
-	int decr;
-
-	memset(w, 0, sizeof *w);
-	if ((w->law = mv_law_code(name)) < 0)
-		return mv_err_set(e, "%s: unknown law '%s'", mv_table_row(t, i, row, sizeof row), name);
-	decr = w->law == MV_LAW_DECREASING;
-	if (!(k = need(t, decr ? "tmax" : "kappa", name, e)) ||
-	    !(len = need(t, decr ? "lscale" : "rest", name, e)))
-		return 1;
-	w->k = k[i], w->len = len[i];
-	w->lambda = lambda, w->estar = estar;
-	/* a linear spring may have rest length 0; the other laws divide by it */
-	/* a negative stiffness pushes where it should pull: no valve */
-	if (!(w->len > 0 || (w->law == MV_LAW_LINEAR && w->len == 0)) || !(w->k > 0) ||
-	    !isfinite(w->k) || !isfinite(w->len))
-		return mv_err_set(e, "%s: law %s needs a finite positive %s (got %.17g) and a positive "
-		                  "%s (got %.17g)", mv_table_row(t, i, row, sizeof row), name,
-		                  decr ? "tmax" : "kappa", w->k, decr ? "lscale" : "rest", w->len);
-	return 0;
-}
-
-static int
-meta_or(const mv_stream *s, const char *key, double dflt, double *v, mv_err *e)
-{
-	*v = dflt;
-	return mv_meta_get(s, key) ? mv_meta_double(s, key, v, e) : 0;
-}
-
 static int
 read_links(mv_equil *q, const mv_stream *s, mv_err *e)
 {
 	const mv_table *t = mv_stream_table(s, "links");
 	const double *a, *b;
-	const mv_col *law;
-	double lambda, estar;
 	long i;
 
 	if (!t)
 		return mv_err_set(e, "the stream has no links section");
-	a = mv_table_num(t, "a"), b = mv_table_num(t, "b"), law = mv_table_word(t, "law");
-	if (!a || !b || !law)
+	a = mv_table_num(t, "a"), b = mv_table_num(t, "b");
+	if (!a || !b || !mv_table_word(t, "law"))
 		return mv_err_set(e, "links: need columns a b law");
-	if (meta_or(s, "lambda", MV_COLLAGEN_LAMBDA, &lambda, e) ||
-	    meta_or(s, "estar", MV_COLLAGEN_ESTAR, &estar, e))
-		return 1;
 	q->nl = t->n;
 	if (!(q->la = mv_alloc((size_t)q->nl, sizeof *q->la)) ||
-	    !(q->lb = mv_alloc((size_t)q->nl, sizeof *q->lb)) ||
-	    !(q->law = mv_alloc((size_t)q->nl, sizeof *q->law)))
+	    !(q->lb = mv_alloc((size_t)q->nl, sizeof *q->lb)))
 		return mv_err_set(e, "out of memory");
-	for (i = 0; i < q->nl; i++) {
+	for (i = 0; i < q->nl; i++)
 		q->la[i] = (long)a[i], q->lb[i] = (long)b[i];
-		if (link_law(&q->law[i], t, i, mv_col_str(law, i), lambda, estar, e))
-			return 1;
-	}
-	return 0;
+	return mv_force_laws(s, &q->law, e);
 }
 
 /* Stencil of the point v at (j, k); 0, or 1 when a neighbour is missing. */

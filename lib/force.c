@@ -23,52 +23,50 @@ mv_force_length(const mv_table *v, const mv_table *l, long r)
 	            (z[j] - z[i]) * (z[j] - z[i]));
 }
 
-/* The two columns a law reads. */
-static void
-law_columns(int law, const char **k, const char **len)
+/* Column c of t, or an error naming the law that needs it. */
+static const double *
+need(const mv_table *t, const char *c, const char *law, mv_err *e)
 {
-	*k = law == MV_LAW_DECREASING ? "tmax" : "kappa";
-	*len = law == MV_LAW_DECREASING ? "lscale" : "rest";
+	const double *v = mv_table_num(t, c);
+
+	if (!v)
+		mv_err_set(e, "links: law %s needs a number column %s", law, c);
+	return v;
 }
 
 static int
-collagen_meta(const mv_stream *s, double *lambda, double *estar, mv_err *e)
+meta_or(const mv_stream *s, const char *key, double dflt, double *v, mv_err *e)
 {
-	if (mv_meta_double(s, "lambda", lambda, e) || mv_meta_double(s, "estar", estar, e))
-		return mv_err_prefix(e, "collagen law");
-	return 0;
+	*v = dflt;
+	return mv_meta_get(s, key) ? mv_meta_double(s, key, v, e) : 0;
 }
 
-/* cm[0..1] holds lambda and estar once read (cm[2] != 0). */
+/* The law of links row i, named name. */
 static int
-link_law(const mv_stream *s, const mv_table *l, long r, mv_law *w, double cm[3], mv_err *e)
+link_law(mv_law *w, const mv_table *t, long i, const char *name, double lambda, double estar,
+         mv_err *e)
 {
-	const mv_col *law = mv_table_word(l, "law");
-	const char *kname, *lname;
 	const double *k, *len;
-	char row[80];
+	char row[96];
+	int decr;
 
-	w->law = mv_law_code(mv_col_str(law, r));
-	if (w->law < 0)
-		return mv_err_set(e, "%s: unknown law '%s'", mv_table_row(l, r, row, sizeof row),
-		                  mv_col_str(law, r));
-	law_columns(w->law, &kname, &lname);
-	if (!(k = mv_table_num(l, kname)) || !(len = mv_table_num(l, lname)))
-		return mv_err_set(e, "links: law %s needs columns %s and %s", mv_law_name(w->law), kname,
-		                  lname);
-	w->k = k[r];
-	w->len = len[r];
-	w->lambda = w->estar = 0;
-	if (w->law == MV_LAW_COLLAGEN) {
-		if (!cm[2] && collagen_meta(s, &cm[0], &cm[1], e))
-			return 1;
-		cm[2] = 1;
-		w->lambda = cm[0];
-		w->estar = cm[1];
-	}
-	if (w->law != MV_LAW_LINEAR && !(w->len > 0))
-		return mv_err_set(e, "%s: %s %.17g: expected > 0", mv_table_row(l, r, row, sizeof row),
-		                  lname, w->len);
+	memset(w, 0, sizeof *w);
+	if ((w->law = mv_law_code(name)) < 0)
+		return mv_err_set(e, "%s: unknown law '%s'", mv_table_row(t, i, row, sizeof row), name);
+	decr = w->law == MV_LAW_DECREASING;
+	if (!(k = need(t, decr ? "tmax" : "kappa", name, e)) ||
+	    !(len = need(t, decr ? "lscale" : "rest", name, e)))
+		return 1;
+	w->k = k[i], w->len = len[i];
+	if (w->law == MV_LAW_COLLAGEN)
+		w->lambda = lambda, w->estar = estar;
+	/* a linear spring may have rest length 0; the other laws divide by it */
+	/* a negative stiffness pushes where it should pull: no valve */
+	if (!(w->len > 0 || (w->law == MV_LAW_LINEAR && w->len == 0)) || !(w->k > 0) ||
+	    !isfinite(w->k) || !isfinite(w->len))
+		return mv_err_set(e, "%s: law %s needs a finite positive %s (got %.17g) and a positive "
+		                  "%s (got %.17g)", mv_table_row(t, i, row, sizeof row), name,
+		                  decr ? "tmax" : "kappa", w->k, decr ? "lscale" : "rest", w->len);
 	return 0;
 }
 
@@ -76,22 +74,35 @@ int
 mv_force_laws(const mv_stream *s, mv_law **out, mv_err *e)
 {
 	const mv_table *l = mv_stream_table(s, "links");
-	double cm[3] = {0, 0, 0};
+	const mv_col *law;
+	double lambda = 0, estar = 0;
+	int have_meta = 0;
 	mv_law *w;
 	long r;
 
 	*out = NULL;
 	if (!l)
 		return mv_err_set(e, "no links section");
-	if (!mv_table_word(l, "law"))
+	if (!(law = mv_table_word(l, "law")))
 		return mv_err_set(e, "links: no law column");
 	if (!(w = mv_alloc((size_t)l->n + 1, sizeof *w)))
 		return mv_err_set(e, "out of memory");
-	for (r = 0; r < l->n; r++)
-		if (link_law(s, l, r, &w[r], cm, e)) {
+	for (r = 0; r < l->n; r++) {
+		const char *name = mv_col_str(law, r);
+		/* the metadata are read where a link needs them */
+		if (!have_meta && mv_law_code(name) == MV_LAW_COLLAGEN) {
+			if (meta_or(s, "lambda", MV_COLLAGEN_LAMBDA, &lambda, e) ||
+			    meta_or(s, "estar", MV_COLLAGEN_ESTAR, &estar, e)) {
+				free(w);
+				return mv_err_prefix(e, "collagen law");
+			}
+			have_meta = 1;
+		}
+		if (link_law(&w[r], l, r, name, lambda, estar, e)) {
 			free(w);
 			return 1;
 		}
+	}
 	*out = w;
 	return 0;
 }

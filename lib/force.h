@@ -8,10 +8,13 @@
 #include "law.h"
 #include "stream.h"
 
-/* The law of each link from its columns: law decreasing reads tmax and
- * lscale; collagen, collagen_run and linear read kappa and rest; collagen
- * also reads the metadata lambda and estar.  *out is an array of
- * links->n laws (the caller frees it).  0, or 1 naming the first bad link. */
+/* The law of each link from its columns, the one reader of the link laws
+ * (mv-equilibrium's, mv-constitute's and the fluid's): law decreasing
+ * reads tmax and lscale; collagen, collagen_run and linear read kappa and
+ * rest, finite and positive (a linear rest length may be 0); collagen
+ * also reads the metadata lambda and estar (absent: the law's defaults).
+ * *out is an array of links->n laws (the caller frees it).  0, or 1
+ * naming the first bad link. */
 int mv_force_laws(const mv_stream *s, mv_law **out, mv_err *e);
 
 /* Net force of the links on each vertex: F[3i..3i+2] (dyn) gets the sum of
