@@ -21,7 +21,7 @@ now(void)
 
 /* Max |series - smoothed waveform| over 8000 times of one period. */
 static double
-truncation(const mv_pressure_points *w, const mv_pressure_series *s, double tau)
+truncation(const mv_pressure_points *w, const mv_pressure_harmonics *s, double tau)
 {
 	double err = 0;
 	int k;
@@ -37,7 +37,7 @@ truncation(const mv_pressure_points *w, const mv_pressure_series *s, double tau)
 
 /* Seconds per recurrence evaluation, timed over n evaluations. */
 static double
-per_eval(const mv_pressure_series *s, long n, double *sink)
+per_eval(const mv_pressure_harmonics *s, long n, double *sink)
 {
 	double t0 = now();
 	long k;
@@ -52,7 +52,7 @@ harmonics_study(const mv_pressure_points *w, double *sink)
 {
 	static const int ns[] = {25, 50, 100, 150, 200, 300, 400, 600, 800, 1200, 1600};
 	mv_pressure_opts o;
-	mv_pressure_series s;
+	mv_pressure_harmonics s;
 	mv_err e;
 	size_t i;
 
@@ -65,7 +65,7 @@ harmonics_study(const mv_pressure_points *w, double *sink)
 			return 1;
 		}
 		printf("%5d  %.3e  %8.1f\n", ns[i], truncation(w, &s, o.tau), 1e9 * per_eval(&s, 200000, sink));
-		mv_pressure_series_free(&s);
+		mv_pressure_harmonics_free(&s);
 	}
 	return 0;
 }
@@ -75,7 +75,7 @@ static int
 steps_study(const mv_pressure_points *w, long steps, double *sink)
 {
 	mv_pressure_opts o;
-	mv_pressure_series s;
+	mv_pressure_harmonics s;
 	mv_pressure_table tab;
 	double *ref = malloc((size_t)steps * sizeof *ref), t0, tn, tr, tb, tbuild, dr = 0, dt = 0;
 	mv_err e;
@@ -114,7 +114,7 @@ steps_study(const mv_pressure_points *w, long steps, double *sink)
 	       tn / tr, tn / tb, tn / (tb + tbuild));
 	*sink += ref[steps / 2];
 	mv_pressure_table_free(&tab);
-	mv_pressure_series_free(&s);
+	mv_pressure_harmonics_free(&s);
 	free(ref);
 	return 0;
 }

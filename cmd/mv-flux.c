@@ -194,7 +194,7 @@ geometry(const opts *o, mv_flux_ring *g, mv_err *e)
 
 /* What the program computes before it writes anything. */
 typedef struct {
-	mv_flux_series s;
+	mv_flux_samples s;
 	mv_flux_beat *b, sum;
 	long nb, used;
 	mv_flux_ring g;
@@ -294,7 +294,7 @@ table(const opts *o, const result *r)
 
 /* The S1 sound into the temporary file of --wav. */
 static int
-sound(const mv_flux_series *s, const side_file *f, mv_err *e)
+sound(const mv_flux_samples *s, const side_file *f, mv_err *e)
 {
 	double *x;
 	long n;
@@ -313,7 +313,7 @@ sound(const mv_flux_series *s, const side_file *f, mv_err *e)
  * 4096 buckets, each giving its lowest and highest Q in time order: the
  * picture keeps every spike and gnuplot draws in a second. */
 static void
-plot_points(FILE *gp, const mv_flux_series *s, const double *cum)
+plot_points(FILE *gp, const mv_flux_samples *s, const double *cum)
 {
 	const long nb = 4096;
 	long b, i;
@@ -372,7 +372,7 @@ png_complete(const char *path)
  * it cannot open the file); SIGPIPE is ignored meanwhile so that a
  * gnuplot that dies is reported by its status. */
 static int
-gnuplot(const mv_flux_series *s, const double *cum, const side_file *f, mv_err *e)
+gnuplot(const mv_flux_samples *s, const double *cum, const side_file *f, mv_err *e)
 {
 	void (*old)(int) = signal(SIGPIPE, SIG_IGN);
 	FILE *gp = popen("exec gnuplot >/dev/null", "w");
@@ -400,7 +400,7 @@ gnuplot(const mv_flux_series *s, const double *cum, const side_file *f, mv_err *
 
 /* Flow and cumulative flow against time into the temporary file of --plot. */
 static int
-plot(const mv_flux_series *s, const side_file *f, mv_err *e)
+plot(const mv_flux_samples *s, const side_file *f, mv_err *e)
 {
 	double *cum;
 	long i;

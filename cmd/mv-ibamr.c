@@ -96,7 +96,7 @@ int
 main(int argc, char **argv)
 {
 	options o = {.scene = "chamber", .w = {.name = "valve"}};
-	mv_pressure_series drive = {0};
+	mv_pressure_harmonics drive = {0};
 	mv_ibamr_stats st;
 	mv_scene sc;
 	mv_stream *in = NULL;
@@ -111,7 +111,7 @@ main(int argc, char **argv)
 	     mv_ibamr_drive(o.drive ? o.drive : sc.drive, &drive, &e) ||
 	     mv_ibamr_write(in, &sc, &drive, &o.w, o.dir, &st, &e);
 	mv_stream_free(in);
-	mv_pressure_series_free(&drive);
+	mv_pressure_harmonics_free(&drive);
 	if (rc)
 		return mv_cli_fail("%s", e.msg);
 	summary(&o, &st);

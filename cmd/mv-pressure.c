@@ -92,8 +92,8 @@ parse(int argc, char **argv, opts *o)
 
 /* The table rows t = k dt, k = 0..K, over the requested beats. */
 static int
-write_table(const opts *o, const mv_pressure_points *w, const mv_pressure_series *pa,
-            const mv_pressure_series *pv)
+write_table(const opts *o, const mv_pressure_points *w, const mv_pressure_harmonics *pa,
+            const mv_pressure_harmonics *pv)
 {
 	double steps = o->beats * w->period / o->dt;
 	long k, K = (long)floor(steps * (1 + 1e-12));
@@ -121,7 +121,7 @@ main(int argc, char **argv)
 {
 	opts o = {NULL, NULL, {0, 0, 0}, 1e-3, 1, 0, 0};
 	mv_pressure_points w;
-	mv_pressure_series dp = {0}, pa = {0}, pv = {0};
+	mv_pressure_harmonics dp = {0}, pa = {0}, pv = {0};
 	mv_err e;
 	int rc;
 
@@ -138,12 +138,12 @@ main(int argc, char **argv)
 		return mv_cli_fail("--smooth %g: expected at most period/2 = %g s", o.p.tau, w.period / 2);
 	if (o.coefficients) {
 		printf("# %s\n", mv_cli_cmdline());
-		rc = mv_pressure_series_write(&dp, stdout, &e) ? mv_cli_fail("%s", e.msg) : 0;
+		rc = mv_pressure_harmonics_write(&dp, stdout, &e) ? mv_cli_fail("%s", e.msg) : 0;
 	} else {
 		rc = write_table(&o, &w, &pa, &pv);
 	}
-	mv_pressure_series_free(&dp);
-	mv_pressure_series_free(&pa);
-	mv_pressure_series_free(&pv);
+	mv_pressure_harmonics_free(&dp);
+	mv_pressure_harmonics_free(&pa);
+	mv_pressure_harmonics_free(&pv);
 	return rc ? rc : mv_cli_close_stdout();
 }

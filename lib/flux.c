@@ -40,7 +40,7 @@ typedef struct {
 } reader;
 
 void
-mv_flux_free(mv_flux_series *s)
+mv_flux_free(mv_flux_samples *s)
 {
 	free(s->t);
 	free(s->dp);
@@ -50,7 +50,7 @@ mv_flux_free(mv_flux_series *s)
 
 /* Appends one row, growing the arrays. */
 static int
-push(mv_flux_series *s, long *cap, const double v[3], mv_err *e)
+push(mv_flux_samples *s, long *cap, const double v[3], mv_err *e)
 {
 	if (s->n == *cap) {
 		long ncap = *cap ? 2 * *cap : 1024;
@@ -208,7 +208,7 @@ columns(reader *rd, mv_err *e)
 /* One row: a finite number in each column the header names, the time
  * after the last one. */
 static int
-data_row(reader *rd, mv_flux_series *s, char *line, mv_err *e)
+data_row(reader *rd, mv_flux_samples *s, char *line, mv_err *e)
 {
 	char *tok, *save, cols[512];
 	double v[3];
@@ -234,7 +234,7 @@ data_row(reader *rd, mv_flux_series *s, char *line, mv_err *e)
 /* Every line: '#' lines before the first row may be the header, later
  * ones and any text after a '#' are comments; blank lines are skipped. */
 static int
-read_lines(reader *rd, mv_flux_series *s, mv_err *e)
+read_lines(reader *rd, mv_flux_samples *s, mv_err *e)
 {
 	int rc = 0;
 
@@ -258,7 +258,7 @@ read_lines(reader *rd, mv_flux_series *s, mv_err *e)
 }
 
 int
-mv_flux_read(mv_flux_series *s, const char *path, mv_err *e)
+mv_flux_read(mv_flux_samples *s, const char *path, mv_err *e)
 {
 	reader rd;
 	int rc;
@@ -318,7 +318,7 @@ add_piece(mv_flux_beat *b, double h, double qa, double qb, double da, double db)
 /* Linear interpolation of y between samples i and i + 1 at t (weights,
  * so that y[i + 1] - y[i] cannot overflow). */
 static double
-lerp(const mv_flux_series *s, const double *y, long i, double t)
+lerp(const mv_flux_samples *s, const double *y, long i, double t)
 {
 	double w = (t - s->t[i]) / (s->t[i + 1] - s->t[i]);
 
@@ -327,7 +327,7 @@ lerp(const mv_flux_series *s, const double *y, long i, double t)
 
 /* Integrates the beat [b->t0, b->t1], starting from sample interval *i. */
 static void
-integrate_beat(const mv_flux_series *s, mv_flux_beat *b, long *i)
+integrate_beat(const mv_flux_samples *s, mv_flux_beat *b, long *i)
 {
 	b->qmax = -INFINITY;
 	while (*i + 1 < s->n && s->t[*i + 1] <= b->t0)
@@ -344,7 +344,7 @@ integrate_beat(const mv_flux_series *s, mv_flux_beat *b, long *i)
 }
 
 int
-mv_flux_beats(const mv_flux_series *s, double period, mv_flux_beat **out, long *nbeats, mv_err *e)
+mv_flux_beats(const mv_flux_samples *s, double period, mv_flux_beat **out, long *nbeats, mv_err *e)
 {
 	double first = s->t[0], last = s->t[s->n - 1], tol = 1e-6 * period, beats;
 
@@ -509,7 +509,7 @@ mv_flux_ring_stream(const mv_stream *s, mv_flux_ring *g, mv_err *e)
 /* ---- cumulative flow, sound ---------------------------------------------- */
 
 void
-mv_flux_cumulative(const mv_flux_series *s, double *cum)
+mv_flux_cumulative(const mv_flux_samples *s, double *cum)
 {
 	long i;
 
@@ -520,7 +520,7 @@ mv_flux_cumulative(const mv_flux_series *s, double *cum)
 
 /* Samples Q (spline) where dp < 0 (linear) at t_0 + k / rate into x. */
 static int
-sound_samples(const mv_flux_series *s, mv_spline *sp, long rate, double *x, long n, mv_err *e)
+sound_samples(const mv_flux_samples *s, mv_spline *sp, long rate, double *x, long n, mv_err *e)
 {
 	long k, i = 0;
 
@@ -539,7 +539,7 @@ sound_samples(const mv_flux_series *s, mv_spline *sp, long rate, double *x, long
 /* Scales the n samples x (at rate from t_0) so the largest |x| is 1; an
  * overflowed sample is an error, never a silent NaN in the file. */
 static int
-normalise(const mv_flux_series *s, long rate, double *x, long n, mv_err *e)
+normalise(const mv_flux_samples *s, long rate, double *x, long n, mv_err *e)
 {
 	double peak = 0;
 	long k;
@@ -558,7 +558,7 @@ normalise(const mv_flux_series *s, long rate, double *x, long n, mv_err *e)
 }
 
 int
-mv_flux_sound(const mv_flux_series *s, long rate, double **x, long *n, mv_err *e)
+mv_flux_sound(const mv_flux_samples *s, long rate, double **x, long *n, mv_err *e)
 {
 	double span = s->t[s->n - 1] - s->t[0];
 	mv_spline *sp;

@@ -16,10 +16,11 @@
 #include "ring.h"
 #include "stream.h"
 
+/* A flow series as read: n samples of t, dp and Q. */
 typedef struct {
 	long n;
 	double *t, *dp, *q;
-} mv_flux_series;
+} mv_flux_samples;
 
 /* One beat [t0, t1]: cumulative flows in ml, times in s, flows in ml/s. */
 typedef struct {
@@ -47,14 +48,14 @@ typedef struct {
  * Every row has one finite number per named column.  0, or 1 with e
  * naming the line: no header, a column missing, a short or long row, a
  * non-number, a time that does not increase, fewer than two rows. */
-int mv_flux_read(mv_flux_series *s, const char *path, mv_err *e);
-void mv_flux_free(mv_flux_series *s);
+int mv_flux_read(mv_flux_samples *s, const char *path, mv_err *e);
+void mv_flux_free(mv_flux_samples *s);
 
 /* Splits the series into beats [t_first + k period, t_first + (k+1)
  * period]; a last beat cut short is returned with complete = 0.  *out is
  * allocated (free it).  0, or 1 with e.  Sums that overflow come out
  * inf: the caller checks what it writes. */
-int mv_flux_beats(const mv_flux_series *s, double period, mv_flux_beat **out, long *nbeats, mv_err *e);
+int mv_flux_beats(const mv_flux_samples *s, double period, mv_flux_beat **out, long *nbeats, mv_err *e);
 /* The complete beats from the first (second if skip_first) on, averaged
  * per beat (qmax: the largest), into *sum; *used gets their number.
  * 0, or 1 with e when there is none. */
@@ -79,10 +80,10 @@ int mv_flux_ring_stream(const mv_stream *s, mv_flux_ring *g, mv_err *e);
 
 /* Running integral of Q from the first sample, ml, into cum[0..n-1] (the
  * plot's right axis). */
-void mv_flux_cumulative(const mv_flux_series *s, double *cum);
+void mv_flux_cumulative(const mv_flux_samples *s, double *cum);
 /* The S1 sound as the paper made it: Q through a natural cubic spline,
  * sampled at rate (44100) over the whole series, kept where dp < 0 and
  * zero elsewhere, scaled so the largest |sample| is 1.  *x allocated. */
-int mv_flux_sound(const mv_flux_series *s, long rate, double **x, long *n, mv_err *e);
+int mv_flux_sound(const mv_flux_samples *s, long rate, double **x, long *n, mv_err *e);
 
 #endif

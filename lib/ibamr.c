@@ -408,14 +408,14 @@ write_papillary(FILE *f, const model *m, long *roots, mv_err *e)
 /* ---- the drive ------------------------------------------------------ */
 
 int
-mv_ibamr_drive(const char *path, mv_pressure_series *s, mv_err *e)
+mv_ibamr_drive(const char *path, mv_pressure_harmonics *s, mv_err *e)
 {
 	mv_pressure_points *w;
 	mv_pressure_opts po;
 	int rc;
 
 	if (path && *path)
-		return mv_pressure_series_read(s, path, e);
+		return mv_pressure_harmonics_read(s, path, e);
 	if (!(w = mv_alloc(1, sizeof *w)))
 		return mv_err_set(e, "out of memory");
 	mv_pressure_defaults(&po);
@@ -425,7 +425,7 @@ mv_ibamr_drive(const char *path, mv_pressure_series *s, mv_err *e)
 }
 
 double
-mv_ibamr_last_pair(const mv_pressure_series *s)
+mv_ibamr_last_pair(const mv_pressure_harmonics *s)
 {
 	/* the max over t of a_n cos + b_n sin */
 	return s->n < 1 ? 0 : hypot(s->a[s->n - 1], s->b[s->n - 1]);
@@ -434,7 +434,7 @@ mv_ibamr_last_pair(const mv_pressure_series *s)
 /* The authors' reader takes a count N, the period, a0, then N - 1 pairs:
  * N counts a0, so n + 1 keeps all n harmonics (mv-model(7) section 8). */
 static void
-write_fourier(FILE *f, const mv_pressure_series *s)
+write_fourier(FILE *f, const mv_pressure_harmonics *s)
 {
 	int j;
 
@@ -712,7 +712,7 @@ remove_tmp(const char *tmp, const char *name)
 typedef struct {
 	const model *m;
 	const mv_scene *sc;
-	const mv_pressure_series *drive;
+	const mv_pressure_harmonics *drive;
 	const mv_ibamr_opts *o;
 	mv_ibamr_stats *st;
 } job;
@@ -792,7 +792,7 @@ prepare(const char *dir, const mv_ibamr_opts *o, int *state, mv_err *e)
 }
 
 int
-mv_ibamr_write(const mv_stream *s, const mv_scene *sc, const mv_pressure_series *drive,
+mv_ibamr_write(const mv_stream *s, const mv_scene *sc, const mv_pressure_harmonics *drive,
                const mv_ibamr_opts *o, const char *dir, mv_ibamr_stats *stp, mv_err *e)
 {
 	mv_ibamr_stats st = {0};

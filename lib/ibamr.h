@@ -34,12 +34,12 @@ typedef struct {
  * the balanced start when sc says so (mv-ibsim's anchors X - F/k).  All
  * files go first into a temporary directory beside dir, renamed at the
  * end: on failure nothing is left.  st may be NULL.  0 or 1. */
-int mv_ibamr_write(const mv_stream *s, const mv_scene *sc, const mv_pressure_series *drive,
+int mv_ibamr_write(const mv_stream *s, const mv_scene *sc, const mv_pressure_harmonics *drive,
                    const mv_ibamr_opts *o, const char *dir, mv_ibamr_stats *st, mv_err *e);
 
 /* The drive: the series file path (mv-pressure -c), or the normal
  * scenario's series when path is NULL or "".  s is allocated. */
-int mv_ibamr_drive(const char *path, mv_pressure_series *s, mv_err *e);
+int mv_ibamr_drive(const char *path, mv_pressure_harmonics *s, mv_err *e);
 
 /* The paper's papillary trapezoid (mv_force_motion_paper) a motion is:
  * shift[3] and times[5].  No motion: shift 0 and the paper's times.
@@ -48,7 +48,7 @@ int mv_ibamr_trapezoid(const mv_motion *m, double shift[3], double times[5]);
 
 /* max over t of |a_n cos + b_n sin| (mmHg), the last harmonic pair: what
  * a reader that drops it changes in P(t). */
-double mv_ibamr_last_pair(const mv_pressure_series *s);
+double mv_ibamr_last_pair(const mv_pressure_harmonics *s);
 
 /* Tracer q (0 ... 1023) of the scene's box: 8 x 8 x 16 cell centres,
  * x outer, z inner (mv-model(7) section 7.7), into X[3] (cm). */

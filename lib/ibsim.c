@@ -23,7 +23,7 @@
 #include "opt.h"
 #include "pvd.h"
 #include "scene.h"
-#include "series.h"
+#include "drive.h"
 #include "snapshot.h"
 #include "stream.h"
 #include "vtk.h"
@@ -385,7 +385,7 @@ mv_ibsim_init_structure(mv_ibsim *s, const mv_scene *sc0, mv_stream *st, mv_err 
 	s->fl.t_base = sc->t_start;
 	initial_field(s);
 	if (*sc->drive) {
-		if (mv_series_read(&s->drive, sc->drive, e))
+		if (mv_drive_read(&s->drive, sc->drive, e))
 			return mv_err_prefix(e, "--drive");
 		s->have_drive = 1;
 	}
@@ -409,7 +409,7 @@ void
 mv_ibsim_free(mv_ibsim *s)
 {
 	mv_fluid_free(&s->fl);
-	mv_series_free(&s->drive);
+	mv_drive_free(&s->drive);
 	if (s->ib) {
 		mv_ib_free(s->ib);
 		free(s->ib);
@@ -442,7 +442,7 @@ mv_ibsim_step(mv_ibsim *s, mv_err *e)
 		s->fl.force[d] = sc->force[d];
 	if (s->have_drive) {
 		double th = s->fl.t_base + ((double)(s->fl.step - s->fl.step_base) + 0.5) * sc->dt;
-		s->fl.force[sc->drive_axis] -= mv_series_eval(&s->drive, th) * MV_MMHG / sc->size[sc->drive_axis];
+		s->fl.force[sc->drive_axis] -= mv_drive_eval(&s->drive, th) * MV_MMHG / sc->size[sc->drive_axis];
 	}
 	if (sc->straightener || s->ib) {
 		int c;
@@ -479,7 +479,7 @@ mv_ibsim_row(mv_ibsim *s, double *vals)
 	vals[n++] = (double)s->fl.step;
 	vals[n++] = dg.t;
 	if (s->have_drive)
-		vals[n++] = mv_series_eval(&s->drive, dg.t);
+		vals[n++] = mv_drive_eval(&s->drive, dg.t);
 	if (s->nmeter)
 		vals[n++] = s->q_ring;
 	if (sc->meter_axis >= 0 && s->nmeter) {

@@ -14,7 +14,7 @@
 #include "ib.h"
 #include "pvd.h"
 #include "scene.h"
-#include "series.h"
+#include "drive.h"
 #include "stream.h"
 
 #define MV_IBSIM_MAXCOL 20
@@ -22,7 +22,7 @@
 typedef struct {
 	mv_scene sc;
 	mv_fluid fl;
-	mv_series drive;
+	mv_drive drive;
 	int have_drive, meter_index, ncol;
 	const char *col[MV_IBSIM_MAXCOL];
 	mv_ib *ib;                 /* the immersed structure (ib.h), NULL: none */

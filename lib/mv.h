@@ -48,7 +48,7 @@
 /* the drive and the flow through the ring */
 #include "fourier.h"
 #include "pressure.h"
-#include "series.h"
+#include "drive.h"
 #include "spline.h"
 #include "flux.h"
 #include "wav.h"

@@ -204,7 +204,7 @@ mv_pressure_smooth(const mv_pressure_curve *c, double period, double tau, double
 /* ---- Fourier series ---------------------------------------------------- */
 
 static int
-series_alloc(mv_pressure_series *s, double period, int n, mv_err *e)
+series_alloc(mv_pressure_harmonics *s, double period, int n, mv_err *e)
 {
 	s->period = period;
 	s->n = n;
@@ -212,14 +212,14 @@ series_alloc(mv_pressure_series *s, double period, int n, mv_err *e)
 	s->a = mv_alloc((size_t)n, sizeof *s->a);
 	s->b = mv_alloc((size_t)n, sizeof *s->b);
 	if (!s->a || !s->b) {
-		mv_pressure_series_free(s);
+		mv_pressure_harmonics_free(s);
 		return mv_err_set(e, "out of memory for %d harmonics", n);
 	}
 	return 0;
 }
 
 void
-mv_pressure_series_free(mv_pressure_series *s)
+mv_pressure_harmonics_free(mv_pressure_harmonics *s)
 {
 	if (!s)
 		return;
@@ -243,7 +243,7 @@ check_opts(const mv_pressure_opts *o, double period, mv_err *e)
 
 int
 mv_pressure_fourier(const mv_pressure_curve *c, double period, const mv_pressure_opts *o,
-                    mv_pressure_series *s, mv_err *e)
+                    mv_pressure_harmonics *s, mv_err *e)
 {
 	double *x, *re, *im;
 	long k, m = o->samples;
@@ -268,27 +268,27 @@ mv_pressure_fourier(const mv_pressure_curve *c, double period, const mv_pressure
 	free(re);
 	free(im);
 	if (rc)
-		mv_pressure_series_free(s);
+		mv_pressure_harmonics_free(s);
 	return rc;
 }
 
 int
 mv_pressure_drive(const mv_pressure_points *w, const mv_pressure_opts *o,
-                  mv_pressure_series *dp, mv_pressure_series *atrial,
-                  mv_pressure_series *ventricular, mv_err *e)
+                  mv_pressure_harmonics *dp, mv_pressure_harmonics *atrial,
+                  mv_pressure_harmonics *ventricular, mv_err *e)
 {
-	mv_pressure_series pa, pv;
+	mv_pressure_harmonics pa, pv;
 	int j;
 
 	if (mv_pressure_fourier(&w->atrial, w->period, o, &pa, e))
 		return mv_err_prefix(e, "atrial");
 	if (mv_pressure_fourier(&w->ventricular, w->period, o, &pv, e)) {
-		mv_pressure_series_free(&pa);
+		mv_pressure_harmonics_free(&pa);
 		return mv_err_prefix(e, "ventricular");
 	}
 	if (dp && series_alloc(dp, w->period, o->harmonics, e)) {
-		mv_pressure_series_free(&pa);
-		mv_pressure_series_free(&pv);
+		mv_pressure_harmonics_free(&pa);
+		mv_pressure_harmonics_free(&pv);
 		return 1;
 	}
 	if (dp) {
@@ -301,18 +301,18 @@ mv_pressure_drive(const mv_pressure_points *w, const mv_pressure_opts *o,
 	if (atrial)
 		*atrial = pa;
 	else
-		mv_pressure_series_free(&pa);
+		mv_pressure_harmonics_free(&pa);
 	if (ventricular)
 		*ventricular = pv;
 	else
-		mv_pressure_series_free(&pv);
+		mv_pressure_harmonics_free(&pv);
 	return 0;
 }
 
 /* 2 pi t / T with t reduced to one period first, so that the angle stays
  * accurate at large t. */
 static double
-phase(const mv_pressure_series *s, double t)
+phase(const mv_pressure_harmonics *s, double t)
 {
 	double r = t - s->period * floor(t / s->period);
 
@@ -323,7 +323,7 @@ phase(const mv_pressure_series *s, double t)
  * recurrences (harmonics r + 1, r + 5, ... for r = 0..3, each rotated by
  * 4x), so that the four chains run in parallel in the processor. */
 static double
-sum_fast(const mv_pressure_series *s, double x)
+sum_fast(const mv_pressure_harmonics *s, double x)
 {
 	double c[4], sn[4], p[4] = {0, 0, 0, 0}, c4 = cos(4 * x), s4 = sin(4 * x), tmp;
 	int j, r;
@@ -347,7 +347,7 @@ sum_fast(const mv_pressure_series *s, double x)
 }
 
 double
-mv_pressure_eval(const mv_pressure_series *s, double t, double *dPdt)
+mv_pressure_eval(const mv_pressure_harmonics *s, double t, double *dPdt)
 {
 	double x = phase(s, t), c1, s1, c, sn, p = s->a0, d = 0, tmp;
 	int j;
@@ -369,7 +369,7 @@ mv_pressure_eval(const mv_pressure_series *s, double t, double *dPdt)
 }
 
 double
-mv_pressure_eval_naive(const mv_pressure_series *s, double t)
+mv_pressure_eval_naive(const mv_pressure_harmonics *s, double t)
 {
 	double x = phase(s, t), p = s->a0;
 	int j;
@@ -382,7 +382,7 @@ mv_pressure_eval_naive(const mv_pressure_series *s, double t)
 /* ---- series files ------------------------------------------------------ */
 
 int
-mv_pressure_series_write(const mv_pressure_series *s, FILE *f, mv_err *e)
+mv_pressure_harmonics_write(const mv_pressure_harmonics *s, FILE *f, mv_err *e)
 {
 	int j;
 
@@ -398,7 +398,7 @@ mv_pressure_series_write(const mv_pressure_series *s, FILE *f, mv_err *e)
 
 /* Appends the pair (a, b) to s, growing its arrays. */
 static int
-series_push(mv_pressure_series *s, int *cap, double a, double b, mv_err *e)
+series_push(mv_pressure_harmonics *s, int *cap, double a, double b, mv_err *e)
 {
 	if (s->n == *cap) {
 		int ncap = *cap ? 2 * *cap : 64;
@@ -418,7 +418,7 @@ series_push(mv_pressure_series *s, int *cap, double a, double b, mv_err *e)
 }
 
 int
-mv_pressure_series_read(mv_pressure_series *s, const char *path, mv_err *e)
+mv_pressure_harmonics_read(mv_pressure_harmonics *s, const char *path, mv_err *e)
 {
 	static const char *const want[] = {"the period T (s)", "a0 (mmHg)", "a_j b_j"};
 	double v[3];
@@ -450,14 +450,14 @@ mv_pressure_series_read(mv_pressure_series *s, const char *path, mv_err *e)
 		rc = mv_err_set(e, "%s: expected the period and a0", r.name);
 	mv_text_close(&r);
 	if (rc)
-		mv_pressure_series_free(s);
+		mv_pressure_harmonics_free(s);
 	return rc;
 }
 
 /* ---- the Hermite table ------------------------------------------------- */
 
 int
-mv_pressure_table_build(const mv_pressure_series *s, long m, mv_pressure_table *tab, mv_err *e)
+mv_pressure_table_build(const mv_pressure_harmonics *s, long m, mv_pressure_table *tab, mv_err *e)
 {
 	long i;
 

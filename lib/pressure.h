@@ -40,12 +40,15 @@ typedef struct {
 	long samples;                 /* FFT samples per period, 65536 */
 } mv_pressure_opts;
 
+/* A pressure difference as its harmonics, P(t) = a0 + sum_j a_j
+ * cos(2 pi j t / T) + b_j sin(2 pi j t / T) (mmHg; a run's drive of
+ * either kind is drive.h's mv_drive). */
 typedef struct {
 	double period;                /* T, s */
 	int n;                        /* harmonics */
 	double a0;                    /* mean */
 	double *a, *b;                /* a[j-1], b[j-1] for j = 1..n */
-} mv_pressure_series;
+} mv_pressure_harmonics;
 
 /* Hermite table of a series over one period: m intervals of width h. */
 typedef struct {
@@ -69,30 +72,30 @@ double mv_pressure_linear(const mv_pressure_curve *c, double period, double t);
 double mv_pressure_smooth(const mv_pressure_curve *c, double period, double tau, double t);
 
 /* Series of the smoothed curve: o->samples samples, FFTW, o->harmonics
- * terms.  s is allocated; free with mv_pressure_series_free. */
+ * terms.  s is allocated; free with mv_pressure_harmonics_free. */
 int mv_pressure_fourier(const mv_pressure_curve *c, double period, const mv_pressure_opts *o,
-                        mv_pressure_series *s, mv_err *e);
+                        mv_pressure_harmonics *s, mv_err *e);
 /* Series of P = p_atrial - p_ventricular and of both pressures (any of
  * the three outputs may be NULL). */
 int mv_pressure_drive(const mv_pressure_points *w, const mv_pressure_opts *o,
-                      mv_pressure_series *dp, mv_pressure_series *atrial,
-                      mv_pressure_series *ventricular, mv_err *e);
-void mv_pressure_series_free(mv_pressure_series *s);
+                      mv_pressure_harmonics *dp, mv_pressure_harmonics *atrial,
+                      mv_pressure_harmonics *ventricular, mv_err *e);
+void mv_pressure_harmonics_free(mv_pressure_harmonics *s);
 
 /* P(t) at any t by the angle-addition recurrence: two sin/cos pairs per
  * call and 6 multiplies per harmonic (four interleaved chains); with dPdt
  * not NULL, one chain that also sums P'(t) into *dPdt. */
-double mv_pressure_eval(const mv_pressure_series *s, double t, double *dPdt);
+double mv_pressure_eval(const mv_pressure_harmonics *s, double t, double *dPdt);
 /* P(t) with a sin and a cos per harmonic (the reference for benchmarks). */
-double mv_pressure_eval_naive(const mv_pressure_series *s, double t);
+double mv_pressure_eval_naive(const mv_pressure_harmonics *s, double t);
 
 /* The series file: comments '#', then T, then a0, then n lines "a_j b_j". */
-int mv_pressure_series_write(const mv_pressure_series *s, FILE *f, mv_err *e);
-int mv_pressure_series_read(mv_pressure_series *s, const char *path, mv_err *e);
+int mv_pressure_harmonics_write(const mv_pressure_harmonics *s, FILE *f, mv_err *e);
+int mv_pressure_harmonics_read(mv_pressure_harmonics *s, const char *path, mv_err *e);
 
 /* Tabulates P and P' at m + 1 points over one period; evaluation is then
  * a cubic Hermite interpolation, O(1) per call. */
-int mv_pressure_table_build(const mv_pressure_series *s, long m, mv_pressure_table *tab, mv_err *e);
+int mv_pressure_table_build(const mv_pressure_harmonics *s, long m, mv_pressure_table *tab, mv_err *e);
 double mv_pressure_table_eval(const mv_pressure_table *tab, double t);
 void mv_pressure_table_free(mv_pressure_table *tab);
 

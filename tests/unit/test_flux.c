@@ -60,7 +60,7 @@ test_piecewise_linear(void)
 	double z = 0.2 + 0.3 * 300 / 350.0, pos = 30 + 300 * (z - 0.2) / 2;
 	double neg = -50 * (0.5 - z) / 2 - 7.5, sys = (q_pl(0.405) - 50) / 2 * 0.095 +
 	                                              (-50 + q_pl(0.7975)) / 2 * 0.2975;
-	mv_flux_series s;
+	mv_flux_samples s;
 	mv_flux_beat *b, sum;
 	char *path = series_file(185, 0.01, dp_pl, q_pl);   /* 0 .. 1.84 s: 2.3 beats */
 	long nb, used;
@@ -106,7 +106,7 @@ test_sinusoid(void)
 	/* Q < 0 for phase in (7 pi/6, 11 pi/6); dp < 0 for phase in (pi/2, 3 pi/2). */
 	double k = 0.8 / (2 * M_PI), neg = k * (-100 * sqrt(3) + 50 * 2 * M_PI / 3);
 	double sys = k * (100 * (cos(M_PI / 2) - cos(3 * M_PI / 2)) + 50 * M_PI);
-	mv_flux_series s;
+	mv_flux_samples s;
 	mv_flux_beat *b;
 	char *path = series_file(16001, 1e-4, dp_cos, q_sin);
 	long nb;
@@ -172,7 +172,7 @@ test_ring_stream(void)
 
 /* Reads text as a flow series into s; returns the status, message in e. */
 static int
-read_series(const char *text, mv_flux_series *s, mv_err *e)
+read_series(const char *text, mv_flux_samples *s, mv_err *e)
 {
 	char path[] = "/tmp/test_flux_XXXXXX";
 	int rc;
@@ -188,7 +188,7 @@ read_series(const char *text, mv_flux_series *s, mv_err *e)
 static int
 read_text(const char *text, mv_err *e)
 {
-	mv_flux_series s;
+	mv_flux_samples s;
 	int rc = read_series(text, &s, e);
 
 	if (!rc)
@@ -199,7 +199,7 @@ read_text(const char *text, mv_err *e)
 static void
 test_columns_by_name(void)
 {
-	mv_flux_series s;
+	mv_flux_samples s;
 	mv_err e = {""};
 
 	if (read_series("# mv-ibsim --scene chamber\n# step Q ke t dp\n# a = 1 comment\n"
@@ -248,7 +248,7 @@ test_bad_input(void)
 static void
 test_huge(void)
 {
-	mv_flux_series s;
+	mv_flux_samples s;
 	mv_flux_beat *b;
 	long nb;
 	mv_err e = {""};
@@ -294,7 +294,7 @@ dp_half(double t)
 static void
 test_sound(void)
 {
-	mv_flux_series s;
+	mv_flux_samples s;
 	char *path = series_file(1001, 1e-4, dp_half, q_tone);
 	double *x = NULL, err = 0, zero = 0;
 	long n = 0, k;

@@ -186,16 +186,16 @@ points_reader(const char *path, mv_err *e)
 static int
 series_reader(const char *path, mv_err *e)
 {
-	mv_series s = {0};
-	int rc = mv_series_read(&s, path, e);
-	mv_series_free(&s);
+	mv_drive s = {0};
+	int rc = mv_drive_read(&s, path, e);
+	mv_drive_free(&s);
 	return rc;
 }
 
 static int
 flow_reader(const char *path, mv_err *e)
 {
-	mv_flux_series s = {0};
+	mv_flux_samples s = {0};
 	int rc = mv_flux_read(&s, path, e);
 	mv_flux_free(&s);
 	return rc;

@@ -45,17 +45,17 @@ series_long_comment(void)
 {
 	char path[] = "/tmp/mv_series_XXXXXX", *c = long_comment(504, " 0.5 -100000\n");
 	char *text = malloc(strlen(c) + 64);
-	mv_series s;
+	mv_drive s;
 	mv_err e = {""};
 
 	sprintf(text, "0 10\n%s1 10\n", c);
 	CHECK(!t_tmpfile(path, text), "temporary drive table");
 	/* 504 x's end the old 512-byte buffer just before " 0.5 -100000" */
-	CHECK(!mv_series_read(&s, path, &e), "a drive table with a long comment is read (%s)", e.msg);
+	CHECK(!mv_drive_read(&s, path, &e), "a drive table with a long comment is read (%s)", e.msg);
 	CHECK(s.n == 2, "a long comment adds no point (%ld points, want 2)", s.n);
-	CHECK(s.n && mv_series_eval(&s, 0.5) == 10, "the drive at 0.5 s is 10 (got %g)",
-	      s.n ? mv_series_eval(&s, 0.5) : NAN);
-	mv_series_free(&s);
+	CHECK(s.n && mv_drive_eval(&s, 0.5) == 10, "the drive at 0.5 s is 10 (got %g)",
+	      s.n ? mv_drive_eval(&s, 0.5) : NAN);
+	mv_drive_free(&s);
 	unlink(path);
 	free(text);
 	free(c);

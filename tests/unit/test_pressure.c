@@ -59,7 +59,7 @@ test_triangle(void)
 {
 	mv_pressure_curve tri = {3, {0, 0.4, 0.8}, {0, 1, 0}};
 	mv_pressure_opts o;
-	mv_pressure_series s;
+	mv_pressure_harmonics s;
 	double worst = 0;
 	mv_err e = {""};
 	int j;
@@ -75,12 +75,12 @@ test_triangle(void)
 		worst = fmax(worst, fmax(fabs(s.a[j - 1] - a), fabs(s.b[j - 1])));
 	}
 	CHECK(worst < 1e-11, "smoothed triangle a_j, b_j exact for j <= 15: max error %.3g", worst);
-	mv_pressure_series_free(&s);
+	mv_pressure_harmonics_free(&s);
 }
 
 /* Extremes of dp on a fine grid, refined by golden search. */
 static void
-extreme(const mv_pressure_series *s, int sign, double *tx, double *px)
+extreme(const mv_pressure_harmonics *s, int sign, double *tx, double *px)
 {
 	double best = -INFINITY, t, a, b, g = (sqrt(5) - 1) / 2;
 	int i;
@@ -108,7 +108,7 @@ test_scenario(const char *name, double pmax, double tmax, double pmin, double tm
 {
 	mv_pressure_points w;
 	mv_pressure_opts o;
-	mv_pressure_series dp, pa, pv;
+	mv_pressure_harmonics dp, pa, pv;
 	double t1, p1, t2, p2;
 	mv_err e = {""};
 
@@ -131,9 +131,9 @@ test_scenario(const char *name, double pmax, double tmax, double pmin, double tm
 	           "series of dp = series of atrial - ventricular");
 	CHECK_NEAR(mv_pressure_eval(&dp, 0.123, NULL), mv_pressure_eval(&dp, 0.123 + 7 * 0.8, NULL),
 	           1e-10, "series periodic to round-off");
-	mv_pressure_series_free(&dp);
-	mv_pressure_series_free(&pa);
-	mv_pressure_series_free(&pv);
+	mv_pressure_harmonics_free(&dp);
+	mv_pressure_harmonics_free(&pa);
+	mv_pressure_harmonics_free(&pv);
 }
 
 /* The atrial bump near 0.47 s is there in normal and gone without atrial
@@ -158,7 +158,7 @@ test_series(void)
 {
 	mv_pressure_points w;
 	mv_pressure_opts o;
-	mv_pressure_series s, s2, s3, r;
+	mv_pressure_harmonics s, s2, s3, r;
 	mv_pressure_table tab;
 	double trunc = 0, trunc2 = 0, naive = 0, alias = 0, tb = 0, deriv = 0, t;
 	char path[] = "/tmp/test_pressure_XXXXXX";
@@ -201,17 +201,17 @@ test_series(void)
 
 	fd = mkstemp(path);
 	f = fd >= 0 ? fdopen(fd, "w") : NULL;
-	CHECK(f && !mv_pressure_series_write(&s, f, &e) && !fclose(f), "series written");
-	CHECK(!mv_pressure_series_read(&r, path, &e), "series read back: %s", e.msg);
+	CHECK(f && !mv_pressure_harmonics_write(&s, f, &e) && !fclose(f), "series written");
+	CHECK(!mv_pressure_harmonics_read(&r, path, &e), "series read back: %s", e.msg);
 	same = r.n == s.n && r.period == s.period && r.a0 == s.a0;
 	for (j = 0; same && j < s.n; j++)
 		same = r.a[j] == s.a[j] && r.b[j] == s.b[j];
 	CHECK(same, "series file round trip is exact");
 	remove(path);
-	mv_pressure_series_free(&r);
-	mv_pressure_series_free(&s);
-	mv_pressure_series_free(&s2);
-	mv_pressure_series_free(&s3);
+	mv_pressure_harmonics_free(&r);
+	mv_pressure_harmonics_free(&s);
+	mv_pressure_harmonics_free(&s2);
+	mv_pressure_harmonics_free(&s3);
 }
 
 /* Reads text as a points file; returns the status, message in e. */
@@ -253,14 +253,14 @@ test_bad_points(void)
 
 /* Reads text as a series file; returns the status, message in e. */
 static int
-read_series(const char *text, mv_pressure_series *s, mv_err *e)
+read_series(const char *text, mv_pressure_harmonics *s, mv_err *e)
 {
 	char path[] = "/tmp/test_series_XXXXXX";
 	int rc;
 
 	if (t_tmpfile(path, text))
 		return -1;
-	rc = mv_pressure_series_read(s, path, e);
+	rc = mv_pressure_harmonics_read(s, path, e);
 	remove(path);
 	return rc;
 }
@@ -268,7 +268,7 @@ read_series(const char *text, mv_pressure_series *s, mv_err *e)
 static void
 test_bad_series(void)
 {
-	mv_pressure_series s;
+	mv_pressure_harmonics s;
 	mv_err e = {""};
 
 	CHECK(read_series("# c\n0.5\n2\n1 0\n0 1\n", &s, &e) == 0 && s.n == 2 && s.period == 0.5,
@@ -276,7 +276,7 @@ test_bad_series(void)
 	if (s.n == 2) {
 		/* 2 + cos(4 pi t) + sin(8 pi t) at t = 1/16: 2 + cos(pi/4) + sin(pi/2). */
 		CHECK_NEAR(mv_pressure_eval(&s, 1.0 / 16, NULL), 3 + sqrt(0.5), 1e-14, "evaluated");
-		mv_pressure_series_free(&s);
+		mv_pressure_harmonics_free(&s);
 	}
 	CHECK(read_series("0.5\n2\n1\n", &s, &e) == 1 && strstr(e.msg, ":3: expected a_j b_j"),
 	      "odd pair: %s", e.msg);

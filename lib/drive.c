@@ -1,4 +1,4 @@
-/* series.c: the drive P(t): a Fourier series (pressure.h) or a
+/* drive.c: the drive P(t): a Fourier series (pressure.h) or a
  * two-column table with linear interpolation. */
 #include <errno.h>
 #include <stdlib.h>
@@ -6,7 +6,7 @@
 
 #include "err.h"
 #include "pressure.h"
-#include "series.h"
+#include "drive.h"
 #include "text.h"
 
 /* Fields on the first data line of path (0 if none, -1 with e on error).
@@ -30,7 +30,7 @@ first_line_fields(const char *path, mv_err *e)
 
 /* Appends one "t value" line to the table; 1 with e when it is not one. */
 static int
-table_line(mv_series *s, const mv_text *r, char *line, long *cap, mv_err *e)
+table_line(mv_drive *s, const mv_text *r, char *line, long *cap, mv_err *e)
 {
 	double v[2];
 
@@ -52,19 +52,19 @@ table_line(mv_series *s, const mv_text *r, char *line, long *cap, mv_err *e)
 }
 
 int
-mv_series_read(mv_series *s, const char *path, mv_err *e)
+mv_drive_read(mv_drive *s, const char *path, mv_err *e)
 {
 	char *line;
 	long cap = 0;
 	mv_text r;
 	int rc;
 
-	*s = (mv_series){0};
+	*s = (mv_drive){0};
 	if ((rc = first_line_fields(path, e)) < 0)
 		return 1;
 	if (rc == 1) {
 		s->fourier = 1;
-		return mv_pressure_series_read(&s->fs, path, e);
+		return mv_pressure_harmonics_read(&s->fs, path, e);
 	}
 	if (mv_text_open(&r, path, e))
 		return 1;
@@ -72,14 +72,14 @@ mv_series_read(mv_series *s, const char *path, mv_err *e)
 		;
 	mv_text_close(&r);
 	if (rc)
-		mv_series_free(s);
+		mv_drive_free(s);
 	else if (!s->n)
 		return mv_err_set(e, "%s: no data lines", path);
 	return rc != 0;
 }
 
 double
-mv_series_eval(const mv_series *s, double t)
+mv_drive_eval(const mv_drive *s, double t)
 {
 	long lo = 0, hi = s->n - 1;
 
@@ -100,11 +100,11 @@ mv_series_eval(const mv_series *s, double t)
 }
 
 void
-mv_series_free(mv_series *s)
+mv_drive_free(mv_drive *s)
 {
 	free(s->t);
 	free(s->v);
 	if (s->fourier)
-		mv_pressure_series_free(&s->fs);
-	*s = (mv_series){0};
+		mv_pressure_harmonics_free(&s->fs);
+	*s = (mv_drive){0};
 }
