@@ -396,13 +396,40 @@ threads_agree(int visc, const int *bc, const char *name)
 
 /* With f all zero, skipping it (f_used = 0) must give the very bits of
  * reading it (f_used = 1): u, p and the explicit terms after 6 steps. */
+/* Whether two fluids hold the same bits: u, p and the explicit terms. */
+static int
+same_bits(const mv_fluid *a, const mv_fluid *b)
+{
+	int c, same = 1;
+
+	for (c = 0; c < a->g.dim; c++) {
+		size_t n = (size_t)a->g.u[c].size * sizeof(double);
+		same &= !memcmp(a->u[c], b->u[c], n) && !memcmp(a->eold[c], b->eold[c], n);
+	}
+	return same && !memcmp(a->p, b->p, (size_t)a->g.p.size * sizeof(double));
+}
+
+/* steps steps of fl with predictor predict: 0, or 1 with a FAIL line. */
+static int
+steps_with(mv_fluid *fl, int steps, int (*predict)(mv_fluid *, int, mv_err *), const char *what)
+{
+	mv_err e;
+
+	for (int s = 0; s < steps; s++)
+		if (mv_fluid_step_with(fl, predict, &e)) {
+			CHECK(0, "%s: step: %s", what, e.msg);
+			return 1;
+		}
+	return 0;
+}
+
 static void
 force_skip_exact(int visc, const char *name)
 {
 	static const int box[3] = {MV_BC_NOSLIP, MV_BC_NOSLIP, MV_BC_PERIODIC};
 	mv_fluid fl[2];
 	mv_err e;
-	int t, c, s, same = 1;
+	int t, s, same;
 
 	for (t = 0; t < 2; t++) {
 		if (make(&fl[t], 3, 12, box, 2 * M_PI, 0.05, 0.1, 1, visc))
@@ -416,11 +443,7 @@ force_skip_exact(int visc, const char *name)
 				return;
 			}
 	}
-	for (c = 0; c < 3; c++) {
-		size_t n = (size_t)fl[0].g.u[c].size * sizeof(double);
-		same &= !memcmp(fl[0].u[c], fl[1].u[c], n) && !memcmp(fl[0].eold[c], fl[1].eold[c], n);
-	}
-	same &= !memcmp(fl[0].p, fl[1].p, (size_t)fl[0].g.p.size * sizeof(double));
+	same = same_bits(&fl[0], &fl[1]);
 	CHECK(same, "%s: f all zero, skipped or read: the same bits after 6 steps", name);
 	for (t = 0; t < 2; t++)
 		mv_fluid_free(&fl[t]);
@@ -435,7 +458,7 @@ bands_exact(int dim, int visc, int convect, const int *bc, const char *name)
 {
 	mv_fluid fl[2];
 	mv_err e;
-	int nt, t, c, s, same = 1;
+	int nt, t, s, same = 1;
 
 	for (nt = 1; nt <= 3; nt += 2) {
 		for (t = 0; t < 2; t++) {
@@ -452,11 +475,7 @@ bands_exact(int dim, int visc, int convect, const int *bc, const char *name)
 					return;
 				}
 		}
-		for (c = 0; c < dim; c++) {
-			size_t n = (size_t)fl[0].g.u[c].size * sizeof(double);
-			same &= !memcmp(fl[0].u[c], fl[1].u[c], n) && !memcmp(fl[0].eold[c], fl[1].eold[c], n);
-		}
-		same &= !memcmp(fl[0].p, fl[1].p, (size_t)fl[0].g.p.size * sizeof(double));
+		same &= same_bits(&fl[0], &fl[1]);
 		for (t = 0; t < 2; t++)
 			mv_fluid_free(&fl[t]);
 	}
@@ -472,7 +491,7 @@ reference_exact(int dim, int visc, int convect, const int *bc, const char *name)
 {
 	mv_fluid fl[2];
 	mv_err e;
-	int t, c, s, same = 1;
+	int t, same;
 
 	if (mv_fft_setup(3, 0, &e))
 		return;
@@ -482,17 +501,10 @@ reference_exact(int dim, int visc, int convect, const int *bc, const char *name)
 			return;
 		mv_flow_taylor_green(&fl[t].g, 0, 1, 1, 1, 0.05, 0, fl[t].u);
 		fl[t].force[1] = 0.3;
-		for (s = 0; s < 6; s++)
-			if (mv_fluid_step_with(&fl[t], t ? mv_fluid_predict_ref : mv_fluid_predict, &e)) {
-				CHECK(0, "reference: step: %s", e.msg);
-				return;
-			}
+		if (steps_with(&fl[t], 6, t ? mv_fluid_predict_ref : mv_fluid_predict, "reference"))
+			return;
 	}
-	for (c = 0; c < dim; c++) {
-		size_t n = (size_t)fl[0].g.u[c].size * sizeof(double);
-		same &= !memcmp(fl[0].u[c], fl[1].u[c], n) && !memcmp(fl[0].eold[c], fl[1].eold[c], n);
-	}
-	same &= !memcmp(fl[0].p, fl[1].p, (size_t)fl[0].g.p.size * sizeof(double));
+	same = same_bits(&fl[0], &fl[1]);
 	for (t = 0; t < 2; t++)
 		mv_fluid_free(&fl[t]);
 	CHECK(same, "%s: the blocked sweep and the per-row reference predictor: the same bits after 6 steps", name);
