@@ -5,6 +5,8 @@
 for page in man/*.1 man/*.5 man/*.7; do
 	mandoc -Tlint -W warning "$page" >"$T/lint" 2>&1
 	check "mandoc -Tlint $page is clean" [ ! -s "$T/lint" ]
+	# several options in one Fl render as --a -0 ---b -0: one Fl each
+	check "$page renders no option as ---name" sh -c "! mandoc -Tascii $page | col -b | grep -q -- ' ---[a-z]'"
 done
 for src in cmd/mv-*.c; do
 	p=$(basename "$src" .c)
@@ -31,4 +33,4 @@ check "no page or README names the first author D. M. or D. A. Kaiser" \
 	sh -c "! grep -n 'D\. [AM]\. Kaiser' man/*.[157] README"
 # the model's reference is in the project: nothing cites the developers' notes
 check "no source, page or data file cites MODEL.md or IB.md" \
-	sh -c "! grep -rlI 'MODEL\.md\|IB\.md' lib cmd man data tests scripts README | grep -v '^tests/cli/docs.sh$'"
+	sh -c "! grep -rlI 'MODEL\.md\|IB\.md' lib cmd man data tests scripts bench README | grep -v '^tests/cli/docs.sh$'"
