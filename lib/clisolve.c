@@ -10,14 +10,11 @@
 #include "clock.h"
 #include "equil.h"
 #include "err.h"
-#include "mesh.h"
+#include "nested.h"
 #include "newton.h"
 #include "opt.h"
-#include "params.h"
-#include "ring.h"
 #include "sparse.h"
 #include "stream.h"
-#include "uv.h"
 
 void
 mv_clisolve_defaults(mv_clisolve *c, long maxcont, double p_easy)
@@ -240,111 +237,43 @@ done:
 	return rc;
 }
 
-/* The design mesh at N from the ring metadata of s and the default
- * coefficients. */
+/* mv_nested's coarse solve: the stream solve of the program's options
+ * with nested.h's coarse Newton options, quietly. */
 static int
-rebuilt_mesh(const mv_stream *s, long N, mv_stream **out, mv_err *e)
+nested_solve(void *ctx, mv_stream *m, double p, const mv_newton_opts *nw, int smooth, mv_err *e)
 {
-	mv_ring_opts ro;
-	mv_params pa;
-	mv_stream *ring = NULL;
-	int rc;
+	mv_clisolve *c = ctx;
+	mv_newton_opts fine = c->nw;
+	int quiet = c->quiet, rc;
 
-	mv_ring_defaults(&ro);
-	ro.N = N;
-	if (mv_meta_double(s, "radius", &ro.radius, e) || mv_meta_double(s, "dip", &ro.dip, e) ||
-	    mv_meta_double(s, "anterior_angle", &ro.anterior, e) || mv_params_defaults(&pa, e))
-		return 1;
-	rc = mv_ring_build(&ro, &ring, e) || mv_mesh_build(ring, &pa, out, e);
-	mv_stream_free(ring);
+	c->nw = *nw, c->smooth = smooth, c->quiet = 1;
+	rc = mv_clisolve_stream(c, m, p, e);
+	c->nw = fine, c->quiet = quiet;
 	return rc;
 }
 
-/* 1 unless the number columns name of table sec agree exactly in a and b. */
-static int
-same_column(const mv_stream *a, const mv_stream *b, const char *sec, const char *name)
+static void
+nested_report(void *ctx, long N, const mv_stream *m, double seconds, const char *why)
 {
-	const mv_table *ta = mv_stream_table(a, sec), *tb = mv_stream_table(b, sec);
-	const double *ca = ta ? mv_table_num(ta, name) : NULL, *cb = tb ? mv_table_num(tb, name) : NULL;
-	long i;
+	const mv_clisolve *c = ctx;
 
-	if (!ca || !cb || ta->n != tb->n)
-		return 0;
-	for (i = 0; i < ta->n; i++)
-		if (ca[i] != cb[i])
-			return 0;
-	return 1;
-}
-
-/* Refuses a stream whose coefficients the default parameters do not
- * rebuild (a mesh made with --params or --param): its coarse levels would
- * be another valve. */
-static int
-check_rebuild(const mv_stream *s, long N, mv_err *e)
-{
-	mv_stream *m = NULL;
-	int ok;
-
-	if (rebuilt_mesh(s, N, &m, e))
-		return mv_err_prefix(e, "rebuilding the mesh");
-	ok = same_column(s, m, "links", "tmax") && same_column(s, m, "links", "lscale");
-	mv_stream_free(m);
-	if (!ok)
-		return mv_err_set(e, "the default coefficients do not rebuild this mesh's "
-		                     "(made with --params or --param?)");
-	return 0;
+	if (why) {
+		mv_cli_note(c->quiet, "no nested iteration (%s): solving at N = %ld alone", why, N);
+		return;
+	}
+	mv_cli_note(c->quiet, "nested: N = %ld solved: |F| %s dyn in %s steps (%.3f s)", N,
+	            mv_meta_get(m, "residual"), mv_meta_get(m, "iterations"), seconds);
 }
 
 int
 mv_clisolve_nested(mv_clisolve *c, mv_stream *s, double p, long nmin, int strict, mv_err *e)
 {
-	long N, lv[16], k, n = 0;
-	mv_stream *prev = NULL, *m = NULL;
-	mv_newton_opts nw = c->nw;
-	int quiet = c->quiet, rc = 1;
-	double t0;
+	mv_nested_ops ops = {nested_solve, nested_report, c};
+	int levels;
 
-	if (mv_meta_long(s, "N", &N, e))
+	if (mv_nested(s, p, nmin, strict, &c->nw, &ops, &levels, e))
 		return mv_err_prefix(e, "--nested");
-	for (k = N; k % 2 == 0 && k / 2 >= nmin && n < 16; k /= 2)
-		lv[n++] = k / 2;
-	if (!n)
-		return 0;
-	if (check_rebuild(s, N, e)) {
-		if (strict)
-			return mv_err_prefix(e, "--nested");
-		mv_cli_note(c->quiet, "no nested iteration (%s): solving at N = %ld alone", e->msg, N);
-		return 0;
-	}
-	c->smooth = 0;   /* the coarsest level starts from the mesh's own guess */
-	/* a guess needs no digits below the levels' difference (1e-2 cm): stop
-	 * the coarse solves at 1 dyn, no polish */
-	c->nw.tol = fmax(nw.tol, 1);
-	c->nw.polish = 0;
-	c->nw.stall = 0;
-	for (k = n - 1; k >= 0; k--) {
-		t0 = mv_clock_now();
-		if (rebuilt_mesh(s, lv[k], &m, e) || (prev && mv_uv_guess(prev, m, e)))
-			goto done;
-		c->quiet = 1;
-		if (mv_clisolve_stream(c, m, p, e)) {
-			mv_err_prefix(e, "--nested: N = %ld", lv[k]);
-			goto done;
-		}
-		c->quiet = quiet;
-		mv_cli_note(quiet, "nested: N = %ld solved: |F| %s dyn in %s steps (%.3f s)", lv[k],
-		            mv_meta_get(m, "residual"), mv_meta_get(m, "iterations"),
-		            mv_clock_now() - t0);
-		mv_stream_free(prev);
-		prev = m;
-		m = NULL;
+	if (levels)
 		c->smooth = MV_NESTED_SWEEPS;
-	}
-	rc = mv_uv_guess(prev, s, e);
-done:
-	c->quiet = quiet;
-	c->nw = nw;
-	mv_stream_free(prev);
-	mv_stream_free(m);
-	return rc;
+	return 0;
 }

@@ -21,10 +21,6 @@ typedef struct {
 	int smooth;               /* block-Jacobi sweeps on the guess before Newton (0) */
 } mv_clisolve;
 
-/* Sweeps on an interpolated guess: 30 take |F| down about 15-fold at
- * N = 256 from the N = 128 solution, where more gain little. */
-#define MV_NESTED_SWEEPS 30
-
 /* getopt_long codes of the shared long options. */
 enum { MV_SO_TOL = 300, MV_SO_RTOL, MV_SO_POLISH, MV_SO_STALL, MV_SO_MAXIT, MV_SO_HALVE,
        MV_SO_LINE, MV_SO_CONT, MV_SO_EASY, MV_SO_ORDER, MV_SO_STRAT, MV_SO_KRYLOV,
@@ -71,13 +67,9 @@ int mv_clisolve_parse(int argc, char **argv, const char *shortopts, const struct
  * the solution into s: positions, link columns length and tension,
  * metadata pressure, residual, iterations. */
 int mv_clisolve_stream(mv_clisolve *c, mv_stream *s, double p, mv_err *e);
-/* Nested iteration: solves the same valve at N/2, N/4, ... down to nmin
- * (meshes rebuilt from the ring metadata and the default coefficients;
- * a stream they do not rebuild is refused), each level started from the
- * coarser solution interpolated and smoothed, and leaves s at the N/2
- * solution interpolated, c->smooth set for the solve of s itself.  A
- * stream with no coarser level (N/2 < nmin) is left alone, and so is one
- * the default coefficients do not rebuild unless strict (then: refused). */
+/* The nested iteration of nested.h (mv_nested) with the program's
+ * options for the coarse solves and a line per level on stderr; c->smooth
+ * set for the solve of s itself. */
 int mv_clisolve_nested(mv_clisolve *c, mv_stream *s, double p, long nmin, int strict,
                        mv_err *e);
 

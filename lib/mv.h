@@ -39,6 +39,7 @@
 #include "krylov.h"
 #include "newton.h"
 #include "equil.h"
+#include "nested.h"
 #include "clisolve.h"
 #include "constitute.h"
 #include "intersect.h"

@@ -1,7 +1,8 @@
 /* test_equil.c: the equilibrium equations of mv-model(7) section 5: problem
  * sizes and nnz(J), the initial residual norms, the Taylor test of the
- * analytic Jacobian, the reference Newton history at N = 32 and 64, and a
- * linear-spring chain whose solution is known exactly. */
+ * analytic Jacobian, the reference Newton history at N = 32 and 64, a
+ * linear-spring chain whose solution is known exactly, and the nested
+ * iteration's levels. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -225,6 +226,117 @@ linear_chain(void)
 	mv_stream_free(s);
 }
 
+/* The levels mv_nested solved: their N and the options they got. */
+typedef struct {
+	long N[4];
+	int smooth[4], n, why;
+	double tol;
+	long polish;
+} levels_seen;
+
+static int
+level_solve(void *ctx, mv_stream *m, double p, const mv_newton_opts *nw, int smooth, mv_err *e)
+{
+	levels_seen *ls = ctx;
+	mv_equil *q = NULL;
+	mv_newton_fn f;
+	mv_newton_result r;
+	mv_sparse *J;
+	double *x, res[2];
+	int rc;
+
+	if (ls->n < 4) {
+		mv_meta_long(m, "N", &ls->N[ls->n], e);
+		ls->smooth[ls->n++] = smooth;
+	}
+	ls->tol = nw->tol, ls->polish = nw->polish;
+	if (mv_equil_new(&q, m, e))
+		return 1;
+	mv_equil_fn(q, &f);
+	x = malloc((size_t)f.n * sizeof *x);
+	J = mv_sparse_new(f.n, MV_ORDER_AMD, MV_STRAT_AUTO);
+	mv_equil_start(q, x);
+	rc = (smooth && mv_equil_smooth(q, x, p, smooth, 0.5, res, e)) ||
+	     mv_newton_solve(&f, x, p, nw, J, &r, e) || mv_equil_store(q, x, m, e);
+	if (!rc)
+		mv_meta_set(m, "residual", "%.6e", r.res), mv_meta_set(m, "iterations", "%ld", r.iterations);
+	mv_sparse_free(J);
+	free(x);
+	mv_equil_free(q);
+	return rc;
+}
+
+static void
+level_report(void *ctx, long N, const mv_stream *m, double seconds, const char *why)
+{
+	(void)N, (void)m, (void)seconds;
+	((levels_seen *)ctx)->why += why != NULL;
+}
+
+/* |F| of s at its own positions, 100 mmHg. */
+static double
+start_residual(const mv_stream *s)
+{
+	mv_equil *q = NULL;
+	mv_newton_fn f;
+	mv_err e;
+	double *x, *F, r = -1;
+
+	if (mv_equil_new(&q, s, &e))
+		return -1;
+	mv_equil_fn(q, &f);
+	x = malloc((size_t)f.n * sizeof *x), F = malloc((size_t)f.n * sizeof *F);
+	mv_equil_start(q, x);
+	if (!f.residual(f.ctx, x, 100 * MV_MMHG, F, &e))
+		r = mv_newton_norm(F, f.n);
+	free(x), free(F);
+	mv_equil_free(q);
+	return r;
+}
+
+/* Nested iteration at N = 128 down to 32: levels 32 then 64, the coarsest
+ * from its own guess, the next smoothed, coarse options (|F| < 1 dyn, no
+ * polish); the N = 128 guess better than the mesh's own.  A mesh the
+ * default coefficients do not rebuild: no levels, or refused if strict. */
+static void
+nested_levels(void)
+{
+	mv_stream *s = fx_design(128);
+	levels_seen ls = {0};
+	mv_nested_ops ops = {level_solve, level_report, &ls};
+	mv_newton_opts nw;
+	mv_err e;
+	double r0, r1;
+	int levels = -1;
+
+	if (!s) {
+		CHECK(0, "nested: no mesh");
+		return;
+	}
+	mv_newton_defaults(&nw);
+	r0 = start_residual(s);
+	if (mv_nested(s, 100 * MV_MMHG, 32, 1, &nw, &ops, &levels, &e))
+		CHECK(0, "nested: %s", e.msg);
+	r1 = start_residual(s);
+	CHECK(levels == 2 && ls.n == 2 && ls.N[0] == 32 && ls.N[1] == 64 && ls.smooth[0] == 0 &&
+	          ls.smooth[1] == MV_NESTED_SWEEPS,
+	      "nested N = 128: levels 32 (own guess), 64 (%d sweeps)", MV_NESTED_SWEEPS);
+	CHECK(ls.tol == 1 && ls.polish == 0, "nested: the coarse solves stop at 1 dyn, no polish");
+	CHECK(r1 > 0 && r1 < r0 / 2, "nested: the N = 128 guess (unsmoothed) |F| %.3e, under half the mesh's own %.3e", r1,
+	      r0);
+	mv_stream_free(s);
+	s = fx_design(64);
+	mv_table_num(mv_stream_table(s, "links"), "tmax")[0] *= 2;   /* as --param would */
+	ls = (levels_seen){0};
+	CHECK(mv_nested(s, 100 * MV_MMHG, 32, 0, &nw, &ops, &levels, &e) == 0 && levels == 0 &&
+	          ls.n == 0 && ls.why == 1,
+	      "nested: a mesh the defaults do not rebuild gets no levels, and is told why");
+	CHECK(mv_nested(s, 100 * MV_MMHG, 32, 1, &nw, &ops, &levels, &e) == 1 &&
+	          strstr(e.msg, "do not rebuild"),
+	      "nested, strict: such a mesh is refused (%s)", e.msg);
+	mv_stream_free(s);
+}
+
 int
 main(void)
 {
@@ -241,5 +353,6 @@ main(void)
 	newton_history(32, s32, 2, 11, 1e-8);
 	newton_history(64, s64, 3, 12, 1e-8);
 	linear_chain();
+	nested_levels();
 	return t_done();
 }
