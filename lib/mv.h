@@ -14,7 +14,8 @@
 /* Layers, lowest first: a module uses only modules of its own layer or
  * below (mv-intro(7) has the table).  The solver's private headers
  * (grid_rows.h, advect_ring.h, predict.h, simd.h) are not here. */
-/* foundation: errors, numbers, text, data files, programs' conventions */
+/* foundation: errors, numbers, text, data files, programs' conventions,
+ * the FFTW wrapper */
 #include "version.h"
 #include "err.h"
 #include "opt.h"
@@ -23,6 +24,7 @@
 #include "data.h"
 #include "clock.h"
 #include "cli.h"
+#include "fft.h"
 /* the stream and its views */
 #include "stream.h"
 #include "info.h"
@@ -54,7 +56,6 @@
 #include "flux.h"
 #include "wav.h"
 /* the fluid */
-#include "fft.h"
 #include "grid.h"
 #include "stokes.h"
 #include "advect.h"

@@ -17,3 +17,20 @@ for f in lib/*.h; do
 	check "$f is private: its first comment says so" sh -c "head -5 $f | grep -q 'private'"
 done
 check "no .c in lib/ includes mv.h" sh -c "! grep -l '#include \"mv.h\"' lib/*.c"
+# the layers: a module includes only headers of its own layer or one
+# mv.h lists before it (its layers are the runs of includes between the
+# comment lines; the private headers are their modules' own)
+layers=$(awk '/^\/\* / && seen { n++ } /^#include "/ { seen = 1; gsub(/"/, "", $2); print n + 0, $2 }' lib/mv.h)
+rank() { echo "$layers" | awk -v h="$1" '$2 == h { print $1 }'; }
+bad=
+for f in lib/*.c lib/*.h; do
+	m=$(basename "$f"); m=${m%.*}
+	[ "$m" = mv ] && continue
+	r=$(rank "$m.h")
+	[ -n "$r" ] || continue
+	for h in $(sed -n 's/^#include "\(.*\)"$/\1/p' "$f"); do
+		hr=$(rank "$h")
+		[ -n "$hr" ] && [ "$hr" -gt "$r" ] && bad="$bad $f:$h"
+	done
+done
+check "every module includes only headers of its layer and those below (mv.h's layers):$bad" [ -z "$bad" ]
