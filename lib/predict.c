@@ -10,7 +10,8 @@
  * a band at one plane at a time, the advection by the ring of padded
  * planes (advect_ring.h), D u* fused in where it is final.
  * mv_fluid_predict_ref is the same arithmetic row by row on one thread,
- * nothing fused: the tests check the two give the same bits. */
+ * D u* after the whole sweep: the tests check the two give the same
+ * bits. */
 #include <math.h>
 #include <omp.h>
 #include <stdlib.h>

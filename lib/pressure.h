@@ -86,7 +86,8 @@ void mv_pressure_harmonics_free(mv_pressure_harmonics *s);
  * call and 6 multiplies per harmonic (four interleaved chains); with dPdt
  * not NULL, one chain that also sums P'(t) into *dPdt. */
 double mv_pressure_eval(const mv_pressure_harmonics *s, double t, double *dPdt);
-/* P(t) with a sin and a cos per harmonic (the reference for benchmarks). */
+/* P(t) with a sin and a cos per harmonic: the plain sum the tests and
+ * bench/pressure.c hold mv_pressure_eval to. */
 double mv_pressure_eval_naive(const mv_pressure_harmonics *s, double t);
 
 /* The series file: comments '#', then T, then a0, then n lines "a_j b_j". */
