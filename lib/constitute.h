@@ -1,5 +1,5 @@
 /* constitute.h: the collagen constitutive law assigned to a loaded valve
- * (paper: "Constitutive law", equation (constitutive_summary); MODEL.md
+ * (paper: "Constitutive law", equation (constitutive_summary); mv-model(7)
  * section 6).
  *
  * Every link of the loaded (design) configuration gets the exponential-
@@ -10,6 +10,9 @@
  */
 #ifndef MV_CONSTITUTE_H
 #define MV_CONSTITUTE_H
+
+#include "err.h"
+#include "stream.h"
 
 typedef struct {
 	int law;        /* MV_LAW_COLLAGEN (default) or MV_LAW_COLLAGEN_RUN */

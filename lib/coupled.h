@@ -1,4 +1,4 @@
-/* coupled.h: the exact coupled Stokes step with walls (IB.md section 3).
+/* coupled.h: the exact coupled Stokes step with walls (mv-fluid(7) section 3).
  * With A = rho/dt - (mu/2) L (velocity, wall parities) the step solves
  *   A u + G dp = A u*,  D u = 0
  * for the pressure increment dp by preconditioned conjugate gradients on
@@ -9,6 +9,9 @@
  * Poisson solve.  Stops when max |D u| <= 1e-12 sum_c max|u*_c| / h_c. */
 #ifndef MV_COUPLED_H
 #define MV_COUPLED_H
+
+#include "err.h"
+#include "fluid.h"
 
 #define MV_COUPLED_MAXIT 50
 

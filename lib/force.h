@@ -1,13 +1,20 @@
 /* force.h: the tension law of every link of a stream, and the net link
  * force on every vertex (the tension part of the equilibrium equations,
- * MODEL.md sections 5 and 6). */
+ * mv-model(7) sections 5 and 6). */
 #ifndef MV_FORCE_H
 #define MV_FORCE_H
 
-/* The law of each link from its columns: law decreasing reads tmax and
- * lscale; collagen, collagen_run and linear read kappa and rest; collagen
- * also reads the metadata lambda and estar.  *out is an array of
- * links->n laws (the caller frees it).  0, or 1 naming the first bad link. */
+#include "err.h"
+#include "law.h"
+#include "stream.h"
+
+/* The law of each link from its columns, the one reader of the link laws
+ * (mv-equilibrium's, mv-constitute's and the fluid's): law decreasing
+ * reads tmax and lscale; collagen, collagen_run and linear read kappa and
+ * rest, finite and positive (a linear rest length may be 0); collagen
+ * also reads the metadata lambda and estar (absent: the law's defaults).
+ * *out is an array of links->n laws (the caller frees it).  0, or 1
+ * naming the first bad link. */
 int mv_force_laws(const mv_stream *s, mv_law **out, mv_err *e);
 
 /* Net force of the links on each vertex: F[3i..3i+2] (dyn) gets the sum of
@@ -25,7 +32,7 @@ int mv_force_links_at(const mv_table *l, const mv_law *w, long nv, const double 
 /* Stored energy of the links at X (erg): sum of mv_law_energy. */
 double mv_force_energy(const mv_table *l, const mv_law *w, const double *X);
 
-/* A periodic piecewise-linear displacement d(t) (MODEL.md 7.5, the
+/* A periodic piecewise-linear displacement d(t) (mv-model(7) section 7.5, the
  * papillary roots' motion): knots (t_j, d_j), j = 0 ... n-1, t_0 = 0,
  * t strictly increasing, period P = t_{n-1}, d_{n-1} = d_0.  n = 0: none. */
 typedef struct {
@@ -34,7 +41,7 @@ typedef struct {
 	double *d;           /* 3n displacements (cm) */
 } mv_motion;
 
-/* Target points (MODEL.md 7.4-7.5, IB.md section 2): vertex v tied to its
+/* Target points (mv-model(7) section 7.4-7.5, mv-fluid(7) section 2): vertex v tied to its
  * target X_t(t) = X0 + t V (+ d(t mod P) if it moves) by the Kelvin-Voigt
  * element
  *   F = (k + eta (X_t - X).(U_t - U) / |X_t - X|^2) (X_t - X),  U_t = dX_t/dt,
@@ -73,7 +80,7 @@ int mv_force_motion_check(const mv_motion *m, mv_err *e);
 /* d(t mod P) into d[3] (cm) and its slope on the knot interval
  * [t_j, t_{j+1}) holding t mod P into u[3] (cm/s); zeros without motion. */
 void mv_force_motion_at(const mv_motion *m, double time, double d[3], double u[3]);
-/* The paper's papillary motion (MODEL.md 7.5) from shift[3] (cm) and
+/* The paper's papillary motion (mv-model(7) section 7.5) from shift[3] (cm) and
  * times[5] (s): diastole start, diastole full, systole start, systole full,
  * cycle, 0 <= T0 < T1 < T2 < T3 < T4.  d = 0 until T0, rises linearly to
  * shift at T1, holds it to T2, falls back to 0 at T3, stays 0 to T4 = P

@@ -9,18 +9,26 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "fft.h"
+#include "grid.h"
+#include "grid_rows.h"
+#include "simd.h"
 
 #define NB(s, d, o, i) ((s)->nb[d][((o) + 2) * (s)->m[d] + (i)])
 #define SG(s, d, o, i) ((s)->sg[d][((o) + 2) * (s)->m[d] + (i)])
 
-/* The stored index and parity of neighbour t = i + o along a boundary. */
-static void
-mirror(int wall, int face, int n, double par, int t, int *to, double *sign)
+/* One rule for ghosts and wall reflections, used three ways: this file
+ * tabulates it two deep for the stencils (nb, sg, and the x ghosts
+ * gx_at, gx_sg), the advection ring copies its ghosts from those tables
+ * (mv_grid_ghost), and interact.c tabulates it as deep as a kernel
+ * reaches, there with the wall faces themselves weighted 0. */
+void
+mv_grid_mirror(int bc, int face, int n, double par, int t, int *to, double *sign)
 {
 	*to = t;
 	*sign = 1;
-	if (!wall) {
+	if (bc == MV_BC_PERIODIC) {
 		*to = (t % n + n) % n;
 	} else if (face && (t < 0 || t > n)) {
 		*to = t < 0 ? -t : 2 * n - t;
@@ -121,7 +129,7 @@ stag_init(mv_stag *s, const mv_grid *g, int face, mv_err *e)
 				int to = i;
 				double sign = 1;
 				if (d < g->dim)
-					mirror(wall, isface, n, par, i + o, &to, &sign);
+					mv_grid_mirror(g->bc[d], isface, n, par, i + o, &to, &sign);
 				s->nb[d][(o + 2) * s->m[d] + i] = (long)(to - i);
 				s->sg[d][(o + 2) * s->m[d] + i] = sign;
 			}
@@ -381,14 +389,12 @@ mv_grid_div_rows(const mv_grid *g, double *const *u, long r0, long r1, double *d
 			const double *b = uc[1] + t0, *cz = g->dim == 3 ? uc[2] + t0 : NULL;
 			double *dt = dr + t0;
 			long oy = off[1], oz = off[2];
-#define DIV3(from, to) div_loop(dt, a, b, cz, oy, oz, ihx, ihy, ihz, 1, from, to)
-#define DIV2(from, to) div_loop(dt, a, b, cz, oy, oz, ihx, ihy, ihz, 0, from, to)
-			if (g->dim == 3)
-				MV_ROW_SPANS(len, DIV3);
-			else
-				MV_ROW_SPANS(len, DIV2);
-#undef DIV3
-#undef DIV2
+			int from[2], to[2], spans = mv_row_spans(len, from, to);
+			for (int sp = 0; sp < spans; sp++)
+				if (g->dim == 3)
+					div_loop(dt, a, b, cz, oy, oz, ihx, ihy, ihz, 1, from[sp], to[sp]);
+				else
+					div_loop(dt, a, b, cz, oy, oz, ihx, ihy, ihz, 0, from[sp], to[sp]);
 		}
 	}
 }

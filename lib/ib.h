@@ -1,4 +1,4 @@
-/* ib.h: the immersed structure and the explicit midpoint IB step (IB.md
+/* ib.h: the immersed structure and the explicit midpoint IB step (mv-fluid(7)
  * section 2, the paper's runs):
  *   X~ = X^n + dt U^n,  X^{n+1/2} = (X^n + X~)/2
  *   F = links + targets at X^{n+1/2}, t^{n+1/2} (dashpots use U^n)
@@ -11,6 +11,15 @@
  * law.h, an optional targets section (force.h). */
 #ifndef MV_IB_H
 #define MV_IB_H
+
+#include "dfib.h"
+#include "err.h"
+#include "fluid.h"
+#include "force.h"
+#include "grid.h"
+#include "interact.h"
+#include "law.h"
+#include "stream.h"
 
 /* The parts of a step whose wall time mv_ib_step adds up. */
 enum { MV_IB_COST_FORCE, MV_IB_COST_WEIGHTS, MV_IB_COST_SPREAD, MV_IB_COST_FLUID,

@@ -4,10 +4,29 @@
  * (atrium to ventricle) runs toward -drive_axis. */
 #include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "checkpoint.h"
+#include "clock.h"
+#include "err.h"
+#include "flows.h"
+#include "fluid.h"
+#include "force.h"
+#include "grid.h"
+#include "ib.h"
+#include "ibsim.h"
+#include "kernel.h"
+#include "membrane.h"
+#include "meter.h"
+#include "opt.h"
+#include "pvd.h"
+#include "scene.h"
+#include "drive.h"
+#include "snapshot.h"
+#include "stream.h"
+#include "vtk.h"
 
 volatile sig_atomic_t mv_ibsim_interrupt;
 
@@ -83,7 +102,7 @@ has_region(const mv_table *t, const char *region)
 /* The longest valve link must be at most link_max cells: a longer one
  * lets fluid through the structure between its points.  The partition
  * (regions net_*) is not remeshed: its outer rings' links reach 1.06 h at
- * every resolution of MODEL.md 7.2, and every one of its points is held
+ * every resolution of mv-model(7) section 7.2, and every one of its points is held
  * by a target. */
 static int
 check_links(const mv_ibsim *s, const mv_stream *st, double h, mv_err *e)
@@ -374,7 +393,7 @@ mv_ibsim_init_structure(mv_ibsim *s, const mv_scene *sc0, mv_stream *st, mv_err 
 	s->fl.t_base = sc->t_start;
 	initial_field(s);
 	if (*sc->drive) {
-		if (mv_series_read(&s->drive, sc->drive, e))
+		if (mv_drive_read(&s->drive, sc->drive, e))
 			return mv_err_prefix(e, "--drive");
 		s->have_drive = 1;
 	}
@@ -398,7 +417,7 @@ void
 mv_ibsim_free(mv_ibsim *s)
 {
 	mv_fluid_free(&s->fl);
-	mv_series_free(&s->drive);
+	mv_drive_free(&s->drive);
 	if (s->ib) {
 		mv_ib_free(s->ib);
 		free(s->ib);
@@ -431,7 +450,7 @@ mv_ibsim_step(mv_ibsim *s, mv_err *e)
 		s->fl.force[d] = sc->force[d];
 	if (s->have_drive) {
 		double th = s->fl.t_base + ((double)(s->fl.step - s->fl.step_base) + 0.5) * sc->dt;
-		s->fl.force[sc->drive_axis] -= mv_series_eval(&s->drive, th) * MV_MMHG / sc->size[sc->drive_axis];
+		s->fl.force[sc->drive_axis] -= mv_drive_eval(&s->drive, th) * MV_MMHG / sc->size[sc->drive_axis];
 	}
 	if (sc->straightener || s->ib) {
 		int c;
@@ -468,7 +487,7 @@ mv_ibsim_row(mv_ibsim *s, double *vals)
 	vals[n++] = (double)s->fl.step;
 	vals[n++] = dg.t;
 	if (s->have_drive)
-		vals[n++] = mv_series_eval(&s->drive, dg.t);
+		vals[n++] = mv_drive_eval(&s->drive, dg.t);
 	if (s->nmeter)
 		vals[n++] = s->q_ring;
 	if (sc->meter_axis >= 0 && s->nmeter) {

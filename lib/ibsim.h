@@ -11,9 +11,10 @@
 #include "checkpoint.h"
 #include "err.h"
 #include "fluid.h"
+#include "ib.h"
 #include "pvd.h"
 #include "scene.h"
-#include "series.h"
+#include "drive.h"
 #include "stream.h"
 
 #define MV_IBSIM_MAXCOL 20
@@ -21,10 +22,10 @@
 typedef struct {
 	mv_scene sc;
 	mv_fluid fl;
-	mv_series drive;
+	mv_drive drive;
 	int have_drive, meter_index, ncol;
 	const char *col[MV_IBSIM_MAXCOL];
-	struct mv_ib *ib;          /* the immersed structure (ib.h), NULL: none */
+	mv_ib *ib;                 /* the immersed structure (ib.h), NULL: none */
 	long ncurves;              /* closed curves of a generated structure */
 	double dt_estimate;        /* explicit IB stability estimate (s), 0: none */
 	/* the valve ring meter (meter_ring on): layer 0's partition ring 1 */

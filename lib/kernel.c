@@ -1,4 +1,4 @@
-/* kernel.c: IB delta kernels, IB.md section 1.
+/* kernel.c: IB delta kernels, mv-fluid(7) section 1.
  *
  * IB_3, IB_4 and IB_5 have closed forms (one square root gives all the
  * weights of a point).  IB_6 is defined by its conditions: with d_j the
@@ -13,20 +13,9 @@
 #include <math.h>
 #include <string.h>
 
-#include "mv.h"
+#include "kernel.h"
 
 static const char *names[MV_NKERNELS] = {"ib3", "ib4", "ib5", "ib6"};
-
-int
-mv_kernel_code(const char *name)
-{
-	int i;
-
-	for (i = 0; i < MV_NKERNELS; i++)
-		if (!strcmp(names[i], name))
-			return i;
-	return -1;
-}
 
 const char *
 mv_kernel_name(int kind)

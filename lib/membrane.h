@@ -1,7 +1,11 @@
-/* membrane.h: structures the scenes generate (IB.md section 4): closed
+/* membrane.h: structures the scenes generate (mv-fluid(7) section 4): closed
  * curves of zero-rest-length linear links, concentric layers of them. */
 #ifndef MV_MEMBRANE_H
 #define MV_MEMBRANE_H
+
+#include "err.h"
+#include "scene.h"
+#include "stream.h"
 
 /* Builds the scene's structure (membrane, ellipse, cylinder; scene.h).
  * Each layer l = 0 .. layers-1 is the curve (a + o_l) cos t, (b + o_l)

@@ -2,7 +2,9 @@
 #ifndef MV_OPT_H
 #define MV_OPT_H
 
-/* The run's mmHg-to-dyn/cm^2 factor, exactly (MODEL.md section 3). */
+#include <stddef.h>
+
+/* The run's mmHg-to-dyn/cm^2 factor, exactly (mv-model(7) section 3). */
 #define MV_MMHG 1333.22368
 
 /* Whole string, finite.  Return 0 on success, 1 on failure (v untouched). */

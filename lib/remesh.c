@@ -1,4 +1,4 @@
-/* remesh.c: MODEL.md section 7.1.  A link a->b of length L is cut into
+/* remesh.c: mv-model(7) section 7.1.  A link a->b of length L is cut into
  * n = floor(L/ds) pieces when n >= 2; the pieces are equal, so with the
  * collagen law tau(E), E = L/R - 1, every piece of rest R/n has the strain
  * and so the tension of the whole link: the forces at the original
@@ -9,7 +9,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "force.h"
+#include "remesh.h"
+#include "stream.h"
 
 int
 mv_remesh_default_ds(const mv_stream *s, double *ds, mv_err *e)

@@ -1,7 +1,10 @@
-/* remesh.h: splitting long links for the fluid (MODEL.md section 7.1;
+/* remesh.h: splitting long links for the fluid (mv-model(7) section 7.1;
  * paper, appendix "Simulation setup"). */
 #ifndef MV_REMESH_H
 #define MV_REMESH_H
+
+#include "err.h"
+#include "stream.h"
 
 typedef struct {
 	long split;       /* links split */

@@ -1,4 +1,4 @@
-/* ring.c: the valve ring, MODEL.md section 1.
+/* ring.c: the valve ring, mv-model(7) section 1.
  *
  *   X(theta) = r (cos theta - rho_dip phi(theta), sin theta, 0),
  *   phi = cos^2 theta for cos theta > 0, else 0,
@@ -6,8 +6,11 @@
  * which dips the anterior part (x > 0) toward the centre: a lima bean.
  * The posterior is a semicircle-and-more centred on the origin. */
 #include <math.h>
+#include <stddef.h>
 
-#include "mv.h"
+#include "err.h"
+#include "ring.h"
+#include "stream.h"
 
 void
 mv_ring_defaults(mv_ring_opts *o)

@@ -15,10 +15,14 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "mv.h"
+#include "err.h"
+#include "num.h"
+#include "opt.h"
+#include "stream.h"
 
 /* The sections this reader knows; a new section is one entry here and a
  * paragraph in mv-format(5). */
@@ -213,21 +217,6 @@ int
 mv_meta_set_double(mv_stream *s, const char *key, double v)
 {
 	return mv_meta_set(s, key, "%.17g", v);
-}
-
-void
-mv_meta_remove(mv_stream *s, const char *key)
-{
-	int i;
-
-	for (i = 0; i < s->nmeta; i++)
-		if (!strcmp(s->meta[i].key, key)) {
-			free(s->meta[i].key);
-			free(s->meta[i].val);
-			memmove(&s->meta[i], &s->meta[i + 1], (size_t)(s->nmeta - i - 1) * sizeof *s->meta);
-			s->nmeta--;
-			return;
-		}
 }
 
 int

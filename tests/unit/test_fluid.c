@@ -2,13 +2,14 @@
  * Taylor-Green decays by the exact discrete Crank-Nicolson factor with
  * convection off, converges at second order in space and time with it on
  * (2D, and 3D in each coordinate plane); D u stays at round-off; the
- * square duct starts up as IB.md section 4 tabulates, at second order;
+ * square duct starts up as mv-fluid(7) section 4 tabulates, at second order;
  * walls leave O(dt^2) slip and the coupled solve none; a no-slip box with
  * convection self-converges; the straightener acts as specified. */
 #include <stdlib.h>
 #include <string.h>
 
 #include "mv.h"
+#include "predict.h"
 #include "t.h"
 
 static int
@@ -145,7 +146,7 @@ tg_time_order(void)
 }
 
 /* Square duct [-1, 1]^2 x periodic z, mu = rho = G = 1, from rest: the
- * mean axial velocity at nu t / a^2 = 0.05 and 0.25 (IB.md section 4). */
+ * mean axial velocity at nu t / a^2 = 0.05 and 0.25 (mv-fluid(7) section 4). */
 static void
 duct(int n, double *rel05, double *rel25)
 {
@@ -395,13 +396,40 @@ threads_agree(int visc, const int *bc, const char *name)
 
 /* With f all zero, skipping it (f_used = 0) must give the very bits of
  * reading it (f_used = 1): u, p and the explicit terms after 6 steps. */
+/* Whether two fluids hold the same bits: u, p and the explicit terms. */
+static int
+same_bits(const mv_fluid *a, const mv_fluid *b)
+{
+	int c, same = 1;
+
+	for (c = 0; c < a->g.dim; c++) {
+		size_t n = (size_t)a->g.u[c].size * sizeof(double);
+		same &= !memcmp(a->u[c], b->u[c], n) && !memcmp(a->eold[c], b->eold[c], n);
+	}
+	return same && !memcmp(a->p, b->p, (size_t)a->g.p.size * sizeof(double));
+}
+
+/* steps steps of fl with predictor predict: 0, or 1 with a FAIL line. */
+static int
+steps_with(mv_fluid *fl, int steps, int (*predict)(mv_fluid *, int, mv_err *), const char *what)
+{
+	mv_err e;
+
+	for (int s = 0; s < steps; s++)
+		if (mv_fluid_step_with(fl, predict, &e)) {
+			CHECK(0, "%s: step: %s", what, e.msg);
+			return 1;
+		}
+	return 0;
+}
+
 static void
 force_skip_exact(int visc, const char *name)
 {
 	static const int box[3] = {MV_BC_NOSLIP, MV_BC_NOSLIP, MV_BC_PERIODIC};
 	mv_fluid fl[2];
 	mv_err e;
-	int t, c, s, same = 1;
+	int t, s, same;
 
 	for (t = 0; t < 2; t++) {
 		if (make(&fl[t], 3, 12, box, 2 * M_PI, 0.05, 0.1, 1, visc))
@@ -415,11 +443,7 @@ force_skip_exact(int visc, const char *name)
 				return;
 			}
 	}
-	for (c = 0; c < 3; c++) {
-		size_t n = (size_t)fl[0].g.u[c].size * sizeof(double);
-		same &= !memcmp(fl[0].u[c], fl[1].u[c], n) && !memcmp(fl[0].eold[c], fl[1].eold[c], n);
-	}
-	same &= !memcmp(fl[0].p, fl[1].p, (size_t)fl[0].g.p.size * sizeof(double));
+	same = same_bits(&fl[0], &fl[1]);
 	CHECK(same, "%s: f all zero, skipped or read: the same bits after 6 steps", name);
 	for (t = 0; t < 2; t++)
 		mv_fluid_free(&fl[t]);
@@ -434,7 +458,7 @@ bands_exact(int dim, int visc, int convect, const int *bc, const char *name)
 {
 	mv_fluid fl[2];
 	mv_err e;
-	int nt, t, c, s, same = 1;
+	int nt, t, s, same = 1;
 
 	for (nt = 1; nt <= 3; nt += 2) {
 		for (t = 0; t < 2; t++) {
@@ -443,22 +467,47 @@ bands_exact(int dim, int visc, int convect, const int *bc, const char *name)
 				return;
 			mv_flow_taylor_green(&fl[t].g, 0, 1, 1, 1, 0.05, 0, fl[t].u);
 			fl[t].force[1] = 0.3;
-			fl[t].band = t ? 4 : 14;
+			if (mv_fluid_predict_band(&fl[t], t ? 4 : 14))
+				return;
 			for (s = 0; s < 6; s++)
 				if (mv_fluid_step(&fl[t], &e)) {
 					CHECK(0, "bands: step: %s", e.msg);
 					return;
 				}
 		}
-		for (c = 0; c < dim; c++) {
-			size_t n = (size_t)fl[0].g.u[c].size * sizeof(double);
-			same &= !memcmp(fl[0].u[c], fl[1].u[c], n) && !memcmp(fl[0].eold[c], fl[1].eold[c], n);
-		}
-		same &= !memcmp(fl[0].p, fl[1].p, (size_t)fl[0].g.p.size * sizeof(double));
+		same &= same_bits(&fl[0], &fl[1]);
 		for (t = 0; t < 2; t++)
 			mv_fluid_free(&fl[t]);
 	}
 	CHECK(same, "%s: bands of 4 rows or one band, 1 and 3 threads: the same bits after 6 steps", name);
+	mv_fft_setup(1, 0, &e);
+}
+
+/* The blocked sweep (bands of 4 rows, 3 threads) and the plain per-row
+ * reference predictor must give the same bits: u, p and the explicit
+ * terms after 6 steps. */
+static void
+reference_exact(int dim, int visc, int convect, const int *bc, const char *name)
+{
+	mv_fluid fl[2];
+	mv_err e;
+	int t, same;
+
+	if (mv_fft_setup(3, 0, &e))
+		return;
+	for (t = 0; t < 2; t++) {
+		if (make(&fl[t], dim, 14, bc, 2 * M_PI, 0.05, 0.1, convect, visc) ||
+		    mv_fluid_predict_band(&fl[t], 4))
+			return;
+		mv_flow_taylor_green(&fl[t].g, 0, 1, 1, 1, 0.05, 0, fl[t].u);
+		fl[t].force[1] = 0.3;
+		if (steps_with(&fl[t], 6, t ? mv_fluid_predict_ref : mv_fluid_predict, "reference"))
+			return;
+	}
+	same = same_bits(&fl[0], &fl[1]);
+	for (t = 0; t < 2; t++)
+		mv_fluid_free(&fl[t]);
+	CHECK(same, "%s: the blocked sweep and the per-row reference predictor: the same bits after 6 steps", name);
 	mv_fft_setup(1, 0, &e);
 }
 
@@ -564,6 +613,12 @@ main(void)
 		bands_exact(3, MV_VISC_EXPLICIT, 0, wall_x, "3D Stokes explicit, wall x");
 		bands_exact(2, MV_VISC_EXPLICIT, 1, box, "2D explicit, walls");
 		bands_exact(2, MV_VISC_IMPLICIT, 1, periodic, "2D implicit, periodic");
+		reference_exact(3, MV_VISC_EXPLICIT, 1, box, "3D explicit, walls x, y");
+		reference_exact(3, MV_VISC_IMPLICIT, 1, periodic, "3D implicit, periodic");
+		reference_exact(3, MV_VISC_EXPLICIT, 0, wall_x, "3D Stokes explicit, wall x");
+		reference_exact(3, MV_VISC_IMPLICIT, 0, box, "3D Stokes implicit, walls x, y");
+		reference_exact(2, MV_VISC_EXPLICIT, 1, box, "2D explicit, walls");
+		reference_exact(2, MV_VISC_IMPLICIT, 1, periodic, "2D implicit, periodic");
 	}
 	straightener();
 	box_walls();
