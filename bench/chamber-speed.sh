@@ -27,16 +27,18 @@ valve() { # grid -> $work/valve-G.mv (N = 4 grid, remeshed to h)
 		"$MVBIN/mv-remesh" -q --dx "$(awk -v g=$1 'BEGIN { print 6 / g }')" |
 		"$MVBIN/mv-thicken" -q --partition >"$f.tmp" && mv "$f.tmp" "$f"
 }
-# run BIN GRID THREADS STEPS DT-OPTION: one run from rest; prints
+# run BIN GRID THREADS STEPS DT-OPTION [ENV-ARG...]: one run from rest
+# (under env ENV-ARG...); prints
 # "ms/step force weights spread fluid interp meter straightener output
 # dt peak-MB" (ms per step for the parts) or fails
 run() {
 	bin=$1 g=$2 j=$3 n=$4 dtopt=$5
+	shift 5
 	dt=$("$MVBIN/mv-ibsim" -q --scene chamber --set n=$g,$g,$((2 * g)) $dtopt --drive "$work/drive.txt" \
 		--set t_end=0 --set checkpoint=none "$work/valve-$g.mv" 2>/dev/null |
 		awk '/^# structure/ { print $8; exit }')
 	[ -n "$dt" ] || return 1
-	/usr/bin/time -f "peak %M" "$bin/mv-ibsim" -j"$j" --scene chamber --set n=$g,$g,$((2 * g)) \
+	env "$@" /usr/bin/time -f "peak %M" "$bin/mv-ibsim" -j"$j" --scene chamber --set n=$g,$g,$((2 * g)) \
 		--dt "$dt" --drive "$work/drive.txt" --set t_end="$(awk -v n=$n -v d=$dt 'BEGIN { print n * d }')" \
 		--set checkpoint=none --set output=none "$work/valve-$g.mv" >/dev/null 2>"$work/log" || return 1
 	awk -v dt="$dt" '/cost per step over/ {
@@ -87,6 +89,23 @@ row() { # label threads row
 		set -- $(best <"$work/rows-before-2"); bt=$1
 		set -- $(best <"$work/rows-after-2"); echo "$bt $1" | awk '{ printf "# after against before, 2 threads: %.2f x faster\n", $1 / $2 }'
 	}
+	echo "#"
+	echo "## 2 threads by OpenMP wait policy (this build, $STEPS steps, best of $REPEATS)"
+	echo "# policy           ms/step  force  weights spread fluid  interp meter  straigh output"
+	for w in passive spin10k spin100k active; do
+		case $w in
+		passive) set -- OMP_WAIT_POLICY=passive ;;
+		active) set -- OMP_WAIT_POLICY=active ;;
+		spin10k) set -- -u OMP_WAIT_POLICY GOMP_SPINCOUNT=10000 ;;
+		spin100k) set -- -u OMP_WAIT_POLICY GOMP_SPINCOUNT=100000 ;;
+		esac
+		: >"$work/rows-wait"
+		r=0
+		while [ $r -lt "$REPEATS" ]; do run "$MVBIN" 32 2 "$STEPS" "" "$@" >>"$work/rows-wait"; r=$((r + 1)); done
+		best <"$work/rows-wait" | awk -v l=$w '{ printf "%-18s %-8.1f", l, $1; for (i = 2; i <= 9; i++) printf " %-6.2f", $i; printf "\n" }'
+	done
+	echo "# passive: threads sleep at once when idle (mv-ibsim's default); spinN: GOMP_SPINCOUNT=N"
+	echo "# spins before sleeping; active: they spin while idle (a busy core for each)"
 	[ "$BIG" = none ] && BIG=""
 	[ -n "$BIG" ] && echo "#" &&
 	echo "## finer grids, 2 threads, $BIG_STEPS steps from rest" &&
