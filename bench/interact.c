@@ -2,8 +2,8 @@
  * interpolation (lib/interact.c), against a straight loop.
  *   interact DIM N NP THREADS REPS [sheet]
  * one row: ns per point of the weights (prepare: kernel weights, wall
- * images, sorting and binning), the straight loop (input order, one
- * thread) of spread and of interpolation, and the sorted, binned spread
+ * images, sorting and binning), the serial loop (one thread, the
+ * points in row order) of spread and of interpolation, and the binned spread
  * (slabs of one parity in parallel) and interpolation; grid N^DIM, periodic in 2D, the paper's walls (x, y) in
  * 3D, IB_5, np points at random or (sheet) on a plane z = const. */
 #include <math.h>
@@ -96,14 +96,12 @@ main(int argc, char **argv)
 		}
 	for (c = 0; c < dim; c++)
 		f[c] = mv_grid_alloc(&g.u[c]);
-	it.sorted = 0;
 	if (mv_interact_prepare(&it, np, X, &e))
 		return fprintf(stderr, "interact: %s\n", e.msg), 1;
 	omp_set_num_threads(1);
 	straight[0] = best(t_spread_serial, &it, F, f, U, reps);
 	straight[1] = best(t_interp, &it, F, f, U, reps);
 	omp_set_num_threads(th);
-	it.sorted = 1;
 	for (int r = 0; r < reps; r++) {
 		double t0 = mv_clock_now();
 		if (mv_interact_prepare(&it, np, X, &e))

@@ -97,7 +97,7 @@ mv_interact_init(mv_interact *it, const mv_grid *g, int kind, mv_err *e)
 {
 	int c, d, f;
 
-	*it = (mv_interact){.g = g, .kind = kind, .sorted = 1};
+	*it = (mv_interact){.g = g, .kind = kind};
 	if (kind < 0 || kind >= MV_NKERNELS)
 		return mv_err_set(e, "interact: unknown kernel %d", kind);
 	for (d = 0; d < 3; d++) {
@@ -212,8 +212,8 @@ locate(mv_interact *it, const double *X, long p, mv_err *e)
 	return 0;
 }
 
-/* Counting sort of the points by row key (input order when it->sorted is
- * 0) and the slot ranges of the rows. */
+/* Counting sort of the points by row key and the slot ranges of the
+ * rows. */
 static int
 bin(mv_interact *it, mv_err *e)
 {
@@ -225,13 +225,13 @@ bin(mv_interact *it, mv_err *e)
 	if (!count)
 		return mv_err_set(e, "interact: out of memory");
 	for (p = 0; p < it->np; p++)
-		count[it->sorted ? it->cell[p] + 1 : 1]++;
+		count[it->cell[p] + 1]++;
 	for (b = 0; b < nk; b++)
 		count[b + 1] += count[b];
 	for (b = 0; b <= nk; b++)
 		it->rowslot[b] = count[b];
 	for (p = 0; p < it->np; p++)
-		it->order[count[it->sorted ? it->cell[p] : 0]++] = p;
+		it->order[count[it->cell[p]]++] = p;
 	free(count);
 	return 0;
 }
@@ -663,7 +663,7 @@ mv_interact_spread(const mv_interact *it, const double *F, double *const *f)
 {
 	int ny = it->g->n[1], nz = it->g->dim == 3 ? it->g->n[2] : 1;
 
-	if (!it->sorted || omp_get_max_threads() < 2) {
+	if (omp_get_max_threads() < 2) {
 		mv_interact_spread_serial(it, F, f);
 		return;
 	}

@@ -29,7 +29,6 @@ typedef struct {
 	int kind, sup[3];          /* kernel; nodes per axis (1 on unused axes) */
 	int box5;                  /* IB_5 in 3D: the written-out loops */
 	double margin;             /* cm a point must keep from a wall */
-	int sorted;                /* 1 (default): sort, parallel spread; 0: input order, serial */
 	long np, cap;
 	int *first;                /* [(i 3 + d) 2 + f]: first node along d (+ PAD), slot i;
 	                              f = 1: face set, 0: centre set */
@@ -37,7 +36,7 @@ typedef struct {
 	long *base;                /* [i 3 + c] (not IB_5 in 3D): offset of the first node of slot i, c,
 	                              when its support is plain on every axis; else -1 */
 	long *order;               /* slot i is point order[i] */
-	long *rowslot;             /* sorted: the slots of row key r = y + n_1 z (cells):
+	long *rowslot;             /* the slots of row key r = y + n_1 z (cells):
 	                              rowslot[r] .. rowslot[r+1]-1 */
 	double *x;                 /* work: wrapped positions [3p + d] */
 	long *cell;                /* work: row key of point p */
@@ -56,8 +55,7 @@ void mv_interact_free(mv_interact *it);
 int mv_interact_prepare(mv_interact *it, long np, const double *X, mv_err *e);
 /* f[c] += S F_c (dyn/cm^3) for F[3p + c] (dyn), binned and parallel. */
 void mv_interact_spread(const mv_interact *it, const double *F, double *const *f);
-/* The same sum in one serial loop over the slots (the input order when
- * it->sorted is 0: the straight loop of the cost bench). */
+/* The same sum in one serial loop over the slots (one thread). */
 void mv_interact_spread_serial(const mv_interact *it, const double *F, double *const *f);
 /* U[3p + c] = J u[c] (cm/s) at the prepared points (components >= dim
  * untouched). */
