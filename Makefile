@@ -13,6 +13,9 @@ MV_CFLAGS = -std=c11 -D_XOPEN_SOURCE=700 -Wall -Wextra -Werror \
             -I/usr/include/suitesparse -Ilib $(OPENMP) \
             -DMV_DATADIR=\"$(PREFIX)/share/mvtools\"
 MV_LIBS   = -lumfpack -lcholmod -lfftw3_omp -lfftw3 -lgsl -lgslcblas -lm $(OPENMP)
+# libmicrohttpd: only mv-tune's server (lib/tunesrv.c) uses it
+HTTP_CFLAGS = $(shell pkg-config --cflags libmicrohttpd 2>/dev/null)
+HTTP_LIBS   = $(shell pkg-config --libs libmicrohttpd 2>/dev/null || echo -lmicrohttpd) -pthread
 
 ifeq ($(SANITIZE),1)
 O        = build/san
@@ -43,6 +46,9 @@ all: $(LIB_A) $(PROGS)
 $(O)/lib/%.o: lib/%.c $(HDRS)
 	@mkdir -p $(@D)
 	$(CC) $(MV_CFLAGS) $(CFLAGS) -c -o $@ $<
+
+$(O)/lib/tunesrv.o: MV_CFLAGS += $(HTTP_CFLAGS)
+$(BIN)/mv-tune: MV_LIBS += $(HTTP_LIBS)
 
 $(LIB_A): $(LIB_OBJ)
 	@rm -f $@

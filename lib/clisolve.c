@@ -146,6 +146,18 @@ summary(const mv_clisolve *c, const mv_newton_result *r, const mv_sparse *J)
 	            st.nsolve, r->t_line, r->t_total, r->krylov_its, r->loads, st.ncholesky);
 }
 
+mv_sparse *
+mv_clisolve_matrix(const mv_clisolve *c, long n)
+{
+	mv_sparse *J = mv_sparse_new(n, c->ordering, c->strategy);
+
+	if (J) {
+		mv_sparse_set_refine(J, (int)(c->refine > 100 ? 100 : c->refine));
+		mv_sparse_set_factor(J, c->factor);
+	}
+	return J;
+}
+
 int
 mv_clisolve_run(mv_clisolve *c, mv_equil *q, double p, double *x, mv_newton_result *r,
                 mv_err *e)
@@ -162,10 +174,8 @@ mv_clisolve_run(mv_clisolve *c, mv_equil *q, double p, double *x, mv_newton_resu
 		mv_cli_note(c->quiet, "smoothed the guess: |F| %.6e -> %.6e (%.3f s)", res[0], res[1],
 		            mv_clock_now() - t0);
 	}
-	if (!(J = mv_sparse_new(f.n, c->ordering, c->strategy)))
+	if (!(J = mv_clisolve_matrix(c, f.n)))
 		return mv_err_set(e, "out of memory");
-	mv_sparse_set_refine(J, (int)(c->refine > 100 ? 100 : c->refine));
-	mv_sparse_set_factor(J, c->factor);
 	c->nw.report = log_step;
 	c->nw.rctx = c;
 	rc = mv_newton_solve(&f, x, p, &c->nw, J, r, e);

@@ -50,6 +50,9 @@ void mv_clisolve_defaults(mv_clisolve *c, long maxcont, double p_easy);
 int mv_clisolve_option(mv_clisolve *c, int code, const char *arg);
 /* Prints the shared options' help lines (defaults from c). */
 void mv_clisolve_usage(const mv_clisolve *c);
+/* A matrix of order n for the Newton steps, with c's ordering, strategy,
+ * refinement and factorization; NULL when out of memory. */
+mv_sparse *mv_clisolve_matrix(const mv_clisolve *c, long n);
 /* Solves F(x; p) = 0 for the problem q with progress on stderr, then the
  * summary lines; x in: start, out: solution. */
 int mv_clisolve_run(mv_clisolve *c, mv_equil *q, double p, double *x, mv_newton_result *r,

@@ -62,36 +62,57 @@ bbox(FILE *f, const mv_table *v)
 	}
 }
 
-/* Per-region min/mean/max of a per-link quantity (column name, or the
- * current length when name is NULL). */
-static int
-link_stats(FILE *f, const mv_table *v, const mv_table *l, const char *name, const char *unit)
+int
+mv_info_link_stats(const mv_stream *s, const char *name, mv_info_stat *st, int max, int *n)
 {
-	const mv_col *reg = mv_table_word(l, "region");
-	const double *a = mv_table_num(l, "a"), *b = mv_table_num(l, "b");
-	const double *x = mv_table_num(v, "x"), *y = mv_table_num(v, "y"), *z = mv_table_num(v, "z");
+	const mv_table *v = mv_stream_table(s, "vertices"), *l = mv_stream_table(s, "links");
+	const mv_col *reg = l ? mv_table_word(l, "region") : NULL;
+	const double *a = l ? mv_table_num(l, "a") : NULL, *b = l ? mv_table_num(l, "b") : NULL;
+	const double *x = v ? mv_table_num(v, "x") : NULL, *y = v ? mv_table_num(v, "y") : NULL;
+	const double *z = v ? mv_table_num(v, "z") : NULL;
 	const double *col = name ? mv_table_num(l, name) : NULL;
-	stat *st;
+	stat *acc;
 	long r;
 	int k;
 
+	*n = 0;
 	if ((name && !col) || !reg || !a || !b || !x || !y || !z)
-		return 0;
-	if (!(st = calloc((size_t)reg->ndict, sizeof *st)))
+		return -1;
+	if (!(acc = calloc((size_t)reg->ndict + 1, sizeof *acc)))
 		return 1;
 	for (r = 0; r < l->n; r++) {
 		long i = (long)a[r], j = (long)b[r];
 		double val = col ? col[r] : sqrt((x[i] - x[j]) * (x[i] - x[j]) + (y[i] - y[j]) * (y[i] - y[j]) + (z[i] - z[j]) * (z[i] - z[j]));
 		if (reg->code[r] >= 0)
-			stat_add(&st[reg->code[r]], val);
+			stat_add(&acc[reg->code[r]], val);
 	}
+	for (k = 0; k < reg->ndict && *n < max; k++)
+		if (acc[k].n) {
+			mv_info_stat *o = &st[(*n)++];
+			o->region = reg->dict[k];
+			o->n = acc[k].n;
+			o->min = acc[k].min;
+			o->mean = acc[k].sum / (double)acc[k].n;
+			o->max = acc[k].max;
+		}
+	free(acc);
+	return 0;
+}
+
+/* The per-region table of a link quantity (mv_info_link_stats). */
+static int
+link_stats(FILE *f, const mv_stream *s, const char *name, const char *unit)
+{
+	mv_info_stat st[MV_INFO_MAXREG];
+	int n, k, rc = mv_info_link_stats(s, name, st, MV_INFO_MAXREG, &n);
+
+	if (rc)
+		return rc > 0;
 	fprintf(f, "link %s%s per region: %-6s %14s %14s %14s\n", name ? name : "length", unit, "",
 	        "min", "mean", "max");
-	for (k = 0; k < reg->ndict; k++)
-		if (st[k].n)
-			fprintf(f, "  %-16s %10ld %14.6g %14.6g %14.6g\n", reg->dict[k], st[k].n, st[k].min,
-			        st[k].sum / (double)st[k].n, st[k].max);
-	free(st);
+	for (k = 0; k < n; k++)
+		fprintf(f, "  %-16s %10ld %14.6g %14.6g %14.6g\n", st[k].region, st[k].n, st[k].min,
+		        st[k].mean, st[k].max);
 	return 0;
 }
 
@@ -125,8 +146,8 @@ mv_info_report(const mv_stream *s, FILE *f, mv_err *e)
 	}
 	fprintf(f, "bounding box:\n");
 	bbox(f, v);
-	if (l && (link_stats(f, v, l, NULL, " [cm]") || link_stats(f, v, l, "tension", " [dyn]") ||
-	          link_stats(f, v, l, "strain", "")))
+	if (l && (link_stats(f, s, NULL, " [cm]") || link_stats(f, s, "tension", " [dyn]") ||
+	          link_stats(f, s, "strain", "")))
 		return mv_err_set(e, "out of memory");
 	if (ferror(f))
 		return mv_err_set(e, "write error");

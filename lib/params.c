@@ -123,20 +123,40 @@ mv_params_defaults(mv_params *p, mv_err *e)
 int
 mv_params_set(mv_params *p, const char *keyval, mv_err *e)
 {
+	return mv_params_set_from(p, keyval, "--param", e);
+}
+
+int
+mv_params_set_from(mv_params *p, const char *keyval, const char *where, mv_err *e)
+{
 	char key[64], buf[512], *tok, *save;
 	double vals[MV_PARAM_MAXVAL];
 	const char *val;
 	int n = 0;
 
 	if (mv_opt_keyval(keyval, key, sizeof key, &val))
-		return mv_err_set(e, "--param %s: expected key=value", keyval);
+		return mv_err_set(e, "%s %s: expected key=value", where, keyval);
 	snprintf(buf, sizeof buf, "%s", val);
 	for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
 		if (n == MV_PARAM_MAXVAL || mv_opt_double(tok, &vals[n]))
-			return mv_err_set(e, "--param %s: expected numbers, got '%s'", keyval, tok);
+			return mv_err_set(e, "%s %s: expected numbers, got '%s'", where, keyval, tok);
 		n++;
 	}
 	if (!n)
-		return mv_err_set(e, "--param %s: no value", keyval);
-	return put(p, key, vals, n, 0, "--param", e);
+		return mv_err_set(e, "%s %s: no value", where, keyval);
+	return put(p, key, vals, n, 0, where, e);
+}
+
+int
+mv_params_write(const mv_params *p, FILE *f, mv_err *e)
+{
+	int i, k;
+
+	for (i = 0; i < p->n; i++) {
+		fprintf(f, "%-14s", p->p[i].key);
+		for (k = 0; k < p->p[i].n; k++)
+			fprintf(f, " %.17g", p->p[i].v[k]);
+		fputc('\n', f);
+	}
+	return ferror(f) ? mv_err_set(e, "write error") : 0;
 }

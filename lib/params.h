@@ -3,6 +3,10 @@
 #ifndef MV_PARAMS_H
 #define MV_PARAMS_H
 
+#include <stdio.h>
+
+#include "err.h"
+
 #define MV_PARAM_MAXVAL 4
 #define MV_PARAM_MAX 96
 
@@ -25,6 +29,10 @@ int mv_params_read(mv_params *p, const char *path, int define, mv_err *e);
 int mv_params_defaults(mv_params *p, mv_err *e);
 /* "key=v[,v...]" override of an existing key. */
 int mv_params_set(mv_params *p, const char *keyval, mv_err *e);
+/* The same, messages prefixed with where instead of "--param". */
+int mv_params_set_from(mv_params *p, const char *keyval, const char *where, mv_err *e);
+/* Every key, one "key value ..." line each (%.17g: read back exactly). */
+int mv_params_write(const mv_params *p, FILE *f, mv_err *e);
 /* Value(s) of a key; NULL if unknown. */
 const mv_param *mv_params_find(const mv_params *p, const char *key);
 double mv_params_get(const mv_params *p, const char *key);   /* NAN if none */
