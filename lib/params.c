@@ -1,6 +1,7 @@
 /* params.c: parameter files, "key value [value ...]" lines. */
 #include <errno.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "mv.h"
@@ -147,15 +148,33 @@ mv_params_set_from(mv_params *p, const char *keyval, const char *where, mv_err *
 	return put(p, key, vals, n, 0, where, e);
 }
 
+/* The shortest of %.15g .. %.17g that reads back to v: 1.1, not
+ * 1.1000000000000001, in a file people edit. */
+static void
+exact(char *buf, size_t size, double v)
+{
+	int digits;
+
+	for (digits = 15; digits < 17; digits++) {
+		snprintf(buf, size, "%.*g", digits, v);
+		if (strtod(buf, NULL) == v)
+			return;
+	}
+	snprintf(buf, size, "%.17g", v);
+}
+
 int
 mv_params_write(const mv_params *p, FILE *f, mv_err *e)
 {
+	char num[32];
 	int i, k;
 
 	for (i = 0; i < p->n; i++) {
 		fprintf(f, "%-14s", p->p[i].key);
-		for (k = 0; k < p->p[i].n; k++)
-			fprintf(f, " %.17g", p->p[i].v[k]);
+		for (k = 0; k < p->p[i].n; k++) {
+			exact(num, sizeof num, p->p[i].v[k]);
+			fprintf(f, " %s", num);
+		}
 		fputc('\n', f);
 	}
 	return ferror(f) ? mv_err_set(e, "write error") : 0;

@@ -31,7 +31,8 @@ int mv_params_defaults(mv_params *p, mv_err *e);
 int mv_params_set(mv_params *p, const char *keyval, mv_err *e);
 /* The same, messages prefixed with where instead of "--param". */
 int mv_params_set_from(mv_params *p, const char *keyval, const char *where, mv_err *e);
-/* Every key, one "key value ..." line each (%.17g: read back exactly). */
+/* Every key, one "key value ..." line each, every value in the fewest
+ * digits that read back to it exactly. */
 int mv_params_write(const mv_params *p, FILE *f, mv_err *e);
 /* Value(s) of a key; NULL if unknown. */
 const mv_param *mv_params_find(const mv_params *p, const char *key);

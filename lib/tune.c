@@ -495,7 +495,7 @@ int
 mv_tune_write_params(const mv_tune_design *d, FILE *f, mv_err *e)
 {
 	fprintf(f,
-	        "# mvtools coefficients, written by mv-tune (N %ld, %.17g mmHg).\n"
+	        "# mvtools coefficients, written by mv-tune (N %ld, %.9g mmHg).\n"
 	        "# The valve: mv-ring -N %ld | mv-mesh --params FILE | "
 	        "mv-equilibrium --pressure-dyn %.17g\n",
 	        d->N, d->p / MV_MMHG, d->N, d->p);

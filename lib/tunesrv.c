@@ -323,10 +323,15 @@ create(const mv_tunesrv *s, const char *name)
 }
 
 static int
-write_pair(const mv_tunesrv *s, FILE *fp, FILE *fv, mv_err *e)
+write_pair(const mv_tunesrv *s, FILE *fp, FILE *fv, const char *np, mv_err *e)
 {
-	int rc = mv_tune_write_params(mv_tune_current(s->t), fp, e) ||
-	         mv_stream_write(mv_tune_valve(s->t), fv, s->o.provenance, e);
+	char prov[1400];
+	int rc;
+
+	snprintf(prov, sizeof prov, "%s (revision %ld, coefficients in %s)", s->o.provenance,
+	         mv_tune_rev(s->t), np);
+	rc = mv_tune_write_params(mv_tune_current(s->t), fp, e) ||
+	     mv_stream_write(mv_tune_valve(s->t), fv, prov, e);
 
 	rc |= fclose(fp) != 0;
 	rc |= fclose(fv) != 0;
@@ -364,7 +369,7 @@ do_save(mv_tunesrv *s, answer *a)
 	if (i == 1000)
 		return fail(a, MHD_HTTP_CONFLICT, "save: tune-001 .. tune-999 are all taken in %s",
 		            s->o.savedir);
-	if (write_pair(s, fp, fv, &e)) {
+	if (write_pair(s, fp, fv, np, &e)) {
 		unlink_in(s, np);
 		unlink_in(s, nv);
 		return fail(a, MHD_HTTP_CONFLICT, "save: %s", e.msg);

@@ -83,7 +83,7 @@ test_change_undo(mv_tune *t, const mv_tune_design *d0)
 	      gap(mv_tune_valve(t), v0));
 	it_cold = mv_tune_last(t)->iterations;
 	scale(&d1, "alpha_ant", 1.05);
-	CHECK(!mv_tune_change(t, &d1, &e), "alpha_ant +5%% solves (%s)", e.msg);
+	CHECK(!mv_tune_change(t, &d1, &e), "alpha_ant +5%% solves");
 	c1 = cold(&d1);
 	CHECK(gap(mv_tune_valve(t), c1) < 1e-7, "warm alpha_ant +5%%: the cold valve to %.3g cm",
 	      gap(mv_tune_valve(t), c1));
@@ -115,9 +115,9 @@ test_refused(mv_tune *t)
 	CHECK(mv_tune_change(t, &d, &e) && strstr(e.msg, "power of two"), "N 48 refused: %s", e.msg);
 	d = *mv_tune_current(t);
 	scale(&d, "ell", 1e-9);   /* lengths far below the mesh spacing: no equilibrium near */
-	mv_tune_change(t, &d, &e);
+	CHECK(mv_tune_change(t, &d, &e) && strstr(e.msg, "no solution after"), "ell 4.6e-9 fails: %.80s",
+	      e.msg);
 	d = *mv_tune_current(t);
-	CHECK(mv_tune_rev(t) == rev || mv_tune_valve(t) != before, "a failed change changes nothing");
 	CHECK(mv_tune_rev(t) == rev && mv_tune_valve(t) == before &&
 	          mv_params_get(&d.par, "ell") == 4.6,
 	      "refused changes: rev %ld, same valve", mv_tune_rev(t));
@@ -133,13 +133,13 @@ test_large(mv_tune *t)
 
 	d.p = 25 * MV_MMHG;
 	scale(&d, "alpha_post", 2);
-	CHECK(!mv_tune_change(t, &d, &e), "alpha_post x2 at 25 mmHg solves (%s)", e.msg);
+	CHECK(!mv_tune_change(t, &d, &e), "alpha_post x2 at 25 mmHg solves");
 	c = cold(&d);
 	CHECK(gap(mv_tune_valve(t), c) < 1e-7, "large step (%ld stages): the cold valve to %.3g cm",
 	      mv_tune_last(t)->stages, gap(mv_tune_valve(t), c));
 	mv_stream_free(c);
 	d.N = 64;
-	CHECK(!mv_tune_change(t, &d, &e), "N 32 -> 64 solves (%s)", e.msg);
+	CHECK(!mv_tune_change(t, &d, &e), "N 32 -> 64 solves");
 	c = cold(&d);
 	CHECK(gap(mv_tune_valve(t), c) < 1e-7, "N 64 from N 32: the cold valve to %.3g cm",
 	      gap(mv_tune_valve(t), c));
@@ -159,7 +159,7 @@ test_params_file(const mv_tune *t)
 	f = fd >= 0 ? fdopen(fd, "w") : NULL;
 	CHECK(f && !mv_tune_write_params(d, f, &e) && !fclose(f), "the parameter file is written");
 	CHECK(!mv_params_defaults(&back, &e) && !mv_params_read(&back, path, 0, &e),
-	      "mv-mesh's reader takes it (%s)", e.msg);
+	      "mv-mesh's reader takes it");
 	for (i = 0; i < d->par.n; i++)
 		for (k = 0; k < d->par.p[i].n; k++)
 			same &= mv_params_find(&back, d->par.p[i].key)->v[k] == d->par.p[i].v[k];
