@@ -215,9 +215,10 @@ stage(mv_tune *t, const mv_tune_design *a, const mv_tune_design *d, double s, do
 	return rc;
 }
 
-/* Continuation in the coefficients from the current design a to d:
- * steps of the whole way at first, divided by 4 after a failure, from
- * the last fraction that passed.  x in: a's solution; out: d's. */
+/* Continuation in the coefficients from the current design a to d: the
+ * whole way at first; after a failure a quarter of the step, after a
+ * success twice it, from the last fraction that passed.  x in: a's
+ * solution; out: d's. */
 static int
 continued(mv_tune *t, const mv_tune_design *a, const mv_tune_design *d, double *x, long n,
           mv_tune_info *in, mv_stream **m, mv_equil **q, mv_err *e)
@@ -237,12 +238,28 @@ continued(mv_tune *t, const mv_tune_design *a, const mv_tune_design *d, double *
 		}
 		memcpy(x, y, (size_t)n * sizeof *x);
 		done = s;
+		step *= 2;
 	}
 	free(y);
 	if (done < 1)
 		return mv_err_set(e, "no solution after %ld tries (%.3g of the way): %s", tries, done,
 		                  last.msg);
 	return 0;
+}
+
+/* The last resort: d from the mesh's own guess, as mv-equilibrium solves it. */
+static int
+cold(mv_tune *t, const mv_tune_design *d, double **x, mv_tune_info *in, mv_stream **m,
+     mv_equil **q, mv_err *e)
+{
+	free(*x);
+	*x = NULL;
+	mv_equil_free(*q);
+	mv_stream_free(*m);
+	*q = NULL;
+	*m = NULL;
+	in->warm = 0;
+	return problem(t, d, m, q, x, e) || newton(t, *q, d->p, *x, 1, in, e);
 }
 
 /* A new N: the current solution interpolated, smoothed, the full solve. */
@@ -343,19 +360,30 @@ mv_tune_free(mv_tune *t)
 	free(t);
 }
 
-/* The change to d solved into x, *m, *q. */
+/* The change to d solved into x, *m, *q: from the current solution, else
+ * from the mesh. */
 static int
 solve_change(mv_tune *t, const mv_tune_design *d, double **x, mv_tune_info *in, mv_stream **m,
              mv_equil **q, mv_err *e)
 {
 	const entry *h = &t->hist[t->cur];
+	char warm[sizeof e->msg];
+	mv_err last;
+	int rc;
 
 	if (d->N != h->d.N)
-		return regrid(t, d, x, in, m, q, e);
-	if (!(*x = mv_alloc((size_t)h->n, sizeof **x)))
+		rc = regrid(t, d, x, in, m, q, e);
+	else if (!(*x = mv_alloc((size_t)h->n, sizeof **x)))
 		return mv_err_set(e, "out of memory");
-	memcpy(*x, h->x, (size_t)h->n * sizeof **x);
-	return continued(t, &h->d, d, *x, h->n, in, m, q, e);
+	else {
+		memcpy(*x, h->x, (size_t)h->n * sizeof **x);
+		rc = continued(t, &h->d, d, *x, h->n, in, m, q, e);
+	}
+	if (!rc || !cold(t, d, x, in, m, q, &last))
+		return 0;
+	snprintf(warm, sizeof warm, "%s", e->msg);
+	return mv_err_set(e, "from the last solution: %.400s; from the mesh: %.400s", warm,
+	                  last.msg);
 }
 
 int

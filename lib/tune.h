@@ -54,11 +54,12 @@ int mv_tune_new(mv_tune **t, const mv_tune_design *d, const mv_clisolve *so, mv_
 void mv_tune_free(mv_tune *t);
 /* Solves d from the current solution: the whole change at once, and on
  * failure in steps from the current design toward d (every coefficient
- * and p interpolated linearly), a failed step divided by 4, at most
- * MV_TUNE_STAGES solves.  A new N starts from the current solution
- * interpolated (mv_uv_guess).  Success drops the redo history; d equal
+ * and p interpolated linearly), a failed step divided by 4, a passed one
+ * doubled, at most MV_TUNE_STAGES solves; when that fails too, from the
+ * mesh's own guess (another branch of solutions may start there).  A new
+ * N starts from the current solution interpolated (mv_uv_guess).  Success drops the redo history; d equal
  * to the current design changes nothing. */
-#define MV_TUNE_STAGES 12
+#define MV_TUNE_STAGES 16
 int mv_tune_change(mv_tune *t, const mv_tune_design *d, mv_err *e);
 /* Back to the previous design and its solution, or forward again; 1 with
  * e when there is none. */

@@ -115,7 +115,7 @@ test_refused(mv_tune *t)
 	CHECK(mv_tune_change(t, &d, &e) && strstr(e.msg, "power of two"), "N 48 refused: %s", e.msg);
 	d = *mv_tune_current(t);
 	scale(&d, "ell", 1e-9);   /* lengths far below the mesh spacing: no equilibrium near */
-	CHECK(mv_tune_change(t, &d, &e) && strstr(e.msg, "no solution after"), "ell 4.6e-9 fails: %.80s",
+	CHECK(mv_tune_change(t, &d, &e) && strstr(e.msg, "from the mesh:"), "ell 4.6e-9 fails: %.120s",
 	      e.msg);
 	d = *mv_tune_current(t);
 	CHECK(mv_tune_rev(t) == rev && mv_tune_valve(t) == before &&
@@ -138,6 +138,17 @@ test_large(mv_tune *t)
 	CHECK(gap(mv_tune_valve(t), c) < 1e-7, "large step (%ld stages): the cold valve to %.3g cm",
 	      mv_tune_last(t)->stages, gap(mv_tune_valve(t), c));
 	mv_stream_free(c);
+	/* from the last solution no step reaches it; from the mesh it solves */
+	d = *mv_tune_current(t);
+	d.p = 100 * MV_MMHG;
+	mv_params_set(&d.par, "alpha_post=1", &e);
+	mv_params_set(&d.par, "alpha_ant=0.3", &e);
+	CHECK(!mv_tune_change(t, &d, &e), "alpha_ant 0.3 solves");
+	c = cold(&d);
+	CHECK(gap(mv_tune_valve(t), c) < 1e-7, "alpha_ant 0.3 (%s, %ld stages): the cold valve to %.3g cm",
+	      mv_tune_last(t)->warm ? "warm" : "cold", mv_tune_last(t)->stages, gap(mv_tune_valve(t), c));
+	mv_stream_free(c);
+	mv_params_set(&d.par, "alpha_ant=1.75", &e);
 	d.N = 64;
 	CHECK(!mv_tune_change(t, &d, &e), "N 32 -> 64 solves");
 	c = cold(&d);
