@@ -1,0 +1,40 @@
+# mv-tune in a real browser: headless Chromium loads the page, changes
+# alpha_ant through the page's own input (the address carries the test
+# action: ?test=alpha_ant:1.9), the server re-solves, and the screenshot
+# shows the valve (WebGL by SwiftShader, no GPU needed).
+. tests/cli/lib.sh
+. tests/cli/tune.inc
+if ! command -v chromium >/dev/null 2>&1; then
+	if [ "$(id -u)" = 0 ]; then
+		nok "chromium is missing (scripts/deps installs it)"
+	else
+		ok "skipped: no chromium (as root, scripts/deps installs it)"
+	fi
+	exit 0
+fi
+mkdir "$T/run" "$T/profile"
+tune_start "$T/run" -N 32 || nok "mv-tune starts"
+timeout 90 chromium --headless=new --no-sandbox --no-first-run --disable-extensions \
+	--user-data-dir="$T/profile" --use-angle=swiftshader --enable-unsafe-swiftshader \
+	--window-size=1000,700 --virtual-time-budget=15000 \
+	--screenshot="$T/shot.png" --dump-dom "${TUNE_URL}?test=alpha_ant:1.9" \
+	>"$T/dom.html" 2>"$T/chromium.log"
+check "chromium loads the page and takes a screenshot (status $?)" [ -s "$T/shot.png" ]
+check "the page's control changed alpha_ant and shows revision 1" \
+	grep -q 'data-rev="1"' "$T/dom.html"
+check "the page shows what changed" grep -q 'revision 1: alpha_ant\[1\] 1.75 -&gt; 1.9' "$T/dom.html"
+check "the page shows how it was solved" grep -q '[0-9] Newton steps from the previous solution' "$T/dom.html"
+python3 -c '
+import json, sys, urllib.request
+s = json.load(urllib.request.urlopen(sys.argv[1] + "api/state"))["state"]
+a = [p["v"][0] for p in s["params"] if p["key"] == "alpha_ant"][0]
+sys.exit(not (s["rev"] == 1 and a == 1.9 and s["solve"]["warm"] and s["solve"]["residual"] < 1e-3))
+' "$TUNE_URL"
+check "the server re-solved: rev 1, alpha_ant 1.9, warm, converged" [ $? -eq 0 ]
+check "the server's log has the change" grep -q "rev 1: alpha_ant\[1\] 1.75 -> 1.9" "$T/tune.log"
+# the view is right of the 440 px panel; the legend and keys sit in its
+# bottom 100 px: count above them
+set -- $(python3 tests/cli/png_ink.py "$T/shot.png" 450 600)
+check "screenshot ${1}x$2: the valve is drawn ($3 dark, $4 coloured pixels of 330000)" \
+	[ "${3:-0}" -gt 15000 -a "${4:-0}" -gt 8000 ]
+tune_stop
