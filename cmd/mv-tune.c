@@ -203,8 +203,7 @@ main(int argc, char **argv)
 		return rc == 1 ? 0 : mv_cli_usage_status();
 	if (design(&o, &d, &e))
 		return mv_cli_fail("%s", e.msg);
-	mv_clisolve_defaults(&so, 20, 0);
-	so.nw.stall = 2;   /* stop at the round-off floor: polish gains nothing to the eye */
+	mv_tune_defaults(&so);
 	if (mv_tune_new(&t, &d, &so, &e))
 		return mv_cli_fail("N = %ld: %s", d.N, e.msg);
 	mv_cli_note(o.quiet, "N = %ld solved: %ld steps, |F| %.3g dyn, %.3f s", d.N,

@@ -312,6 +312,15 @@ install(mv_tune *t, mv_stream *m)
 	t->valve = m;
 }
 
+void
+mv_tune_defaults(mv_clisolve *so)
+{
+	mv_clisolve_defaults(so, 20, 0);
+	so->nw.polish = 0;
+	so->nw.krylov = 20;
+	so->refine = 0;
+}
+
 int
 mv_tune_new(mv_tune **out, const mv_tune_design *d, const mv_clisolve *so, mv_err *e)
 {

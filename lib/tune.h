@@ -47,6 +47,12 @@ typedef struct {
 
 typedef struct mv_tune mv_tune;
 
+/* The options mv-tune solves with: the defaults of mv-equilibrium but
+ * stop at |F| < 1e-3 dyn (no polish), GMRES on the last factors (20
+ * iterations at most), no iterative refinement; 4 to 5 times faster at
+ * N = 64 to 128 than the recipe, from the mesh or warm
+ * (bench/results/tune.txt). */
+void mv_tune_defaults(mv_clisolve *so);
 /* Checks d (N in range; the coefficients the mesh needs), solves it from
  * the mesh's own initial guess with the options so (its continuation in
  * pressure included; so->quiet is ignored: the session never prints). */

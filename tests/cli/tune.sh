@@ -39,3 +39,14 @@ check "the saved valve stream is valid (mv-info -q)" [ $? -eq 0 ]
 tune_stop
 check "SIGTERM stops it with status 0 ($TUNE_RC)" [ "$TUNE_RC" -eq 0 ]
 check "the log names every change" grep -q "rev 1: alpha_ant\[1\] 1.75 -> 1.8375" "$T/tune.log"
+
+# the manual's scripted example, as it is printed there
+mkdir "$T/example"
+sed -n '/^\.Sh EXAMPLES/,/^\.Sh DIAGNOSTICS/p' man/mv-tune.1 |
+	awk '/^\.Bd/ { n++; next } /^\.Ed/ { next } n == 2 && !/^\./' >"$T/example.sh"
+check "the manual's example is found" grep -q "api/save" "$T/example.sh"
+bin=$(cd "$MVBIN" && pwd)
+(cd "$T/example" && PATH="$bin:$PATH" timeout 60 sh "$T/example.sh") >"$T/example.out" 2>&1
+check "the manual's example runs (status $?)" [ $? -eq 0 ]
+check "the example saved tune-001.params and rebuilt the valve" \
+	[ -s "$T/example/tune-001.params" -a -s "$T/example/again.mv" ]

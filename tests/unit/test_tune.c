@@ -185,8 +185,7 @@ main(void)
 	mv_tune *t = NULL;
 	mv_err e;
 
-	mv_clisolve_defaults(&so, 20, 0);
-	so.nw.stall = 2;
+	mv_tune_defaults(&so);
 	d.N = 32;
 	d.p = 100 * MV_MMHG;
 	if (mv_params_defaults(&d.par, &e) || mv_tune_new(&t, &d, &so, &e)) {
