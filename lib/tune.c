@@ -39,6 +39,23 @@ struct mv_tune {
 	long rev;
 };
 
+/* A solve under way: the design's mesh (then its valve), its problem, the
+ * unknowns, what it took. */
+typedef struct {
+	mv_stream *m;
+	mv_equil *q;
+	double *x;
+	mv_tune_info in;
+	double t0;
+} work;
+
+static void
+work_init(work *w)
+{
+	memset(w, 0, sizeof *w);
+	w->t0 = mv_clock_now();
+}
+
 /* The ring at N (the default ring of mv-ring), rebuilt when N changes. */
 static int
 ring_at(mv_tune *t, long N, mv_err *e)
@@ -249,30 +266,29 @@ continued(mv_tune *t, const mv_tune_design *a, const mv_tune_design *d, double *
 
 /* The last resort: d from the mesh's own guess, as mv-equilibrium solves it. */
 static int
-cold(mv_tune *t, const mv_tune_design *d, double **x, mv_tune_info *in, mv_stream **m,
-     mv_equil **q, mv_err *e)
+cold(mv_tune *t, const mv_tune_design *d, work *w, mv_err *e)
 {
-	free(*x);
-	*x = NULL;
-	mv_equil_free(*q);
-	mv_stream_free(*m);
-	*q = NULL;
-	*m = NULL;
-	in->warm = 0;
-	return problem(t, d, m, q, x, e) || newton(t, *q, d->p, *x, 1, in, e);
+	free(w->x);
+	mv_equil_free(w->q);
+	mv_stream_free(w->m);
+	w->x = NULL;
+	w->q = NULL;
+	w->m = NULL;
+	w->in.warm = 0;
+	return problem(t, d, &w->m, &w->q, &w->x, e) || newton(t, w->q, d->p, w->x, 1, &w->in, e);
 }
 
 /* A new N: the current solution interpolated, smoothed, the full solve. */
 static int
-regrid(mv_tune *t, const mv_tune_design *d, double **x, mv_tune_info *in, mv_stream **m,
-       mv_equil **q, mv_err *e)
+regrid(mv_tune *t, const mv_tune_design *d, work *w, mv_err *e)
 {
 	double res[2];
 
-	return problem(t, d, m, q, NULL, e) || mv_uv_guess(t->valve, *m, e) ||
-	       !(*x = mv_alloc((size_t)t->Jn, sizeof **x)) ||
-	       (mv_equil_start(*q, *x), mv_equil_smooth(*q, *x, d->p, MV_NESTED_SWEEPS, 0.5, res, e)) ||
-	       newton(t, *q, d->p, *x, 1, in, e);
+	return problem(t, d, &w->m, &w->q, NULL, e) || mv_uv_guess(t->valve, w->m, e) ||
+	       !(w->x = mv_alloc((size_t)t->Jn, sizeof *w->x)) ||
+	       (mv_equil_start(w->q, w->x),
+	        mv_equil_smooth(w->q, w->x, d->p, MV_NESTED_SWEEPS, 0.5, res, e)) ||
+	       newton(t, w->q, d->p, w->x, 1, &w->in, e);
 }
 
 static void
@@ -321,15 +337,42 @@ mv_tune_defaults(mv_clisolve *so)
 	so->refine = 0;
 }
 
+/* After the solve w (rc its status): its solution into its stream, and
+ * the design d, the solution and the stream the current ones; on failure
+ * w freed. */
+static int
+keep(mv_tune *t, const mv_tune_design *d, int rc, work *w, mv_err *e)
+{
+	w->in.seconds = mv_clock_now() - w->t0;
+	rc = rc || store(w->q, w->x, &w->in, d->p, w->m, e);
+	mv_equil_free(w->q);
+	if (rc) {
+		free(w->x);
+		mv_stream_free(w->m);
+		return 1;
+	}
+	push(t, d, w->x, t->Jn, &w->in);
+	install(t, w->m);
+	return 0;
+}
+
+/* The first solve of the session, from the mesh's guess. */
+static int
+first(mv_tune *t, const mv_tune_design *d, mv_err *e)
+{
+	work w;
+	int rc;
+
+	work_init(&w);
+	snprintf(w.in.changed, sizeof w.in.changed, "start");
+	rc = problem(t, d, &w.m, &w.q, &w.x, e) || newton(t, w.q, d->p, w.x, 1, &w.in, e);
+	return keep(t, d, rc, &w, e);
+}
+
 int
 mv_tune_new(mv_tune **out, const mv_tune_design *d, const mv_clisolve *so, mv_err *e)
 {
 	mv_tune *t;
-	mv_tune_info in = {0};
-	mv_stream *m = NULL;
-	mv_equil *q = NULL;
-	double *x = NULL, t0 = mv_clock_now();
-	int rc;
 
 	*out = NULL;
 	if (check_design(d, e))
@@ -337,19 +380,10 @@ mv_tune_new(mv_tune **out, const mv_tune_design *d, const mv_clisolve *so, mv_er
 	if (!(t = mv_alloc(1, sizeof *t)))
 		return mv_err_set(e, "out of memory");
 	t->so = *so;
-	snprintf(in.changed, sizeof in.changed, "start");
-	rc = problem(t, d, &m, &q, &x, e) || newton(t, q, d->p, x, 1, &in, e);
-	in.seconds = mv_clock_now() - t0;
-	rc = rc || store(q, x, &in, d->p, m, e);
-	mv_equil_free(q);
-	if (rc) {
-		free(x);
-		mv_stream_free(m);
+	if (first(t, d, e)) {
 		mv_tune_free(t);
 		return 1;
 	}
-	push(t, d, x, t->Jn, &in);
-	install(t, m);
 	*out = t;
 	return 0;
 }
@@ -369,11 +403,10 @@ mv_tune_free(mv_tune *t)
 	free(t);
 }
 
-/* The change to d solved into x, *m, *q: from the current solution, else
- * from the mesh. */
+/* The change to d solved into w: from the current solution, else from
+ * the mesh. */
 static int
-solve_change(mv_tune *t, const mv_tune_design *d, double **x, mv_tune_info *in, mv_stream **m,
-             mv_equil **q, mv_err *e)
+solve_change(mv_tune *t, const mv_tune_design *d, work *w, mv_err *e)
 {
 	const entry *h = &t->hist[t->cur];
 	char warm[sizeof e->msg];
@@ -381,14 +414,14 @@ solve_change(mv_tune *t, const mv_tune_design *d, double **x, mv_tune_info *in, 
 	int rc;
 
 	if (d->N != h->d.N)
-		rc = regrid(t, d, x, in, m, q, e);
-	else if (!(*x = mv_alloc((size_t)h->n, sizeof **x)))
+		rc = regrid(t, d, w, e);
+	else if (!(w->x = mv_alloc((size_t)h->n, sizeof *w->x)))
 		return mv_err_set(e, "out of memory");
 	else {
-		memcpy(*x, h->x, (size_t)h->n * sizeof **x);
-		rc = continued(t, &h->d, d, *x, h->n, in, m, q, e);
+		memcpy(w->x, h->x, (size_t)h->n * sizeof *w->x);
+		rc = continued(t, &h->d, d, w->x, h->n, &w->in, &w->m, &w->q, e);
 	}
-	if (!rc || !cold(t, d, x, in, m, q, &last))
+	if (!rc || !cold(t, d, w, &last))
 		return 0;
 	snprintf(warm, sizeof warm, "%s", e->msg);
 	return mv_err_set(e, "from the last solution: %.400s; from the mesh: %.400s", warm,
@@ -398,29 +431,17 @@ solve_change(mv_tune *t, const mv_tune_design *d, double **x, mv_tune_info *in, 
 int
 mv_tune_change(mv_tune *t, const mv_tune_design *d, mv_err *e)
 {
-	mv_tune_info in = {0};
-	mv_stream *m = NULL;
-	mv_equil *q = NULL;
-	double *x = NULL, t0 = mv_clock_now();
-	int rc;
+	work w;
 
 	if (check_design(d, e))
 		return 1;
-	in.warm = 1;
-	differences(&t->hist[t->cur].d, d, in.changed, sizeof in.changed);
-	if (!in.changed[0])
+	work_init(&w);
+	w.in.warm = 1;
+	differences(&t->hist[t->cur].d, d, w.in.changed, sizeof w.in.changed);
+	if (!w.in.changed[0])
 		return 0;   /* the same design: nothing to solve, nothing to undo */
-	rc = solve_change(t, d, &x, &in, &m, &q, e);
-	in.seconds = mv_clock_now() - t0;
-	rc = rc || store(q, x, &in, d->p, m, e);
-	mv_equil_free(q);
-	if (rc) {
-		free(x);
-		mv_stream_free(m);
+	if (keep(t, d, solve_change(t, d, &w, e), &w, e))
 		return 1;
-	}
-	push(t, d, x, t->Jn, &in);
-	install(t, m);
 	t->rev++;
 	return 0;
 }
