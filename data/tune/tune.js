@@ -380,9 +380,10 @@ function apply(j) {
   document.body.dataset.rev = state.rev;
 }
 
-// A test action in the address (?test=key:value): sets the input and
-// fires its change, as a person would.
+// Test actions in the address: ?test=key:value sets the input and fires
+// its change, ?unloaded=1 ticks the box, as a person would.
 function testAction() {
+  if (/[?&]unloaded=1/.test(location.search)) { $('unloaded').checked = true; $('unloaded').dispatchEvent(new Event('change')); }
   const m = location.search.match(/[?&]test=([a-z_0-9]+):([^&]+)/);
   if (!m) return;
   const inp = $('in-' + m[1]);

@@ -1,7 +1,8 @@
 # mv-tune in a real browser: headless Chromium loads the page, changes
 # alpha_ant through the page's own input (the address carries the test
-# action: ?test=alpha_ant:1.9), the server re-solves, and the screenshot
-# shows the valve (WebGL by SwiftShader, no GPU needed).
+# action: ?test=alpha_ant:1.9), ticks the box of the unloaded valve
+# (&unloaded=1), the server re-solves, and the screenshot shows the valve
+# (WebGL by SwiftShader, no GPU needed).
 . tests/cli/lib.sh
 . tests/cli/tune.inc
 if ! command -v chromium >/dev/null 2>&1; then
@@ -17,12 +18,13 @@ tune_start "$T/run" -N 32 || nok "mv-tune starts"
 timeout 90 chromium --headless=new --no-sandbox --no-first-run --disable-extensions \
 	--user-data-dir="$T/profile" --use-angle=swiftshader --enable-unsafe-swiftshader \
 	--window-size=1000,700 --virtual-time-budget=15000 \
-	--screenshot="$T/shot.png" --dump-dom "${TUNE_URL}?test=alpha_ant:1.9" \
+	--screenshot="$T/shot.png" --dump-dom "${TUNE_URL}?test=alpha_ant:1.9&unloaded=1" \
 	>"$T/dom.html" 2>"$T/chromium.log"
 check "chromium loads the page and takes a screenshot (status $?)" [ -s "$T/shot.png" ]
 check "the page's control changed alpha_ant and shows revision 1" \
 	grep -q 'data-rev="1"' "$T/dom.html"
 check "the page shows what changed" grep -q 'revision 1: alpha_ant\[1\] 1.75 -&gt; 1.9' "$T/dom.html"
+check "the page shows the unloaded valve's judgement" grep -q 'the unloaded valve (p = 0, collagen law)' "$T/dom.html"
 check "the page shows how it was solved" grep -q '[0-9] Newton steps from the previous solution' "$T/dom.html"
 python3 -c '
 import json, sys, urllib.request
