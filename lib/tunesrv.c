@@ -497,7 +497,8 @@ send_answer(struct MHD_Connection *c, answer *a)
 	MHD_add_response_header(r, "Cache-Control", "no-store");
 	MHD_add_response_header(r, "X-Content-Type-Options", "nosniff");
 	MHD_add_response_header(r, "Content-Security-Policy",
-	                        "default-src 'self'; style-src 'self' 'unsafe-inline'");
+	                        "default-src 'self'; style-src 'self' 'unsafe-inline'; "
+	                        "frame-ancestors 'none'");
 	ok = MHD_queue_response(c, (unsigned)(a->j.oom ? MHD_HTTP_INTERNAL_SERVER_ERROR : a->status),
 	                        r);
 	MHD_destroy_response(r);

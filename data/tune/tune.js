@@ -33,7 +33,18 @@ function status(text, error) {
   $('status').className = error ? 'error' : '';
 }
 
-async function call(path, body) {
+// The page's requests go one at a time: the server refuses a change that
+// comes while it solves another (409), and this page should not be the
+// other client.
+let queue = Promise.resolve();
+function call(path, body) {
+  const run = () => send(path, body);
+  const p = queue.then(run, run);
+  queue = p.catch(() => {});
+  return p;
+}
+
+async function send(path, body) {
   const opt = body === undefined ? {} :
     { method: 'POST', body: new URLSearchParams(body), headers: { 'Content-Type': 'application/x-www-form-urlencoded' } };
   const r = await fetch(path, opt);
