@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "err.h"
@@ -144,6 +143,7 @@ open_page(const char *url)
 	char *argv[3] = {(char *)(browser && *browser ? browser : "xdg-open"), (char *)url, NULL};
 	pid_t pid;
 
+	signal(SIGCHLD, SIG_IGN);   /* the browser's launcher is reaped, never waited for */
 	if (posix_spawnp(&pid, argv[0], NULL, NULL, argv, environ))
 		mv_cli_note(0, "--open: cannot run %s; open %s by hand", argv[0], url);
 }
