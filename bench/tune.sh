@@ -4,7 +4,8 @@
 # server does it (bench/tune.c: the solve time the server measures),
 # against the same design solved from the mesh's guess; then the whole
 # round trip of a change through the HTTP API (python3 client: request,
-# solve, judgement, the JSON of the valve).
+# solve, judgement, the JSON of the valve); then how soon the page shows
+# the new valve (headless Chromium, bench/tune_page.py).
 #
 # Writes bench/results/tune.txt: about 2 minutes on 2 loaded cores.
 # MV_BENCH_REPS repeats (5).
@@ -42,6 +43,18 @@ EOF
 	pid=
 }
 
+# page N: the page's drawing times at N (bench/tune_page.py)
+page() {
+	"$MVBIN/mv-tune" -q -N "$1" >"$W/url" &
+	pid=$!
+	i=0
+	while [ "$i" -lt 600 ] && ! grep -q '^http' "$W/url"; do sleep 0.1; i=$((i + 1)); done
+	timeout 300 python3 bench/tune_page.py "$(cat "$W/url")" "$reps" "$1"
+	kill "$pid"
+	wait "$pid" 2>/dev/null
+	pid=
+}
+
 {
 	echo "# mv-tune: a change solved from the previous solution (warm) against a solve from scratch"
 	echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')"
@@ -66,6 +79,18 @@ EOF
 	echo "    N change                   round(s)   max(s)   bytes"
 	roundtrip 64
 	roundtrip 128
+	echo
+	echo "## In the page (bench/tune_page.py: headless Chromium over the DevTools protocol clicks the"
+	echo "## page's own +5% / -5% buttons): seconds from the answer's arrival to the new valve drawn"
+	echo "## (the JSON read, the drawing updated in place, rendered) and to the next frame (on screen)."
+	echo "## WebGL is SwiftShader's, on the loaded CPU: a GPU only makes it faster.  Goal: 0.1 s."
+	echo "    N change                   drawn(s)   max(s) screen(s)  max(s)"
+	if command -v chromium >/dev/null 2>&1; then
+		page 64
+		page 128
+	else
+		echo "# skipped: no chromium"
+	fi
 } >"$W/table" || exit 1
 mv "$W/table" "$out"
 cat "$out"

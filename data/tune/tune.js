@@ -27,6 +27,7 @@ let state = null;            // the server's state
 let pending = null;          // the change being sent
 let renderer, scene, camera, controls, loadedGroup = null, unloadedGroup = null;
 let lastRange = null;
+let arrived = 0;             // when the last answer came (ms)
 
 function status(text, error) {
   $('status').textContent = text;
@@ -48,6 +49,7 @@ async function send(path, body) {
   const opt = body === undefined ? {} :
     { method: 'POST', body: new URLSearchParams(body), headers: { 'Content-Type': 'application/x-www-form-urlencoded' } };
   const r = await fetch(path, opt);
+  arrived = performance.now();
   let j;
   try { j = await r.json(); } catch (e) { j = { ok: false, error: 'HTTP ' + r.status + ': not JSON' }; }
   if (!j.ok) throw new Error(j.error || ('HTTP ' + r.status));
@@ -302,42 +304,73 @@ function leafletTriangles(v, region) {
   return out;
 }
 
-function valveGroup(v, range) {
-  const g = new THREE.Group();
-  const pos = new Float32Array(v.x);
-  // links, coloured by tension
-  const lp = new Float32Array(6 * v.a.length), lc = new Float32Array(6 * v.a.length);
+// Link ends and colours (tension on the log scale range) into lp, lc.
+function fillLines(v, range, lp, lc) {
   for (let l = 0; l < v.a.length; l++) {
     const col = ramp((Math.log10(Math.max(v.tension[l], 1e-30)) - range[0]) / (range[1] - range[0]));
-    [v.a[l], v.b[l]].forEach((p, e) => {
-      for (let d = 0; d < 3; d++) { lp[6 * l + 3 * e + d] = pos[3 * p + d]; lc[6 * l + 3 * e + d] = col[d]; }
-    });
+    for (let e = 0; e < 2; e++) {
+      const p = e ? v.b[l] : v.a[l];
+      for (let d = 0; d < 3; d++) { lp[6 * l + 3 * e + d] = v.x[3 * p + d]; lc[6 * l + 3 * e + d] = col[d]; }
+    }
   }
+}
+
+// The positions of a region's vertices as text: what must match for a
+// drawing to be updated in place (the ring and the roots are fixed).
+function regionKey(v, region) {
+  const out = [];
+  for (let i = 0; i < v.j.length; i++) if (v.vregions[v.vreg[i]] === region) out.push(v.x[3 * i], v.x[3 * i + 1], v.x[3 * i + 2]);
+  return out.join(',');
+}
+
+function valveGroup(v, range) {
+  const g = new THREE.Group();
+  const pos = new THREE.BufferAttribute(new Float32Array(v.x), 3);
+  // links, coloured by tension
   const lg = new THREE.BufferGeometry();
-  lg.setAttribute('position', new THREE.BufferAttribute(lp, 3));
-  lg.setAttribute('color', new THREE.BufferAttribute(lc, 3));
+  lg.setAttribute('position', new THREE.BufferAttribute(new Float32Array(6 * v.a.length), 3));
+  lg.setAttribute('color', new THREE.BufferAttribute(new Float32Array(6 * v.a.length), 3));
+  fillLines(v, range, lg.attributes.position.array, lg.attributes.color.array);
   g.add(new THREE.LineSegments(lg, new THREE.LineBasicMaterial({ vertexColors: THREE.VertexColors })));
   // leaflet surfaces: tinted, see-through
-  [['anterior', 0x7fa7d6], ['posterior', 0xe0ae7a]].forEach(([r, colour]) => {
+  const surfaces = [['anterior', 0x7fa7d6], ['posterior', 0xe0ae7a]].map(([r, colour]) => {
     const sg = new THREE.BufferGeometry();
-    sg.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+    sg.setAttribute('position', pos);
     sg.setIndex(leafletTriangles(v, r));
     sg.computeVertexNormals();
     g.add(new THREE.Mesh(sg, new THREE.MeshLambertMaterial({ color: colour, side: THREE.DoubleSide, transparent: true, opacity: 0.55, depthWrite: false })));
+    return sg;
   });
   // the ring, a tube through its points in j order
   const ring = [];
-  for (let i = 0; i < v.j.length; i++) if (v.vregions[v.vreg[i]] === 'ring') ring[v.j[i] - 1] = new THREE.Vector3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
+  for (let i = 0; i < v.j.length; i++) if (v.vregions[v.vreg[i]] === 'ring') ring[v.j[i] - 1] = new THREE.Vector3(v.x[3 * i], v.x[3 * i + 1], v.x[3 * i + 2]);
   const pts = ring.filter((p) => p);
   if (pts.length > 2) g.add(new THREE.Mesh(new THREE.TubeGeometry(new THREE.CatmullRomCurve3(pts, true), 4 * pts.length, 0.035, 6, true), new THREE.MeshLambertMaterial({ color: 0x333333 })));
   // papillary roots
   const sphere = new THREE.SphereGeometry(0.06, 12, 8), red = new THREE.MeshLambertMaterial({ color: 0xa02020 });
   for (let i = 0; i < v.j.length; i++) if (v.vregions[v.vreg[i]] === 'papillary') {
     const s = new THREE.Mesh(sphere, red);
-    s.position.set(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
+    s.position.set(v.x[3 * i], v.x[3 * i + 1], v.x[3 * i + 2]);
     g.add(s);
   }
+  g.userData = { nv: v.j.length, nl: v.a.length, lines: lg, surfaces, pos,
+    fixed: regionKey(v, 'ring') + ';' + regionKey(v, 'papillary') };
   return g;
+}
+
+// The same mesh, ring and roots: new positions and colours into the
+// drawing as it is (no new geometry, material or shader: a change is on
+// screen sooner).  false when it must be built anew.
+function refresh(g, v, range) {
+  const u = g && g.userData;
+  if (!u || u.nv !== v.j.length || u.nl !== v.a.length || u.fixed !== regionKey(v, 'ring') + ';' + regionKey(v, 'papillary')) return false;
+  fillLines(v, range, u.lines.attributes.position.array, u.lines.attributes.color.array);
+  u.lines.attributes.position.needsUpdate = true;
+  u.lines.attributes.color.needsUpdate = true;
+  u.pos.array.set(v.x);
+  u.pos.needsUpdate = true;
+  u.surfaces.forEach((sg) => sg.computeVertexNormals());
+  return true;
 }
 
 function dispose(g) {
@@ -350,9 +383,11 @@ function showValve(v) {
   if (!scene || !v) return;
   lastRange = tensionRange(v);
   legend(lastRange);
-  dispose(loadedGroup);
-  loadedGroup = valveGroup(v, lastRange);
-  scene.add(loadedGroup);
+  if (!refresh(loadedGroup, v, lastRange)) {
+    dispose(loadedGroup);
+    loadedGroup = valveGroup(v, lastRange);
+    scene.add(loadedGroup);
+  }
   draw();
 }
 
@@ -374,7 +409,6 @@ async function showUnloaded() {
 // ---- state ------------------------------------------------------------
 
 function apply(j) {
-  const t0 = performance.now();
   const first = !state || state.N !== j.state.N;
   state = j.state;
   if (first) buildPanel();
@@ -383,12 +417,18 @@ function apply(j) {
   const s = state.solve;
   status('revision ' + state.rev + ': ' + s.changed + '\n' + s.iterations + ' Newton steps' +
     (s.stages > 1 ? ' in ' + s.stages + ' stages' : '') + (s.warm ? ' from the previous solution' : ' from the mesh') +
-    ', |F| ' + fmt(s.residual, 3) + ' dyn, solved in ' + fmt(s.seconds, 3) + ' s, drawn in ' +
-    fmt((performance.now() - t0) / 1000, 2) + ' s');
+    ', |F| ' + fmt(s.residual, 3) + ' dyn, solved in ' + fmt(s.seconds, 3) + ' s');
   $('judge').textContent = judgeText(state.judge);
   if ($('unloaded').checked) showUnloaded();
   document.title = 'mv-tune rev ' + state.rev;
   document.body.dataset.rev = state.rev;
+  // on screen at the next frame: the time from the answer's arrival
+  const built = performance.now() - arrived;
+  requestAnimationFrame(() => {
+    const ms = performance.now() - arrived;
+    document.body.dataset.drawn = state.rev + ' ' + (ms / 1000).toFixed(4) + ' ' + (built / 1000).toFixed(4);
+    $('status').textContent += ', on screen ' + fmt(ms / 1000, 2) + ' s after the answer came';
+  });
 }
 
 // Test actions in the address: ?test=key:value sets the input and fires
