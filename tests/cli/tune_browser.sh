@@ -39,4 +39,12 @@ check "the server's log has the change" grep -q "rev 1: alpha_ant\[1\] 1.75 -> 1
 set -- $(python3 tests/cli/png_ink.py "$T/shot.png" 450 600)
 check "screenshot ${1}x$2: the valve is drawn ($3 dark, $4 coloured pixels of 330000)" \
 	[ "${3:-0}" -gt 15000 -a "${4:-0}" -gt 8000 ]
+# a value the model refuses: the reason on the page, the valve kept
+timeout 90 chromium --headless=new --no-sandbox --no-first-run --disable-extensions \
+	--user-data-dir="$T/profile" --use-angle=swiftshader --enable-unsafe-swiftshader \
+	--window-size=1000,700 --virtual-time-budget=10000 \
+	--dump-dom "${TUNE_URL}?test=alpha_ant:-1" >"$T/dom2.html" 2>>"$T/chromium.log"
+check "a refused value: the page shows the reason" \
+	grep -q 'class="error">refused, the last good valve kept: .*alpha_ant -1: expected a number in' "$T/dom2.html"
+check "a refused value: the page still shows revision 1" grep -q 'data-rev="1"' "$T/dom2.html"
 tune_stop
