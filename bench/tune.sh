@@ -49,7 +49,8 @@ page() {
 	pid=$!
 	i=0
 	while [ "$i" -lt 600 ] && ! grep -q '^http' "$W/url"; do sleep 0.1; i=$((i + 1)); done
-	timeout 300 python3 bench/tune_page.py "$(cat "$W/url")" "$reps" "$1"
+	timeout 300 python3 bench/tune_page.py "$(cat "$W/url")" "$reps" "$1" ||
+		echo "# N = $1: the page's times could not be read"
 	kill "$pid"
 	wait "$pid" 2>/dev/null
 	pid=

@@ -76,14 +76,16 @@ class Socket:
         return self.call('Runtime.evaluate', expression=expr, returnByValue=True).get('result', {}).get('value')
 
 
-def wait(ws, expr, want, limit=60):
+def wait(ws, expr, want, limit=60, fatal=True):
     t0 = time.time()
     while time.time() - t0 < limit:
         v = ws.js(expr)
         if (v if want is None else v == want):
             return v
         time.sleep(0.02)
-    sys.exit('tune_page: %s never became %r' % (expr, want))
+    if fatal:
+        sys.exit('tune_page: %s never became %r' % (expr, want))
+    return None
 
 
 def main():
@@ -102,8 +104,10 @@ def main():
         port = open(port_file).read().split()[0]
         pages = json.load(urllib.request.urlopen('http://127.0.0.1:%s/json/list' % port))
         ws = Socket(next(p for p in pages if p['type'] == 'page')['webSocketDebuggerUrl'])
-        ws.call('Page.navigate', url=url)
-        wait(ws, 'document.body && document.body.dataset.drawn', None)
+        for tries in range(3):   # a first load that never draws is tried again
+            ws.call('Page.navigate', url=url)
+            if wait(ws, 'document.body && document.body.dataset.drawn', None, 30, tries == 2):
+                break
         rev = int(ws.js('document.body.dataset.rev'))
         times, built = [], []
         for r in range(2 * reps):
