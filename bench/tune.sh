@@ -21,10 +21,11 @@ export OPENBLAS_NUM_THREADS=1
 # roundtrip N: median and largest seconds of REPS changes alpha_ant +-5 %
 # (alternating) posted to a server at N, and the answer's size
 roundtrip() {
+	rm -f "$W/url"   # else the last server's address may be read before this one's is written
 	"$MVBIN/mv-tune" -q -N "$1" >"$W/url" &
 	pid=$!
 	i=0
-	while [ "$i" -lt 600 ] && ! grep -q '^http' "$W/url"; do sleep 0.1; i=$((i + 1)); done
+	while [ "$i" -lt 600 ] && ! grep -qs '^http' "$W/url"; do sleep 0.1; i=$((i + 1)); done
 	python3 - "$(cat "$W/url")" "$reps" "$1" <<'EOF'
 import sys, time, urllib.request
 url, reps, N = sys.argv[1], int(sys.argv[2]), sys.argv[3]
@@ -45,10 +46,11 @@ EOF
 
 # page N: the page's drawing times at N (bench/tune_page.py)
 page() {
+	rm -f "$W/url"   # else the last server's address may be read before this one's is written
 	"$MVBIN/mv-tune" -q -N "$1" >"$W/url" &
 	pid=$!
 	i=0
-	while [ "$i" -lt 600 ] && ! grep -q '^http' "$W/url"; do sleep 0.1; i=$((i + 1)); done
+	while [ "$i" -lt 600 ] && ! grep -qs '^http' "$W/url"; do sleep 0.1; i=$((i + 1)); done
 	timeout 300 python3 bench/tune_page.py "$(cat "$W/url")" "$reps" "$1" ||
 		echo "# N = $1: the page's times could not be read"
 	kill "$pid"

@@ -6,6 +6,7 @@ TUNE_PID=
 tune_start() {
 	_dir=$1; shift
 	_bin=$(cd "$MVBIN" && pwd)
+	rm -f "$T/tune.url"   # a last server's address is not this one's
 	(cd "$_dir" && exec "$_bin/mv-tune" "$@") >"$T/tune.url" 2>"$T/tune.log" &
 	TUNE_PID=$!
 	_i=0
