@@ -41,6 +41,17 @@ room(mv_json *j, size_t add)
 	return 0;
 }
 
+/* n bytes of s as they are. */
+static void
+append(mv_json *j, const char *s, size_t n)
+{
+	if (room(j, n))
+		return;
+	memcpy(j->s + j->n, s, n);
+	j->n += n;
+	j->s[j->n] = 0;
+}
+
 void
 mv_json_raw(mv_json *j, const char *fmt, ...)
 {
@@ -82,13 +93,14 @@ mv_json_key(mv_json *j, const char *key)
 	mv_json_raw(j, ":");
 }
 
+/* One formatting per number, not two: a valve is some 30 000 of them. */
 void
 mv_json_num(mv_json *j, double v)
 {
-	if (isfinite(v))
-		mv_json_raw(j, "%.9g", v);
-	else
-		mv_json_raw(j, "null");
+	char buf[32];
+	int n = isfinite(v) ? snprintf(buf, sizeof buf, "%.9g", v) : snprintf(buf, sizeof buf, "null");
+
+	append(j, buf, (size_t)n);
 }
 
 void
@@ -96,11 +108,11 @@ mv_json_nums(mv_json *j, const double *v, long n)
 {
 	long i;
 
-	mv_json_raw(j, "[");
+	append(j, "[", 1);
 	for (i = 0; i < n; i++) {
 		if (i)
-			mv_json_raw(j, ",");
+			append(j, ",", 1);
 		mv_json_num(j, v[i]);
 	}
-	mv_json_raw(j, "]");
+	append(j, "]", 1);
 }
