@@ -18,14 +18,24 @@ pid=
 trap '[ -n "$pid" ] && kill "$pid"; rm -rf "$W"' EXIT
 export OPENBLAS_NUM_THREADS=1
 
-# roundtrip N: median and largest seconds of REPS changes alpha_ant +-5 %
-# (alternating) posted to a server at N, and the answer's size
-roundtrip() {
+# serve N: mv-tune at N in the background, its address in $W/url
+serve() {
 	rm -f "$W/url"   # else the last server's address may be read before this one's is written
 	"$MVBIN/mv-tune" -q -N "$1" >"$W/url" &
 	pid=$!
 	i=0
 	while [ "$i" -lt 600 ] && ! grep -qs '^http' "$W/url"; do sleep 0.1; i=$((i + 1)); done
+}
+unserve() {
+	kill "$pid"
+	wait "$pid" 2>/dev/null
+	pid=
+}
+
+# roundtrip N: median and largest seconds of REPS changes alpha_ant +-5 %
+# (alternating) posted to a server at N, and the answer's size
+roundtrip() {
+	serve "$1"
 	python3 - "$(cat "$W/url")" "$reps" "$1" <<'EOF'
 import sys, time, urllib.request
 url, reps, N = sys.argv[1], int(sys.argv[2]), sys.argv[3]
@@ -39,23 +49,15 @@ for r in range(2 * reps):
 times.sort()
 print('%5s %-24s %8.4f %8.4f %9d' % (N, 'alpha_ant 1.75 <-> 1.8375', times[len(times) // 2], times[-1], size))
 EOF
-	kill "$pid"
-	wait "$pid" 2>/dev/null
-	pid=
+	unserve
 }
 
 # page N: the page's drawing times at N (bench/tune_page.py)
 page() {
-	rm -f "$W/url"   # else the last server's address may be read before this one's is written
-	"$MVBIN/mv-tune" -q -N "$1" >"$W/url" &
-	pid=$!
-	i=0
-	while [ "$i" -lt 600 ] && ! grep -qs '^http' "$W/url"; do sleep 0.1; i=$((i + 1)); done
+	serve "$1"
 	timeout 300 python3 bench/tune_page.py "$(cat "$W/url")" "$reps" "$1" ||
 		echo "# N = $1: the page's times could not be read"
-	kill "$pid"
-	wait "$pid" 2>/dev/null
-	pid=
+	unserve
 }
 
 {
