@@ -91,7 +91,8 @@ def wait(ws, expr, want, limit=60, fatal=True):
 def main():
     url, reps, N = sys.argv[1], int(sys.argv[2]), sys.argv[3]
     prof = tempfile.mkdtemp()
-    browser = subprocess.Popen(['chromium', '--headless=new', '--no-sandbox', '--no-first-run', '--user-data-dir=' + prof,
+    browser = subprocess.Popen(['chromium', '--headless=new', '--no-sandbox', '--no-first-run', '--disable-dev-shm-usage',
+                                '--user-data-dir=' + prof,
                                 '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1000,700',
                                 '--remote-debugging-port=0', 'about:blank'],
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)

@@ -15,7 +15,7 @@ if ! command -v chromium >/dev/null 2>&1; then
 fi
 mkdir "$T/run" "$T/profile"
 tune_start "$T/run" -N 32 || nok "mv-tune starts"
-timeout 90 chromium --headless=new --no-sandbox --no-first-run --disable-extensions \
+timeout 90 chromium --headless=new --no-sandbox --no-first-run --disable-extensions --disable-dev-shm-usage \
 	--user-data-dir="$T/profile" --use-angle=swiftshader --enable-unsafe-swiftshader \
 	--window-size=1000,700 --virtual-time-budget=15000 \
 	--screenshot="$T/shot.png" --dump-dom "${TUNE_URL}?test=alpha_ant:1.9&unloaded=1" \
@@ -40,7 +40,7 @@ set -- $(python3 tests/cli/png_ink.py "$T/shot.png" 450 600)
 check "screenshot ${1}x$2: the valve is drawn ($3 dark, $4 coloured pixels of 330000)" \
 	[ "${3:-0}" -gt 15000 -a "${4:-0}" -gt 8000 ]
 # a value the model refuses: the reason on the page, the valve kept
-timeout 90 chromium --headless=new --no-sandbox --no-first-run --disable-extensions \
+timeout 90 chromium --headless=new --no-sandbox --no-first-run --disable-extensions --disable-dev-shm-usage \
 	--user-data-dir="$T/profile" --use-angle=swiftshader --enable-unsafe-swiftshader \
 	--window-size=1000,700 --virtual-time-budget=10000 \
 	--dump-dom "${TUNE_URL}?test=alpha_ant:-1" >"$T/dom2.html" 2>>"$T/chromium.log"
