@@ -21,6 +21,7 @@
 #include "opt.h"
 #include "num.h"
 #include "text.h"
+#include "json.h"
 #include "data.h"
 #include "clock.h"
 #include "cli.h"
@@ -48,6 +49,12 @@
 #include "remesh.h"
 #include "thicken.h"
 #include "partition.h"
+/* the tuner (mv-tune): live design solves, what a tuner judges, the page's
+ * server */
+#include "judge.h"
+#include "tune.h"
+#include "tunejson.h"
+#include "tunesrv.h"
 /* the drive and the flow through the ring */
 #include "fourier.h"
 #include "pressure.h"
