@@ -71,7 +71,7 @@ page() {
 	echo "# warm = mv_tune_change, the solve time the server reports (median, max over the repeats),"
 	echo "#   it = Newton steps, st = stages (1: the whole change at once);"
 	echo "# cold = the same design from the mesh's initial guess with mv-tune's options;"
-	echo "# recipe = from the mesh with mv-equilibrium's defaults (the authors' recipe);"
+	echo "# recipe = from the mesh with mv-equilibrium --recipe (the authors' recipe);"
 	echo "# cold/w, recipe/w = what the warm start saves.  Goals: warm <= 0.1 s at N = 64, <= 0.5 s at"
 	echo "# N = 128.  The warm valve is the cold one to 1e-7 cm (tests/unit/test_tune.c)."
 	echo "    N change              warm(s)   max(s)    it     st  cold(s)    it recipe(s)  it cold/w recipe/w"
