@@ -54,8 +54,9 @@ shrink() {
 	mv-ibamr.1)
 		echo 's/-N 128/-N 32/; s/-N 512/-N 32/; s/--dx 0.046875/--dx 0.1875/' ;;
 	mv-tune.1)
-		# the server runs until stopped: stopped by SIGINT (its status then 0)
-		echo 's/^mv-tune --open$/timeout --preserve-status -s INT 3 mv-tune -N 32 --open/' ;;
+		# the server runs until stopped: one SIGINT (its status then 0; timeout
+		# --foreground, or it signals the whole group and a second SIGINT kills)
+		echo 's/^mv-tune --open$/timeout --foreground --preserve-status -s INT 3 mv-tune -N 32 --open/' ;;
 	mv-equilibrium.1 | mv-constitute.1)
 		echo 's/-N 256/-N 32/; s/-N 512/-N 64/; s/-N 128/-N 32/' ;;
 	*)
