@@ -15,7 +15,7 @@
 #              2 GRID of the box [-3,3]^2 x [-9,3] cm, h = 6/GRID; the valve
 #              has N = 4 GRID ring points (rounded up to a power of two, as
 #              mv-mesh needs: 256 for GRID=48) and is remeshed with
-#              mv-remesh --dx h.  A beat (0.8 s) takes about 15 minutes at 32
+#              mv-remesh --dx h.  A beat (0.8 s) takes about 9 minutes at 32
 #              on two cores, some 25 times that per doubling (8 times the
 #              cells, 3 times the steps).
 #   SCENARIOS  the pressure scenarios (default normal low high
