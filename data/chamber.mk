@@ -16,8 +16,8 @@
 #              has N = 4 GRID ring points (rounded up to a power of two, as
 #              mv-mesh needs: 256 for GRID=48) and is remeshed with
 #              mv-remesh --dx h.  A beat (0.8 s) takes about 9 minutes at 32
-#              on two cores, some 25 times that per doubling (8 times the
-#              cells, 3 times the steps).
+#              on two cores, 2 h at 64 and 66 h at 128 with the paper's dt
+#              (bench/results/chamber-speed.txt).
 #   SCENARIOS  the pressure scenarios (default normal low high
 #              no-atrial-systole; data/pressure/NAME.txt).
 #   BEATS      beats for every scenario; BEATS_NAME for one (BEATS_normal=4).
