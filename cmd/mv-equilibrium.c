@@ -23,7 +23,7 @@ typedef struct {
 /* The fast route, the default: nested iteration from N = 32, stop at
  * 1e-6 dyn with no polish, GMRES on the last factors instead of
  * refinement.  The same solution as the recipe's (within 1e-13 cm at
- * N = 512, bench/results/equilibrium-full.txt) in a third of the time. */
+ * N = 512, bench/results/solvers.txt) in a third of the time. */
 enum { FAST_NESTED = 32, FAST_POLISH = 0, FAST_KRYLOV = 20, FAST_REFINE = 0 };
 static const double FAST_TOL = 1e-6;
 

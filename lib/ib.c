@@ -384,34 +384,37 @@ link_stiffness(const mv_ib *ib, const double *la, const double *lb, long r, doub
 }
 
 /* The limiting vertex's stiffness by element: its targets, and its links
- * by their kind (the kind word column; "links" without one). */
-static void
+ * by their kind (the kind word column; "links" for a link without one).
+ * 1 when out of memory. */
+static int
 dt_limit(const mv_ib *ib, long v, double K, mv_ib_dt_limit *lim)
 {
 	const double *la = ib->law ? mv_table_num(ib->links, "a") : NULL;
 	const double *lb = ib->law ? mv_table_num(ib->links, "b") : NULL;
 	const mv_col *kind = ib->law ? mv_table_word(ib->links, "kind") : NULL;
-	double share[64] = {0}, L;
-	int nk = kind ? (kind->ndict < 64 ? kind->ndict : 64) : 1, best = -1;
+	int nk = 1 + (kind ? kind->ndict : 0), best = -1;   /* bucket 0: no kind */
+	double *share = mv_alloc((size_t)nk, sizeof *share), L;
 	long r;
 
-	lim->vertex = v, lim->k_total = K, lim->k_targets = 0, lim->k_kind = 0;
+	if (!share)
+		return 1;
+	*lim = (mv_ib_dt_limit){.vertex = v, .k_total = K};
 	snprintf(lim->kind, sizeof lim->kind, "none");
 	for (r = 0; r < ib->tg.n; r++)
 		if (ib->tg.v[r] == v)
 			lim->k_targets += ib->tg.k[r];
-	for (r = 0; la && r < ib->links->n; r++) {
-		int c = kind ? kind->code[r] : 0;
+	for (r = 0; la && r < ib->links->n; r++)
 		if ((long)la[r] == v || (long)lb[r] == v)
-			share[c >= 0 && c < nk ? c : 0] += link_stiffness(ib, la, lb, r, &L);
-	}
-	for (int c = 0; la && c < nk; c++)
+			share[kind ? kind->code[r] + 1 : 0] += link_stiffness(ib, la, lb, r, &L);
+	for (int c = 0; c < nk; c++)
 		if (share[c] > 0 && (best < 0 || share[c] > share[best]))
 			best = c;
 	if (best >= 0) {
 		lim->k_kind = share[best];
-		snprintf(lim->kind, sizeof lim->kind, "%s", kind ? kind->dict[best] : "links");
+		snprintf(lim->kind, sizeof lim->kind, "%s", best ? kind->dict[best - 1] : "links");
 	}
+	free(share);
+	return 0;
 }
 
 double
@@ -441,10 +444,10 @@ mv_ib_dt_estimate(const mv_ib *ib, double rho, double h, int dim, mv_ib_dt_limit
 		if (K[i] > 0 && sqrt(m / (4 * K[i])) < best)
 			best = sqrt(m / (4 * K[i])), at = i;
 	}
-	if (lim && at >= 0)
-		dt_limit(ib, at, K[at], lim);
-	else if (lim)
+	if (lim)
 		lim->vertex = -1;
+	if (lim && at >= 0 && dt_limit(ib, at, K[at], lim))
+		best = NAN;   /* out of memory, as above */
 	free(K), free(ds), free(deg);
 	return best;
 }

@@ -340,7 +340,7 @@ structure(mv_ibsim *s, mv_stream *st, mv_err *e)
 	}
 	if (sc->start == MV_START_BALANCED && balance_targets(s, e))
 		return 1;
-	s->dt_estimate = mv_ib_dt_estimate(s->ib, sc->rho, h, sc->dim, NULL);
+	s->dt_estimate = mv_ib_dt_estimate(s->ib, sc->rho, h, sc->dim, &s->dt_limit);
 	if (sc->dt_auto) {
 		if (!isfinite(s->dt_estimate))
 			return mv_err_set(e, "dt auto: the structure has no stiffness to estimate from");
@@ -535,14 +535,13 @@ mv_ibsim_row(mv_ibsim *s, double *vals)
 static void
 dt_limit_line(const mv_ibsim *s, FILE *f)
 {
-	mv_ib_dt_limit l;
+	const mv_ib_dt_limit *l = &s->dt_limit;
 
-	mv_ib_dt_estimate(s->ib, s->sc.rho, grid_h(&s->sc), s->sc.dim, &l);
-	if (l.vertex >= 0)
+	if (l->vertex >= 0)
 		fprintf(f, "# dt estimate limited at vertex %ld: stiffness %.4g dyn/cm, %.0f %% from "
 		           "its targets, %.0f %% from its %s links\n",
-		        l.vertex + 1, l.k_total, 100 * l.k_targets / l.k_total, 100 * l.k_kind / l.k_total,
-		        l.kind);
+		        l->vertex + 1, l->k_total, 100 * l->k_targets / l->k_total,
+		        100 * l->k_kind / l->k_total, l->kind);
 }
 
 void

@@ -28,6 +28,7 @@ typedef struct {
 	mv_ib *ib;                 /* the immersed structure (ib.h), NULL: none */
 	long ncurves;              /* closed curves of a generated structure */
 	double dt_estimate;        /* explicit IB stability estimate (s), 0: none */
+	mv_ib_dt_limit dt_limit;   /* where the estimate comes from */
 	/* the valve ring meter (meter_ring on): layer 0's partition ring 1 */
 	long nmeter;
 	long *meter_v;             /* its vertices, in ring order */

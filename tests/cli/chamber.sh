@@ -64,6 +64,8 @@ expect_fail "restart: a truncated checkpoint is refused" 1 "truncated" $S --rest
 expect_fail "restart: another scene's checkpoint is refused" 1 "another run" \
 	$S --restart $T/a.ckpt --set straightener=off --steps 1
 dt0=$(awk '/^# structure/ { print $8 }' $T/full)
+check "header: the dt estimate's vertex and element kind (chordae tree links)" \
+	grep -Eq "^# dt estimate limited at vertex [0-9]+: .* [0-9]+ % from its tree links$" $T/full
 $S --drive $T/drive.txt --restart $T/a.ckpt --dt 1e-5 --steps 10 --set diag_every=10 >$T/dt 2>/dev/null
 t40=$(val $T/full t 40) t50=$(val $T/dt t 50)
 check "restart with --dt 1e-5 (was $dt0): applied, time goes on ($t40 + 1e-4 = $t50)" \
