@@ -23,15 +23,8 @@ work=${MV_BENCH_WORK:-bench/work/closure}
 mkdir -p "$work" bench/results
 "$MVBIN/mv-pressure" --scenario normal --coefficients >"$work/drive.txt"
 
-valve() { # grid -> $work/valve-G.mv
-	f=$work/valve-$1.mv
-	[ -s "$f" ] && return 0
-	n=32; while [ $n -lt $((4 * $1)) ]; do n=$((2 * n)); done # mv-mesh: a power of two
-	"$MVBIN/mv-ring" -N $n | "$MVBIN/mv-mesh" | "$MVBIN/mv-equilibrium" -q |
-		"$MVBIN/mv-constitute" -q |
-		"$MVBIN/mv-remesh" -q --dx "$(awk -v g=$1 'BEGIN { print 6 / g }')" |
-		"$MVBIN/mv-thicken" -q --partition >"$f.tmp" && mv "$f.tmp" "$f"
-}
+. bench/chamber-valve.inc
+valve() { chamber_valve "$1" "$work/valve-$1.mv"; }
 run() { # grid dt-option t_end name: the window's series into $work/NAME.txt
 	"$MVBIN/mv-ibsim" -q -j"$THREADS" --scene chamber --set n=$1,$1,$(($1 * 2)) $2 \
 		--drive "$work/drive.txt" --set t_start=0.5 --set t_end=$3 --set diag_every=10 \

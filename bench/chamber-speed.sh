@@ -16,17 +16,13 @@ out=bench/results/chamber-speed.txt
 : "${STEPS:=300}" "${REPEATS:=2}" "${BIG:=64 128}" "${BIG_STEPS:=200}" "${BEFORE:=}"
 : "${OMP_WAIT_POLICY:=passive}"; export OMP_WAIT_POLICY
 work=${MV_BENCH_WORK:-bench/work/speed}
+[ -z "$BEFORE" ] || [ -x "$BEFORE/mv-ibsim" ] ||
+	{ echo "chamber-speed: BEFORE=$BEFORE: no mv-ibsim there" >&2; exit 1; }
 mkdir -p "$work" bench/results
 "$MVBIN/mv-pressure" --scenario normal --coefficients >"$work/drive.txt" || exit 1
 
-valve() { # grid -> $work/valve-G.mv (N = 4 grid, remeshed to h)
-	f=$work/valve-$1.mv
-	[ -s "$f" ] && return 0
-	"$MVBIN/mv-ring" -N $((4 * $1)) | "$MVBIN/mv-mesh" | "$MVBIN/mv-equilibrium" -q |
-		"$MVBIN/mv-constitute" -q |
-		"$MVBIN/mv-remesh" -q --dx "$(awk -v g=$1 'BEGIN { print 6 / g }')" |
-		"$MVBIN/mv-thicken" -q --partition >"$f.tmp" && mv "$f.tmp" "$f"
-}
+. bench/chamber-valve.inc
+valve() { chamber_valve "$1" "$work/valve-$1.mv"; }
 # run BIN GRID THREADS STEPS DT-OPTION [ENV-ARG...]: one run from rest
 # (under env ENV-ARG...); prints
 # "ms/step force weights spread fluid interp meter straightener output
@@ -34,13 +30,10 @@ valve() { # grid -> $work/valve-G.mv (N = 4 grid, remeshed to h)
 run() {
 	bin=$1 g=$2 j=$3 n=$4 dtopt=$5
 	shift 5
-	dt=$("$MVBIN/mv-ibsim" -q --scene chamber --set n=$g,$g,$((2 * g)) $dtopt --drive "$work/drive.txt" \
-		--set t_end=0 --set checkpoint=none "$work/valve-$g.mv" 2>/dev/null |
-		awk '/^# structure/ { print $8; exit }')
-	[ -n "$dt" ] || return 1
 	env "$@" /usr/bin/time -f "peak %M" "$bin/mv-ibsim" -j"$j" --scene chamber --set n=$g,$g,$((2 * g)) \
-		--dt "$dt" --drive "$work/drive.txt" --set t_end="$(awk -v n=$n -v d=$dt 'BEGIN { print n * d }')" \
-		--set checkpoint=none --set output=none "$work/valve-$g.mv" >/dev/null 2>"$work/log" || return 1
+		$dtopt --steps "$n" --drive "$work/drive.txt" --set checkpoint=none --set output=none \
+		"$work/valve-$g.mv" >"$work/out" 2>"$work/log" || return 1
+	dt=$(awk '/^# structure/ { print $8; exit }' "$work/out")
 	awk -v dt="$dt" '/cost per step over/ {
 		for (i = 1; i <= NF; i++) if ($i == "ms,") v[++k] = $(i - 1); else if ($i == "ms") v[++k] = $(i - 1)
 	} /^peak/ { mb = $2 / 1024 } END {
@@ -71,7 +64,7 @@ row() { # label threads row
 	while [ $r -lt "$REPEATS" ]; do
 		for b in $builds; do
 			bin=$MVBIN; [ $b = before ] && bin=$BEFORE
-			for j in 1 2; do run "$bin" 32 $j "$STEPS" "" >>"$work/rows-$b-$j" || echo "# $b -j$j failed: $(tail -1 "$work/log")"; done
+			for j in 1 2; do run "$bin" 32 $j "$STEPS" "" >>"$work/rows-$b-$j" || echo "# $b -j$j failed: $(grep -v '^peak' "$work/log" | tail -1)"; done
 		done
 		r=$((r + 1))
 	done
