@@ -31,7 +31,9 @@ static void
 usage(const void *ctx)
 {
 	const options *o = ctx;
+	mv_clisolve r;
 
+	mv_clisolve_defaults(&r, 20, 0);   /* the recipe */
 	printf("usage: %s [-q] [-p mmHg | --pressure-dyn P] [options] [mesh.mv]\n"
 	       "%s: %s.\n"
 	       "  -p, --pressure P            load, mmHg (suffix dyn: dyn/cm^2); default 100\n"
@@ -39,12 +41,12 @@ usage(const void *ctx)
 	       mv_cli_name(), mv_cli_name(), purpose);
 	mv_clisolve_usage(&o->so);
 	printf("      --recipe                the reference run's recipe instead of the fast\n"
-	       "                              route: --nested 0 --tol 1e-3 --polish 10 --krylov 0\n"
-	       "                              --refine 2 (each of these given wins)\n"
+	       "                              route: --nested 0 --tol %g --polish %ld --krylov %ld\n"
+	       "                              --refine %ld (each of these given wins)\n"
 	       "      --guess FILE            start from a solution at another N (interpolated)\n"
 	       "      --nested N0             solve at N0, 2 N0, ... N/2 first, each solution the\n"
 	       "                              next one's guess (0: off; %ld)\n",
-	       o->nested);
+	       r.nw.tol, r.nw.polish, r.nw.krylov, r.refine, o->nested);
 	printf(
 	       "      --check-jacobian        print the Taylor test (eps, error), no solve\n"
 	       "      --seed N                random direction of the Taylor test (1)\n"
