@@ -127,7 +127,8 @@ read_stencils(mv_equil *q, const mv_stream *s, mv_err *e)
 		return 1;
 	if (N < 32 || !mv_opt_is_pow2(N))
 		return mv_err_set(e, "metadata N: %ld is not a power of two >= 32", N);
-	mv_layout_init(&L, N);
+	if (mv_layout_of(&L, s, N, e))
+		return 1;
 	if (!(g = mv_uv_grid(&L, j, k, q->nv)) ||
 	    !(q->st = mv_alloc((size_t)q->nu, sizeof *q->st)) ||
 	    !(q->m = mv_alloc((size_t)q->nu, sizeof *q->m))) {

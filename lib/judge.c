@@ -155,7 +155,8 @@ mv_judge_valve(const mv_stream *s, mv_judge *jd, mv_err *e)
 	memset(jd, 0, sizeof *jd);
 	if (verts_get(s, &v, e) || ring_shape(&v, jd, e))
 		return mv_err_prefix(e, "judging the valve");
-	mv_layout_init(&L, v.N);
+	if (mv_layout_of(&L, s, v.N, e))
+		return mv_err_prefix(e, "judging the valve");
 	free_edge(&v, &L, 0, jd);
 	free_edge(&v, &L, 1, jd);
 	roots(&v, jd);

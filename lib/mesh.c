@@ -26,13 +26,37 @@ lmax(long a, long b)
 }
 
 void
-mv_layout_init(mv_layout *L, long N)
+mv_layout_init(mv_layout *L, long N, long edge_rows)
 {
 	L->N = N;
 	L->mr = lmax(1, N / 64);
-	L->me = lmax(1, N / 64);
+	L->me = edge_rows > 0 ? edge_rows : lmax(1, N / 64);
 	L->kR = N / 2 + 1 + L->mr;
 	L->kedge = N / 2 + 1 - L->me;
+}
+
+/* The free edge's lowest row is N/4 + 1 (mv_layout_katt): more edge rows
+ * than N/4 would reach below it. */
+static int
+check_edge_rows(double rows, long N, const char *what, mv_err *e)
+{
+	if (!(rows >= 0 && rows <= (double)(N / 4) && rows == floor(rows)))
+		return mv_err_set(e, "%s %g: expected a whole number of edge-connector rows from 1 "
+		                  "to N/4 = %ld (0: the rule max(1, N/64))", what, rows, N / 4);
+	return 0;
+}
+
+int
+mv_layout_of(mv_layout *L, const mv_stream *s, long N, mv_err *e)
+{
+	double rows = 0;
+
+	if (mv_meta_get(s, "edge_rows") &&
+	    (mv_meta_double(s, "edge_rows", &rows, e) ||
+	     check_edge_rows(rows, N, "metadata edge_rows", e)))
+		return 1;
+	mv_layout_init(L, N, (long)rows);
+	return 0;
 }
 
 long
@@ -497,6 +521,8 @@ check_inputs(const mv_stream *ring, const mv_params *p, const double **rx, const
 		if (!(q = mv_params_find(p, key)) || q->n != 3)
 			return mv_err_set(e, "parameter %s: expected x y z", key);
 	}
+	if (check_edge_rows(mv_params_get(p, "edge_rows"), *N, "parameter edge_rows", e))
+		return 1;
 	*rx = mv_table_num(vt, "x");
 	*ry = mv_table_num(vt, "y");
 	*rz = mv_table_num(vt, "z");
@@ -528,7 +554,7 @@ mv_mesh_build(const mv_stream *ring, const mv_params *p, mv_stream **out, mv_err
 	if (check_inputs(ring, p, &rx, &ry, &rz, &N, e))
 		return 1;
 	b.p = p;
-	mv_layout_init(&b.L, N);
+	mv_layout_init(&b.L, N, (long)mv_params_get(p, "edge_rows"));
 	mv_mesh_trees(N, b.tr);
 	b.tau = mv_mesh_tau(p);
 	b.ell = mv_params_get(p, "ell");
@@ -544,6 +570,8 @@ mv_mesh_build(const mv_stream *ring, const mv_params *p, mv_stream **out, mv_err
 	mv_meta_set_double(s, "tau", b.tau);
 	mv_meta_set_double(s, "ell", b.ell);
 	mv_meta_set(s, "params", "%s", p->source);
+	if (b.L.me != lmax(1, N / 64))
+		mv_meta_set(s, "edge_rows", "%ld", b.L.me);
 	*out = s;
 	s = NULL;
 	rc = 0;

@@ -13,12 +13,17 @@
 typedef struct {
 	long N;
 	long mr;      /* hoop rows: max(1, N/64) */
-	long me;      /* edge-connector rows: max(1, N/64) */
+	long me;      /* edge-connector rows: max(1, N/64) unless chosen */
 	long kR;      /* ring row, N/2 + 1 + mr */
 	long kedge;   /* first periodic row, N/2 + 1 - me */
 } mv_layout;
 
-void mv_layout_init(mv_layout *L, long N);
+/* The layout of N columns with edge_rows edge-connector rows (0: the
+ * paper's max(1, N/64)); edge_rows must lie in 0 ... N/4. */
+void mv_layout_init(mv_layout *L, long N, long edge_rows);
+/* The layout of a mesh stream of N columns: its metadata edge_rows when
+ * there (mv-mesh writes it when not the rule), else the rule.  0 or 1. */
+int mv_layout_of(mv_layout *L, const mv_stream *s, long N, mv_err *e);
 long mv_layout_katt(const mv_layout *L, long j);   /* chordae attachment row */
 long mv_layout_kmin(const mv_layout *L, long j);   /* lowest row of column j */
 int mv_layout_exists(const mv_layout *L, long j, long k);

@@ -31,8 +31,9 @@ mv_params_get(const mv_params *p, const char *key)
 }
 
 /* Every coefficient is a tension, length or ratio: positive, and far from
- * overflow; a papillary root (rootN) is a point within 100 cm.  0 or 1
- * with e naming the parameter and the range. */
+ * overflow; a papillary root (rootN) is a point within 100 cm; a count
+ * (edge_rows) is a whole number, 0 meaning the paper's rule.  0 or 1 with
+ * e naming the parameter and the range. */
 #define MV_PARAM_HI 1e6
 #define MV_ROOT_HI 100
 
@@ -40,8 +41,13 @@ static int
 in_range(const char *key, const double *v, int n, const char *where, mv_err *e)
 {
 	int root = !strncmp(key, "root", 4) && key[4] >= '0' && key[4] <= '9', i;
+	int count = !strcmp(key, "edge_rows");
 
 	for (i = 0; i < n; i++) {
+		if (count && !(v[i] >= 0 && v[i] <= MV_PARAM_HI && v[i] == floor(v[i])))
+			return mv_err_set(e, "%s: %s %g: expected a whole number >= 0", where, key, v[i]);
+		if (count)
+			continue;
 		if (root && !(fabs(v[i]) <= MV_ROOT_HI))
 			return mv_err_set(e, "%s: %s %g: expected a coordinate in [-%d, %d] cm", where, key,
 			                  v[i], MV_ROOT_HI, MV_ROOT_HI);

@@ -279,7 +279,7 @@ cold(mv_tune *t, const mv_tune_design *d, work *w, mv_err *e)
 	return problem(t, d, &w->m, &w->q, &w->x, e) || newton(t, w->q, d->p, w->x, 1, &w->in, e);
 }
 
-/* A new N: the current solution interpolated, smoothed, the full solve. */
+/* A new mesh: the current solution interpolated, smoothed, the full solve. */
 static int
 regrid(mv_tune *t, const mv_tune_design *d, work *w, mv_err *e)
 {
@@ -414,7 +414,9 @@ solve_change(mv_tune *t, const mv_tune_design *d, work *w, mv_err *e)
 	mv_err last;
 	int rc;
 
-	if (d->N != h->d.N)
+	/* a new N or edge_rows is a new mesh: no continuation from x */
+	if (d->N != h->d.N ||
+	    mv_params_get(&d->par, "edge_rows") != mv_params_get(&h->d.par, "edge_rows"))
 		rc = regrid(t, d, w, e);
 	else if (!(w->x = mv_alloc((size_t)h->n, sizeof *w->x)))
 		return mv_err_set(e, "out of memory");

@@ -48,7 +48,8 @@ open_mesh(mesh *m, const mv_stream *s, mv_err *e)
 		return mv_err_set(e, "vertices: need mesh columns j and k and an even N");
 	m->ring.N = N;
 	m->nv = v->n;
-	mv_layout_init(&m->L, N);
+	if (mv_layout_of(&m->L, s, N, e))
+		return 1;
 	if (!(m->grid = mv_uv_grid(&m->L, m->j, m->k, m->nv)))
 		return mv_err_set(e, "out of memory");
 	return 0;

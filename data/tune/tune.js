@@ -90,7 +90,7 @@ function inputRow(parent, key, label, unit) {
     inp.addEventListener('change', () => change(key));
     row.appendChild(inp);
   });
-  if (v.length === 1 && key !== 'N') {
+  if (v.length === 1 && key !== 'N' && key !== 'edge_rows') {
     [-5, 5].forEach((pc) => {
       const b = document.createElement('button');
       b.textContent = (pc > 0 ? '+' : '\u2212') + Math.abs(pc) + '%';

@@ -43,6 +43,29 @@ expect_fail "mv-ring --radius abc" 2 "^mv-ring: --radius abc: expected a positiv
 "$B/mv-ring" -N 32 >"$T/in"
 expect_fail "mv-mesh --param nonsense=1" 2 "^mv-mesh: --param: unknown parameter 'nonsense'" "$B/mv-mesh" --param nonsense=1
 expect_fail "mv-mesh -N 64 on a 32-point ring" 1 "^mv-mesh: the ring has N = 32, -N asks for 64" "$B/mv-mesh" -N 64
+# --- edge_rows: the edge-connector rows at the commissures (rule max(1, N/64) = 2 at N = 128).
+# m rows: 2 m (m - 1) edge points below the free edge (2624 + that vertices), as many
+# edge_rad links, and 2 + 2 m (m - 1) edge_circ links (the two commissure crossings).
+"$B/mv-ring" -N 128 >"$T/r128"
+for m in 1 2 3; do
+	"$B/mv-mesh" -P edge_rows=$m <"$T/r128" >"$T/e$m.mv"
+	awk '/^vertices/ { v = $2 } /^links/ { on = 1; next } on && / edge_circ / { c++ }
+	     on && / edge_rad / { r++ } END { print v, c + 0, r + 0 }' "$T/e$m.mv" >"$T/counts"
+	check "mv-mesh -P edge_rows=$m: $((2624 + 2 * m * (m - 1))) vertices, $((2 + 2 * m * (m - 1))) edge_circ, $((2 * m * (m - 1))) edge_rad links" \
+		[ "$(cat "$T/counts")" = "$((2624 + 2 * m * (m - 1))) $((2 + 2 * m * (m - 1))) $((2 * m * (m - 1)))" ]
+done
+"$B/mv-mesh" <"$T/r128" | grep -v '^#' >"$T/e0"
+grep -v '^#' "$T/e2.mv" | cmp -s - "$T/e0"
+check "edge_rows=2 at N = 128 is the rule: the default stream, no edge_rows metadata" [ $? -eq 0 ]
+grep -q '^edge_rows 1$' "$T/e1.mv" && ! grep -q '^edge_rows' "$T/e0"
+check "a mesh off the rule carries its edge_rows in the metadata" [ $? -eq 0 ]
+"$B/mv-equilibrium" -q <"$T/e1.mv" | "$B/mv-info" >"$T/info" 2>"$T/err"
+check "mv-equilibrium solves the one-row mesh" [ $? -eq 0 ]
+cp "$T/r128" "$T/in"
+expect_fail "mv-mesh -P edge_rows=33 at N = 128" 1 "^mv-mesh: parameter edge_rows 33: expected a whole number of edge-connector rows from 1 to N/4 = 32" "$B/mv-mesh" -P edge_rows=33
+expect_fail "mv-mesh -P edge_rows=1.5" 2 "^mv-mesh: --param: edge_rows 1.5: expected a whole number >= 0" "$B/mv-mesh" -P edge_rows=1.5
+sed 's/^edge_rows 1$/edge_rows 40/' "$T/e1.mv" >"$T/in"
+expect_fail "mv-equilibrium: metadata edge_rows 40 at N = 128" 1 "^mv-equilibrium: .*metadata edge_rows 40: expected a whole number of edge-connector rows" "$B/mv-equilibrium" -q
 "$B/mv-ring" -N 48 >"$T/in"
 expect_fail "mv-mesh rejects N = 48" 1 "^mv-mesh: N = 48: the mesh needs a power of two >= 32" "$B/mv-mesh"
 "$B/mv-ring" -N 16 >"$T/in"

@@ -121,7 +121,7 @@ check_invariants(long N)
 	mv_tree_info tr[MV_NTREES];
 	int t;
 
-	mv_layout_init(&L, N);
+	mv_layout_init(&L, N, 0);
 	mv_mesh_trees(N, tr);
 	for (i = 0; i < l->n; i++) {
 		long va = (long)a[i], vb = (long)b[i];
@@ -258,7 +258,7 @@ check_initial_guess(void)
 		const mv_col *reg = mv_table_word(v, "region");
 		mv_layout L;
 		long k, bad = 0, badroot = 0;
-		mv_layout_init(&L, w[i].N);
+		mv_layout_init(&L, w[i].N, 0);
 		for (k = 0; k < v->n; k++)
 			if (vj[k] > 0)
 				bad += fabs(z[k] + (double)(L.kR - (long)vk[k]) * w[i].h) > 1e-9;

@@ -20,7 +20,7 @@ linear_field(mv_stream *s, long N)
 
 	mv_ring_defaults(&ro);
 	ro.N = N;
-	mv_layout_init(&L, N);
+	mv_layout_init(&L, N, 0);
 	for (i = 0; i < v->n; i++)
 		if (j[i] >= 1) {
 			x[i] = mv_ring_theta(&ro, (long)j[i] - 1);
