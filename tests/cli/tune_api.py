@@ -168,6 +168,25 @@ def history(st):
     return j['state']
 
 
+def edge_rows(st):
+    """edge_rows is a new mesh (N 32: the rule's 1 row; 2 rows add 2 m (m - 1) = 4
+    edge-connector points), solved from the current valve, not continued."""
+    def points():
+        s, j, _ = request('GET', '/api/valve')
+        return len(j['valve']['j']) if s == 200 else -1
+    n0 = points()
+    s, j, _ = request('POST', '/api/set', 'rev=%d&edge_rows=2' % st['rev'])
+    sv = (j or {}).get('state', {}).get('solve', {})
+    n1 = points()
+    check('edge_rows 2 at N 32: %d -> %d points, |F| %s' % (n0, n1, sv.get('residual')),
+          s == 200 and n1 == n0 + 4 and sv.get('residual', 1) < 1e-3)
+    s, j, _ = request('POST', '/api/set', 'edge_rows=1.5')
+    check('edge_rows 1.5: refused (%d), naming a whole number' % s,
+          s in (400, 422) and 'whole number' in json.dumps(j))
+    s, j, _ = request('POST', '/api/undo', '')
+    check('undo: back to the rule\'s mesh (%d points)' % points(), s == 200 and points() == n0)
+
+
 def save():
     names = []
     for _ in range(2):
@@ -195,6 +214,7 @@ pages()
 st = change(st)
 bad(st)
 st = concurrent(st)
-history(st)
+st = history(st)
+edge_rows(st)
 unloaded()
 save()
