@@ -7,6 +7,8 @@
 #   make -f data/chamber.mk normal               # one scenario's outputs
 #   make -f data/chamber.mk -j4 THREADS=1        # the four runs side by side
 #   make -f data/chamber.mk PARAM=tree_scale=1.0 # a design coefficient changed
+#   make -f data/chamber.mk OUT=chamber-32-edge PARAM="edge_rows=1 alpha_edge=0.25"
+#                                                # the paper's coarse-grid edge connectors
 #   make -f data/chamber.mk help                 # this text
 #
 # Variables:
