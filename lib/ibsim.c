@@ -258,6 +258,13 @@ balance_targets(mv_ibsim *s, mv_err *e)
 	return 0;
 }
 
+static int
+same_motion(const mv_motion *a, const mv_motion *b)
+{
+	return a->n == b->n && !memcmp(a->t, b->t, (size_t)a->n * sizeof *a->t) &&
+	       !memcmp(a->d, b->d, 3 * (size_t)a->n * sizeof *a->d);
+}
+
 /* The scene's papillary_shift and papillary_times replace the stream's
  * motion; without a moving column the papillary roots' targets move.
  * Written back into the stream, so dumps and checkpoints carry it. */
@@ -273,6 +280,7 @@ scene_motion(mv_ibsim *s, mv_err *e)
 
 	if (mv_force_motion_paper(s->sc.papillary_shift, s->sc.papillary_times, &m, e))
 		return 1;
+	s->motion_replaced = tg->motion.n > 0 && !same_motion(&tg->motion, &m);
 	mv_force_motion_free(&tg->motion);
 	tg->motion = m;
 	if (!tg->moving) {
@@ -639,6 +647,11 @@ mv_ibsim_restore(mv_ibsim *s, const mv_checkpoint *ck, mv_err *e)
 		                  "scene's '%s'", ck->path, ck->run, run);
 	if (ck->nstate != 2)
 		return mv_err_set(e, "--restart %s: %d state values, expected 2", ck->path, ck->nstate);
+	/* the motion is the run's, kept in its structure like the anchors */
+	if (s->motion_replaced)
+		return mv_err_set(e, "--restart %s: papillary_shift and papillary_times are not the "
+		                  "checkpoint's papillary motion (give them as the run did, or not at all)",
+		                  ck->path);
 	if (mv_checkpoint_load(ck, &s->fl, e) || (s->ib && mv_ib_restore(s->ib, e)))
 		return 1;
 	if (s->ib && s->ib->time != mv_fluid_time(&s->fl))

@@ -29,6 +29,7 @@ typedef struct {
 	long ncurves;              /* closed curves of a generated structure */
 	double dt_estimate;        /* explicit IB stability estimate (s), 0: none */
 	mv_ib_dt_limit dt_limit;   /* where the estimate comes from */
+	int motion_replaced;       /* the scene's papillary keys changed the stream's motion */
 	/* the valve ring meter (meter_ring on): layer 0's partition ring 1 */
 	long nmeter;
 	long *meter_v;             /* its vertices, in ring order */

@@ -63,6 +63,13 @@ head -c 20000 $T/a.ckpt >$T/cut.ckpt
 expect_fail "restart: a truncated checkpoint is refused" 1 "truncated" $S --restart $T/cut.ckpt --steps 1
 expect_fail "restart: another scene's checkpoint is refused" 1 "another run" \
 	$S --restart $T/a.ckpt --set straightener=off --steps 1
+expect_fail "restart: papillary keys other than the checkpoint's motion are refused" 1 \
+	"papillary_shift and papillary_times are not the checkpoint's papillary motion" \
+	$S --drive $T/drive.txt --restart $T/a.ckpt --set papillary_shift=1,0,0 \
+	--set papillary_times=0,0.1,0.46,0.5,0.8 --steps 1
+$S --drive $T/drive.txt --restart $T/a.ckpt --set papillary_shift=1.25,0,0.25 \
+	--set papillary_times=0,0.1,0.46,0.5,0.8 --steps 1 >/dev/null 2>$T/err
+check "restart: the keys of the checkpoint's own motion (mv-thicken's, the paper's) run" test $? = 0
 dt0=$(awk '/^# structure/ { print $8 }' $T/full)
 check "header: the dt estimate's vertex and element kind (chordae tree links)" \
 	grep -Eq "^# dt estimate limited at vertex [0-9]+: .* [0-9]+ % from its tree links$" $T/full
