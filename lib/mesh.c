@@ -25,12 +25,19 @@ lmax(long a, long b)
 	return a > b ? a : b;
 }
 
+/* The paper's count of hoop rows, and of edge-connector rows by default. */
+static long
+rule_rows(long N)
+{
+	return lmax(1, N / 64);
+}
+
 void
 mv_layout_init(mv_layout *L, long N, long edge_rows)
 {
 	L->N = N;
-	L->mr = lmax(1, N / 64);
-	L->me = edge_rows > 0 ? edge_rows : lmax(1, N / 64);
+	L->mr = rule_rows(N);
+	L->me = edge_rows > 0 ? edge_rows : rule_rows(N);
 	L->kR = N / 2 + 1 + L->mr;
 	L->kedge = N / 2 + 1 - L->me;
 }
@@ -570,7 +577,7 @@ mv_mesh_build(const mv_stream *ring, const mv_params *p, mv_stream **out, mv_err
 	mv_meta_set_double(s, "tau", b.tau);
 	mv_meta_set_double(s, "ell", b.ell);
 	mv_meta_set(s, "params", "%s", p->source);
-	if (b.L.me != lmax(1, N / 64))
+	if (b.L.me != rule_rows(N))
 		mv_meta_set(s, "edge_rows", "%ld", b.L.me);
 	*out = s;
 	s = NULL;
