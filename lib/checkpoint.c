@@ -230,7 +230,8 @@ check_sum(mv_checkpoint *ck, mv_err *e)
 	uint64_t want;
 
 	if (ck->len < tl + 26 || memcmp(ck->buf + ck->len - tl, tail, tl))
-		return mv_err_set(e, "--restart %s: truncated checkpoint (no end line)", ck->path);
+		return mv_err_set(e, "--restart %s: truncated checkpoint, or something appended to it "
+		                  "(it does not end with its end line)", ck->path);
 	at = ck->len - tl - 25;
 	cs = ck->buf + at;
 	if (memcmp(cs, "checksum ", 9) || sscanf(cs + 9, "%16" SCNx64, &want) != 1)

@@ -34,13 +34,6 @@ need(const mv_table *t, const char *c, const char *law, mv_err *e)
 	return v;
 }
 
-static int
-meta_or(const mv_stream *s, const char *key, double dflt, double *v, mv_err *e)
-{
-	*v = dflt;
-	return mv_meta_get(s, key) ? mv_meta_double(s, key, v, e) : 0;
-}
-
 /* The law of links row i, named name. */
 static int
 link_law(mv_law *w, const mv_table *t, long i, const char *name, double lambda, double estar,
@@ -91,8 +84,8 @@ mv_force_laws(const mv_stream *s, mv_law **out, mv_err *e)
 		const char *name = mv_col_str(law, r);
 		/* the metadata are read where a link needs them */
 		if (!have_meta && mv_law_code(name) == MV_LAW_COLLAGEN) {
-			if (meta_or(s, "lambda", MV_COLLAGEN_LAMBDA, &lambda, e) ||
-			    meta_or(s, "estar", MV_COLLAGEN_ESTAR, &estar, e)) {
+			if (mv_meta_double_or(s, "lambda", MV_COLLAGEN_LAMBDA, &lambda, e) ||
+			    mv_meta_double_or(s, "estar", MV_COLLAGEN_ESTAR, &estar, e)) {
 				free(w);
 				return mv_err_prefix(e, "collagen law");
 			}

@@ -109,9 +109,11 @@ laws(model *m, const mv_stream *s, mv_err *e)
 			                  mv_col_str(m->lreg, r), m->kappa[r], m->rest[r]);
 		m->collagen = w;
 	}
+	/* the defaults of mv-format(5), as the force of mv-ibsim takes them */
 	m->lambda = MV_COLLAGEN_LAMBDA, m->estar = MV_COLLAGEN_ESTAR;
 	if (m->collagen == MV_LAW_COLLAGEN &&
-	    (mv_meta_double(s, "lambda", &m->lambda, e) || mv_meta_double(s, "estar", &m->estar, e)))
+	    (mv_meta_double_or(s, "lambda", MV_COLLAGEN_LAMBDA, &m->lambda, e) ||
+	     mv_meta_double_or(s, "estar", MV_COLLAGEN_ESTAR, &m->estar, e)))
 		return mv_err_prefix(e, "the collagen law");
 	return 0;
 }

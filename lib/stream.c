@@ -232,6 +232,13 @@ mv_meta_double(const mv_stream *s, const char *key, double *v, mv_err *e)
 }
 
 int
+mv_meta_double_or(const mv_stream *s, const char *key, double dflt, double *v, mv_err *e)
+{
+	*v = dflt;
+	return mv_meta_get(s, key) ? mv_meta_double(s, key, v, e) : 0;
+}
+
+int
 mv_meta_long(const mv_stream *s, const char *key, long *v, mv_err *e)
 {
 	const char *val = mv_meta_get(s, key);

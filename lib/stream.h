@@ -76,6 +76,8 @@ int mv_meta_set_double(mv_stream *s, const char *key, double v);
 /* Numeric metadata: 0 ok; 1 with "metadata KEY: ..." when missing or bad. */
 int mv_meta_double(const mv_stream *s, const char *key, double *v, mv_err *e);
 int mv_meta_long(const mv_stream *s, const char *key, long *v, mv_err *e);
+/* The same, *v = dflt when the key is absent (a bad value is still an error). */
+int mv_meta_double_or(const mv_stream *s, const char *key, double dflt, double *v, mv_err *e);
 
 /* Tables. */
 mv_table *mv_stream_table(const mv_stream *s, const char *name);

@@ -61,6 +61,9 @@ expect_fail "restart: a changed byte fails the checksum" 1 "checksum mismatch" \
 	$S --drive $T/drive.txt --restart $T/bad.ckpt --steps 1
 head -c 20000 $T/a.ckpt >$T/cut.ckpt
 expect_fail "restart: a truncated checkpoint is refused" 1 "truncated" $S --restart $T/cut.ckpt --steps 1
+{ cat $T/a.ckpt; echo more; } >$T/long.ckpt
+expect_fail "restart: a checkpoint with bytes after its end line is refused" 1 "appended to it" \
+	$S --restart $T/long.ckpt --steps 1
 expect_fail "restart: another scene's checkpoint is refused" 1 "another run" \
 	$S --restart $T/a.ckpt --set straightener=off --steps 1
 expect_fail "restart: papillary keys other than the checkpoint's motion are refused" 1 \

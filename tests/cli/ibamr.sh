@@ -105,6 +105,19 @@ check "deterministic: the same input gives the same files" \
 check "the directory gets mkdir's permissions (not mkdtemp's 0700)" \
 	test "$(stat -c %a $T/def)" = "$(mkdir $T/perm && stat -c %a $T/perm)"
 
+# a stream without the collagen law's lambda and estar has mv-format(5)'s defaults, as in
+# mv-ibsim; a bad one is refused
+sed 's/^lambda .*/lambda 30/; /^estar /d' $T/v.mv >$T/lam30.mv
+$B/mv-ibamr -q $S $T/lam30 $T/lam30.mv
+check "metadata lambda 30 reaches the input database" grep -q 'collagen_lambda *= 30$' $T/lam30/input3d
+check "no estar in the metadata: the default 0.145" grep -q 'collagen_estar *= 0.14499999999999999$' $T/lam30/input3d
+sed '/^lambda /d; /^estar /d' $T/v.mv >$T/nolam.mv
+$B/mv-ibamr -q $S $T/nolam $T/nolam.mv
+check "no lambda in the metadata: the default 49.9643" grep -q 'collagen_lambda *= 49.964300000000001$' $T/nolam/input3d
+sed 's/^lambda .*/lambda fast/' $T/v.mv >$T/badlam.mv
+expect_fail "a lambda that is not a number is refused" 1 "collagen law.*lambda: expected a finite number, got 'fast'" \
+	$B/mv-ibamr $S $T/x7 $T/badlam.mv
+
 # refusals: clear messages, nothing written, no temporary directory left
 leftovers() { ls -a "$T" | grep -c '\.tmp' ; }
 awk '/^targets [0-9]+ / { skip = $2 + 1 } /^motion [0-9]+ / { skip = $2 + 1 } skip > 0 { skip--; next } { print }' $T/v.mv >$T/notargets.mv
