@@ -17,7 +17,7 @@
 static const char purpose[] = "flow table, Reynolds numbers and S1 sound from a flow series";
 
 typedef struct {
-	double period, area, rbar, rho, mu;
+	double period, area, rbar, rho, mu, slice;
 	const char *ring, *wav, *plot;
 	int skip_first, paper;
 	const char *input;
@@ -30,6 +30,7 @@ usage(void)
 	       "%s: %s.\n"
 	       "      --period T       beat length, s (0.8)\n"
 	       "      --skip-first     leave the first beat out of the summary\n"
+	       "      --slices W       instead of the table, the volume in each W s of every beat\n"
 	       "      --ring FILE      ring stream giving the area and mean radius\n"
 	       "      --paper-ring     the paper's area and mean radius formulas\n"
 	       "      --area A         ring area, cm^2\n"
@@ -59,6 +60,7 @@ parse(int argc, char **argv, opts *o)
 {
 	static const struct option longopts[] = {
 		{"period", required_argument, NULL, 'T'},      {"skip-first", no_argument, NULL, 's'},
+		{"slices", required_argument, NULL, 'W'},
 		{"ring", required_argument, NULL, 'r'},        {"paper-ring", no_argument, NULL, 'P'},
 		{"area", required_argument, NULL, 'A'},        {"mean-radius", required_argument, NULL, 'R'},
 		{"rho", required_argument, NULL, 'd'},         {"mu", required_argument, NULL, 'm'},
@@ -71,6 +73,7 @@ parse(int argc, char **argv, opts *o)
 		switch (c) {
 		case 'T': positive("period", optarg, &o->period, "s"); break;
 		case 's': o->skip_first = 1; break;
+		case 'W': positive("slices", optarg, &o->slice, "s"); break;
 		case 'r': o->ring = optarg; break;
 		case 'P': o->paper = 1; break;
 		case 'A': positive("area", optarg, &o->area, "cm^2"); break;
@@ -87,6 +90,8 @@ parse(int argc, char **argv, opts *o)
 	o->input = mv_cli_operand(argc, argv, 1);
 	if (o->plot && strpbrk(o->plot, "\"\\\n"))    /* it goes into a gnuplot string */
 		mv_cli_opterr("--plot %s: the name holds a quote, backslash or newline", o->plot);
+	if (o->slice > o->period)
+		mv_cli_opterr("--slices %g: expected at most the period %g s", o->slice, o->period);
 	if (o->wav && o->plot && !strcmp(o->wav, o->plot))
 		mv_cli_opterr("--wav and --plot name the same file %s", o->wav);
 	return mv_cli_opterrs() ? mv_cli_usage_status() : -1;
@@ -197,6 +202,8 @@ typedef struct {
 	mv_flux_samples s;
 	mv_flux_beat *b, sum;
 	long nb, used;
+	double *slices;    /* --slices: (nb + 1) x nslice volumes */
+	long nslice;
 	mv_flux_ring g;
 } result;
 
@@ -290,6 +297,55 @@ table(const opts *o, const result *r)
 	printf("# summary: mean per beat over %ld complete beat%s%s; Qmax the largest\n", r->used,
 	       r->used == 1 ? "" : "s", o->skip_first ? " after the first" : "");
 	row("all", &r->sum, g);
+}
+
+/* Every volume of the slice table is finite, or none is written. */
+static int
+finite_slices(const result *r, mv_err *e)
+{
+	long k, j;
+
+	for (k = 0; k <= r->nb; k++)
+		for (j = 0; j < r->nslice; j++) {
+			double v = r->slices[k * r->nslice + j];
+
+			if (isinf(v) || (isnan(v) && (k == r->nb || r->b[k].complete)))
+				return mv_err_set(e, "%s%ld, slice %ld: volume %g, not a number the table can hold "
+				                  "(flows too large?)", k == r->nb ? "summary" : "beat ",
+				                  k == r->nb ? 0L : k + 1, j + 1, v);
+		}
+	return 0;
+}
+
+/* --slices: a row of volumes per beat, then their mean. */
+static void
+slice_table(const opts *o, const result *r)
+{
+	long k, j;
+
+	printf("# %s\n# period %g s; volume through the ring, ml, in slices of %g s from each beat's "
+	       "start:\n#",
+	       mv_cli_cmdline(), o->period, o->slice);
+	for (j = 0; j < r->nslice; j++)
+		printf(" v%ld [%g, %g]", j + 1, (double)j * o->slice,
+		       j + 1 < r->nslice ? (double)(j + 1) * o->slice : o->period);
+	printf(" s\n# beat");
+	for (j = 0; j < r->nslice; j++)
+		printf(" v%ld[ml]", j + 1);
+	putchar('\n');
+	for (k = 0; k <= r->nb; k++) {
+		if (k == r->nb)
+			printf("# summary: mean per beat over %ld complete beat%s%s\nall", r->used,
+			       r->used == 1 ? "" : "s", o->skip_first ? " after the first" : "");
+		else if (!r->b[k].complete)
+			printf("# partial beat: %.6g s of %g, left out of the summary (nan: a slice it does "
+			       "not reach)\n%ld", r->b[k].duration, o->period, k + 1);
+		else
+			printf("%ld", k + 1);
+		for (j = 0; j < r->nslice; j++)
+			printf(" %.10g", r->slices[k * r->nslice + j]);
+		putchar('\n');
+	}
 }
 
 /* The S1 sound into the temporary file of --wav. */
@@ -426,13 +482,15 @@ work(const opts *o, const side_file *wav, const side_file *png, result *r, mv_er
 	return geometry(o, &r->g, e) || mv_flux_read(&r->s, o->input, e) ||
 	       mv_flux_beats(&r->s, o->period, &r->b, &r->nb, e) ||
 	       mv_flux_summary(r->b, r->nb, o->skip_first, &r->sum, &r->used, e) || finite_table(r, e) ||
+	       (o->slice > 0 && (mv_flux_slices(&r->s, r->b, r->nb, o->skip_first, o->period, o->slice,
+	                                        &r->slices, &r->nslice, e) || finite_slices(r, e))) ||
 	       sound(&r->s, wav, e) || plot(&r->s, png, e);
 }
 
 int
 main(int argc, char **argv)
 {
-	opts o = {0.8, 0, 0, 1, 0.04, NULL, NULL, NULL, 0, 0, NULL};
+	opts o = {0.8, 0, 0, 1, 0.04, 0, NULL, NULL, NULL, 0, 0, NULL};
 	side_file wav = {0}, png = {0};
 	result r;
 	mv_err e;
@@ -447,8 +505,11 @@ main(int argc, char **argv)
 	     work(&o, &wav, &png, &r, &e) || side_commit(&wav, &e) || side_commit(&png, &e);
 	side_drop(&wav);
 	side_drop(&png);
-	if (!rc)
+	if (!rc && o.slice > 0)
+		slice_table(&o, &r);
+	else if (!rc)
 		table(&o, &r);
+	free(r.slices);
 	free(r.b);
 	mv_flux_free(&r.s);
 	if (rc)

@@ -44,6 +44,9 @@
 #   flow.txt              the series of mv-ibsim (t, dp, Q, Q_plane, leak, ...)
 #   flux.txt              mv-flux's per-beat table, the first beat left out
 #                         of the summary row (all)
+#   slices.txt            the volume in each eighth of a beat, 0.1 s (mv-flux
+#                         --slices): early filling, diastasis, atrial kick,
+#                         closure
 #   flow.png              flow and cumulative flow (mv-flux --plot)
 #   valve-peak.png        the valve at peak filling (the snapshot nearest
 #                         the largest Q of the last beat)
@@ -128,18 +131,19 @@ VALVE    = $(OUT)/valve.mv
 DRIVES   = $(SCENARIOS:%=$(OUT)/drive-%.txt)
 RUNS     = $(SCENARIOS:%=$(OUT)/%/flow.txt)
 TABLES   = $(SCENARIOS:%=$(OUT)/%/flux.txt)
+SLICES   = $(SCENARIOS:%=$(OUT)/%/slices.txt)
 PLOTS    = $(SCENARIOS:%=$(OUT)/%/flow.png)
 PICTURES = $(SCENARIOS:%=$(OUT)/%/valve-peak.png) $(if $(filter -,$(MIDSYSTOLE)),,$(SCENARIOS:%=$(OUT)/%/valve-midsystole.png))
 
-all: $(VALVE) $(DRIVES) $(RUNS) $(TABLES) $(PLOTS) $(PICTURES) $(OUT)/summary.txt
+all: $(VALVE) $(DRIVES) $(RUNS) $(TABLES) $(SLICES) $(PLOTS) $(PICTURES) $(OUT)/summary.txt
 valve: $(VALVE)
 drives: $(DRIVES)
 runs: $(RUNS)
-tables: $(TABLES)
+tables: $(TABLES) $(SLICES)
 plots: $(PLOTS)
 pictures: $(PICTURES)
 summary: $(OUT)/summary.txt
-$(SCENARIOS): %: $(OUT)/%/flux.txt $(OUT)/%/flow.png $(OUT)/%/valve-peak.png \
+$(SCENARIOS): %: $(OUT)/%/flux.txt $(OUT)/%/slices.txt $(OUT)/%/flow.png $(OUT)/%/valve-peak.png \
   $(if $(filter -,$(MIDSYSTOLE)),,$(OUT)/%/valve-midsystole.png)
 
 # The valve of the README's pipeline, remeshed for the grid, with the
@@ -161,6 +165,11 @@ $(OUT)/%/flow.txt: $(VALVE) $(OUT)/drive-%.txt $(OUT)/%/run.opts
 
 $(OUT)/%/flux.txt: $(OUT)/%/flow.txt
 	$(MVBIN)/mv-flux --period $(PERIOD) $(if $(filter 1,$(call beats,$*)),,--skip-first) $< >$@.tmp
+	mv $@.tmp $@
+
+$(OUT)/%/slices.txt: $(OUT)/%/flow.txt
+	$(MVBIN)/mv-flux --period $(PERIOD) $(if $(filter 1,$(call beats,$*)),,--skip-first) \
+	  --slices $(shell awk 'BEGIN { print $(PERIOD) / 8 }') $< >$@.tmp
 	mv $@.tmp $@
 
 $(OUT)/%/flow.png: $(OUT)/%/flow.txt

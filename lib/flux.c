@@ -377,6 +377,68 @@ mv_flux_beats(const mv_flux_samples *s, double period, mv_flux_beat **out, long 
 	return 0;
 }
 
+/* Slices a beat: ceil(period / width), a last sliver under 1e-9 of a
+ * width not counted. */
+static long
+slice_count(double period, double width)
+{
+	return (long)ceil(period / width - 1e-9);
+}
+
+/* The volumes of beat bk's slices into v[0..ns-1], from sample interval *i. */
+static void
+slice_beat(const mv_flux_samples *s, const mv_flux_beat *bk, double width, long ns, double *v, long *i)
+{
+	long j;
+
+	for (j = 0; j < ns; j++) {
+		mv_flux_beat piece = {0};
+
+		piece.t0 = bk->t0 + (double)j * width;
+		piece.t1 = j + 1 < ns ? fmin(piece.t0 + width, bk->t1) : bk->t1;
+		if (piece.t0 >= bk->t1) {
+			v[j] = NAN;
+			continue;
+		}
+		integrate_beat(s, &piece, i);
+		v[j] = piece.total;
+	}
+}
+
+int
+mv_flux_slices(const mv_flux_samples *s, const mv_flux_beat *b, long nb, int skip_first,
+               double period, double width, double **v, long *nslice, mv_err *e)
+{
+	long ns, k, j, used = 0, i = 0;
+	double *out;
+
+	if (!(width > 0) || !(width <= period))
+		return mv_err_set(e, "slice width %g s: expected > 0 and at most the period %g s", width, period);
+	ns = slice_count(period, width);
+	if (!(out = mv_alloc((size_t)((nb + 1) * ns), sizeof *out)))
+		return mv_err_set(e, "%ld slices of %ld beats: out of memory", ns, nb);
+	for (k = 0; k < nb; k++)
+		slice_beat(s, &b[k], width, ns, out + k * ns, &i);
+	for (j = 0; j < ns; j++)
+		out[nb * ns + j] = 0;
+	for (k = skip_first ? 1 : 0; k < nb; k++) {
+		if (!b[k].complete)
+			continue;
+		used++;
+		for (j = 0; j < ns; j++)
+			out[nb * ns + j] += out[k * ns + j];
+	}
+	if (!used) {
+		free(out);
+		return mv_err_set(e, "no complete beat%s to average", skip_first ? " after the first" : "");
+	}
+	for (j = 0; j < ns; j++)
+		out[nb * ns + j] /= (double)used;
+	*v = out;
+	*nslice = ns;
+	return 0;
+}
+
 int
 mv_flux_summary(const mv_flux_beat *b, long nb, int skip_first, mv_flux_beat *sum, long *used,
                 mv_err *e)

@@ -28,6 +28,11 @@ for s in normal low high no-atrial-systole; do
 	n=$(awk '$1 ~ /^[0-9]+$/' "$S/$s/flux.txt" | wc -l)
 	check "$s: $b whole beats in the table ($n), none partial" sh -c "[ $n -eq $b ] && ! grep -q partial '$S/$s/flux.txt'"
 	check "$s: a summary row" grep -q '^all ' "$S/$s/flux.txt"
+	check "$s/slices.txt: eight slices a beat, each beat's adding up to its total" awk -v t="$S/$s/flux.txt" '
+		BEGIN { while ((getline l <t) > 0) { split(l, w, " "); if (w[1] ~ /^[0-9]+$/) total[w[1]] = w[4] } }
+		/^# beat v1/ { cols = NF - 2 } $1 ~ /^[0-9]+$/ { n++; s = 0; for (i = 2; i <= NF; i++) s += $i
+			d = s - total[$1]; if (d < 0) d = -d; if (d > 1e-6 * (1 + (s < 0 ? -s : s))) bad++ }
+		END { exit !(cols == 8 && n > 0 && !bad) }' "$S/$s/slices.txt"
 	n=$(grep -c 'DataSet' "$S/$s/frames/run_valve.pvd")
 	check "$s: 4 snapshots in the last beat ($n)" test "$n" -eq 4
 done

@@ -25,6 +25,30 @@ check "summary of 1 beat after the first" grep -q '^# summary: mean per beat ove
 check "summary total 60 ml" num_close "$(col all 4)" 60 1e-8
 check "summary forward mean 150 ml/s" num_close "$(col all 10)" 150 1e-6
 
+# --slices: the volume in each slice of a beat, exact for this series.  Per
+# beat, 0.2 s slices: 30, 36.6667, -3.3333, -3.3333 ml; 0.3 s slices (the
+# last one 0.2 s): 54.1667, 9.1667, -3.3333 ml.  The third beat (0.24 s)
+# reaches two 0.2 s slices: 30 and 11.0667 ml.
+$F --skip-first --slices 0.2 "$T/pl" >"$T/sl"
+sl() { awk -v b="$1" -v c="$2" '$1 == b { print $c }' "$T/sl"; }
+check "slices of 0.2 s: beat 2 v1 30 ml ($(sl 2 2))" num_close "$(sl 2 2)" 30 1e-9
+check "slices of 0.2 s: beat 2 v2 36.6667 ml ($(sl 2 3))" num_close "$(sl 2 3)" 36.66666667 1e-7
+check "slices of 0.2 s: beat 1 v3 -3.3333 ml ($(sl 1 4))" num_close "$(sl 1 4)" -3.333333333 1e-7
+check "slices of 0.2 s: the summary v4 -3.3333 ml ($(sl all 5))" num_close "$(sl all 5)" -3.333333333 1e-7
+check "slices of 0.2 s: beat 3 (0.24 s) v2 11.0667 ml ($(sl 3 3))" num_close "$(sl 3 3)" 11.06666667 1e-7
+check "slices of 0.2 s: beat 3's unreached slices are nan" test "$(sl 3 4) $(sl 3 5)" = "nan nan"
+check "slices: the partial beat is flagged" grep -q '^# partial beat: 0.24 s of 0.8, left out' "$T/sl"
+check "slices: four columns named v1[ml] .. v4[ml]" grep -q '^# beat v1\[ml\] v2\[ml\] v3\[ml\] v4\[ml\]$' "$T/sl"
+$F --slices 0.3 "$T/pl" >"$T/sl"
+check "slices of 0.3 s: three, the last [0.6, 0.8]" grep -q '^# v1 \[0, 0.3\] v2 \[0.3, 0.6\] v3 \[0.6, 0.8\] s$' "$T/sl"
+check "slices of 0.3 s: v1 54.1667 ml ($(sl all 2))" num_close "$(sl all 2)" 54.16666667 1e-7
+check "slices of 0.3 s: v2 9.1667 ml ($(sl 2 3))" num_close "$(sl 2 3)" 9.166666667 1e-7
+check "slices of 0.3 s: they add up to the beat's 60 ml" \
+	num_close "$(awk '$1 == 1 { print $2 + $3 + $4 }' "$T/sl")" 60 1e-8
+expect_fail "--slices 0: usage error" 2 '^mv-flux: --slices 0: expected a number > 0 \(s\)' $F --slices 0 "$T/pl"
+expect_fail "--slices longer than the period: usage error" 2 '^mv-flux: --slices 1: expected at most the period 0.8 s' \
+	$F --slices 1 "$T/pl"
+
 # The paper's Reynolds numbers: Q_max = 334.5 ml/s, forward mean 122.2 ml/s.
 awk 'BEGIN { print "# t dp Q"; print "0 1 122.2"; print "0.4 1 122.2"; print "0.40001 1 334.5"; print "0.40002 1 122.2";
 	print "0.79999 -1 122.2"; print "0.8 -1 0" }' >"$T/re"

@@ -128,6 +128,52 @@ test_sinusoid(void)
 	mv_flux_free(&s);
 }
 
+/* Slices of 0.15 s of the sinusoid (the sixth [0.75, 0.8]), against
+ * k 100 (cos wa - cos wb) + 50 (b - a); samples every 3 ms, so no slice
+ * boundary falls on a sample. */
+static void
+test_slices(void)
+{
+	double k = 0.8 / (2 * M_PI), w = 2 * M_PI / 0.8, *v = NULL;
+	mv_flux_samples s;
+	mv_flux_beat *b;
+	char *path = series_file(801, 0.003, dp_cos, q_sin);   /* 0 .. 2.4 s: 3 beats */
+	long nb, ns = 0, j;
+	mv_err e = {""};
+
+	if (!path || mv_flux_read(&s, path, &e) || mv_flux_beats(&s, 0.8, &b, &nb, &e)) {
+		CHECK(0, "slices: %s", e.msg);
+		return;
+	}
+	remove(path);
+	CHECK(!mv_flux_slices(&s, b, nb, 1, 0.8, 0.15, &v, &ns, &e) && ns == 6, "6 slices of 0.15 s (%s)", e.msg);
+	for (j = 0; v && j < ns; j++) {
+		double a = 0.15 * (double)j, c = fmin(a + 0.15, 0.8);
+		double exact = k * 100 * (cos(w * a) - cos(w * c)) + 50 * (c - a);
+
+		/* the trapezoid's error: h^2/12 |Q''| per unit time, about 1.6e-3 ml a slice */
+		CHECK(fabs(v[1 * ns + j] - exact) < 2e-3, "beat 2, slice %ld: %.6f ml, exact %.6f", j + 1,
+		      v[1 * ns + j], exact);
+		CHECK(fabs(v[nb * ns + j] - (v[1 * ns + j] + v[2 * ns + j]) / 2) < 1e-12,
+		      "summary slice %ld: the mean of beats 2 and 3", j + 1);
+	}
+	if (v) {
+		double sum = 0;
+
+		for (j = 0; j < ns; j++)
+			sum += v[j];
+		CHECK_NEAR(sum, b[0].total, 1e-10, "beat 1's slices add up to its total");
+	}
+	free(v);
+	v = NULL;
+	CHECK(mv_flux_slices(&s, b, nb, 0, 0.8, 0.9, &v, &ns, &e) && strstr(e.msg, "at most the period"),
+	      "a slice wider than the period is refused (%s)", e.msg);
+	CHECK(mv_flux_slices(&s, b, 1, 1, 0.8, 0.1, &v, &ns, &e) && strstr(e.msg, "no complete beat after"),
+	      "no beat to average is refused (%s)", e.msg);
+	free(b);
+	mv_flux_free(&s);
+}
+
 static void
 test_reynolds(void)
 {
@@ -324,6 +370,7 @@ main(void)
 {
 	test_piecewise_linear();
 	test_sinusoid();
+	test_slices();
 	test_reynolds();
 	test_ring_stream();
 	test_columns_by_name();
