@@ -76,6 +76,21 @@ check "columns found by name, any order, among others: the same table" cmp -s "$
 n=$(awk '!/^#/' "$T/tab2" | wc -l)
 check "... of 4 rows ($n)" test "$n" -eq 4
 
+# scripts/flow-compare.sh: several series in one plot; a series without t
+# and Q named, or a failing gnuplot, leaves no picture.
+C="sh scripts/flow-compare.sh"
+png_file() { head -c 8 "$1" | od -An -c | grep -q 'P   N   G'; }
+$C "$T/cmp.png" 0.8 "two series" plain "$T/pl" "as mv-ibsim" "$T/ib" 2>"$T/err"
+check "flow-compare: two series make a PNG" png_file "$T/cmp.png"
+printf '# a comment\n1 2 3\n' >"$T/nohead"
+expect_fail "flow-compare: a series without a header naming t and Q" 1 'nohead: no header naming t and Q before line 2' \
+	$C "$T/cmp2.png" 0.8 x a "$T/pl" b "$T/nohead"
+check "flow-compare: ... and no picture" test ! -e "$T/cmp2.png" -a ! -e "$T/cmp2.png.tmp"
+mkdir -p "$T/fake2" && printf '#!/bin/sh\ncat >/dev/null\nexit 3\n' >"$T/fake2/gnuplot" && chmod +x "$T/fake2/gnuplot"
+expect_fail "flow-compare: gnuplot failing fails it" 1 'gnuplot failed \(exit status 3\) writing' env PATH="$T/fake2:$PATH" $C "$T/cmp3.png" 0.8 x a "$T/pl"
+check "flow-compare: ... and no picture" test ! -e "$T/cmp3.png" -a ! -e "$T/cmp3.png.tmp"
+expect_fail "flow-compare: a LABEL without its FLOW is a usage error" 2 '^usage: flow-compare.sh' $C "$T/x.png" 0.8 x a "$T/pl" b
+
 # Sound and plot.
 $F --wav "$T/s1.wav" --plot "$T/flow.png" "$T/pl" >/dev/null 2>"$T/err"
 check "--wav and --plot exit 0" test $? -eq 0
