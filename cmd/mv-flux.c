@@ -308,11 +308,13 @@ finite_slices(const result *r, mv_err *e)
 	for (k = 0; k <= r->nb; k++)
 		for (j = 0; j < r->nslice; j++) {
 			double v = r->slices[k * r->nslice + j];
+			char what[32] = "summary";
 
+			if (k < r->nb)
+				snprintf(what, sizeof what, "beat %ld", k + 1);
 			if (isinf(v) || (isnan(v) && (k == r->nb || r->b[k].complete)))
-				return mv_err_set(e, "%s%ld, slice %ld: volume %g, not a number the table can hold "
-				                  "(flows too large?)", k == r->nb ? "summary" : "beat ",
-				                  k == r->nb ? 0L : k + 1, j + 1, v);
+				return mv_err_set(e, "%s, slice %ld: volume %g, not a number the table can hold "
+				                  "(flows too large?)", what, j + 1, v);
 		}
 	return 0;
 }

@@ -163,13 +163,15 @@ $(OUT)/%/flow.txt: $(VALVE) $(OUT)/drive-%.txt $(OUT)/%/run.opts
 	MVBIN=$(MVBIN) sh scripts/chamber-run.sh $(OUT)/$* $(VALVE) $(OUT)/drive-$*.txt \
 	  $(call beats,$*) $(PERIOD) $(FRAMES) $(ibsim_opts) $(if $(THREADS),-j $(THREADS))
 
+# mv-flux's beats of scenario NAME: the first left out of the summary when there are more
+flux_beats = --period $(PERIOD) $(if $(filter 1,$(call beats,$1)),,--skip-first)
+
 $(OUT)/%/flux.txt: $(OUT)/%/flow.txt
-	$(MVBIN)/mv-flux --period $(PERIOD) $(if $(filter 1,$(call beats,$*)),,--skip-first) $< >$@.tmp
+	$(MVBIN)/mv-flux $(call flux_beats,$*) $< >$@.tmp
 	mv $@.tmp $@
 
 $(OUT)/%/slices.txt: $(OUT)/%/flow.txt
-	$(MVBIN)/mv-flux --period $(PERIOD) $(if $(filter 1,$(call beats,$*)),,--skip-first) \
-	  --slices $(shell awk 'BEGIN { print $(PERIOD) / 8 }') $< >$@.tmp
+	$(MVBIN)/mv-flux $(call flux_beats,$*) --slices $(shell awk 'BEGIN { print $(PERIOD) / 8 }') $< >$@.tmp
 	mv $@.tmp $@
 
 $(OUT)/%/flow.png: $(OUT)/%/flow.txt

@@ -377,6 +377,14 @@ mv_flux_beats(const mv_flux_samples *s, double period, mv_flux_beat **out, long 
 	return 0;
 }
 
+/* Whether beat k is one the summary averages: complete, and not the first
+ * when skip_first. */
+static int
+summarised(const mv_flux_beat *b, long k, int skip_first)
+{
+	return b[k].complete && (k > 0 || !skip_first);
+}
+
 /* Slices a beat: ceil(period / width), a last sliver under 1e-9 of a
  * width not counted. */
 static long
@@ -421,8 +429,8 @@ mv_flux_slices(const mv_flux_samples *s, const mv_flux_beat *b, long nb, int ski
 		slice_beat(s, &b[k], width, ns, out + k * ns, &i);
 	for (j = 0; j < ns; j++)
 		out[nb * ns + j] = 0;
-	for (k = skip_first ? 1 : 0; k < nb; k++) {
-		if (!b[k].complete)
+	for (k = 0; k < nb; k++) {
+		if (!summarised(b, k, skip_first))
 			continue;
 		used++;
 		for (j = 0; j < ns; j++)
@@ -447,8 +455,8 @@ mv_flux_summary(const mv_flux_beat *b, long nb, int skip_first, mv_flux_beat *su
 
 	memset(sum, 0, sizeof *sum);
 	sum->qmax = -INFINITY;
-	for (k = skip_first ? 1 : 0; k < nb; k++) {
-		if (!b[k].complete)
+	for (k = 0; k < nb; k++) {
+		if (!summarised(b, k, skip_first))
 			continue;
 		if (!n++)
 			sum->t0 = b[k].t0;
