@@ -93,7 +93,7 @@ one_option(void *ctx, int c, const char *arg)
 	}
 }
 
-/* 0 run, 1 stop with status 0 (help, version), 2 usage error. */
+/* 0 run, 1 stop (help, version: stdout to close), 2 usage error. */
 static int
 parse(options *o, int argc, char **argv)
 {
@@ -203,7 +203,7 @@ main(int argc, char **argv)
 
 	mv_cli_init(argc, argv);
 	if ((rc = parse(&o, argc, argv)))
-		return rc == 1 ? 0 : mv_cli_usage_status();
+		return rc == 1 ? mv_cli_close_stdout() : mv_cli_usage_status();
 	recipe(&o);
 	if (o.guess && !o.given_nested)
 		o.nested = 0;   /* a start from --guess is its own nested step */

@@ -70,7 +70,7 @@ parse(int argc, char **argv, options *o)
 		{"quiet", no_argument, NULL, 'q'},            {"help", no_argument, NULL, 'h'},
 		{"version", no_argument, NULL, 'V'},          {"dt", required_argument, NULL, 'T'},
 		{"dump-structure", no_argument, NULL, 'D'},   {NULL, 0, NULL, 0}};
-	int c;
+	int c, status;
 
 	*o = (options){.threads = sysconf(_SC_NPROCESSORS_ONLN), .steps = -1, .ckpt_every = -1,
 	               .out_every = -1};
@@ -97,9 +97,9 @@ parse(int argc, char **argv, options *o)
 		case 'D': o->dump = 1; break;
 		case 'p': o->print_scene = 1; break;
 		case 'q': o->quiet = 1; break;
-		case 'h': usage(); return 0;
-		case 'V': return mv_cli_version();
-		default: mv_cli_badopt(c);
+		default:
+			if (mv_cli_standard(c, usage, &status))
+				return status;
 		}
 	}
 	if (optind < argc)

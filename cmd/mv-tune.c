@@ -55,6 +55,7 @@ usage(void)
 	       mv_cli_name(), mv_cli_name(), purpose, MV_TUNE_MAXN);
 }
 
+/* Returns -1 to go on, else the exit status. */
 static int
 parse(options *o, int argc, char **argv)
 {
@@ -95,11 +96,11 @@ parse(options *o, int argc, char **argv)
 		case 'q': o->quiet = 1; break;
 		default:
 			if (mv_cli_standard(c, usage, &status))
-				return status ? 2 : 1;
+				return status;
 		}
 	}
 	mv_cli_operand(argc, argv, 0);
-	return mv_cli_opterrs() ? 2 : 0;
+	return mv_cli_opterrs() ? mv_cli_usage_status() : -1;
 }
 
 /* The design of the options: defaults, the file, the overrides. */
@@ -199,8 +200,8 @@ main(int argc, char **argv)
 	int rc;
 
 	mv_cli_init(argc, argv);
-	if ((rc = parse(&o, argc, argv)))
-		return rc == 1 ? 0 : mv_cli_usage_status();
+	if ((rc = parse(&o, argc, argv)) >= 0)
+		return rc;
 	if (design(&o, &d, &e))
 		return mv_cli_fail("%s", e.msg);
 	mv_tune_defaults(&so);

@@ -127,6 +127,8 @@ mv_cli_standard(int c, void (*usage)(void), int *status)
 		mv_cli_version();
 	else
 		mv_cli_badopt(c);
+	if (c == 'h' || c == 'V')
+		*status = mv_cli_close_stdout();   /* `--help >/dev/full` fails as any output does */
 	return c == 'h' || c == 'V';
 }
 

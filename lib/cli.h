@@ -22,9 +22,9 @@ void mv_cli_opterr(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 int mv_cli_opterrs(void);
 int mv_cli_usage_status(void);
 /* The end of every program's option switch (its default: case): -h
- * prints usage and -V the version, both ending the program with status 0;
- * anything else is an option error.  Returns 1 when main should return
- * *status now. */
+ * prints usage and -V the version, both ending the program with the
+ * status of mv_cli_close_stdout (0, or 1 on a write error); anything else
+ * is an option error.  Returns 1 when main should return *status now. */
 int mv_cli_standard(int c, void (*usage)(void), int *status);
 /* An option getopt refused ('?': it printed "prog: unrecognized option
  * '--x'" or the like, one line) counts as an option error. */

@@ -61,8 +61,9 @@ int mv_clisolve_run(mv_clisolve *c, mv_equil *q, double p, double *x, mv_newton_
 
 /* The skeleton's option loop: getopt_long over argv, -h (usage(ctx),
  * then 1), -V (version, then 1), every other option to one(ctx, code,
- * arg); then at most one operand into *input.  0 run, 1 stop with status 0,
- * 2 usage error (messages already out). */
+ * arg); then at most one operand into *input.  0 run, 1 stop with the
+ * status of mv_cli_close_stdout (the help or version is out), 2 usage
+ * error (messages already out). */
 int mv_clisolve_parse(int argc, char **argv, const char *shortopts, const struct option *longopts,
                       void (*one)(void *ctx, int code, const char *arg),
                       void (*usage)(const void *ctx), void *ctx, const char **input);

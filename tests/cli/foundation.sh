@@ -75,6 +75,15 @@ expect_fail "missing input file" 1 "^mv-info: $T/nope: No such file or directory
 expect_fail "empty input" 1 "^mv-mesh: <stdin>: empty input" "$B/mv-mesh"
 "$B/mv-ring" -N 32 >/dev/full 2>"$T/err"
 check "a full disk is an error (exit 1)" [ $? -eq 1 ] && grep -q "^mv-ring: write error" "$T/err"
+# the help and the version are output too: a full disk fails them as well
+for p in mv-constitute mv-equilibrium mv-flux mv-ibamr mv-ibsim mv-info mv-mesh mv-pressure \
+         mv-remesh mv-ring mv-thicken mv-tune mv-vtk; do
+	for o in --help --version; do
+		"$B/$p" $o >/dev/full 2>"$T/err"
+		check "$p $o >/dev/full exits 1, naming the program" \
+			sh -c "[ $? -eq 1 ] && grep -q '^$p: write error on standard output' '$T/err'"
+	done
+done
 
 # --- malformed streams: exit 1, nothing on stdout, "prog: <stdin>:LINE: ..." ---
 "$B/mv-ring" -N 32 | "$B/mv-mesh" >"$T/good"
