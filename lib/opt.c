@@ -58,7 +58,8 @@ mv_opt_pressure(const char *s, double *dyn)
 			continue;
 		memcpy(buf, s, n - m);
 		buf[n - m] = 0;
-		if (mv_opt_double(buf, &d))
+		/* 1e306 mmHg is a finite number but an infinite pressure */
+		if (mv_opt_double(buf, &d) || !isfinite(d * units[k].factor))
 			return 1;
 		*dyn = d * units[k].factor;
 		return 0;

@@ -11,7 +11,7 @@
 int mv_opt_double(const char *s, double *v);
 int mv_opt_long(const char *s, long *v);
 /* A pressure: a number in mmHg, optionally suffixed "mmHg", or suffixed
- * "dyn" (dyn/cm^2).  Stores dyn/cm^2. */
+ * "dyn" (dyn/cm^2).  Stores dyn/cm^2, finite like the number. */
 int mv_opt_pressure(const char *s, double *dyn);
 /* Splits "key=value": copies key into buf, points *val after '='. */
 int mv_opt_keyval(const char *s, char *buf, size_t bufsize, const char **val);

@@ -55,6 +55,12 @@ check "options best/stall/amd/unsymmetric reach the same solution (max |dX| $dx 
 # failures: nothing on stdout, exit 1 with step and pressure, or 2 for usage
 expect_fail "bad option value" 2 "mv-equilibrium: --ordering foo" "$M/mv-equilibrium" --ordering foo "$T/m32"
 expect_fail "all option errors at once" 2 "--tol" "$M/mv-equilibrium" --tol -1 --max-iter 0 "$T/m32"
+# a finite number of mmHg whose dyn/cm^2 overflow is no pressure
+expect_fail "-p 1e306 (infinite in dyn/cm^2) is refused" 2 \
+	"^mv-equilibrium: -p 1e306: expected a pressure in mmHg" "$M/mv-equilibrium" -p 1e306 "$T/m32"
+expect_fail "--easy-pressure 1e306mmHg is refused" 2 \
+	"^mv-equilibrium: --easy-pressure 1e306mmHg: expected a pressure in mmHg" \
+	"$M/mv-equilibrium" --easy-pressure 1e306mmHg "$T/m32"
 expect_fail "no convergence: names step and pressure" 1 "step 3, p = 133322: no convergence in 3 steps" \
 	"$M/mv-equilibrium" --recipe --max-iter 3 --max-continuations 0 "$T/m32"
 expect_fail "line search failure" 1 "line search failed" \
