@@ -15,6 +15,24 @@ static const char *prog = "mv";
 static char cmdline[4096];
 static int nopterr;
 
+/* src into dst (size > 0) with its control bytes as \xHH, cut short to
+ * fit; returns the length written. */
+static size_t
+shown(char *dst, size_t size, const char *src)
+{
+	size_t n = 0;
+
+	for (; *src && n + 4 < size; src++) {
+		unsigned char ch = (unsigned char)*src;
+		if (ch < 0x20 || ch == 0x7f)
+			n += (size_t)snprintf(dst + n, size - n, "\\x%02X", ch);
+		else
+			dst[n++] = (char)ch;
+	}
+	dst[n] = 0;
+	return n;
+}
+
 void
 mv_cli_init(int argc, char **argv)
 {
@@ -28,12 +46,12 @@ mv_cli_init(int argc, char **argv)
 		argv[0] = slash ? slash + 1 : argv[0];   /* getopt's messages name prog, not a path */
 	}
 	cmdline[0] = 0;
-	for (i = 0; i < argc; i++) {
-		const char *a = i ? argv[i] : prog;
-		int n = snprintf(cmdline + len, sizeof cmdline - len, "%s%s", i ? " " : "", a);
-		if (n < 0 || (size_t)n >= sizeof cmdline - len)
-			break;
-		len += (size_t)n;
+	/* shown(): a newline in an argument (a path) would end the provenance
+	 * comment and put the rest of the line into the stream as data */
+	for (i = 0; i < argc && len + 2 < sizeof cmdline; i++) {
+		if (i)
+			cmdline[len++] = ' ';
+		len += shown(cmdline + len, sizeof cmdline - len, i ? argv[i] : prog);
 	}
 }
 
@@ -65,19 +83,11 @@ mv_cli_cmdline(void)
 static void
 vsay(const char *fmt, va_list ap)
 {
-	char msg[2048];
-	const char *p;
+	char msg[2048], out[4 * sizeof msg];
 
 	vsnprintf(msg, sizeof msg, fmt, ap);
-	fprintf(stderr, "%s: ", prog);
-	for (p = msg; *p; p++) {
-		unsigned char ch = (unsigned char)*p;
-		if (ch < 0x20 || ch == 0x7f)
-			fprintf(stderr, "\\x%02X", ch);
-		else
-			fputc(ch, stderr);
-	}
-	fputc('\n', stderr);
+	shown(out, sizeof out, msg);
+	fprintf(stderr, "%s: %s\n", prog, out);
 }
 
 int

@@ -16,6 +16,14 @@ check "mv-info shows 736 vertices and 1306 links" grep -q '^vertices 736:' "$T/i
 "$B/mv-ring" -N 32 | "$B/mv-mesh" >"$T/b.mv"
 check "output is deterministic" cmp -s "$T/a.mv" "$T/b.mv"
 check "provenance lines appended" grep -q '^# mv-mesh$' "$T/a.mv"
+# a newline in an argument is shown as \x0A: it would end the comment
+"$B/mv-ring" -N 32 >"$T/new
+line.mv"
+"$B/mv-mesh" "$T/new
+line.mv" >"$T/nl.mv"
+"$B/mv-info" -q "$T/nl.mv" 2>"$T/err"
+check "a newline in a path keeps the provenance one comment line ($(head -1 "$T/err"))" \
+	sh -c "[ $? -eq 0 ] && grep -q '^# mv-mesh .*new.x0Aline.mv$' '$T/nl.mv'"
 "$B/mv-info" "$T/a.mv" >/dev/null
 check "mv-info reads a file operand" [ $? -eq 0 ]
 "$B/mv-info" -q <"$T/a.mv" >"$T/out"
