@@ -49,16 +49,24 @@ points_line(mv_pressure_points *w, mv_text *r, char *line, mv_pressure_curve **c
 	int n;
 
 	if (sscanf(line, " %31[a-z]", word) == 1) {
+		char *rest = line + strspn(line, " \t") + strlen(word);
+
 		if (!strcmp(word, "atrial") || !strcmp(word, "ventricular")) {
 			*cur = word[0] == 'a' ? &w->atrial : &w->ventricular;
 			if ((*cur)->n)
 				return mv_err_set(e, "%s:%ld: second '%s' block", r->name, r->line, word);
+			/* a point on this line would be dropped unread */
+			if (mv_text_numbers(r, rest, v, 0, e))
+				return mv_err_set(e, "%s:%ld: expected '%s' alone on its line, its points below",
+				                  r->name, r->line, word);
 			return 0;
 		}
 		if (strcmp(word, "period"))
 			return mv_err_set(e, "%s:%ld: expected 'period T', 'atrial', 'ventricular' or 't p', got '%s'",
 			                  r->name, r->line, word);
-		if (mv_text_numbers(r, line + strspn(line, " \t") + 6, v, 1, e) != 1 || !(v[0] > 0))
+		if (w->period > 0)   /* as a second block: one of the two would be ignored */
+			return mv_err_set(e, "%s:%ld: second 'period' line", r->name, r->line);
+		if (mv_text_numbers(r, rest, v, 1, e) != 1 || !(v[0] > 0))
 			return mv_err_set(e, "%s:%ld: expected 'period T' with T > 0 (s)", r->name, r->line);
 		w->period = v[0];
 		return 0;

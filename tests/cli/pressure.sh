@@ -79,5 +79,13 @@ expect_fail "--scenario and --points" 2 'exclude each other' $P --scenario low -
 expect_fail "missing points file" 1 '^mv-pressure: /nonexistent: No such file' $P --points /nonexistent
 printf 'period 1\natrial\n0 1\n0.5 x\nventricular\n0 0\n' >"$T/bad"
 expect_fail "bad points line named" 1 "^mv-pressure: $T/bad:4: expected a finite number, got 'x'" $P --points "$T/bad"
+# a keyword line holds nothing else: a point after 'atrial' was dropped
+# unread, a second period silently replaced the first
+printf 'period 1\natrial 0 1\n0.5 2\nventricular\n0 0\n' >"$T/bad"
+expect_fail "a point on the 'atrial' line is refused" 1 \
+	"^mv-pressure: $T/bad:2: expected 'atrial' alone on its line, its points below" $P --points "$T/bad"
+printf 'period 1\natrial\n0 1\nventricular\n0 0\nperiod 0.8\n' >"$T/bad"
+expect_fail "a second period line is refused" 1 "^mv-pressure: $T/bad:6: second 'period' line" \
+	$P --points "$T/bad"
 expect_fail "--smooth above period/2" 1 'smoothing tau = 0.5 s' $P --smooth 0.5
 expect_fail "harmonics above Nyquist" 1 '600 harmonics need more than 1200 samples' $P --samples 1000
