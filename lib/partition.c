@@ -302,6 +302,12 @@ mv_partition_add(mv_stream *s, const mv_partition_opts *o, mv_partition_stats *s
 		return mv_err_set(e, "partition: expected vertices and links (with region and law)");
 	if (!(o->ds > 0) || !(o->box > 0))
 		return mv_err_set(e, "partition: ds %g, box %g: expected > 0", o->ds, o->box);
+	/* checked as a double: the counts are cast to long, and --box 1e300
+	 * went on until the memory ran out */
+	if (!(2 * o->box / o->ds <= MV_PARTITION_MAXSIDE))
+		return mv_err_set(e, "partition: box %g cm at ds %g cm is %.6g net points a side: more than "
+		                  "%d (box too large, or ds too small?)", o->box, o->ds, ceil(2 * o->box / o->ds),
+		                  MV_PARTITION_MAXSIDE);
 	if (mv_meta_double(s, "radius", &radius, e) || mv_meta_double(s, "tau", &tau, e) ||
 	    mv_meta_double(s, "N", &N, e))
 		return mv_err_prefix(e, "partition");

@@ -34,4 +34,8 @@ typedef struct {
  * (tau/N)/R (the total over the layers).  st may be NULL. */
 int mv_partition_add(mv_stream *s, const mv_partition_opts *o, mv_partition_stats *st, mv_err *e);
 
+/* The most net points a side, ceil(2 L/ds): twice the cells of a grid
+ * with dx = 2 ds, here a 2048-cell one, far beyond any run. */
+#define MV_PARTITION_MAXSIDE 4096
+
 #endif

@@ -46,6 +46,11 @@ check "--partition: partition vertices not tied" test "$(grep -c ' tie linear ' 
 "$MVBIN/mv-thicken" -q --run --partition "$T/r.mv" >"$T/pr.mv"
 check "--run --partition: n_v + 1 ties per layer pair" test "$(grep -c ' tie linear ' "$T/pr.mv")" -eq $((2 * (nv + 1)))
 expect_fail "--rays bad" 2 'mv-thicken: --rays sideways: expected run or paper' "$MVBIN/mv-thicken" --rays sideways
+# a net too large to hold is refused before any point is made (--box 1e300
+# went on until the memory ran out)
+expect_fail "--partition --box 1e300 is refused" 1 \
+	'^mv-thicken: partition: box 1e\+300 cm at ds [0-9.e+-]+ cm is [0-9.e+-]+ net points a side: more than 4096' \
+	"$MVBIN/mv-thicken" -q --partition --box 1e300 "$T/r.mv"
 
 # mv-model(7) section 7.5: the papillary roots' targets move (section motion, column moving)
 motion() { awk '/^motion /{n = $2; next} n > 0 && !/^#/ {print $1, $2, $3, $4; n--}' "$1"; }
