@@ -42,6 +42,10 @@ in_range(const char *key, const double *v, int n, const char *where, mv_err *e)
 {
 	int root = !strncmp(key, "root", 4) && key[4] >= '0' && key[4] <= '9', i;
 	int count = !strcmp(key, "edge_rows");
+	/* the others are multiples of tau or ell, or ratios */
+	const char *unit = !strcmp(key, "tau_pressure")                       ? " (mmHg)"
+	                   : !strcmp(key, "tau_length") || !strcmp(key, "ell") ? " (cm)"
+	                                                                       : "";
 
 	for (i = 0; i < n; i++) {
 		if (count && !(v[i] >= 0 && v[i] <= MV_PARAM_HI && v[i] == floor(v[i])))
@@ -52,8 +56,8 @@ in_range(const char *key, const double *v, int n, const char *where, mv_err *e)
 			return mv_err_set(e, "%s: %s %g: expected a coordinate in [-%d, %d] cm", where, key,
 			                  v[i], MV_ROOT_HI, MV_ROOT_HI);
 		if (!root && !(v[i] > 0 && v[i] <= MV_PARAM_HI))
-			return mv_err_set(e, "%s: %s %g: expected a number in (0, %g]", where, key, v[i],
-			                  MV_PARAM_HI);
+			return mv_err_set(e, "%s: %s %g: expected a number in (0, %g]%s", where, key, v[i],
+			                  MV_PARAM_HI, unit);
 	}
 	return 0;
 }

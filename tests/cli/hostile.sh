@@ -62,6 +62,10 @@ for p in alpha_ant=-1 tau_pressure=-100 ell=0 a_post=1e300; do
 	expect_fail "mv-mesh -P $p is refused with the range" 2 "^mv-mesh: --param: ${p%%=*} [^:]*: expected a number in \(0, 1e\+06\]" \
 		"$B/mv-mesh" -P $p
 done
+expect_fail "mv-mesh -P tau_pressure=-100 names the unit, mmHg" 2 \
+	'^mv-mesh: --param: tau_pressure -100: expected a number in \(0, 1e\+06\] \(mmHg\)$' "$B/mv-mesh" -P tau_pressure=-100
+expect_fail "mv-mesh -P ell=0 names the unit, cm" 2 \
+	'^mv-mesh: --param: ell 0: expected a number in \(0, 1e\+06\] \(cm\)$' "$B/mv-mesh" -P ell=0
 expect_fail "mv-mesh -P root1=1e5,0,0 is refused" 2 '^mv-mesh: --param: root1 100000: expected a coordinate' \
 	"$B/mv-mesh" -P root1=1e5,0,0
 printf 'tau_pressure -100\n' >"$T/p.params"
