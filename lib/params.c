@@ -145,21 +145,26 @@ mv_params_set(mv_params *p, const char *keyval, mv_err *e)
 int
 mv_params_set_from(mv_params *p, const char *keyval, const char *where, mv_err *e)
 {
-	char key[64], buf[512], *tok, *save;
+	char key[64], buf[512], *tok, *comma;
 	double vals[MV_PARAM_MAXVAL];
 	const char *val;
 	int n = 0;
 
 	if (mv_opt_keyval(keyval, key, sizeof key, &val))
 		return mv_err_set(e, "%s %s: expected key=value", where, keyval);
-	snprintf(buf, sizeof buf, "%s", val);
-	for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+	if (!*val)
+		return mv_err_set(e, "%s %s: no value", where, keyval);
+	if (snprintf(buf, sizeof buf, "%s", val) >= (int)sizeof buf)   /* cut, it would be another number */
+		return mv_err_set(e, "%s %.40s...: value too long", where, keyval);
+	/* every comma splits (strtok would take "1,,2,3" for three numbers) */
+	for (tok = buf; tok; tok = comma ? comma + 1 : NULL) {
+		if ((comma = strchr(tok, ',')))
+			*comma = 0;
 		if (n == MV_PARAM_MAXVAL || mv_opt_double(tok, &vals[n]))
-			return mv_err_set(e, "%s %s: expected numbers, got '%s'", where, keyval, tok);
+			return mv_err_set(e, "%s %s: expected numbers separated by single commas, got '%s'",
+			                  where, keyval, tok);
 		n++;
 	}
-	if (!n)
-		return mv_err_set(e, "%s %s: no value", where, keyval);
 	return put(p, key, vals, n, 0, where, e);
 }
 

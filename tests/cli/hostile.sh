@@ -66,6 +66,11 @@ expect_fail "mv-mesh -P tau_pressure=-100 names the unit, mmHg" 2 \
 	'^mv-mesh: --param: tau_pressure -100: expected a number in \(0, 1e\+06\] \(mmHg\)$' "$B/mv-mesh" -P tau_pressure=-100
 expect_fail "mv-mesh -P ell=0 names the unit, cm" 2 \
 	'^mv-mesh: --param: ell 0: expected a number in \(0, 1e\+06\] \(cm\)$' "$B/mv-mesh" -P ell=0
+# every comma splits: "1,,2,3" was taken for the three numbers 1,2,3
+expect_fail "mv-mesh -P root1=-2,,-1.5,-2.6 is refused (an empty value)" 2 \
+	"^mv-mesh: --param root1=-2,,-1.5,-2.6: expected numbers separated by single commas, got ''" \
+	"$B/mv-mesh" -P root1=-2,,-1.5,-2.6
+expect_fail "mv-mesh -P ell=4.6, is refused" 2 "^mv-mesh: --param ell=4.6,: expected numbers" "$B/mv-mesh" -P ell=4.6,
 expect_fail "mv-mesh -P root1=1e5,0,0 is refused" 2 '^mv-mesh: --param: root1 100000: expected a coordinate' \
 	"$B/mv-mesh" -P root1=1e5,0,0
 printf 'tau_pressure -100\n' >"$T/p.params"
