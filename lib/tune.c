@@ -93,7 +93,8 @@ check_design(const mv_tune_design *d, mv_err *e)
 	if (d->N < 32 || d->N > MV_TUNE_MAXN || !mv_opt_is_pow2(d->N))
 		return mv_err_set(e, "N %ld: expected a power of two in [32, %d]", d->N, MV_TUNE_MAXN);
 	if (!(fabs(d->p) <= 1e3 * MV_MMHG))
-		return mv_err_set(e, "pressure %g dyn/cm^2: expected at most 1000 mmHg", d->p);
+		return mv_err_set(e, "pressure %g mmHg: expected at most 1000 mmHg in magnitude",
+		                  d->p / MV_MMHG);   /* in the unit -p and the page take */
 	return 0;
 }
 

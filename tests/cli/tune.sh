@@ -9,6 +9,8 @@ M=$MVBIN
 expect_fail "-N 48 is refused" 2 "power of two" "$M/mv-tune" -N 48
 expect_fail "-N 512 is refused (not interactive)" 2 "power of two in \[32, 256\]" "$M/mv-tune" -N 512
 expect_fail "--port 70000 is refused" 2 "port 70000" "$M/mv-tune" --port 70000
+expect_fail "-p -2000 is refused in the unit given" 1 \
+	"^mv-tune: N = 64: pressure -2000 mmHg: expected at most 1000 mmHg in magnitude" "$M/mv-tune" -p -2000
 expect_fail "an operand is refused" 2 "unexpected operand 'valve.mv'" "$M/mv-tune" valve.mv
 expect_fail "--params of a missing file" 1 "nope.txt" "$M/mv-tune" --params "$T/nope.txt"
 expect_fail "--param of an unknown key" 1 "unknown parameter 'zeta'" "$M/mv-tune" --param zeta=1
