@@ -82,7 +82,8 @@ rm -f "$T/in"
 expect_fail "missing input file" 1 "^mv-info: $T/nope: No such file or directory" "$B/mv-info" "$T/nope"
 expect_fail "empty input" 1 "^mv-mesh: <stdin>: empty input" "$B/mv-mesh"
 "$B/mv-ring" -N 32 >/dev/full 2>"$T/err"
-check "a full disk is an error (exit 1)" [ $? -eq 1 ] && grep -q "^mv-ring: write error" "$T/err"
+check "a full disk is an error (exit 1), naming the program" \
+	sh -c "[ $? -eq 1 ] && grep -q '^mv-ring: write error' '$T/err'"
 # the help and the version are output too: a full disk fails them as well
 for p in mv-constitute mv-equilibrium mv-flux mv-ibamr mv-ibsim mv-info mv-mesh mv-pressure \
          mv-remesh mv-ring mv-thicken mv-tune mv-vtk; do
