@@ -425,6 +425,20 @@ series_push(mv_pressure_harmonics *s, int *cap, double a, double b, mv_err *e)
 	return 0;
 }
 
+/* A waveform within +-MAXP has |a0| <= MAXP and |a_j|, |b_j| <= 2 MAXP:
+ * one bound for all; 1e308 would be taken, and the drive's sum overflow
+ * mid-run. */
+static int
+coefficients_fit(const double *v, int n)
+{
+	int i;
+
+	for (i = 0; i < n; i++)
+		if (!(fabs(v[i]) <= 2 * MV_PRESSURE_MAXP))
+			return 0;
+	return 1;
+}
+
 int
 mv_pressure_harmonics_read(mv_pressure_harmonics *s, const char *path, mv_err *e)
 {
@@ -444,6 +458,10 @@ mv_pressure_harmonics_read(mv_pressure_harmonics *s, const char *path, mv_err *e
 			rc = 1;
 		else if (n != (k < 2 ? 1 : 2) || (k == 0 && !(v[0] > 0)))
 			rc = mv_err_set(e, "%s:%ld: expected %s", r.name, r.line, want[k]);
+		else if (k > 0 && !coefficients_fit(v, n))
+			rc = mv_err_set(e, "%s:%ld: expected %s of at most %g mmHg in magnitude "
+			                "(a waveform within the points' bound %g mmHg)",
+			                r.name, r.line, want[k], 2 * MV_PRESSURE_MAXP, MV_PRESSURE_MAXP);
 		else if (k == 0)
 			s->period = v[0];
 		else if (k == 1)

@@ -121,6 +121,9 @@ rm -f $T/in
 printf 'not a series\n' >$T/junk.txt
 expect_fail "a drive that is not a series: refused, names --drive" 1 "^mv-ibsim: --drive" \
 	$S --drive $T/junk.txt --steps 1 $T/v.mv
+printf '0.8\n1e308\n1 0\n' >$T/huge.txt
+expect_fail "a drive whose a0 is 1e308 mmHg: refused with its line" 1 "^mv-ibsim: --drive.*huge.txt:2: expected a0 \\(mmHg\\) of at most 200000 mmHg" \
+	$S --drive $T/huge.txt --steps 1 $T/v.mv
 expect_fail "meter_ring without a structure stream: refused" 1 "meter_ring needs structure stream" \
 	$MVBIN/mv-ibsim -q --scene duct --set meter_ring=on --steps 1
 
