@@ -13,7 +13,7 @@ MV_CFLAGS = -std=c11 -D_XOPEN_SOURCE=700 -Wall -Wextra -Werror \
             -I/usr/include/suitesparse -Ilib $(OPENMP) \
             -DMV_DATADIR=\"$(PREFIX)/share/mvtools\"
 MV_LIBS   = -lumfpack -lcholmod -lfftw3_omp -lfftw3 -lgsl -lgslcblas -lm $(OPENMP)
-# libmicrohttpd: only mv-tune's server (lib/tunesrv.c) uses it
+# libmicrohttpd: only mv-tune's server (lib/tune/tunesrv.c) uses it
 HTTP_CFLAGS = $(shell pkg-config --cflags libmicrohttpd 2>/dev/null)
 HTTP_LIBS   = $(shell pkg-config --libs libmicrohttpd 2>/dev/null || echo -lmicrohttpd) -pthread
 
@@ -27,7 +27,7 @@ O        = build/obj
 BIN      = bin
 endif
 
-LIB_SRC  = $(sort $(wildcard lib/*.c))
+LIB_SRC  = $(sort $(wildcard lib/*/*.c))
 LIB_OBJ  = $(LIB_SRC:lib/%.c=$(O)/lib/%.o)
 LIB_A    = $(if $(filter 1,$(SANITIZE)),$(O)/libmv.a,lib/libmv.a)
 CMD_SRC  = $(sort $(wildcard cmd/mv-*.c))
@@ -46,7 +46,7 @@ $(O)/lib/%.o: lib/%.c
 	@mkdir -p $(@D)
 	$(CC) $(MV_CFLAGS) $(CFLAGS) -MMD -MP -c -o $@ $<
 
-$(O)/lib/tunesrv.o: MV_CFLAGS += $(HTTP_CFLAGS)
+$(O)/lib/tune/tunesrv.o: MV_CFLAGS += $(HTTP_CFLAGS)
 $(BIN)/mv-tune: MV_LIBS += $(HTTP_LIBS)
 
 $(LIB_A): $(LIB_OBJ)
@@ -67,7 +67,7 @@ $(O)/bench/%: bench/%.c $(LIB_A)
 
 # each object and program depends on the headers it includes: the
 # compiler's dependency files (-MMD -MP) beside the objects
--include $(wildcard $(O)/lib/*.d $(O)/cmd/*.d $(O)/tests/*.d $(O)/bench/*.d)
+-include $(wildcard $(O)/lib/*/*.d $(O)/cmd/*.d $(O)/tests/*.d $(O)/bench/*.d)
 
 deps:
 	@sh scripts/deps

@@ -6,7 +6,7 @@
 # pressure jump: stiffness scaled with n so that k ds stays 7812.5 dyn),
 # the kernel, the layers, dt and mu; the largest discrete divergence of the
 # run; and the point spacing and a spacing-free area estimate at the end.
-# Section 5: the same under interpolation divfree (lib/dfib.c), and its
+# Section 5: the same under interpolation divfree (lib/ib/dfib.c), and its
 # cost in instructions (callgrind).
 # Writes bench/results/area.txt.  About 1.5 minutes on 2 cores.
 out=bench/results/area.txt
@@ -124,7 +124,7 @@ hdr="#                                   drift(0)  drift(5ms)  leak[cm/s] umax  
 	awk 'BEGIN { pi = 3.14159265358979; th = 2 * pi / 201
 		printf "%-16s%-11s %-8s %-8s %-13.10f %-17.10f %.2e\n", "initial circle", "1", "0.25", "0.25", pi / 16 * (1 - th * th / 6), pi / 16, th * th / 6 }'
 	echo "#"
-	echo "# 5. interpolation divfree (Bao, Donev, Griffith, McQueen, Peskin 2017; lib/dfib.c): the same runs"
+	echo "# 5. interpolation divfree (Bao, Donev, Griffith, McQueen, Peskin 2017; lib/ib/dfib.c): the same runs"
 	echo "# with the divergence-free interpolation and its adjoint spreading.  leak in cm/s as above."
 	echo "$hdr"
 	default_rows row_df " divfree"
@@ -149,7 +149,7 @@ hdr="#                                   drift(0)  drift(5ms)  leak[cm/s] umax  
 	echo "#"
 	echo "# What this shows (every number above, this run):"
 	echo "# - No bug found.  The points move with J[X^(n+1/2)] (u^n + u^(n+1))/2 on the spread's weights"
-	echo "#   (lib/ib.c), and |D.u| stays at round-off (divmax, over every cell, those the membrane"
+	echo "#   (lib/ib/ib.c), and |D.u| stays at round-off (divmax, over every cell, those the membrane"
 	echo "#   crosses included).  Halving dt changes nothing to 4 digits (dt=1e-5 row), which a"
 	echo "#   velocity at the wrong time level (an O(dt) error) would not allow."
 	echo "# - The area measure is right: the shoelace area of the polygon; the points cluster only"

@@ -1,5 +1,5 @@
 /* bench/interact: cost per Lagrangian point of IB spreading and
- * interpolation (lib/interact.c), against a straight loop.
+ * interpolation (lib/ib/interact.c), against a straight loop.
  *   interact DIM N NP THREADS REPS [sheet]
  * one row: ns per point of the weights (prepare: kernel weights, wall
  * images, sorting and binning), the serial loop (one thread, the

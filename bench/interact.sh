@@ -1,5 +1,5 @@
 # bench interact: cost per Lagrangian point of IB_5 spreading and
-# interpolation (lib/interact.c): the weights (prepare), the one-thread loop
+# interpolation (lib/ib/interact.c): the weights (prepare), the one-thread loop
 # (row order: the table of bench/results before 2026-12-19 timed the input order) and the sorted, binned loops (slabs of one
 # parity in parallel) with 1 and 2 threads.  Writes
 # bench/results/interact.txt.  MV_BENCH_INTERACT_NP=N sets the 3D point

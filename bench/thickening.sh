@@ -94,7 +94,7 @@ summary() {
 	done
 	echo "#"
 	echo "# the same study with interpolation divfree (Bao, Donev, Griffith, McQueen, Peskin 2017;"
-	echo "# lib/dfib.c), not the paper's method: spacing h/2, t = $T s; dp is the fluid's pressure"
+	echo "# lib/ib/dfib.c), not the paper's method: spacing h/2, t = $T s; dp is the fluid's pressure"
 	echo "# plus the structure's load (mv-ibsim(1)); area drift from t = 0"
 	echo "# layers  umax(t)  max umax(t >= T/2)  dp[dyn/cm^2]  dp/31250-1  area drift"
 	for L in 1 2 3 4 5; do

@@ -15,15 +15,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "err.h"
-#include "opt.h"
-#include "stream.h"
-#include "params.h"
-#include "sparse.h"
-#include "newton.h"
-#include "equil.h"
-#include "clisolve.h"
-#include "tune.h"
+#include "base/err.h"
+#include "base/opt.h"
+#include "stream/stream.h"
+#include "design/params.h"
+#include "design/sparse.h"
+#include "design/newton.h"
+#include "design/equil.h"
+#include "design/clisolve.h"
+#include "tune/tune.h"
 
 #define MAXREPS 64
 

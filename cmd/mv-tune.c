@@ -9,18 +9,18 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "err.h"
-#include "opt.h"
-#include "cli.h"
-#include "data.h"
-#include "stream.h"
-#include "params.h"
-#include "sparse.h"
-#include "newton.h"
-#include "equil.h"
-#include "clisolve.h"
-#include "tune.h"
-#include "tunesrv.h"
+#include "base/err.h"
+#include "base/opt.h"
+#include "base/cli.h"
+#include "base/data.h"
+#include "stream/stream.h"
+#include "design/params.h"
+#include "design/sparse.h"
+#include "design/newton.h"
+#include "design/equil.h"
+#include "design/clisolve.h"
+#include "tune/tune.h"
+#include "tune/tunesrv.h"
 
 #ifndef MV_THREEDIR
 #define MV_THREEDIR "/usr/share/javascript/three"

@@ -11,76 +11,82 @@
 #include <stddef.h>
 #include <stdio.h>
 
-/* Layers, lowest first: a module uses only modules of its own layer or
- * below (mv-intro(7) has the table).  The solver's private headers
- * (grid_rows.h, advect_ring.h, predict.h, simd.h) are not here. */
-/* foundation: errors, numbers, text, data files, programs' conventions,
- * the FFTW wrapper */
-#include "version.h"
-#include "err.h"
-#include "opt.h"
-#include "num.h"
-#include "text.h"
-#include "json.h"
-#include "data.h"
-#include "clock.h"
-#include "cli.h"
-#include "fft.h"
-/* the stream and its views */
-#include "stream.h"
-#include "info.h"
-#include "law.h"
-#include "force.h"
-#include "vtk.h"
-#include "pvd.h"
-/* the design: ring, mesh, equilibrium, constitutive law, fluid structure */
-#include "ring.h"
-#include "params.h"
-#include "mesh.h"
-#include "uv.h"
-#include "sparse.h"
-#include "krylov.h"
-#include "newton.h"
-#include "equil.h"
-#include "nested.h"
-#include "clisolve.h"
-#include "constitute.h"
-#include "intersect.h"
-#include "remesh.h"
-#include "thicken.h"
-#include "partition.h"
-/* the tuner (mv-tune): live design solves, what a tuner judges, the page's
- * server */
-#include "judge.h"
-#include "tune.h"
-#include "tunejson.h"
-#include "tunesrv.h"
-/* the drive and the flow through the ring */
-#include "fourier.h"
-#include "pressure.h"
-#include "drive.h"
-#include "spline.h"
-#include "flux.h"
-#include "wav.h"
-/* the fluid */
-#include "grid.h"
-#include "stokes.h"
-#include "advect.h"
-#include "fluid.h"
-#include "coupled.h"
-#include "flows.h"
-/* the structure in the fluid */
-#include "kernel.h"
-#include "interact.h"
-#include "dfib.h"
-#include "meter.h"
-#include "ib.h"
-/* the run */
-#include "scene.h"
-#include "membrane.h"
-#include "checkpoint.h"
-#include "snapshot.h"
-#include "ibsim.h"
-#include "ibamr.h"
+/* One folder of lib/ per layer, in the order below; a module includes only
+ * headers of its own folder and of the folders its layer may use (the
+ * table in mv-intro(7); tests/cli/headers.sh checks every include against
+ * it).  The private headers (base/simd.h, fluid/grid_rows.h,
+ * fluid/advect_ring.h, fluid/predict.h) are not here. */
+/* base/: the foundation: errors, strict numbers, text, JSON, data files, programs'
+ * conventions, the FFTW wrapper */
+#include "base/version.h"
+#include "base/err.h"
+#include "base/opt.h"
+#include "base/num.h"
+#include "base/text.h"
+#include "base/json.h"
+#include "base/data.h"
+#include "base/clock.h"
+#include "base/cli.h"
+#include "base/fft.h"
+/* stream/: the stream and its views: the mv stream, its report, tension laws and
+ * forces, VTK */
+#include "stream/stream.h"
+#include "stream/info.h"
+#include "stream/law.h"
+#include "stream/force.h"
+#include "stream/vtk.h"
+#include "stream/pvd.h"
+/* design/: the design: ring, mesh, equilibrium, constitutive law, the structure
+ * for the fluid */
+#include "design/ring.h"
+#include "design/params.h"
+#include "design/mesh.h"
+#include "design/uv.h"
+#include "design/sparse.h"
+#include "design/krylov.h"
+#include "design/newton.h"
+#include "design/equil.h"
+#include "design/nested.h"
+#include "design/clisolve.h"
+#include "design/constitute.h"
+#include "design/intersect.h"
+#include "design/remesh.h"
+#include "design/thicken.h"
+#include "design/partition.h"
+/* tune/: the tuner (mv-tune): live design solves, what a tuner judges, the
+ * page's server */
+#include "tune/judge.h"
+#include "tune/tune.h"
+#include "tune/tunejson.h"
+#include "tune/tunesrv.h"
+/* drive/: the drive: pressures, their Fourier series, a run's drive */
+#include "drive/fourier.h"
+#include "drive/pressure.h"
+#include "drive/drive.h"
+/* flow/: a run's flow through the ring: its table, splines, sound */
+#include "flow/spline.h"
+#include "flow/flux.h"
+#include "flow/wav.h"
+/* fluid/: the fluid: staggered grid, fast solves, the Navier-Stokes step */
+#include "fluid/grid.h"
+#include "fluid/stokes.h"
+#include "fluid/advect.h"
+#include "fluid/fluid.h"
+#include "fluid/coupled.h"
+#include "fluid/flows.h"
+/* ib/: the structure in the fluid: kernels, spreading and interpolation, the
+ * meter, the immersed boundary step */
+#include "ib/kernel.h"
+#include "ib/interact.h"
+#include "ib/dfib.h"
+#include "ib/meter.h"
+#include "ib/ib.h"
+/* run/: the run: scenes, checkpoints, snapshots, the time loop, IBAMR export */
+#include "run/scene.h"
+#include "run/membrane.h"
+#include "run/checkpoint.h"
+#include "run/snapshot.h"
+#include "run/ibsim.h"
+#include "run/ibamr.h"
 
 #endif

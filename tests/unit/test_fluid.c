@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "mv.h"
-#include "predict.h"
+#include "fluid/predict.h"
 #include "t.h"
 
 static int

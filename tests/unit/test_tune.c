@@ -7,18 +7,18 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "err.h"
-#include "opt.h"
-#include "stream.h"
-#include "params.h"
-#include "ring.h"
-#include "mesh.h"
-#include "sparse.h"
-#include "newton.h"
-#include "equil.h"
-#include "clisolve.h"
-#include "constitute.h"
-#include "tune.h"
+#include "base/err.h"
+#include "base/opt.h"
+#include "stream/stream.h"
+#include "design/params.h"
+#include "design/ring.h"
+#include "design/mesh.h"
+#include "design/sparse.h"
+#include "design/newton.h"
+#include "design/equil.h"
+#include "design/clisolve.h"
+#include "design/constitute.h"
+#include "tune/tune.h"
 #include "t.h"
 
 static mv_clisolve so;

@@ -1,0 +1,854 @@
+/* ibsim.c: a scene's run (ibsim.h).  The drive series gives the pressure
+ * difference P(t) (mmHg) across the box along drive_axis; its force
+ * density is -P / (box length), as in the paper's setup, so forward flow
+ * (atrium to ventricle) runs toward -drive_axis. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "run/checkpoint.h"
+#include "base/clock.h"
+#include "base/err.h"
+#include "fluid/flows.h"
+#include "fluid/fluid.h"
+#include "stream/force.h"
+#include "fluid/grid.h"
+#include "ib/ib.h"
+#include "run/ibsim.h"
+#include "ib/kernel.h"
+#include "run/membrane.h"
+#include "ib/meter.h"
+#include "base/opt.h"
+#include "stream/pvd.h"
+#include "run/scene.h"
+#include "drive/drive.h"
+#include "run/snapshot.h"
+#include "stream/stream.h"
+#include "stream/vtk.h"
+
+volatile sig_atomic_t mv_ibsim_interrupt;
+
+/* s->cost: the structure's parts (ib.h's order), then the run's own. */
+enum { COST_METER = MV_IB_NCOST, COST_STRAIGHT, COST_OUTPUT, NCOST };
+static const char *const cost_names[NCOST] = {"force", "weights", "spread", "fluid", "interp",
+                                              "meter", "straightener", "output"};
+
+static void
+columns(mv_ibsim *s)
+{
+	const mv_scene *sc = &s->sc;
+	int d, walls = 0;
+
+	for (d = 0; d < sc->dim; d++)
+		walls |= sc->bc[d] != MV_BC_PERIODIC;
+	s->ncol = 0;
+	s->col[s->ncol++] = "step";
+	s->col[s->ncol++] = "t";
+	if (s->have_drive)
+		s->col[s->ncol++] = "dp";
+	if (s->nmeter)
+		s->col[s->ncol++] = "Q";
+	if (sc->meter_axis >= 0 && s->nmeter) {
+		s->col[s->ncol++] = "Q_plane";
+		s->col[s->ncol++] = "leak";
+	}
+	s->col[s->ncol++] = "ke";
+	s->col[s->ncol++] = "umax";
+	s->col[s->ncol++] = "divmax";
+	s->col[s->ncol++] = "cfl";
+	if (walls)
+		s->col[s->ncol++] = "slip";
+	if (s->fl.exact)
+		s->col[s->ncol++] = "cg_iters";
+	if (sc->init == MV_INIT_TAYLOR_GREEN)
+		s->col[s->ncol++] = "tg_error";
+	if (sc->meter_axis >= 0 && !s->nmeter) {
+		s->col[s->ncol++] = "flux";
+		s->col[s->ncol++] = "mean";
+	}
+	if (s->ib)
+		s->col[s->ncol++] = "umax_ib";
+	if (s->ncurves) {
+		s->col[s->ncol++] = "area";
+		s->col[s->ncol++] = "jump";
+	}
+}
+
+/* Box cross-section normal to axis a (cm^2, cm in 2D). */
+static double
+cross_section(const mv_scene *sc, int a)
+{
+	double area = 1;
+	int d;
+
+	for (d = 0; d < sc->dim; d++)
+		if (d != a)
+			area *= sc->size[d];
+	return area;
+}
+
+/* ---- the structure against the scene -------------------------------- */
+
+static int
+has_region(const mv_table *t, const char *region)
+{
+	mv_col *r = t ? mv_table_word(t, "region") : NULL;
+
+	return r && mv_col_find(r, region) >= 0;
+}
+
+/* The longest valve link must be at most link_max cells: a longer one
+ * lets fluid through the structure between its points.  The partition
+ * (regions net_*) is not remeshed: its outer rings' links reach 1.06 h at
+ * every resolution of mv-model(7) section 7.2, and every one of its points is held
+ * by a target. */
+static int
+check_links(const mv_ibsim *s, const mv_stream *st, double h, mv_err *e)
+{
+	const mv_table *v = mv_stream_table(st, "vertices"), *l = mv_stream_table(st, "links");
+	const mv_scene *sc = &s->sc;
+	long r, worst = -1;
+	double lmax = 0;
+
+	if (!(sc->link_max > 0) || !l)
+		return 0;
+	mv_col *reg = mv_table_word(l, "region");
+
+	for (r = 0; r < l->n; r++) {
+		double len;
+		if (reg && !strncmp(mv_col_str(reg, r), "net_", 4))
+			continue;
+		len = mv_force_length(v, l, r);
+		if (len > lmax)
+			lmax = len, worst = r;
+	}
+	if (lmax > sc->link_max * h) {
+		char row[80];
+		return mv_err_set(e, "%s: %s (region %s) is %.4g cm long, more than link_max %g x h = "
+		                  "%.4g cm: the structure does not suit this grid; remesh it for the "
+		                  "grid, mv-remesh --dx %g", sc->source,
+		                  mv_table_row(l, worst, row, sizeof row),
+		                  reg ? mv_col_str(reg, worst) : "?", lmax, sc->link_max,
+		                  sc->link_max * h, h);
+	}
+	return 0;
+}
+
+/* The stream's box (metadata box: the half width of x and y) must be the
+ * scene's. */
+static int
+check_box(const mv_ibsim *s, const mv_stream *st, mv_err *e)
+{
+	const mv_scene *sc = &s->sc;
+	double b;
+	int d;
+
+	if (!mv_meta_get(st, "box") || sc->dim != 3)
+		return 0;
+	if (mv_meta_double(st, "box", &b, e))
+		return mv_err_prefix(e, "structure");
+	for (d = 0; d < 2; d++)
+		if (fabs(sc->lo[d] + b) > 1e-9 * b || fabs(sc->size[d] - 2 * b) > 1e-9 * b)
+			return mv_err_set(e, "%s: the structure's partition fills the box [-%g, %g]^2 "
+			                  "(metadata box %g) but the scene's box is [%g, %g] in %c", sc->source,
+			                  b, b, b, sc->lo[d], sc->lo[d] + sc->size[d], "xy"[d]);
+	return 0;
+}
+
+static int
+check_structure(const mv_ibsim *s, const mv_stream *st, double h, mv_err *e)
+{
+	const mv_scene *sc = &s->sc;
+
+	if (sc->need_partition && !has_region(mv_stream_table(st, "vertices"), "net_ring"))
+		return mv_err_set(e, "%s: the structure has no partition (vertices of region net_ring): "
+		                  "without it the flow goes round the valve; build it with mv-thicken "
+		                  "--partition", sc->source);
+	if ((sc->need_partition || sc->meter_ring) && !mv_stream_table(st, "targets"))
+		return mv_err_set(e, "%s: the structure has no targets: nothing holds the ring and the "
+		                  "partition (mv-thicken writes them)", sc->source);
+	return check_links(s, st, h, e) || check_box(s, st, e);
+}
+
+/* The meter: layer 0's partition ring 1, the first N vertices of region
+ * net_ring (N the ring's point count, metadata N), in ring order. */
+static int
+find_meter(mv_ibsim *s, mv_err *e)
+{
+	const mv_stream *st = s->ib->s;
+	const mv_table *v = mv_stream_table(st, "vertices");
+	mv_col *reg = mv_table_word(v, "region");
+	const double *layer = mv_table_num(v, "layer");
+	int code = reg ? mv_col_find(reg, "net_ring") : -1;
+	long N, i, k = 0;
+
+	if (code < 0 || mv_meta_long(st, "N", &N, e) || N < 3)
+		return mv_err_set(e, "%s: meter_ring: the structure has no partition ring (region "
+		                  "net_ring) and ring size N: build it with mv-thicken --partition",
+		                  s->sc.source);
+	s->meter_v = mv_alloc((size_t)N, sizeof *s->meter_v);
+	s->meter_X = mv_alloc(3 * (size_t)N, sizeof *s->meter_X);
+	s->meter_U = mv_alloc(3 * (size_t)N, sizeof *s->meter_U);
+	if (!s->meter_v || !s->meter_X || !s->meter_U)
+		return mv_err_set(e, "meter: out of memory");
+	for (i = 0; i < v->n && k < N; i++)
+		if (reg->code[i] == code && (!layer || layer[i] == 0))
+			s->meter_v[k++] = i;
+	if (k < N)
+		return mv_err_set(e, "%s: meter_ring: %ld net_ring vertices in layer 0, the ring has N = "
+		                  "%ld", s->sc.source, k, N);
+	s->nmeter = N;
+	return 0;
+}
+
+/* Flux through the ring polygon (ml/s, forward > 0) at the structure's
+ * current positions and velocities, minus what the moving ring sweeps. */
+static int
+ring_flux(mv_ibsim *s, double *q, mv_err *e)
+{
+	double flux, area[3];
+	long i;
+	int d;
+
+	for (i = 0; i < s->nmeter; i++)
+		for (d = 0; d < 3; d++) {
+			s->meter_X[3 * i + d] = s->ib->X[3 * s->meter_v[i] + d];
+			s->meter_U[3 * i + d] = s->ib->U[3 * s->meter_v[i] + d];
+		}
+	if (mv_meter_flux(&s->fl.g, s->fl.u, s->nmeter, s->meter_X, s->meter_U, &flux, area, e))
+		return mv_err_prefix(e, "t = %.9g s: ring meter", mv_fluid_time(&s->fl));
+	if (!s->meter_sign)   /* forward is toward -drive_axis: orient by the first area */
+		s->meter_sign = area[s->sc.drive_axis] > 0 ? -1 : 1;
+	*q = s->meter_sign * flux;
+	return 0;
+}
+
+/* start balanced: each target's anchor where its spring balances the
+ * link force on its vertex at the start, X_t = X - F/k (k summed over
+ * the vertex's targets), so the structure starts at rest with the fluid. */
+static int
+balance_targets(mv_ibsim *s, mv_err *e)
+{
+	mv_ib *ib = s->ib;
+	mv_targets *tg = &ib->tg;
+	double *ksum = mv_alloc((size_t)ib->n + 1, sizeof *ksum), d0[3], v0[3];
+	long i;
+	int d;
+
+	if (!ksum)
+		return mv_err_set(e, "structure: out of memory");
+	memset(ib->F, 0, 3 * (size_t)ib->n * sizeof *ib->F);
+	if (ib->law && mv_force_links_at(ib->links, ib->law, ib->n, ib->X, ib->F, NULL, NULL, e)) {
+		free(ksum);
+		return mv_err_prefix(e, "start balanced");
+	}
+	for (i = 0; i < tg->n; i++)
+		ksum[tg->v[i]] += tg->k[i];
+	for (i = 0; i < tg->n; i++) {
+		long v = tg->v[i];
+		if (!(ksum[v] > 0))
+			continue;
+		mv_force_target_at(tg, i, s->sc.t_start, d0, v0);
+		for (d = 0; d < 3; d++)   /* move the anchor at the start, d0, onto X - F/k */
+			tg->X0[3 * i + d] += ib->X[3 * v + d] - ib->F[3 * v + d] / ksum[v] - d0[d];
+	}
+	free(ksum);
+	return 0;
+}
+
+static int
+same_motion(const mv_motion *a, const mv_motion *b)
+{
+	return a->n == b->n && !memcmp(a->t, b->t, (size_t)a->n * sizeof *a->t) &&
+	       !memcmp(a->d, b->d, 3 * (size_t)a->n * sizeof *a->d);
+}
+
+/* The scene's papillary_shift and papillary_times replace the stream's
+ * motion; without a moving column the papillary roots' targets move.
+ * Written back into the stream, so dumps and checkpoints carry it. */
+static int
+scene_motion(mv_ibsim *s, mv_err *e)
+{
+	mv_targets *tg = &s->ib->tg;
+	const mv_table *v = mv_stream_table(s->ib->s, "vertices");
+	mv_col *reg = mv_table_word(v, "region");
+	int root = reg ? mv_col_find(reg, "papillary") : -1;
+	mv_motion m;
+	long i;
+
+	if (mv_force_motion_paper(s->sc.papillary_shift, s->sc.papillary_times, &m, e))
+		return 1;
+	s->motion_replaced = tg->motion.n > 0 && !same_motion(&tg->motion, &m);
+	mv_force_motion_free(&tg->motion);
+	tg->motion = m;
+	if (!tg->moving) {
+		if (root < 0 || !(tg->moving = mv_alloc((size_t)tg->n + 1, sizeof *tg->moving)))
+			return mv_err_set(e, "no papillary roots (vertices of region papillary) to move");
+		for (i = 0; i < tg->n; i++)
+			tg->moving[i] = reg->code[tg->v[i]] == root;
+	}
+	return mv_force_targets_write_motion(tg, s->ib->s, e);
+}
+
+/* The finest grid spacing (cm): what the structure's spacing is held to. */
+static double
+grid_h(const mv_scene *sc)
+{
+	double h = INFINITY;
+
+	for (int d = 0; d < sc->dim; d++)
+		h = fmin(h, sc->size[d] / sc->n[d]);
+	return h;
+}
+
+/* The generated structure, or the stream st (taken). */
+static int
+structure(mv_ibsim *s, mv_stream *st, mv_err *e)
+{
+	const mv_scene *sc = &s->sc;
+	double h = grid_h(sc);
+
+	if (sc->structure >= MV_STRUCT_MEMBRANE) {
+		mv_stream_free(st);
+		if (mv_membrane_build(sc, &st, &s->ncurves, e)) {
+			mv_stream_free(st);
+			return 1;
+		}
+	} else if (sc->structure == MV_STRUCT_STREAM && !st) {
+		return mv_err_set(e, "%s: structure stream: no input stream", sc->source);
+	} else if (sc->structure == MV_STRUCT_NONE) {
+		if (st) {
+			mv_stream_free(st);
+			return mv_err_set(e, "%s: the scene has no structure (structure none) but one was "
+			                  "given: refusing to drop it (use a scene with structure stream)",
+			                  sc->source);
+		}
+		return 0;
+	}
+	if (check_structure(s, st, h, e)) {
+		mv_stream_free(st);
+		return 1;
+	}
+	if (!(s->ib = mv_alloc(1, sizeof *s->ib))) {
+		mv_stream_free(st);
+		return mv_err_set(e, "out of memory");
+	}
+	if (mv_ib_init(s->ib, st, sc->dim, e))
+		return 1;
+	if (!isnan(sc->papillary_shift[0]) && scene_motion(s, e))
+		return mv_err_prefix(e, "%s: papillary_shift, papillary_times", sc->source);
+	if (!s->ncurves && mv_meta_get(st, "curves")) {
+		/* a generated structure come back as a stream keeps its diagnostics */
+		double c;
+		if (mv_meta_double(st, "curves", &c, e) || !(c >= 1))
+			return mv_err_set(e, "structure: metadata curves: expected a count >= 1");
+		s->ncurves = (long)c;
+	}
+	if (sc->start == MV_START_BALANCED && balance_targets(s, e))
+		return 1;
+	s->dt_estimate = mv_ib_dt_estimate(s->ib, sc->rho, h, sc->dim, &s->dt_limit);
+	if (sc->dt_auto) {
+		if (!isfinite(s->dt_estimate))
+			return mv_err_set(e, "dt auto: the structure has no stiffness to estimate from");
+		s->sc.dt = sc->dt_safety * s->dt_estimate;
+	}
+	return sc->meter_ring ? find_meter(s, e) : 0;
+}
+
+int
+mv_ibsim_init(mv_ibsim *s, const mv_scene *sc, mv_err *e)
+{
+	return mv_ibsim_init_structure(s, sc, NULL, e);
+}
+
+static void
+initial_field(mv_ibsim *s)
+{
+	const mv_scene *sc = &s->sc;
+	int a = sc->plane[0], b = sc->plane[1];
+
+	if (sc->init == MV_INIT_TAYLOR_GREEN)
+		mv_flow_taylor_green(&s->fl.g, a, b, sc->init_u, 2 * M_PI * sc->init_waves / sc->size[a],
+		                     sc->mu / sc->rho, 0, s->fl.u);
+	else if (sc->init == MV_INIT_SHEAR_LAYER)
+		mv_flow_shear_layer(&s->fl.g, a, b, sc->init_u, sc->init_delta, sc->init_eps, s->fl.u);
+}
+
+int
+mv_ibsim_init_structure(mv_ibsim *s, const mv_scene *sc0, mv_stream *st, mv_err *e)
+{
+	const mv_scene *sc = &s->sc;
+	mv_fluid_opts o;
+
+	memset(s, 0, sizeof *s);
+	s->sc = *sc0;
+	if (mv_scene_check(sc, e)) {
+		mv_stream_free(st);
+		return 1;
+	}
+	if (sc->meter_ring && sc->structure != MV_STRUCT_STREAM) {
+		mv_stream_free(st);
+		return mv_err_set(e, "%s: meter_ring needs structure stream (the valve of mv-thicken "
+		                  "--partition)", sc->source);
+	}
+	if (structure(s, st, e))
+		return 1;
+	mv_scene_fluid_opts(sc, &o);
+	if (mv_fluid_init(&s->fl, &o, e))
+		return 1;
+	s->fl.t_base = sc->t_start;
+	initial_field(s);
+	if (*sc->drive) {
+		if (mv_drive_read(&s->drive, sc->drive, e))
+			return mv_err_prefix(e, "--drive");
+		s->have_drive = 1;
+	}
+	if (sc->meter_axis >= 0) {
+		int m = sc->meter_axis, n = sc->n[m];
+		long i = lround((sc->meter_at - sc->lo[m]) / (sc->size[m] / n));
+		s->meter_index = (int)(sc->bc[m] == MV_BC_PERIODIC ? (i % n + n) % n : i < 1 ? 1 : i >= n ? n - 1 : i);
+	}
+	if (s->ib && (mv_ib_attach(s->ib, &s->fl.g, sc->kernel, sc->wall_margin, e) ||
+	              (sc->interpolation == MV_INTERP_DIVFREE && mv_ib_divfree(s->ib, e)) ||
+	              mv_ib_start(s->ib, &s->fl, e)))
+		return 1;
+	if (s->nmeter && ring_flux(s, &s->q_ring, e))
+		return 1;
+	s->q_lag = s->q_ring;
+	columns(s);
+	return 0;
+}
+
+void
+mv_ibsim_free(mv_ibsim *s)
+{
+	mv_fluid_free(&s->fl);
+	mv_drive_free(&s->drive);
+	if (s->ib) {
+		mv_ib_free(s->ib);
+		free(s->ib);
+		s->ib = NULL;
+	}
+	free(s->meter_v), free(s->meter_X), free(s->meter_U);
+	mv_pvd_free(&s->field_index);
+	mv_pvd_free(&s->valve_index);
+}
+
+/* The straightener's target mean velocity along the drive axis: the ring
+ * flux of the last step over the cross-section (the paper's run), or the
+ * box mean (NAN). */
+static double
+straightener_mean(const mv_ibsim *s)
+{
+	if (s->sc.straightener_flux != MV_STRAIGHT_RING || !s->nmeter)
+		return NAN;
+	return -s->q_lag / cross_section(&s->sc, s->sc.drive_axis);
+}
+
+int
+mv_ibsim_step(mv_ibsim *s, mv_err *e)
+{
+	const mv_scene *sc = &s->sc;
+	double t0 = mv_clock_now(), t1;
+	int d;
+
+	for (d = 0; d < sc->dim; d++)
+		s->fl.force[d] = sc->force[d];
+	if (s->have_drive) {
+		double th = s->fl.t_base + ((double)(s->fl.step - s->fl.step_base) + 0.5) * sc->dt;
+		s->fl.force[sc->drive_axis] -= mv_drive_eval(&s->drive, th) * MV_MMHG / sc->size[sc->drive_axis];
+	}
+	if (sc->straightener || s->ib) {
+		int c;
+		for (c = 0; c < sc->dim; c++)
+			memset(s->fl.f[c], 0, (size_t)s->fl.g.u[c].size * sizeof *s->fl.f[c]);
+	}
+	if (sc->straightener)
+		mv_fluid_straightener(&s->fl, sc->drive_axis, sc->straightener_at,
+		                      sc->straightener_eta > 0 ? sc->straightener_eta : sc->rho / (4 * sc->dt),
+		                      straightener_mean(s));
+	t1 = mv_clock_now();
+	s->cost[COST_STRAIGHT] += t1 - t0;
+	if (s->ib ? mv_ib_step(s->ib, &s->fl, e) : mv_fluid_step(&s->fl, e))
+		return 1;
+	t0 = mv_clock_now();
+	if (!s->ib)
+		s->cost[MV_IB_COST_FLUID] += t0 - t1;
+	if (s->nmeter && ring_flux(s, &s->q_ring, e))
+		return 1;
+	s->q_lag = s->q_ring;
+	s->cost[COST_METER] += mv_clock_now() - t0;
+	s->cost_steps++;
+	return 0;
+}
+
+void
+mv_ibsim_row(mv_ibsim *s, double *vals)
+{
+	const mv_scene *sc = &s->sc;
+	mv_fluid_diag dg;
+	int n = 0;
+
+	mv_fluid_diag_get(&s->fl, &dg);
+	vals[n++] = (double)s->fl.step;
+	vals[n++] = dg.t;
+	if (s->have_drive)
+		vals[n++] = mv_drive_eval(&s->drive, dg.t);
+	if (s->nmeter)
+		vals[n++] = s->q_ring;
+	if (sc->meter_axis >= 0 && s->nmeter) {
+		/* forward flow through the plane: toward -meter_axis */
+		double qp = -mv_fluid_flux(&s->fl, sc->meter_axis, s->meter_index);
+		vals[n++] = qp;
+		vals[n++] = qp - s->q_ring;
+	}
+	vals[n++] = dg.ke;
+	vals[n++] = dg.umax;
+	vals[n++] = dg.divmax;
+	vals[n++] = dg.cfl;
+	if (n < s->ncol && !strcmp(s->col[n], "slip"))
+		vals[n++] = dg.slip;
+	if (s->fl.exact)
+		vals[n++] = s->fl.cg_iters;
+	if (sc->init == MV_INIT_TAYLOR_GREEN) {
+		int a = sc->plane[0], b = sc->plane[1];
+		vals[n++] = mv_flow_taylor_green_error(&s->fl.g, a, b, sc->init_u,
+		                                       2 * M_PI * sc->init_waves / sc->size[a],
+		                                       sc->mu / sc->rho, dg.t, s->fl.u);
+	}
+	if (sc->meter_axis >= 0 && !s->nmeter) {
+		double flux = mv_fluid_flux(&s->fl, sc->meter_axis, s->meter_index);
+		vals[n++] = flux;
+		vals[n++] = flux / cross_section(sc, sc->meter_axis);
+	}
+	if (s->ib) {
+		double m = 0;
+		long i;
+		for (i = 0; i < 3 * s->ib->n; i++)
+			m = fmax(m, fabs(s->ib->U[i]));
+		vals[n++] = m;
+	}
+	if (s->ncurves) {
+		double h = s->fl.g.h[0];
+		vals[n++] = mv_ib_area(s->ib, 0, 1, (int)s->ncurves);
+		vals[n++] = mv_ib_pressure_jump(s->ib, &s->fl,
+		                                (0.5 * mv_kernel_support(sc->kernel) + 1) * h);
+	}
+}
+
+/* Which vertex and which of its elements the dt estimate comes from, at
+ * the positions the run starts from. */
+static void
+dt_limit_line(const mv_ibsim *s, FILE *f)
+{
+	const mv_ib_dt_limit *l = &s->dt_limit;
+
+	if (l->vertex >= 0)
+		fprintf(f, "# dt estimate limited at vertex %ld: stiffness %.4g dyn/cm, %.0f %% from "
+		           "its targets, %.0f %% from its %s links\n",
+		        l->vertex + 1, l->k_total, 100 * l->k_targets / l->k_total,
+		        100 * l->k_kind / l->k_total, l->kind);
+}
+
+void
+mv_ibsim_header(const mv_ibsim *s, FILE *f, const char *cmdline)
+{
+	const mv_fluid *fl = &s->fl;
+	int i;
+
+	fprintf(f, "# %s\n# scene %s\n# viscosity %s (mu dt / (rho h^2) = %.3g), convection %s\n",
+	        cmdline, s->sc.source, fl->visc == MV_VISC_EXPLICIT ? "explicit" : "implicit",
+	        fl->visc_number, fl->convect ? "on" : "off");
+	if (s->ib)
+		fprintf(f, "# structure: %ld points, kernel %s, dt %.6g s, IB stability estimate %.6g s\n",
+		        s->ib->n, mv_kernel_name(s->sc.kernel), fl->dt, s->dt_estimate);
+	if (s->ib)
+		dt_limit_line(s, f);
+	if (s->ib && s->ib->df)
+		fprintf(f, "# interpolation divfree: the spread force is divergence-free; jump adds the "
+		           "structure's load L^-1 D S F to the fluid's pressure\n");
+	if (s->have_drive || s->nmeter)
+		fprintf(f, "# units: t s, dp = p_atrial - p_ventricular mmHg, Q ml/s (forward, atrium to "
+		           "ventricle, > 0)%s\n", s->nmeter ? "; Q through the valve ring" : "");
+	if (s->nmeter && s->sc.meter_axis >= 0)
+		fprintf(f, "# Q_plane: forward flux through the plane %c = %g cm; leak = Q_plane - Q\n",
+		        "xyz"[s->sc.meter_axis], s->sc.meter_at);
+	fputc('#', f);
+	for (i = 0; i < s->ncol; i++)
+		fprintf(f, " %s", s->col[i]);
+	fputc('\n', f);
+	fflush(f);
+}
+
+int
+mv_ibsim_write_row(mv_ibsim *s, FILE *f, mv_err *e)
+{
+	double v[MV_IBSIM_MAXCOL];
+	int i;
+
+	mv_ibsim_row(s, v);
+	for (i = 0; i < s->ncol; i++)
+		fprintf(f, i ? " %.10g" : "%.0f", v[i]);
+	fputc('\n', f);
+	if (fflush(f) || ferror(f))
+		return mv_err_set(e, "writing the series: %s", strerror(errno));
+	return 0;
+}
+
+/* ---- state and checkpoints ------------------------------------------- */
+
+void
+mv_ibsim_physics(const mv_ibsim *s, char *buf, size_t size)
+{
+	const mv_scene *sc = &s->sc;
+
+	snprintf(buf, size, "kernel %d interpolation %d drive %d axis %d force %.17g "
+	         "%.17g %.17g straightener %d at %.17g eta %.17g flux %d meter_ring %d points %ld",
+	         sc->kernel, sc->interpolation, s->have_drive, sc->drive_axis,
+	         sc->force[0], sc->force[1], sc->force[2], sc->straightener, sc->straightener_at,
+	         sc->straightener_eta, sc->straightener_flux, sc->meter_ring, s->ib ? s->ib->n : 0);
+}
+
+int
+mv_ibsim_structure(mv_ibsim *s, mv_stream **st, mv_err *e)
+{
+	*st = NULL;
+	if (!s->ib)
+		return mv_err_set(e, "the scene has no structure");
+	if (mv_ib_sync(s->ib, e))
+		return 1;
+	*st = s->ib->s;
+	return 0;
+}
+
+int
+mv_ibsim_checkpoint(mv_ibsim *s, const char *path, mv_err *e)
+{
+	char run[1024];
+	double state[2] = {s->q_ring, s->q_lag};
+	mv_stream *st = NULL;
+
+	mv_ibsim_physics(s, run, sizeof run);
+	if (s->ib && mv_ibsim_structure(s, &st, e))
+		return 1;
+	return mv_checkpoint_write(&s->fl, run, state, 2, st, path, e);
+}
+
+int
+mv_ibsim_restore(mv_ibsim *s, const mv_checkpoint *ck, mv_err *e)
+{
+	char run[1024];
+
+	mv_ibsim_physics(s, run, sizeof run);
+	if (strcmp(run, ck->run))
+		return mv_err_set(e, "--restart %s: checkpoint of another run: its physics '%s', the "
+		                  "scene's '%s'", ck->path, ck->run, run);
+	if (ck->nstate != 2)
+		return mv_err_set(e, "--restart %s: %d state values, expected 2", ck->path, ck->nstate);
+	/* the motion is the run's, kept in its structure like the anchors */
+	if (s->motion_replaced)
+		return mv_err_set(e, "--restart %s: papillary_shift and papillary_times are not the "
+		                  "checkpoint's papillary motion (give them as the run did, or not at all)",
+		                  ck->path);
+	if (mv_checkpoint_load(ck, &s->fl, e) || (s->ib && mv_ib_restore(s->ib, e)))
+		return 1;
+	if (s->ib && s->ib->time != mv_fluid_time(&s->fl))
+		return mv_err_set(e, "--restart %s: the structure's time %.17g s is not the fluid's "
+		                  "%.17g s", ck->path, s->ib->time, mv_fluid_time(&s->fl));
+	s->q_ring = ck->state[0], s->q_lag = ck->state[1];
+	return 0;
+}
+
+/* ---- the time loop and its outputs ----------------------------------- */
+
+/* Writes through path.tmp and renames, so no reader ever sees half a file. */
+static int
+atomic_open(const char *path, char *tmp, size_t size, FILE **f, mv_err *e)
+{
+	if (snprintf(tmp, size, "%s.tmp", path) >= (int)size)
+		return mv_err_set(e, "%s: path too long", path);
+	if (!(*f = fopen(tmp, "w")))
+		return mv_err_set(e, "%s: %s", tmp, strerror(errno));
+	return 0;
+}
+
+static int
+atomic_close(const char *path, const char *tmp, FILE *f, int rc, mv_err *e)
+{
+	if ((fclose(f) || rc) && !rc)
+		rc = mv_err_set(e, "%s: write failed (disk full?)", tmp);
+	if (!rc && rename(tmp, path))
+		rc = mv_err_set(e, "%s: %s", path, strerror(errno));
+	if (rc)
+		remove(tmp);
+	return rc;
+}
+
+static int
+write_field(mv_ibsim *s, long n, mv_err *e)
+{
+	char path[600];
+
+	snprintf(path, sizeof path, "%s_field_%06ld.vtk", s->sc.output, n);
+	return mv_snapshot_write(&s->fl, path, s->sc.output_axis, s->sc.output_at, e) ||
+	       mv_pvd_add(&s->field_index, mv_fluid_time(&s->fl), path, e);
+}
+
+/* The structure at step n as OUTPUT_valve_n.mv (mv stream) and .vtp. */
+static int
+write_valve(mv_ibsim *s, long n, mv_err *e)
+{
+	char path[600], tmp[620];
+	mv_stream *st;
+	int fmt, rc = 0;
+	FILE *f;
+
+	if (mv_ibsim_structure(s, &st, e))
+		return 1;
+	for (fmt = 0; fmt < 2 && !rc; fmt++) {
+		snprintf(path, sizeof path, "%s_valve_%06ld.%s", s->sc.output, n, fmt ? "vtp" : "mv");
+		if (atomic_open(path, tmp, sizeof tmp, &f, e))
+			return 1;
+		rc = fmt ? mv_vtk_write(st, f, MV_VTK_XML, e) : mv_stream_write(st, f, "mv-ibsim", e);
+		rc = atomic_close(path, tmp, f, rc, e);
+	}
+	return rc || mv_pvd_add(&s->valve_index, mv_fluid_time(&s->fl), path, e);
+}
+
+/* Can a file named prefix.tmp be made (the directory exists, is writable)? */
+static int
+probe(const char *prefix, const char *key, mv_err *e)
+{
+	char path[600];
+	FILE *f;
+
+	snprintf(path, sizeof path, "%s.tmp", prefix);
+	if (!(f = fopen(path, "w")))
+		return mv_err_set(e, "cannot write %s: %s (scene key %s)", path, strerror(errno), key);
+	fclose(f);
+	remove(path);
+	return 0;
+}
+
+int
+mv_ibsim_check_outputs(const mv_ibsim *s, mv_err *e)
+{
+	const mv_scene *sc = &s->sc;
+
+	return (sc->checkpoint_every && probe(sc->checkpoint, "checkpoint", e)) ||
+	       ((sc->output_every || sc->structure_every) && probe(sc->output, "output", e));
+}
+
+static int
+open_indexes(mv_ibsim *s, mv_err *e)
+{
+	char path[600];
+	double keep = s->fl.step ? mv_fluid_time(&s->fl) + 0.5 * s->fl.dt : 0;
+
+	snprintf(path, sizeof path, "%s_field.pvd", s->sc.output);
+	if (s->sc.output_every && !*s->field_index.path && mv_pvd_open(&s->field_index, path, keep, e))
+		return 1;
+	snprintf(path, sizeof path, "%s_valve.pvd", s->sc.output);
+	return s->sc.structure_every && s->ib && !*s->valve_index.path &&
+	       mv_pvd_open(&s->valve_index, path, keep, e);
+}
+
+/* Rows, snapshots and checkpoints due at the current step. */
+static int
+outputs(mv_ibsim *s, long last, FILE *rows, mv_err *e)
+{
+	const mv_scene *sc = &s->sc;
+	long n = s->fl.step;
+
+	if (((sc->diag_every && n % sc->diag_every == 0) || n == last) && mv_ibsim_write_row(s, rows, e))
+		return 1;
+	if (sc->output_every && n % sc->output_every == 0 && write_field(s, n, e))
+		return 1;
+	if (s->ib && sc->structure_every && n % sc->structure_every == 0 && write_valve(s, n, e))
+		return 1;
+	if (sc->checkpoint_every && n % sc->checkpoint_every == 0 &&
+	    mv_ibsim_checkpoint(s, sc->checkpoint, e))
+		return 1;
+	return 0;
+}
+
+static void
+progress(mv_ibsim *s, long first, long last, double t0, double *tnote)
+{
+	char line[200];
+	double now = mv_clock_now(), rate;
+	long n = s->fl.step;
+
+	if (!s->progress || now - *tnote < 2)
+		return;
+	rate = (double)(n - first) / (now - t0);
+	*tnote = now;
+	snprintf(line, sizeof line, "step %ld/%ld, t = %.6g s, %.3g steps/s, ETA %.0f s", n, last,
+	         mv_fluid_time(&s->fl), rate, (double)(last - n) / rate);
+	if (s->nmeter)
+		snprintf(line + strlen(line), sizeof line - strlen(line), ", Q = %.4g ml/s", s->q_ring);
+	s->progress(line);
+}
+
+/* A stop on a signal: the state as it is now, in the checkpoint. */
+static int
+interrupted(mv_ibsim *s, mv_err *e)
+{
+	const mv_scene *sc = &s->sc;
+	double t = mv_fluid_time(&s->fl);
+
+	if (mv_ibsim_checkpoint(s, sc->checkpoint, e))
+		return mv_err_prefix(e, "interrupted at step %ld, t = %.9g s; checkpoint failed", s->fl.step, t);
+	return mv_err_set(e, "interrupted at step %ld, t = %.9g s; state saved in %s (go on with "
+	                  "--restart %s)", s->fl.step, t, sc->checkpoint, sc->checkpoint);
+}
+
+void
+mv_ibsim_cost(const mv_ibsim *s, char *buf, size_t size)
+{
+	double total = 0, c[NCOST];
+	size_t len = 0;
+	int k;
+
+	for (k = 0; k < NCOST; k++) {
+		c[k] = s->cost[k] + (s->ib && k < MV_IB_NCOST ? s->ib->cost[k] : 0);
+		total += c[k];
+	}
+	len = (size_t)snprintf(buf, size, "cost per step over %ld steps: %.3g ms", s->cost_steps,
+	                       s->cost_steps ? 1e3 * total / (double)s->cost_steps : 0.0);
+	for (k = 0; k < NCOST && len < size && s->cost_steps && total > 0; k++)
+		if (c[k] > 0)
+			len += (size_t)snprintf(buf + len, size - len, ", %s %.3g ms (%.1f %%)",
+			                        cost_names[k], 1e3 * c[k] / (double)s->cost_steps,
+			                        100 * c[k] / total);
+}
+
+int
+mv_ibsim_run(mv_ibsim *s, long last, FILE *rows, mv_err *e)
+{
+	double t0 = mv_clock_now(), tnote = t0, t_out;
+	long first = s->fl.step;
+
+	if (open_indexes(s, e))
+		return 1;
+	/* a run that blows up early still leaves a state to restart from */
+	if (s->sc.checkpoint_every && s->fl.step == 0 && mv_ibsim_checkpoint(s, s->sc.checkpoint, e))
+		return 1;
+	while (s->fl.step < last) {
+		if (mv_ibsim_step(s, e) || mv_fluid_guard(&s->fl, s->sc.cfl_max, e))
+			return s->sc.checkpoint_every
+			               ? mv_err_prefix(e, "unstable (the last good checkpoint, %s, is kept; "
+			                               "restart from it with a smaller --dt)", s->sc.checkpoint)
+			               : 1;
+		t_out = mv_clock_now();
+		if (outputs(s, last, rows, e))
+			return 1;
+		s->cost[COST_OUTPUT] += mv_clock_now() - t_out;
+		if (mv_ibsim_interrupt || (s->stop_after > 0 && s->fl.step == s->stop_after))
+			return interrupted(s, e);
+		progress(s, first, last, t0, &tnote);
+	}
+	return 0;
+}

@@ -1,0 +1,1312 @@
+/* stream.c: reading, validating and writing the mv stream, mv-format(5).
+ *
+ *   mv 1
+ *   # comment
+ *   key value ...
+ *   vertices <n> x y z region [columns]      n rows follow
+ *   links <m> a b region law [columns]       m rows follow
+ *   end
+ *
+ * The reader is strict (see mv-format(5), DIAGNOSTICS) and reads exactly
+ * one stream, stopping after its "end" line, so streams can be concatenated.
+ */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/err.h"
+#include "base/num.h"
+#include "base/opt.h"
+#include "stream/stream.h"
+
+/* The sections this reader knows; a new section is one entry here and a
+ * paragraph in mv-format(5). */
+static const struct section {
+	const char *name;
+	const char *required[6];
+	const char *index[3];   /* columns holding 0-based vertex indices */
+	const char *count[6];   /* grid, tree and layer numbers: 0..vertices */
+	const char *coord[4];   /* positions, cm: |v| <= MV_STREAM_MAXCOORD */
+} sections[] = {
+	{"vertices", {"x", "y", "z", "region"}, {NULL}, {"j", "k", "tree", "node", "layer"},
+	 {"x", "y", "z"}},
+	{"links", {"a", "b", "region", "law"}, {"a", "b"}, {"tree", "gen"}, {NULL}},
+	{"targets", {"vertex"}, {"vertex"}, {NULL}, {NULL}},
+	{"motion", {"t", "dx", "dy", "dz"}, {NULL}, {NULL}, {NULL}},
+};
+
+/* Columns that hold words in any section; other columns are typed by
+ * their first row. */
+static const char *word_columns[] = {"region", "law", "kind"};
+
+static int
+is_required(const struct section *sec, const char *col)
+{
+	int i;
+
+	for (i = 0; sec->required[i]; i++)
+		if (!strcmp(sec->required[i], col))
+			return 1;
+	return 0;
+}
+
+static const struct section *
+find_section(const char *name)
+{
+	size_t i;
+
+	for (i = 0; i < sizeof sections / sizeof sections[0]; i++)
+		if (!strcmp(sections[i].name, name))
+			return &sections[i];
+	return NULL;
+}
+
+static int
+is_word_column(const char *name)
+{
+	size_t i;
+
+	for (i = 0; i < sizeof word_columns / sizeof word_columns[0]; i++)
+		if (!strcmp(word_columns[i], name))
+			return 1;
+	return 0;
+}
+
+int
+mv_word_ok(const char *w)
+{
+	if (!w || !(*w >= 'a' && *w <= 'z'))
+		return 0;
+	for (w++; *w; w++)
+		if (!((*w >= 'a' && *w <= 'z') || (*w >= '0' && *w <= '9') || *w == '_'))
+			return 0;
+	return 1;
+}
+
+/* ---- building ----------------------------------------------------------- */
+
+mv_stream *
+mv_stream_new(void)
+{
+	return mv_alloc(1, sizeof(mv_stream));
+}
+
+static void
+free_col(mv_col *c)
+{
+	int i;
+
+	free(c->name);
+	free(c->num);
+	free(c->code);
+	for (i = 0; i < c->ndict; i++)
+		free(c->dict[i]);
+	free(c->dict);
+	free(c->hash);
+}
+
+static void
+free_table(mv_table *t)
+{
+	int i;
+
+	if (!t)
+		return;
+	for (i = 0; i < t->ncol; i++)
+		free_col(&t->col[i]);
+	free(t->col);
+	free(t->line);
+	free(t->name);
+	free(t);
+}
+
+void
+mv_stream_free(mv_stream *s)
+{
+	int i;
+
+	if (!s)
+		return;
+	for (i = 0; i < s->ncomment; i++)
+		free(s->comment[i]);
+	free(s->comment);
+	for (i = 0; i < s->nmeta; i++) {
+		free(s->meta[i].key);
+		free(s->meta[i].val);
+	}
+	free(s->meta);
+	for (i = 0; i < s->ntab; i++)
+		free_table(s->tab[i]);
+	free(s->tab);
+	free(s);
+}
+
+void
+mv_stream_comment(mv_stream *s, const char *text)
+{
+	char **c = mv_grow(s->comment, (size_t)s->ncomment + 1, sizeof *c);
+	char *d = mv_strdup(text);
+
+	if (!c || !d) {
+		free(d);
+		if (c)
+			s->comment = c;
+		return;
+	}
+	s->comment = c;
+	s->comment[s->ncomment++] = d;
+}
+
+const char *
+mv_meta_get(const mv_stream *s, const char *key)
+{
+	int i;
+
+	for (i = 0; i < s->nmeta; i++)
+		if (!strcmp(s->meta[i].key, key))
+			return s->meta[i].val;
+	return NULL;
+}
+
+static int
+meta_put(mv_stream *s, const char *key, const char *val)
+{
+	mv_meta *m;
+	char *v;
+	int i;
+
+	if (!(v = mv_strdup(val)))
+		return 1;
+	for (i = 0; i < s->nmeta; i++)
+		if (!strcmp(s->meta[i].key, key)) {
+			free(s->meta[i].val);
+			s->meta[i].val = v;
+			return 0;
+		}
+	if (!(m = mv_grow(s->meta, (size_t)s->nmeta + 1, sizeof *m))) {
+		free(v);
+		return 1;
+	}
+	s->meta = m;
+	if (!(m[s->nmeta].key = mv_strdup(key))) {
+		free(v);
+		return 1;
+	}
+	m[s->nmeta++].val = v;
+	return 0;
+}
+
+int
+mv_meta_set(mv_stream *s, const char *key, const char *fmt, ...)
+{
+	char buf[4096];
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(buf, sizeof buf, fmt, ap);
+	va_end(ap);
+	return meta_put(s, key, buf);
+}
+
+int
+mv_meta_set_double(mv_stream *s, const char *key, double v)
+{
+	return mv_meta_set(s, key, "%.17g", v);
+}
+
+int
+mv_meta_double(const mv_stream *s, const char *key, double *v, mv_err *e)
+{
+	const char *val = mv_meta_get(s, key);
+
+	if (!val)
+		return mv_err_set(e, "metadata: missing '%s'", key);
+	if (mv_opt_double(val, v))
+		return mv_err_set(e, "metadata: %s: expected a finite number, got '%s'", key, val);
+	return 0;
+}
+
+int
+mv_meta_double_or(const mv_stream *s, const char *key, double dflt, double *v, mv_err *e)
+{
+	*v = dflt;
+	return mv_meta_get(s, key) ? mv_meta_double(s, key, v, e) : 0;
+}
+
+int
+mv_meta_long(const mv_stream *s, const char *key, long *v, mv_err *e)
+{
+	const char *val = mv_meta_get(s, key);
+
+	if (!val)
+		return mv_err_set(e, "metadata: missing '%s'", key);
+	if (mv_opt_long(val, v))
+		return mv_err_set(e, "metadata: %s: expected an integer, got '%s'", key, val);
+	return 0;
+}
+
+mv_table *
+mv_stream_table(const mv_stream *s, const char *name)
+{
+	int i;
+
+	for (i = 0; i < s->ntab; i++)
+		if (!strcmp(s->tab[i]->name, name))
+			return s->tab[i];
+	return NULL;
+}
+
+void
+mv_stream_remove_table(mv_stream *s, const char *name)
+{
+	int i;
+
+	for (i = 0; i < s->ntab; i++)
+		if (!strcmp(s->tab[i]->name, name)) {
+			free_table(s->tab[i]);
+			memmove(&s->tab[i], &s->tab[i + 1], (size_t)(s->ntab - i - 1) * sizeof *s->tab);
+			s->ntab--;
+			return;
+		}
+}
+
+mv_table *
+mv_stream_add_table(mv_stream *s, const char *name, long n)
+{
+	mv_table **tabs, *t;
+
+	mv_stream_remove_table(s, name);
+	if (!(t = mv_alloc(1, sizeof *t)) || !(t->name = mv_strdup(name))) {
+		free(t);
+		return NULL;
+	}
+	t->n = n;
+	if (!(tabs = mv_grow(s->tab, (size_t)s->ntab + 1, sizeof *tabs))) {
+		free_table(t);
+		return NULL;
+	}
+	s->tab = tabs;
+	s->tab[s->ntab++] = t;
+	return t;
+}
+
+int
+mv_table_col(const mv_table *t, const char *name)
+{
+	int i;
+
+	for (i = 0; i < t->ncol; i++)
+		if (!strcmp(t->col[i].name, name))
+			return i;
+	return -1;
+}
+
+static int
+col_alloc(mv_col *c, long n)
+{
+	long i;
+
+	if (c->is_word) {
+		int *p = mv_grow(c->code, (size_t)n, sizeof *p);
+		if (!p)
+			return 1;
+		c->code = p;
+		for (i = 0; i < n; i++)
+			p[i] = -1;
+	} else {
+		double *p = mv_alloc((size_t)n, sizeof *p);
+		if (!p)
+			return 1;
+		c->num = p;
+	}
+	return 0;
+}
+
+static int
+add_col(mv_table *t, const char *name, int is_word)
+{
+	mv_col *cols, *c;
+	int i = mv_table_col(t, name);
+
+	if (i >= 0)
+		return t->col[i].is_word == is_word ? i : -1;
+	if (!(cols = mv_grow(t->col, (size_t)t->ncol + 1, sizeof *cols)))
+		return -1;
+	t->col = cols;
+	c = &t->col[t->ncol];
+	memset(c, 0, sizeof *c);
+	c->is_word = is_word;
+	if (!(c->name = mv_strdup(name)) || col_alloc(c, t->cap > t->n ? t->cap : t->n)) {
+		free_col(c);
+		return -1;
+	}
+	return t->ncol++;
+}
+
+int
+mv_table_add_num(mv_table *t, const char *name)
+{
+	return add_col(t, name, 0);
+}
+
+int
+mv_table_add_word(mv_table *t, const char *name)
+{
+	return add_col(t, name, 1);
+}
+
+double *
+mv_table_num(const mv_table *t, const char *name)
+{
+	int i = t ? mv_table_col(t, name) : -1;
+
+	return i >= 0 && !t->col[i].is_word ? t->col[i].num : NULL;
+}
+
+mv_col *
+mv_table_word(const mv_table *t, const char *name)
+{
+	int i = t ? mv_table_col(t, name) : -1;
+
+	return i >= 0 && t->col[i].is_word ? &t->col[i] : NULL;
+}
+
+int
+mv_table_resize(mv_table *t, long n)
+{
+	int i;
+	long r;
+
+	for (i = 0; i < t->ncol; i++) {
+		mv_col *c = &t->col[i];
+		if (c->is_word) {
+			int *p = mv_grow(c->code, (size_t)n, sizeof *p);
+			if (!p)
+				return 1;
+			c->code = p;
+			for (r = t->n; r < n; r++)
+				p[r] = -1;
+		} else {
+			double *p = mv_grow(c->num, (size_t)n, sizeof *p);
+			if (!p)
+				return 1;
+			c->num = p;
+			for (r = t->n; r < n; r++)
+				p[r] = 0;
+		}
+	}
+	t->n = n;
+	t->cap = n;
+	free(t->line);   /* callers move rows after a resize */
+	t->line = NULL;
+	return 0;
+}
+
+const char *
+mv_table_row(const mv_table *t, long row, char *buf, size_t size)
+{
+	if (t->line && row >= 0 && row < t->n)
+		snprintf(buf, size, "%s row %ld (line %ld)", t->name, row + 1, t->line[row]);
+	else
+		snprintf(buf, size, "%s row %ld", t->name, row + 1);
+	return buf;
+}
+
+/* ---- word dictionaries ---------------------------------------------------- */
+
+static unsigned
+hash_word(const char *w)
+{
+	unsigned h = 2166136261u;
+
+	for (; *w; w++)
+		h = (h ^ (unsigned char)*w) * 16777619u;
+	return h;
+}
+
+static int
+rehash(mv_col *c, int cap)
+{
+	int *h = malloc((size_t)cap * sizeof *h), i;
+
+	if (!h)
+		return 1;
+	for (i = 0; i < cap; i++)
+		h[i] = -1;
+	for (i = 0; i < c->ndict; i++) {
+		unsigned k = hash_word(c->dict[i]) & (unsigned)(cap - 1);
+		while (h[k] >= 0)
+			k = (k + 1) & (unsigned)(cap - 1);
+		h[k] = i;
+	}
+	free(c->hash);
+	c->hash = h;
+	c->hashcap = cap;
+	return 0;
+}
+
+int
+mv_col_find(const mv_col *c, const char *w)
+{
+	unsigned k;
+
+	if (!c->hashcap)
+		return -1;
+	k = hash_word(w) & (unsigned)(c->hashcap - 1);
+	for (; c->hash[k] >= 0; k = (k + 1) & (unsigned)(c->hashcap - 1))
+		if (!strcmp(c->dict[c->hash[k]], w))
+			return c->hash[k];
+	return -1;
+}
+
+int
+mv_col_intern(mv_col *c, const char *w)
+{
+	int i = mv_col_find(c, w);
+	unsigned k;
+	char *d;
+
+	if (i >= 0)
+		return i;
+	if (c->ndict == c->dictcap) {
+		int cap = c->dictcap ? 2 * c->dictcap : 8;
+		char **p = mv_grow(c->dict, (size_t)cap, sizeof *p);
+		if (!p)
+			return -1;
+		c->dict = p;
+		c->dictcap = cap;
+	}
+	if (!(d = mv_strdup(w)))
+		return -1;
+	c->dict[c->ndict++] = d;
+	if (2 * c->ndict > c->hashcap)
+		return rehash(c, c->hashcap ? 2 * c->hashcap : 16) ? -1 : c->ndict - 1;
+	k = hash_word(w) & (unsigned)(c->hashcap - 1);
+	while (c->hash[k] >= 0)
+		k = (k + 1) & (unsigned)(c->hashcap - 1);
+	c->hash[k] = c->ndict - 1;
+	return c->ndict - 1;
+}
+
+const char *
+mv_col_str(const mv_col *c, long row)
+{
+	int k = c->code[row];
+
+	return k >= 0 ? c->dict[k] : "";
+}
+
+int
+mv_col_set(mv_col *c, long row, const char *w)
+{
+	int k = mv_col_intern(c, w);
+
+	if (k < 0)
+		return 1;
+	c->code[row] = k;
+	return 0;
+}
+
+/* ---- reading -------------------------------------------------------------- */
+
+typedef struct {
+	FILE *f;
+	const char *name;
+	long line;
+	char *buf;
+	size_t cap;
+	mv_err *e;
+	const char *section;   /* for messages */
+} reader;
+
+/* Next line into r->buf without its newline; 0 at end of input. */
+static int
+next_line(reader *r)
+{
+	ssize_t n = getline(&r->buf, &r->cap, r->f);
+
+	if (n < 0)
+		return 0;
+	r->line++;
+	while (n > 0 && (r->buf[n - 1] == '\n' || r->buf[n - 1] == '\r'))
+		r->buf[--n] = 0;
+	return 1;
+}
+
+static int
+rd_err(reader *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* src with every byte outside printable ASCII as \xHH: messages quote
+ * the input, and raw binary must not reach a terminal. */
+static void
+escape(char *dst, size_t size, const char *src)
+{
+	size_t n = 0;
+
+	for (; *src && n + 5 < size; src++) {
+		unsigned char ch = (unsigned char)*src;
+		if (ch >= 0x20 && ch < 0x7f)
+			dst[n++] = (char)ch;
+		else
+			n += (size_t)snprintf(dst + n, size - n, "\\x%02X", ch);
+	}
+	dst[n] = 0;
+}
+
+static int
+rd_err(reader *r, const char *fmt, ...)
+{
+	char raw[768], msg[768];
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(raw, sizeof raw, fmt, ap);
+	va_end(ap);
+	escape(msg, sizeof msg, raw);
+	if (r->section)
+		return mv_err_set(r->e, "%s:%ld: %s: %s", r->name, r->line, r->section, msg);
+	return mv_err_set(r->e, "%s:%ld: %s", r->name, r->line, msg);
+}
+
+/* Splits s in place at blanks; returns the token count (at most max). */
+static int
+split(char *s, char **tok, int max)
+{
+	int n = 0;
+
+	for (;;) {
+		while (*s == ' ' || *s == '\t')
+			s++;
+		if (!*s)
+			return n;
+		if (n == max)
+			return max + 1;
+		tok[n++] = s;
+		while (*s && *s != ' ' && *s != '\t')
+			s++;
+		if (*s)
+			*s++ = 0;
+	}
+}
+
+static int
+blank(const char *s)
+{
+	while (*s == ' ' || *s == '\t')
+		s++;
+	return !*s;
+}
+
+/* Comment text: after '#' and one optional blank. */
+static const char *
+comment_text(const char *s)
+{
+	while (*s == ' ' || *s == '\t')
+		s++;
+	if (*s != '#')
+		return NULL;
+	s++;
+	return *s == ' ' ? s + 1 : s;
+}
+
+static int
+parse_number(const char *tok, double *v)
+{
+	char *end;
+
+	*v = mv_num_parse(tok, &end);
+	return end == tok || *end || !isfinite(*v);
+}
+
+static int
+read_magic(reader *r)
+{
+	char *tok[3];
+	int n;
+	long major;
+	char *dot;
+
+	do {
+		if (!next_line(r))
+			return -1;
+	} while (blank(r->buf));
+	n = split(r->buf, tok, 2);
+	if (n != 2 || strcmp(tok[0], "mv"))
+		return rd_err(r, "not an mv stream (expected 'mv %d' on the first line)", MV_FORMAT_MAJOR);
+	if ((dot = strchr(tok[1], '.')))
+		*dot = 0;
+	if (mv_opt_long(tok[1], &major) || major < 1)
+		return rd_err(r, "bad format version '%s'", tok[1]);
+	if (major > MV_FORMAT_MAJOR)
+		return rd_err(r, "format version %ld is newer than this reader's (%d)", major,
+		              MV_FORMAT_MAJOR);
+	return 0;
+}
+
+/* Header "name n col col ..." of a known section: the table and its columns
+ * (typed later by the first row, unless known). */
+static int
+read_header(reader *r, mv_stream *s, char **tok, int ntok, const struct section *sec)
+{
+	mv_table *t;
+	long n;
+	int i, j;
+
+	r->section = sec->name;
+	if (mv_stream_table(s, sec->name))
+		return rd_err(r, "duplicate section");
+	if (!strcmp(sec->name, "vertices") && s->ntab)
+		return rd_err(r, "must be the first section");
+	if (strcmp(sec->name, "vertices") && !mv_stream_table(s, "vertices"))
+		return rd_err(r, "comes before the vertices section");
+	if (ntok < 2 || mv_opt_long(tok[1], &n) || n < 0)
+		return rd_err(r, "expected a row count, got '%s'", ntok < 2 ? "" : tok[1]);
+	for (i = 0; sec->required[i]; i++) {
+		for (j = 2; j < ntok && strcmp(tok[j], sec->required[i]); j++)
+			;
+		if (j == ntok)
+			return rd_err(r, "missing column '%s'", sec->required[i]);
+	}
+	for (i = 2; i < ntok; i++) {
+		if (!mv_word_ok(tok[i]))
+			return rd_err(r, "bad column name '%s'", tok[i]);
+		for (j = 2; j < i; j++)
+			if (!strcmp(tok[i], tok[j]))
+				return rd_err(r, "duplicate column '%s'", tok[i]);
+	}
+	if (!(t = mv_stream_add_table(s, sec->name, 0)))
+		return rd_err(r, "out of memory");
+	t->n = n;
+	t->col = mv_alloc((size_t)(ntok - 2), sizeof *t->col);
+	if (!t->col)
+		return rd_err(r, "out of memory");
+	for (i = 2; i < ntok; i++) {
+		mv_col *c = &t->col[t->ncol++];
+		c->name = mv_strdup(tok[i]);
+		c->is_word = is_word_column(tok[i]) ? 1 : is_required(sec, tok[i]) ? 0 : -1;
+		/* -1: an unknown column, typed by its first row */
+		if (!c->name)
+			return rd_err(r, "out of memory");
+	}
+	return 0;
+}
+
+static int
+type_columns(reader *r, mv_table *t, char **tok)
+{
+	double v;
+	int i;
+
+	for (i = 0; i < t->ncol; i++) {
+		mv_col *c = &t->col[i];
+		if (c->is_word < 0)
+			c->is_word = parse_number(tok[i], &v) && mv_word_ok(tok[i]) &&
+			             strcmp(tok[i], "nan") && strcmp(tok[i], "inf") &&
+			             strcmp(tok[i], "infinity");
+		if (col_alloc(c, t->n))
+			return rd_err(r, "out of memory");
+	}
+	return 0;
+}
+
+static int
+read_cell(reader *r, mv_col *c, long row, const char *tok)
+{
+	if (c->is_word) {
+		int k;
+		if (!mv_word_ok(tok))
+			return rd_err(r, "column %s: expected a lowercase word, got '%s'", c->name, tok);
+		if ((k = mv_col_intern(c, tok)) < 0)
+			return rd_err(r, "out of memory");
+		c->code[row] = k;
+		return 0;
+	}
+	if (parse_number(tok, &c->num[row]))
+		return rd_err(r, "column %s: expected a finite number, got '%s'", c->name, tok);
+	return 0;
+}
+
+static int
+check_index(reader *r, const struct section *sec, mv_table *t, long row, long nvert)
+{
+	int i;
+
+	for (i = 0; sec->index[i]; i++) {
+		const double *col = mv_table_num(t, sec->index[i]);
+		double v;
+		if (!col)
+			return rd_err(r, "column %s: expected vertex indices", sec->index[i]);
+		v = col[row];
+		if (v != floor(v) || v < 0 || v >= (double)nvert) {
+			if (v != floor(v))
+				return rd_err(r, "column %s: expected a vertex index, got %.17g",
+				              sec->index[i], v);
+			return rd_err(r, "vertex %.17g out of range (0..%ld)", v, nvert - 1);
+		}
+	}
+	return 0;
+}
+
+/* A mesh numbers its grid rows and columns, trees, tree nodes and layers
+ * by fewer than it has vertices: a larger number is a damaged stream, and
+ * one that sizes an array (j, k in lib/design/intersect.c) would overflow it. */
+static int
+check_count(reader *r, const struct section *sec, mv_table *t, long row, long nvert)
+{
+	int i;
+
+	for (i = 0; sec->count[i]; i++) {
+		const double *col = mv_table_num(t, sec->count[i]);
+		if (col && (col[row] != floor(col[row]) || col[row] < 0 || col[row] > (double)nvert))
+			return rd_err(r, "column %s: expected an integer in 0..%ld (the vertex count), got %.17g",
+			              sec->count[i], nvert, col[row]);
+	}
+	return 0;
+}
+
+/* A position of 1e308 cm is finite, but a difference of two overflows:
+ * lengths, boxes and bucket grids would be inf or nan downstream. */
+static int
+check_coord(reader *r, const struct section *sec, mv_table *t, long row)
+{
+	int i;
+
+	for (i = 0; sec->coord[i]; i++) {
+		const double *col = mv_table_num(t, sec->coord[i]);
+		if (col && !(fabs(col[row]) <= MV_STREAM_MAXCOORD))
+			return rd_err(r, "column %s: expected a position in [-%g, %g] cm, got %.17g",
+			              sec->coord[i], MV_STREAM_MAXCOORD, MV_STREAM_MAXCOORD, col[row]);
+	}
+	return 0;
+}
+
+/* Rows are gathered CHUNK lines at a time and their numbers parsed in
+ * parallel (strtod dominates reading); words, indices and messages are
+ * handled in order, so the first bad line is reported as if read serially. */
+#define CHUNK 16384
+
+typedef struct {
+	char *arena;          /* the chunk's lines, NUL-separated */
+	size_t len, cap;
+	size_t *off;          /* line i starts at arena + off[i] */
+	long *lineno;
+	int *nfield;          /* fields found (ncol + 1: more than ncol) */
+	int *badcol;          /* first column that is not a number, -1 none */
+	char **tok;           /* CHUNK x ncol token pointers */
+} chunk;
+
+static int
+chunk_init(chunk *c, int ncol)
+{
+	memset(c, 0, sizeof *c);
+	c->off = malloc(CHUNK * sizeof *c->off);
+	c->lineno = malloc(CHUNK * sizeof *c->lineno);
+	c->nfield = malloc(CHUNK * sizeof *c->nfield);
+	c->badcol = malloc(CHUNK * sizeof *c->badcol);
+	c->tok = malloc((size_t)CHUNK * (size_t)(ncol + 1) * sizeof *c->tok);
+	return !c->off || !c->lineno || !c->nfield || !c->badcol || !c->tok;
+}
+
+static void
+chunk_free(chunk *c)
+{
+	free(c->arena);
+	free(c->off);
+	free(c->lineno);
+	free(c->nfield);
+	free(c->badcol);
+	free(c->tok);
+}
+
+static int
+chunk_add(chunk *c, long i, const char *line, long lineno)
+{
+	size_t n = strlen(line) + 1;
+
+	if (c->len + n > c->cap) {
+		size_t cap = c->cap ? c->cap : 1 << 20;
+		char *p;
+		while (cap < c->len + n)
+			cap *= 2;
+		if (!(p = realloc(c->arena, cap)))
+			return 1;
+		c->arena = p;
+		c->cap = cap;
+	}
+	memcpy(c->arena + c->len, line, n);
+	c->off[i] = c->len;
+	c->lineno[i] = lineno;
+	c->len += n;
+	return 0;
+}
+
+/* Is the first word of s "end" or a section name (a row count too low)? */
+static const char *
+stray_header(const char *s, char *word, size_t size)
+{
+	size_t n = 0;
+
+	while (*s == ' ' || *s == '\t')
+		s++;
+	while (s[n] && s[n] != ' ' && s[n] != '\t' && n + 1 < size) {
+		word[n] = s[n];
+		n++;
+	}
+	word[n] = 0;
+	return !strcmp(word, "end") || find_section(word) ? word : NULL;
+}
+
+/* Up to CHUNK rows into c; returns the count, or -1 after an error. */
+static long
+gather(reader *r, mv_table *t, chunk *c, long row)
+{
+	long i = 0;
+	char word[64];
+
+	c->len = 0;
+	while (i < CHUNK && row + i < t->n) {
+		if (!next_line(r)) {
+			rd_err(r, "end of input after %ld of %ld rows (stream cut short?)", row + i, t->n);
+			return -1;
+		}
+		if (blank(r->buf) || comment_text(r->buf))
+			continue;
+		if (stray_header(r->buf, word, sizeof word)) {
+			rd_err(r, "'%s' after %ld of %ld rows (wrong count, or stream cut short?)", word,
+			       row + i, t->n);
+			return -1;
+		}
+		if (chunk_add(c, i, r->buf, r->line)) {
+			rd_err(r, "out of memory");
+			return -1;
+		}
+		i++;
+	}
+	return i;
+}
+
+/* Splits line i and parses its number cells into the table. */
+static void
+parse_line(chunk *c, mv_table *t, long i, long row)
+{
+	char **tok = c->tok + (size_t)i * (size_t)(t->ncol + 1);
+	int k;
+
+	c->nfield[i] = split(c->arena + c->off[i], tok, t->ncol);
+	c->badcol[i] = -1;
+	if (c->nfield[i] != t->ncol)
+		return;
+	for (k = 0; k < t->ncol; k++)
+		if (!t->col[k].is_word && parse_number(tok[k], &t->col[k].num[row + i])) {
+			c->badcol[i] = k;
+			return;
+		}
+}
+
+/* In order: field counts, numbers, words, indices of the chunk's lines. */
+static int
+finish_lines(reader *r, const struct section *sec, mv_table *t, chunk *c, long cnt, long row,
+             long nvert)
+{
+	long i;
+	int k;
+
+	for (i = 0; i < cnt; i++) {
+		char **tok = c->tok + (size_t)i * (size_t)(t->ncol + 1);
+		int n = c->nfield[i];
+		r->line = t->line[row + i] = c->lineno[i];
+		if (n != t->ncol)
+			return rd_err(r, "expected %d fields, got %s%d (row %ld of %ld)", t->ncol,
+			              n > t->ncol ? "more than " : "", n > t->ncol ? t->ncol : n, row + i + 1,
+			              t->n);
+		for (k = 0; k < t->ncol; k++) {
+			if (k == c->badcol[i])
+				return rd_err(r, "column %s: expected a finite number, got '%s'", t->col[k].name,
+				              tok[k]);
+			if (t->col[k].is_word && read_cell(r, &t->col[k], row + i, tok[k]))
+				return 1;
+		}
+		if (sec->index[0] && check_index(r, sec, t, row + i, nvert))
+			return 1;
+		if (check_count(r, sec, t, row + i, nvert) || check_coord(r, sec, t, row + i))
+			return 1;
+	}
+	return 0;
+}
+
+static int
+read_rows(reader *r, mv_stream *s, mv_table *t, const struct section *sec)
+{
+	mv_table *vt = mv_stream_table(s, "vertices");
+	long row = 0, cnt, last = 0, i;
+	chunk c;
+	int k, rc = 0;
+
+	if (chunk_init(&c, t->ncol) || !(t->line = mv_alloc((size_t)t->n, sizeof *t->line))) {
+		chunk_free(&c);
+		return rd_err(r, "out of memory");
+	}
+	if (t->n == 0)   /* no row to type unknown columns by: numbers */
+		for (k = 0; k < t->ncol && !rc; k++) {
+			if (t->col[k].is_word < 0)
+				t->col[k].is_word = 0;
+			if (col_alloc(&t->col[k], 0))
+				rc = rd_err(r, "out of memory");
+		}
+	while (!rc && row < t->n) {
+		if ((cnt = gather(r, t, &c, row)) < 0) {
+			rc = 1;
+			break;
+		}
+		last = r->line;
+		if (row == 0) {   /* type unknown columns by the first row */
+			char *copy = mv_strdup(c.arena), **tok = c.tok;
+			int n = copy ? split(copy, tok, t->ncol) : 0;
+			r->line = c.lineno[0];
+			rc = !copy ? rd_err(r, "out of memory")
+			           : n == t->ncol ? type_columns(r, t, tok) : 0;
+			free(copy);
+			if (rc)
+				break;
+			for (k = 0; k < t->ncol && n != t->ncol; k++) {   /* a bad first row: */
+				if (t->col[k].is_word < 0)                     /* reported below */
+					t->col[k].is_word = 0;
+				if (col_alloc(&t->col[k], t->n))
+					rc = rd_err(r, "out of memory");
+			}
+		}
+#pragma omp parallel for schedule(static) if (cnt > 1024)
+		for (i = 0; i < cnt; i++)
+			parse_line(&c, t, i, row);
+		rc = rc || finish_lines(r, sec, t, &c, cnt, row, vt->n);
+		r->line = last;
+		row += cnt;
+	}
+	chunk_free(&c);
+	return rc;
+}
+
+static int
+read_meta(reader *r, mv_stream *s, char *line)
+{
+	char *key = line, *val;
+
+	const char *c;
+
+	while (*key == ' ' || *key == '\t')
+		key++;
+	for (val = key; *val && *val != ' ' && *val != '\t'; val++)
+		;
+	if (*val)
+		*val++ = 0;
+	while (*val == ' ' || *val == '\t')
+		val++;
+	for (c = key; *c; c++)
+		if (!isalnum((unsigned char)*c) && *c != '_' && *c != '-' && *c != '.')
+			break;
+	if (*c || !isalpha((unsigned char)*key))
+		return rd_err(r, "bad metadata key '%s' (expected a letter, then letters, digits, "
+		              "'_', '-' or '.')", key);
+	if (!*val)
+		return rd_err(r, "metadata '%s' has no value", key);
+	for (char *end = val + strlen(val); end > val && (end[-1] == ' ' || end[-1] == '\t');)
+		*--end = 0;
+	if (meta_put(s, key, val))
+		return rd_err(r, "out of memory");
+	return 0;
+}
+
+static int
+read_body(reader *r, mv_stream *s)
+{
+	char *tok[256];
+	const char *c;
+	int n;
+
+	for (;;) {
+		r->section = NULL;
+		if (!next_line(r))
+			return rd_err(r, "missing 'end' line (stream cut short?)");
+		if (blank(r->buf))
+			continue;
+		if ((c = comment_text(r->buf))) {
+			mv_stream_comment(s, c);
+			continue;
+		}
+		char *copy = mv_strdup(r->buf);
+		if (!copy)
+			return rd_err(r, "out of memory");
+		n = split(r->buf, tok, 255);
+		const struct section *sec = n > 0 ? find_section(tok[0]) : NULL;
+		if (n == 1 && !strcmp(tok[0], "end")) {
+			free(copy);
+			if (!mv_stream_table(s, "vertices"))
+				return rd_err(r, "no vertices section");
+			return 0;
+		}
+		if (sec) {
+			free(copy);
+			mv_table *t;
+			if (n > 255)
+				return rd_err(r, "too many columns");
+			if (read_header(r, s, tok, n, sec))
+				return 1;
+			t = mv_stream_table(s, sec->name);
+			if (read_rows(r, s, t, sec))
+				return 1;
+			continue;
+		}
+		if (s->ntab) {
+			/* after a table's rows: most likely one row more than its count */
+			const mv_table *last = s->tab[s->ntab - 1];
+			free(copy);
+			if (find_section(tok[0]) || mv_word_ok(tok[0]))
+				return rd_err(r, "unknown section '%.40s'", tok[0]);
+			return rd_err(r, "%s: %ld rows as counted, then '%.40s': expected a section or 'end' "
+			              "(row count too small?)", last->name, last->n, tok[0]);
+		}
+		n = read_meta(r, s, copy);
+		free(copy);
+		if (n)
+			return 1;
+	}
+}
+
+int
+mv_stream_read(mv_stream **out, FILE *f, const char *name, mv_err *e)
+{
+	reader r = {f, name, 0, NULL, 0, e, NULL};
+	mv_stream *s;
+	int rc;
+
+	*out = NULL;
+	if ((rc = read_magic(&r))) {
+		if (rc < 0 && ferror(f))
+			rc = mv_err_set(e, "%s: read error: %s", name, strerror(errno));
+		else if (rc < 0 && r.line > 0)
+			rc = mv_err_set(e, "%s:%ld: no stream (expected 'mv %d')", name, r.line,
+			                MV_FORMAT_MAJOR);
+		free(r.buf);
+		return rc;
+	}
+	if (!(s = mv_stream_new())) {
+		free(r.buf);
+		return mv_err_set(e, "%s: out of memory", name);
+	}
+	rc = read_body(&r, s);
+	if (!rc && ferror(f))
+		rc = mv_err_set(e, "%s: read error: %s", name, strerror(errno));
+	free(r.buf);
+	if (rc) {
+		mv_stream_free(s);
+		return 1;
+	}
+	*out = s;
+	return 0;
+}
+
+int
+mv_stream_read_path(mv_stream **out, const char *path, mv_err *e)
+{
+	FILE *f;
+	int rc;
+
+	if (!path || !strcmp(path, "-")) {
+		rc = mv_stream_read(out, stdin, "<stdin>", e);
+		if (rc < 0)
+			rc = mv_err_set(e, "<stdin>: empty input (expected an mv stream)");
+		return rc;
+	}
+	if (!(f = fopen(path, "r")))
+		return mv_err_set(e, "%s: %s", path, strerror(errno));
+	rc = mv_stream_read(out, f, path, e);
+	if (rc < 0)
+		rc = mv_err_set(e, "%s: empty input (expected an mv stream)", path);
+	fclose(f);
+	return rc;
+}
+
+/* ---- writing -------------------------------------------------------------- */
+
+/* A growable text buffer; rows are formatted into one per chunk, chunks
+ * in parallel (printf's %.17g dominates writing), then written in order. */
+typedef struct {
+	char *p;
+	size_t len, cap;
+	int fail;
+} text;
+
+static void
+tput(text *b, const char *s, size_t n)
+{
+	if (b->len + n > b->cap) {
+		size_t cap = b->cap ? 2 * b->cap : 1 << 16;
+		char *q;
+		while (cap < b->len + n)
+			cap *= 2;
+		if (!(q = realloc(b->p, cap))) {
+			b->fail = 1;
+			return;
+		}
+		b->p = q;
+		b->cap = cap;
+	}
+	memcpy(b->p + b->len, s, n);
+	b->len += n;
+}
+
+static void
+tstr(text *b, const char *s)
+{
+	tput(b, s, strlen(s));
+}
+
+/* %.17g, with a fast path for integers (indices, counts) that prints the
+ * same digits. */
+static void
+tnum(text *b, double v)
+{
+	char tmp[40];
+	int n;
+
+	if (v == floor(v) && fabs(v) < 1e15 && !(v == 0 && signbit(v))) {
+		long long k = (long long)v;
+		unsigned long long u = k < 0 ? (unsigned long long)(-k) : (unsigned long long)k;
+		char *q = tmp + sizeof tmp;
+		do
+			*--q = (char)('0' + u % 10);
+		while (u /= 10);
+		if (k < 0)
+			*--q = '-';
+		tput(b, q, (size_t)(tmp + sizeof tmp - q));
+		return;
+	}
+	n = mv_num_format(v, tmp);
+	tput(b, tmp, (size_t)n);
+}
+
+static int
+tflush(text *b, FILE *f)
+{
+	int bad = b->fail || (b->len && fwrite(b->p, 1, b->len, f) != b->len);
+
+	b->len = 0;
+	return bad;
+}
+
+static int
+check_cells(const mv_table *t, mv_err *e)
+{
+	char row[96];
+	long r;
+	int i;
+
+	for (i = 0; i < t->ncol; i++) {
+		const mv_col *c = &t->col[i];
+		for (r = 0; r < t->n; r++)
+			if (c->is_word ? c->code[r] < 0 : !isfinite(c->num[r]))
+				return mv_err_set(e, "%s: column %s is %s", mv_table_row(t, r, row, sizeof row),
+				                  c->name, c->is_word ? "unset" : "not finite");
+	}
+	return 0;
+}
+
+static void
+format_rows(text *b, const mv_table *t, long r0, long r1)
+{
+	long r;
+	int i;
+
+	for (r = r0; r < r1; r++) {
+		for (i = 0; i < t->ncol; i++) {
+			const mv_col *c = &t->col[i];
+			if (i)
+				tput(b, " ", 1);
+			if (c->is_word)
+				tstr(b, c->dict[c->code[r]]);
+			else
+				tnum(b, c->num[r]);
+		}
+		tput(b, "\n", 1);
+	}
+}
+
+#define WCHUNK 8192
+#define WGROUP 16   /* chunks formatted at once */
+
+static int
+write_table(text *head, FILE *f, const mv_table *t, mv_err *e)
+{
+	text part[WGROUP];
+	char tmp[32];
+	long c0, nchunk = (t->n + WCHUNK - 1) / WCHUNK;
+	int i, bad = 0;
+
+	tstr(head, t->name);
+	snprintf(tmp, sizeof tmp, " %ld", t->n);
+	tstr(head, tmp);
+	for (i = 0; i < t->ncol; i++) {
+		tput(head, " ", 1);
+		tstr(head, t->col[i].name);
+	}
+	tput(head, "\n", 1);
+	bad = tflush(head, f);
+	memset(part, 0, sizeof part);
+	for (c0 = 0; c0 < nchunk && !bad; c0 += WGROUP) {
+		long k, nk = nchunk - c0 < WGROUP ? nchunk - c0 : WGROUP;
+#pragma omp parallel for schedule(dynamic) if (nk > 1)
+		for (k = 0; k < nk; k++) {
+			long r0 = (c0 + k) * WCHUNK, r1 = r0 + WCHUNK < t->n ? r0 + WCHUNK : t->n;
+			format_rows(&part[k], t, r0, r1);
+		}
+		for (k = 0; k < nk; k++)
+			bad |= tflush(&part[k], f);
+	}
+	for (i = 0; i < WGROUP; i++)
+		free(part[i].p);
+	return bad ? mv_err_set(e, "write error: %s", strerror(errno)) : 0;
+}
+
+int
+mv_stream_write(const mv_stream *s, FILE *f, const char *provenance, mv_err *e)
+{
+	text b = {NULL, 0, 0, 0};
+	int i, rc = 0;
+
+	/* every table is checked before the first byte: a stage that fails
+	 * leaves stdout empty, not a stream cut short for the next one */
+	for (i = 0; i < s->ntab; i++)
+		if (check_cells(s->tab[i], e))
+			return 1;
+	tstr(&b, "mv 1\n");
+	for (i = 0; i < s->ncomment; i++) {
+		tstr(&b, "# ");
+		tstr(&b, s->comment[i]);
+		tput(&b, "\n", 1);
+	}
+	if (provenance) {
+		tstr(&b, "# ");
+		tstr(&b, provenance);
+		tput(&b, "\n", 1);
+	}
+	for (i = 0; i < s->nmeta; i++) {
+		tstr(&b, s->meta[i].key);
+		tput(&b, " ", 1);
+		tstr(&b, s->meta[i].val);
+		tput(&b, "\n", 1);
+	}
+	for (i = 0; i < s->ntab && !rc; i++)
+		rc = write_table(&b, f, s->tab[i], e);
+	if (!rc) {
+		tstr(&b, "end\n");
+		if (tflush(&b, f) || fflush(f))
+			rc = mv_err_set(e, "write error: %s", strerror(errno));
+	}
+	free(b.p);
+	return rc;
+}
