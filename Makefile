@@ -72,7 +72,8 @@ $(O)/bench/%: bench/%.c $(LIB_A)
 deps:
 	@sh scripts/deps
 
-check: deps
+check:
+	@sh scripts/deps --check
 	@$(MAKE) --no-print-directory all-tests
 	@MVBIN=$(BIN) MVTESTBIN=$(O)/tests MVCC="$(CC)" MVCFLAGS="$(MV_CFLAGS) $(CFLAGS)" sh tests/run
 

@@ -1,7 +1,8 @@
 /* mv.h: the one public header of libmv, the mvtools library.
  *
  * Conventions: functions are mv_<module>_<verb>; they never exit or print
- * (except the cli module, which formats diagnostics for programs); on
+ * (except base/cli, which formats diagnostics for programs, and
+ * design/clisolve, the solving programs' help and progress lines); on
  * failure they return non-zero and fill an mv_err.  Units are cgs.
  * Module headers below hold each module's declarations.
  */

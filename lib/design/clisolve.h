@@ -1,7 +1,8 @@
 /* clisolve.h: what the solving programs (mv-equilibrium, mv-constitute)
  * share on the command line: the Newton and UMFPACK options, their help
- * lines, the progress log and the summary on stderr.  Part of the cli
- * layer: it prints, it never exits. */
+ * lines, the progress log and the summary on stderr.  One of the two
+ * library modules that print (with base/cli): it writes the programs'
+ * help and progress lines, it never exits. */
 #ifndef MV_CLISOLVE_H
 #define MV_CLISOLVE_H
 

@@ -1,4 +1,4 @@
-/* sparse.c: the one UMFPACK wrapper (sparse.h).
+/* sparse.c: the one SuiteSparse wrapper, UMFPACK and CHOLMOD (sparse.h).
  *
  * Triplets (Ti, Tj, Tx) are kept in assembly order.  A new pattern gives the
  * compressed columns (Ap, Ai) and Map: triplet t lands in Ax[Map[t]]

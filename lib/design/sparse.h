@@ -1,4 +1,4 @@
-/* sparse.h: the one UMFPACK wrapper: a square sparse matrix assembled from
+/* sparse.h: the one SuiteSparse wrapper: a square sparse matrix assembled from
  * triplets (duplicates summed), factored by LU, solved.
  *
  * The assembler calls mv_sparse_begin, then mv_sparse_add for every entry

@@ -2,6 +2,7 @@
 # program's --help is in its man page and every option in the page is in
 # --help; README names every program.
 . tests/cli/lib.sh
+optional "command -v mandoc" mandoc &&
 for page in man/*.1 man/*.5 man/*.7; do
 	mandoc -Tlint -W warning "$page" >"$T/lint" 2>&1
 	check "mandoc -Tlint $page is clean" [ ! -s "$T/lint" ]

@@ -20,3 +20,11 @@ expect_fail() {
 }
 # num_close A B TOL: |A - B| <= TOL
 num_close() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
+# optional CMD WHAT: CMD (a program, or a shell test) is there; if not, as
+# root a failure (make deps installs WHAT), otherwise a skip; false then.
+optional() {
+	if sh -c "$1" >/dev/null 2>&1; then return 0; fi
+	if [ "$(id -u)" = 0 ]; then nok "$2 is missing (make deps installs it)"
+	else ok "skipped: no $2 (as root, make deps installs it)"; fi
+	return 1
+}

@@ -23,7 +23,7 @@ port=${TUNE_URL#http://127.0.0.1:}
 port=${port%/}
 expect_fail "a second server on the same port: a clear failure" 1 "cannot listen on 127.0.0.1:$port" \
 	"$M/mv-tune" -q -N 32 --port "$port"
-python3 tests/cli/tune_api.py "$TUNE_URL" "$T/run"
+optional "command -v python3" python3 && python3 tests/cli/tune_api.py "$TUNE_URL" "$T/run"
 
 # the saved coefficients rebuild the saved valve through the pipeline
 p=$(awk '$1 == "pressure" { print $2 }' "$T/run/tune-001.mv")

@@ -5,14 +5,7 @@
 # (WebGL by SwiftShader, no GPU needed).
 . tests/cli/lib.sh
 . tests/cli/tune.inc
-if ! command -v chromium >/dev/null 2>&1; then
-	if [ "$(id -u)" = 0 ]; then
-		nok "chromium is missing (scripts/deps installs it)"
-	else
-		ok "skipped: no chromium (as root, scripts/deps installs it)"
-	fi
-	exit 0
-fi
+optional "command -v chromium && command -v python3" "chromium or python3" || exit 0
 mkdir "$T/run" "$T/profile"
 tune_start "$T/run" -N 32 || nok "mv-tune starts"
 timeout 90 chromium --headless=new --no-sandbox --no-first-run --disable-extensions --disable-dev-shm-usage \

@@ -9,7 +9,7 @@ check "pipeline builds a thickened stream" test -s "$T/t.mv"
 "$MVBIN/mv-vtk" "$T/t.mv" >"$T/t.vtk"
 "$MVBIN/mv-vtk" --format xml "$T/t.mv" >"$T/t.vtp"
 check "legacy header" grep -q '^# vtk DataFile Version 3.0$' "$T/t.vtk"
-if $PY -c 'import vtkmodules.vtkIOLegacy, vtkmodules.vtkIOXML' 2>/dev/null; then
+if optional "$PY -c 'import vtkmodules.vtkIOLegacy, vtkmodules.vtkIOXML'" python3-vtk9; then
 	$PY tests/cli/vtk_check.py "$T/t.vtk" "$T/t.mv"
 	$PY tests/cli/vtk_check.py "$T/t.vtp" "$T/t.mv"
 	"$MVBIN/mv-ring" -N 32 >"$T/ring.mv"
@@ -19,8 +19,6 @@ import sys
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 r = vtkXMLPolyDataReader(); r.SetFileName('$T/ring.vtp'); r.Update()
 sys.exit(r.GetOutput().GetNumberOfPoints() != 32)"
-else
-	nok "python3-vtk9 missing: run make deps (as root) to install VTK's readers"
 fi
 "$MVBIN/mv-vtk" -f segments "$T/t.mv" >"$T/seg"
 check "segments: one line per link" test "$(grep -vc '^#' "$T/seg")" -eq "$(awk '/^links/ { print $2 }' "$T/t.mv")"
