@@ -14,13 +14,12 @@
 
 #include "mv.h"
 
-static unsigned long seed = 7;
+static uint64_t seed = 7;
 
 static double
 rnd(void)
 {
-	seed = seed * 6364136223846793005UL + 1442695040888963407UL;
-	return (double)(seed >> 11) / 9007199254740992.0;
+	return mv_num_uniform(&seed);
 }
 
 typedef double (*timed)(mv_interact *it, const double *F, double *const *f, double *U);

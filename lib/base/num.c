@@ -255,3 +255,10 @@ mv_num_parse(const char *s, char **end)
 	*end = (char *)p;
 	return neg ? -v : v;
 }
+
+double
+mv_num_uniform(uint64_t *state)
+{
+	*state = *state * 6364136223846793005u + 1442695040888963407u;
+	return (double)(*state >> 11) / 9007199254740992.0;   /* 53 bits / 2^53 */
+}

@@ -14,13 +14,12 @@
 #include "mv.h"
 #include "t.h"
 
-static unsigned long seed = 4242;
+static uint64_t seed = 4242;
 
 static double
 rnd(void)
 {
-	seed = seed * 6364136223846793005UL + 1442695040888963407UL;
-	return (double)(seed >> 11) / 9007199254740992.0 - 0.5;
+	return mv_num_uniform(&seed) - 0.5;
 }
 
 typedef struct {

@@ -16,10 +16,9 @@
 static const double untouched = 7.25;
 
 static double
-rnd(unsigned *s)
+rnd(uint64_t *s)
 {
-	*s = *s * 1103515245u + 12345u;
-	return ((*s >> 8) & 0xffff) / 65536.0 - 0.5;
+	return mv_num_uniform(s) - 0.5;
 }
 
 /* Stored index and axis indices of point q of s. */
@@ -105,7 +104,7 @@ compare(const mv_stag *s, const double *got, const double *want, int *kept)
 }
 
 static void
-fill(const mv_stag *s, double *v, unsigned *seed, int zero_walls)
+fill(const mv_stag *s, double *v, uint64_t *seed, int zero_walls)
 {
 	long q;
 
@@ -130,7 +129,7 @@ one_grid(int dim, const int *n, const int *bc, const char *name)
 {
 	double h[3] = {0.1, 0.13, 0.07}, lo[3] = {0, 0, 0}, *u[3] = {NULL}, *out[3] = {NULL};
 	double *ref[3] = {NULL}, *p, *div, *dref, tol = 1e-14, err;
-	unsigned seed = 12345;
+	uint64_t seed = 12345;
 	mv_grid g;
 	mv_err e;
 	long q;

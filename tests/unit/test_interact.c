@@ -13,13 +13,12 @@
 #include "mv.h"
 #include "t.h"
 
-static unsigned long seed = 12345;
+static uint64_t seed = 12345;
 
 static double
 rnd(void)
 {
-	seed = seed * 6364136223846793005UL + 1442695040888963407UL;
-	return (double)(seed >> 11) / 9007199254740992.0;
+	return mv_num_uniform(&seed);
 }
 
 /* sum over the unknowns of s of a b (b NULL: of a) */

@@ -15,13 +15,12 @@
 #include "mv.h"
 #include "t.h"
 
-static unsigned long seed = 2718281;
+static uint64_t seed = 2718281;
 
 static double
 rnd(void)
 {
-	seed = seed * 6364136223846793005UL + 1442695040888963407UL;
-	return (double)(seed >> 11) / 9007199254740992.0;
+	return mv_num_uniform(&seed);
 }
 
 typedef struct {

@@ -6,15 +6,14 @@
 #include "t.h"
 
 static double
-rnd(unsigned *s)
+rnd(uint64_t *s)
 {
-	*s = *s * 1103515245u + 12345u;
-	return ((*s >> 8) & 0xffff) / 65536.0 - 0.5;
+	return mv_num_uniform(s) - 0.5;
 }
 
 /* max |(a - b L) y - x| / max |x| over the unknowns after solving. */
 static double
-residual(const mv_grid *g, const mv_stag *s, double a, double b, unsigned seed)
+residual(const mv_grid *g, const mv_stag *s, double a, double b, uint64_t seed)
 {
 	double *x = mv_grid_alloc(s), *y = mv_grid_alloc(s), *ly = mv_grid_alloc(s);
 	double worst = 0, xmax = 0, mean = 0;
