@@ -5,8 +5,9 @@
  * target anchored where its vertex starts) and NAME.inst (the flow
  * meter); the authors' application adds NAME.papillary (the moving
  * roots) and reads the drive as a Fourier file.  Everything is written
- * in the stream's order, which mv-thicken makes mv-model(7) section 7.8's, with its
- * number formats, so files can be compared line by line. */
+ * in mv-model(7) section 7.8's order and number formats, so files can be
+ * compared line by line with the authors': the stream's order, but for the
+ * partition's springs (spring_order). */
 #include <dirent.h>
 #include <errno.h>
 #include <limits.h>
@@ -299,26 +300,137 @@ spring_flag(const model *m, flags *fl, long r)
 	return 0;
 }
 
+/* ---- the springs' order (mv-model(7) section 7.8) -------------------- */
+
+enum { S_VALVE, S_RING, S_RAY, S_GRID, S_KINDS };
+
+static int
+spring_kind(const model *m, long r)
+{
+	const char *reg = mv_col_str(m->lreg, r);
+
+	return !strcmp(reg, "net_ring") ? S_RING : !strcmp(reg, "net_ray") ? S_RAY
+	       : !strncmp(reg, "net_", 4) ? S_GRID : S_VALVE;
+}
+
+static int
+on_partition(const model *m, long i)
+{
+	return !strncmp(mv_col_str(m->vreg, i), "net_", 4);
+}
+
+/* A tie belongs to its upper layer, as in the stream. */
+static long
+spring_layer(const model *m, long r)
+{
+	return layer_of(m, (long)fmax(m->a[r], m->b[r]));
+}
+
+typedef struct {
+	const model *m;
+	long *order, q, *next;   /* next[v]: the ray spring whose lower end is partition vertex v */
+	char *kind, *done;
+} sorter;
+
+static void
+take(sorter *t, long r)
+{
+	t->order[t->q++] = r;
+	t->done[r] = 1;
+}
+
+static void
+take_kind(sorter *t, long c, int kind)
+{
+	long r;
+
+	for (r = 0; r < t->m->l->n; r++)
+		if (!t->done[r] && t->kind[r] == kind && spring_layer(t->m, r) == c)
+			take(t, r);
+}
+
+/* Each ray whole: from its spring at the leaflet ring vertex outward,
+ * along increasing indices; then any ray spring no ring vertex reaches. */
+static void
+take_rays(sorter *t, long c)
+{
+	const model *m = t->m;
+	long r, x;
+
+	for (r = 0; r < m->l->n; r++)
+		if (t->kind[r] == S_RAY && spring_layer(m, r) == c && !on_partition(m, (long)fmin(m->a[r], m->b[r])))
+			for (x = r; x >= 0 && !t->done[x]; x = t->next[(long)fmax(m->a[x], m->b[x])])
+				take(t, x);
+	take_kind(t, c, S_RAY);
+}
+
+/* The authors' order, per layer: the valve's springs and the ties in the
+ * stream's order, the partition's rings, each ray whole, the Cartesian
+ * net.  mv-thicken keeps each ray's first spring (it starts at a valve
+ * vertex) with the valve's; the simulation's order stays the stream's. */
+static int
+spring_order(const model *m, long *order, mv_err *e)
+{
+	sorter t = {m, order, 0, mv_alloc((size_t)m->v->n + 1, sizeof *t.next),
+	            mv_alloc((size_t)m->l->n + 1, 1), mv_alloc((size_t)m->l->n + 1, 1)};
+	long r, c, i;
+
+	if (!t.next || !t.kind || !t.done) {
+		free(t.next), free(t.kind), free(t.done);
+		return mv_err_set(e, "out of memory");
+	}
+	for (i = 0; i < m->v->n; i++)
+		t.next[i] = -1;
+	for (r = m->l->n - 1; r >= 0; r--) {
+		long lo = (long)fmin(m->a[r], m->b[r]);
+		t.kind[r] = (char)spring_kind(m, r);
+		if (t.kind[r] == S_RAY && on_partition(m, lo))
+			t.next[lo] = r;   /* the first such spring in the stream's order */
+	}
+	for (c = 0; c < m->layers; c++) {
+		take_kind(&t, c, S_VALVE);
+		take_kind(&t, c, S_RING);
+		take_rays(&t, c);
+		take_kind(&t, c, S_GRID);
+	}
+	free(t.next), free(t.kind), free(t.done);
+	return t.q == m->l->n ? 0 : mv_err_set(e, "%ld of %ld springs in layers 0 .. %ld: a spring's "
+	                                        "layer column is out of range", t.q, m->l->n, m->layers - 1);
+}
+
+/* What the authors' application reads as kappa: for a collagen spring
+ * (function 1) the k its registered function multiplies by 4643.4, so the
+ * C^1 law's kappa, which holds that factor, is divided by it; the run's
+ * law holds k itself.  Linear springs: kappa in dyn/cm, as IBAMR's. */
+static double
+file_kappa(const model *m, long r)
+{
+	return mv_law_code(mv_col_str(m->law, r)) == MV_LAW_COLLAGEN ? m->kappa[r] / MV_COLLAGEN_RUN_FACTOR
+	                                                              : m->kappa[r];
+}
+
 static int
 write_spring(FILE *f, const model *m, mv_err *e)
 {
 	flags fl = {mv_alloc((size_t)m->v->n + 1, sizeof *fl.ring), 0, m->N / 128, m->N / 32};
-	long r, i, q = 0;
+	long *order = mv_alloc((size_t)m->l->n + 1, sizeof *order), s, i, q = 0;
 
-	if (!fl.ring)
-		return mv_err_set(e, "out of memory");
+	if (!fl.ring || !order || spring_order(m, order, e)) {
+		free(fl.ring), free(order);
+		return fl.ring && order ? 1 : mv_err_set(e, "out of memory");
+	}
 	fl.sl = fl.sl < 1 ? 1 : fl.sl, fl.sm = fl.sm < 1 ? 1 : fl.sm;
 	for (i = 0; i < m->v->n; i++)
 		if (region_is(m->vreg, i, "net_ring") && layer_of(m, i) == 0)
 			fl.ring[i] = q++ / m->N + 1;
 	fprintf(f, "%ld\n", m->l->n);
-	for (r = 0; r < m->l->n; r++) {
-		long a = (long)m->a[r], b = (long)m->b[r];
+	for (s = 0; s < m->l->n; s++) {
+		long r = order[s], a = (long)m->a[r], b = (long)m->b[r];
 		int fcn = mv_law_code(mv_col_str(m->law, r)) != MV_LAW_LINEAR;
 		fprintf(f, "%ld\t %ld\t %.14f\t %.14f\t %d\t # %d\n", a < b ? a : b, a < b ? b : a,
-		        m->kappa[r], m->rest[r], fcn, spring_flag(m, &fl, r));
+		        file_kappa(m, r), m->rest[r], fcn, spring_flag(m, &fl, r));
 	}
-	free(fl.ring);
+	free(fl.ring), free(order);
 	return 0;
 }
 

@@ -31,9 +31,11 @@ typedef struct {
  * .target_positions, fourier_coeffs.txt and input3d for the structure s
  * (mv-thicken --partition: targets, partition, collagen kappa and rest)
  * as the scene sc simulates it: sc's papillary motion when it sets one,
- * the balanced start when sc says so (mv-ibsim's anchors X - F/k).  All
- * files go first into a temporary directory beside dir, renamed at the
- * end: on failure nothing is left.  st may be NULL.  0 or 1. */
+ * the balanced start when sc says so (mv-ibsim's anchors X - F/k).  The
+ * springs in the authors' order with the authors' kappa (mv-ibamr(1)).
+ * All files go first into a
+ * temporary directory beside dir, renamed at the end: on failure nothing
+ * is left.  st may be NULL.  0 or 1. */
 int mv_ibamr_write(const mv_stream *s, const mv_scene *sc, const mv_pressure_harmonics *drive,
                    const mv_ibamr_opts *o, const char *dir, mv_ibamr_stats *st, mv_err *e);
 

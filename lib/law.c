@@ -70,8 +70,8 @@ collagen_run(const mv_law *w, double L, double *dT)
 	if (E < 0.145) {
 		el = exp(49.9643 * E);
 		if (dT)
-			*dT = w->k * 4643.4 * 49.9643 * el / w->len;
-		return w->k * 4643.4 * (el - 1);
+			*dT = w->k * MV_COLLAGEN_RUN_FACTOR * 49.9643 * el / w->len;
+		return w->k * MV_COLLAGEN_RUN_FACTOR * (el - 1);
 	}
 	if (dT)
 		*dT = w->k * 3.25e8 / w->len;
@@ -127,7 +127,7 @@ mv_law_energy(const mv_law *w, double L)
 	case MV_LAW_COLLAGEN_RUN: {
 		/* below 0.145 the exponential; above, 3.25e8 k (E - 0.125) */
 		double E = L / w->len - 1, r = w->len, u;
-		u = exp_linear_energy(4643.4 * w->k, 49.9643, 0.145, 0, r, fmin(L, r * 1.145));
+		u = exp_linear_energy(MV_COLLAGEN_RUN_FACTOR * w->k, 49.9643, 0.145, 0, r, fmin(L, r * 1.145));
 		if (E > 0.145)
 			u += w->k * 3.25e8 * r * 0.5 * ((E - 0.125) * (E - 0.125) - 0.02 * 0.02);
 		return u;

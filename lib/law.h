@@ -25,6 +25,9 @@ typedef struct {
 
 #define MV_COLLAGEN_LAMBDA 49.9643
 #define MV_COLLAGEN_ESTAR 0.145
+/* The run's law multiplies its k by this below E = 0.145, as the
+ * authors' registered spring function does: their .spring file holds k. */
+#define MV_COLLAGEN_RUN_FACTOR 4643.4
 
 /* Tension at length L; *dT (if not NULL) gets dT/dL. */
 double mv_law_tension(const mv_law *w, double L, double *dT);

@@ -1,8 +1,13 @@
 # Reads an mv stream (mv-ibsim --dump-structure) and compares it with the
 # IBAMR files dir/NAME.* that mv-ibamr wrote: positions, springs (ends,
 # stiffness, rest length, function), targets (vertex, k, eta), anchors
-# (.target_positions, .papillary) and the papillary motion.  Prints the
-# first difference on stderr and exits 1; exits 0 when all agree.
+# (.target_positions, .papillary) and the papillary motion.  Springs are
+# matched by their ends (the file has the authors' order, the dump the
+# stream's), each link to one spring, and read through mv-ibamr(1)'s kappa
+# convention: a collagen spring of the C^1 law holds kappa / 4643.4 (the
+# application multiplies it back), every other spring the link's kappa.
+# Prints the first difference on stderr and exits 1; exits 0 when all
+# agree.
 # Usage: awk -v dir=DIR -v name=NAME -f ibamr.awk dump.mv
 function fail(msg) { print "ibamr.awk: " msg >"/dev/stderr"; bad = 1; exit 1 }
 function near(a, b, tol,   d, s) { d = a - b; if (d < 0) d = -d; s = b < 0 ? -b : b; return d <= tol * (1 + s) }
@@ -33,14 +38,22 @@ END {
 	}
 	f = base ".spring"
 	line(f); if (F[1] != cnt["links"]) fail(f ": count " F[1])
-	for (i = 0; i < cnt["links"]; i++) {
+	for (s = 0; s < cnt["links"]; s++) {
 		line(f)
+		key = F[1] " " F[2]
+		S[key, seen[key]++] = F[3] " " F[4] " " F[5]
+	}
+	for (i = 0; i < cnt["links"]; i++) {
 		a = V["links", i, "a"] + 0; b = V["links", i, "b"] + 0
-		lo = a < b ? a : b; hi = a < b ? b : a
-		fcn = V["links", i, "law"] == "linear" ? 0 : 1
-		if (F[1] != lo || F[2] != hi || F[5] != fcn) fail(f ": spring " i ": ends or function")
-		if (!near(F[3], V["links", i, "kappa"], 1e-13) || !near(F[4], V["links", i, "rest"], 1e-13))
-			fail(f ": spring " i ": kappa " F[3] " rest " F[4])
+		key = (a < b ? a : b) " " (a < b ? b : a)
+		if (used[key] >= seen[key]) fail(f ": link " i " (" key "): no spring left with these ends")
+		split(S[key, used[key]++], G, " ")
+		law = V["links", i, "law"]
+		fcn = law == "linear" ? 0 : 1
+		scale = law == "collagen" ? 4643.4 : 1
+		if (G[3] != fcn) fail(f ": link " i " (" key "): function " G[3])
+		if (!near(G[1], V["links", i, "kappa"] / scale, 1e-13) || !near(G[2], V["links", i, "rest"], 1e-13))
+			fail(f ": link " i " (" key ", law " law "): kappa " G[1] " rest " G[2])
 	}
 	f = base ".target"; g = base ".target_positions"
 	line(f); if (F[1] != cnt["targets"]) fail(f ": count " F[1])

@@ -1,19 +1,25 @@
 # mv-ibamr: with the run's options the files' counts, order and indices
-# are mv-model(7) section 7's check tables at N = 32, 64, 128; with the
-# defaults they are the structure mv-ibsim --scene chamber simulates (read
-# back and compared with --dump-structure); the drive's Fourier file, the
-# input database; refusals that leave nothing behind.
+# are mv-model(7) section 7's check tables at N = 32, 64, 128, the springs
+# in the authors' order (ibamr_order.awk states the rule) with the
+# authors' kappa convention; with the defaults they are the structure
+# mv-ibsim --scene chamber simulates (read back and compared with
+# --dump-structure, through the convention); the drive's Fourier file, the
+# input database; the chamber's checks and ranges, refusals that leave
+# nothing behind.
 . tests/cli/lib.sh
 B=$MVBIN
 unloaded() { $B/mv-ring -N "$1" | $B/mv-mesh | $B/mv-equilibrium -q | $B/mv-constitute -q; }
 first() { sed -n "$2p" "$1" | awk '{ print $1 }'; }
 count_lines() { awk -v want="$2" 'NR == 1 { n = $1 } END { exit !(n == want && NR == want + 1) }' "$1"; }
 
+# The authors' files: their remesh (ds = 2 pi r/N) leaves links up to 2 ds, longer than the
+# chamber's link_max 1 on any of its grids (1.15 h on the paper's at N = 512): link_max=0.
+A="--set start=released --set link_max=0"
 # N vertices/layer springs targets meter collagen/layer ties roots (layer 0, or -)
 while read -r N nv ns nt meter coll ties roots; do
 	unloaded "$N" | $B/mv-remesh -q | $B/mv-thicken -q --run --partition >$T/run$N.mv
 	D=$T/run$N
-	$B/mv-ibamr -q --set start=released $D $T/run$N.mv
+	$B/mv-ibamr -q $A $D $T/run$N.mv
 	check "N = $N: .vertex holds 3 x $nv + 1024 = $((3 * nv + 1024)) vertices" count_lines $D/valve.vertex $((3 * nv + 1024))
 	check "N = $N: .spring holds $ns springs" count_lines $D/valve.spring "$ns"
 	check "N = $N: .target holds $nt targets" count_lines $D/valve.target "$nt"
@@ -28,11 +34,44 @@ while read -r N nv ns nt meter coll ties roots; do
 	check "N = $N: 24 roots, layer 0's at $r" test "$(first $D/valve.papillary 1)" = 24 -a \( "$roots" = - -o "$r" = "$roots" \)
 	r2=$(sed -n '12p' $D/valve.papillary | awk '{ print $1 }')
 	check "N = $N: layer 1's first root is layer 0's + $nv" test "$r2" = $(($(first $D/valve.papillary 4) + nv))
+	check "N = $N: the springs in the authors' order: per layer the valve's and the ties, the rings, each ray whole from its ring vertex, the Cartesian net" \
+		awk -v spring=$D/valve.spring -f tests/cli/ibamr_order.awk $T/run$N.mv
 done <<EOF
 32 450 2398 666 268 422 538 208,216,224,226,228,232,236,238
 64 1905 9937 3237 898 1468 1798 672,688,704,708,712,720,728,732
 128 8056 42503 14739 3279 5583 6560 -
 EOF
+
+# the order at the first partition spring of layer 0 (line 424 at N = 32, 1470 at 64)
+ends() { awk -v from="$2" -v to="$3" 'NR >= from && NR <= to { printf "%s%s-%s", s, $1, $2; s = " " }' "$1"; }
+check "N = 32: lines 424-465 are ring 1 (268-269 .. 268-299), then rays 1-3 whole from 176, 177, 178" \
+	test "$(ends $T/run32/valve.spring 424 425) $(ends $T/run32/valve.spring 454 465)" = \
+	"268-269 269-270 298-299 268-299 176-300 300-301 301-302 302-303 177-304 304-305 305-306 306-307 307-308 178-309"
+check "N = 64: line 1470 is ring 1's first spring, 898-899" test "$(ends $T/run64/valve.spring 1470 1470)" = 898-899
+awk '/^links / { n = $2; print n; next } n > 0 { n--; print ($1 < $2 ? $1 : $2), ($1 < $2 ? $2 : $1) }' \
+	$T/run32.mv >$T/stream_order.spring
+check "the order check sees the stream's order (each ray's first spring with the valve's)" \
+	sh -c "! awk -v spring=$T/stream_order.spring -f tests/cli/ibamr_order.awk $T/run32.mv 2>/dev/null"
+
+# kappa: a collagen spring (function 1) holds the k the application's function multiplies by
+# 4643.4: the C^1 law's kappa / 4643.4, the run's law's kappa as it is (the authors' digits)
+kap() { awk -v l="$2" 'NR == l { print $3 }' "$1"; }
+stream_kappa() { awk '/^links / { for (i = 3; i <= NF; i++) if ($i == "kappa") c = i - 2; n = 1; next } n && n++ == 1 { print $c; exit }' "$1"; }
+check "N = 32, C^1 law: spring 0-215 holds kappa / 4643.4 = 0.00399654398539 ($(kap $T/run32/valve.spring 2))" \
+	sh -c "sed -n 2p $T/run32/valve.spring | grep -q '^0	 215	 0.00399654398539	 0.39234361088141	 1	 # 1\$'"
+check "N = 32, C^1 law: the stream's kappa / the file's = 4643.4" \
+	awk -v s="$(stream_kappa $T/run32.mv)" -v f="$(kap $T/run32/valve.spring 2)" 'BEGIN { r = s / f; exit !(r > 4643.4 - 1e-6 && r < 4643.4 + 1e-6) }'
+unloaded32run() { $B/mv-ring -N 32 | $B/mv-mesh | $B/mv-equilibrium -q | $B/mv-constitute -q --law collagen_run; }
+unloaded32run | $B/mv-remesh -q | $B/mv-thicken -q --run --partition >$T/law_run.mv
+$B/mv-ibamr -q $A $T/law_run $T/law_run.mv
+k=$(stream_kappa $T/law_run.mv)
+check "N = 32, the run's law: spring 0-215 holds the authors' 0.00399653889219, the stream's kappa ($k)" \
+	sh -c "sed -n 2p $T/law_run/valve.spring | grep -q '^0	 215	 0.00399653889219	' && test $(printf %.14f "$k") = 0.00399653889219"
+cut -f1,2,4,5,6 $T/run32/valve.spring >$T/cols_c1
+cut -f1,2,4,5,6 $T/law_run/valve.spring >$T/cols_run
+check "N = 32: the two laws' files differ only in kappa" cmp -s $T/cols_c1 $T/cols_run
+check "linear springs (function 0) hold their kappa: ring 1's first, 268-269" \
+	sh -c "awk '\$1 == 268 && \$2 == 269' $T/run32/valve.spring | grep -q '	 115562.0893367516[0-9]*	 0.21850114193823	 0	'"
 
 D=$T/run32
 tab=$(printf '\t') num='-?[0-9]+\.[0-9]{14}'
@@ -79,7 +118,7 @@ for kv in 'MU  = 0.04' 'RHO = 1' 'DELTA_FUNCTION      = "IB_5"' 'DT         = 1.
 	'structure_names = "valve"' 'stokes_precond_type = "PROJECTION_PRECONDITIONER"' 'collagen_law          = "collagen"'; do
 	check "input3d: $kv" grep -qF "$kv" $I
 done
-$B/mv-ibamr -q --set n=128,128,256 --dt 2e-6 $T/grid $T/run32.mv
+$B/mv-ibamr -q --set n=128,128,256 --set link_max=0 --dt 2e-6 $T/grid $T/run32.mv
 check "input3d: --set n=128,128,256 and --dt 2e-6" \
 	sh -c "grep -q '^N_X = 128$' $T/grid/input3d && grep -q '^N_Z = 256$' $T/grid/input3d && grep -q '^DT         = 1.9999999999999999e-06$' $T/grid/input3d"
 check "input3d: no-slip faces 0-3 of each component, none on the periodic z faces" \
@@ -148,4 +187,5 @@ expect_fail "DIR a file: refused" 1 'afile: exists and is not a directory' $B/mv
 expect_fail "no DIR: usage error" 2 'expected the output directory DIR' $B/mv-ibamr
 expect_fail "a bad --dt: usage error" 2 '\-\-dt x: expected a number > 0' $B/mv-ibamr --dt x $T/x5
 expect_fail "--name with a slash: refused" 1 "name 'a/b'" $B/mv-ibamr $S --name a/b $T/x6 $T/v.mv
+
 check "after the refusals no temporary directory is left" test "$(leftovers)" = 0
