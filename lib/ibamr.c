@@ -22,6 +22,7 @@
 #include "force.h"
 #include "grid.h"
 #include "ibamr.h"
+#include "ibsim.h"
 #include "kernel.h"
 #include "law.h"
 #include "opt.h"
@@ -226,7 +227,8 @@ load(model *m, const mv_stream *s, const mv_scene *sc, mv_err *e)
 	if (sc->dim != 3)
 		return mv_err_set(e, "%s: dim %d: the IBAMR chamber is three-dimensional", sc->source, sc->dim);
 	return columns(m, s, e) || laws(m, s, e) || partition(m, s, e) || targets(m, s, e) ||
-	       scene_motion(m, sc, e) || (sc->start == MV_START_BALANCED && balance(m, s, sc->t_start, e));
+	       mv_ibsim_check_structure(sc, s, e) || scene_motion(m, sc, e) ||
+	       (sc->start == MV_START_BALANCED && balance(m, s, sc->t_start, e));
 }
 
 /* ---- the structure files (mv-model(7) section 7.8) ------------------- */
@@ -905,6 +907,30 @@ prepare(const char *dir, const mv_ibamr_opts *o, int *state, mv_err *e)
 	return 0;
 }
 
+/* IBAMR's step: within the run, fine enough for the drive the
+ * application samples every step (two samples per period of its top
+ * harmonic), and few enough steps for IBAMR's int counters over the run
+ * and over the 0.08 s restart interval. */
+static int
+check_dt(const mv_scene *sc, const mv_pressure_harmonics *drive, const mv_ibamr_opts *o, double dt,
+         mv_err *e)
+{
+	const char *from = o->dt > 0 ? "--dt" : sc->dt_auto ? "the paper's dt" : "the scene's dt";
+	double run = sc->t_end - sc->t_start, span = fmax(run, 0.08);
+
+	if (run > 0 && dt > run)
+		return mv_err_set(e, "%s %g s: longer than the run (t_end - t_start = %g s): expected at most "
+		                  "that", from, dt, run);
+	if (drive->n > 0 && dt > drive->period / (2.0 * drive->n))
+		return mv_err_set(e, "%s %g s: the application samples the drive every step, and its %d "
+		                  "harmonics of the %g s period need dt <= period/(2 n) = %.4g s", from, dt,
+		                  drive->n, drive->period, drive->period / (2.0 * drive->n));
+	if (!(span / dt <= INT_MAX))
+		return mv_err_set(e, "%s %g s: %.4g steps in %g s: more than IBAMR's int step counters hold "
+		                  "(%d)", from, dt, span / dt, span, INT_MAX);
+	return 0;
+}
+
 int
 mv_ibamr_write(const mv_stream *s, const mv_scene *sc, const mv_pressure_harmonics *drive,
                const mv_ibamr_opts *o, const char *dir, mv_ibamr_stats *stp, mv_err *e)
@@ -915,11 +941,11 @@ mv_ibamr_write(const mv_stream *s, const mv_scene *sc, const mv_pressure_harmoni
 	model m;
 	int state, rc;
 
-	if (prepare(dir, o, &state, e))
+	st.dt = o->dt > 0 ? o->dt : sc->dt_auto ? MV_IBAMR_PAPER_DT : sc->dt;
+	if (check_dt(sc, drive, o, st.dt, e) || prepare(dir, o, &state, e))
 		return 1;
 	rc = load(&m, s, sc, e);
 	j.m = &m;
-	st.dt = o->dt > 0 ? o->dt : sc->dt_auto ? MV_IBAMR_PAPER_DT : sc->dt;
 	st.last_pair = mv_ibamr_last_pair(drive);
 	if (!rc && !(rc = make_tmp(dir, tmp, sizeof tmp, e))) {
 		rc = write_files(tmp, &j, e) || commit(tmp, dir, state, o->name, e);

@@ -105,10 +105,9 @@ has_region(const mv_table *t, const char *region)
  * every resolution of mv-model(7) section 7.2, and every one of its points is held
  * by a target. */
 static int
-check_links(const mv_ibsim *s, const mv_stream *st, double h, mv_err *e)
+check_links(const mv_scene *sc, const mv_stream *st, double h, mv_err *e)
 {
 	const mv_table *v = mv_stream_table(st, "vertices"), *l = mv_stream_table(st, "links");
-	const mv_scene *sc = &s->sc;
 	long r, worst = -1;
 	double lmax = 0;
 
@@ -139,9 +138,8 @@ check_links(const mv_ibsim *s, const mv_stream *st, double h, mv_err *e)
 /* The stream's box (metadata box: the half width of x and y) must be the
  * scene's. */
 static int
-check_box(const mv_ibsim *s, const mv_stream *st, mv_err *e)
+check_box(const mv_scene *sc, const mv_stream *st, mv_err *e)
 {
-	const mv_scene *sc = &s->sc;
 	double b;
 	int d;
 
@@ -157,11 +155,20 @@ check_box(const mv_ibsim *s, const mv_stream *st, mv_err *e)
 	return 0;
 }
 
-static int
-check_structure(const mv_ibsim *s, const mv_stream *st, double h, mv_err *e)
+/* The finest grid spacing (cm): what the structure's spacing is held to. */
+static double
+grid_h(const mv_scene *sc)
 {
-	const mv_scene *sc = &s->sc;
+	double h = INFINITY;
 
+	for (int d = 0; d < sc->dim; d++)
+		h = fmin(h, sc->size[d] / sc->n[d]);
+	return h;
+}
+
+int
+mv_ibsim_check_structure(const mv_scene *sc, const mv_stream *st, mv_err *e)
+{
 	if (sc->need_partition && !has_region(mv_stream_table(st, "vertices"), "net_ring"))
 		return mv_err_set(e, "%s: the structure has no partition (vertices of region net_ring): "
 		                  "without it the flow goes round the valve; build it with mv-thicken "
@@ -169,7 +176,7 @@ check_structure(const mv_ibsim *s, const mv_stream *st, double h, mv_err *e)
 	if ((sc->need_partition || sc->meter_ring) && !mv_stream_table(st, "targets"))
 		return mv_err_set(e, "%s: the structure has no targets: nothing holds the ring and the "
 		                  "partition (mv-thicken writes them)", sc->source);
-	return check_links(s, st, h, e) || check_box(s, st, e);
+	return check_links(sc, st, grid_h(sc), e) || check_box(sc, st, e);
 }
 
 /* The meter: layer 0's partition ring 1, the first N vertices of region
@@ -292,17 +299,6 @@ scene_motion(mv_ibsim *s, mv_err *e)
 	return mv_force_targets_write_motion(tg, s->ib->s, e);
 }
 
-/* The finest grid spacing (cm): what the structure's spacing is held to. */
-static double
-grid_h(const mv_scene *sc)
-{
-	double h = INFINITY;
-
-	for (int d = 0; d < sc->dim; d++)
-		h = fmin(h, sc->size[d] / sc->n[d]);
-	return h;
-}
-
 /* The generated structure, or the stream st (taken). */
 static int
 structure(mv_ibsim *s, mv_stream *st, mv_err *e)
@@ -327,7 +323,7 @@ structure(mv_ibsim *s, mv_stream *st, mv_err *e)
 		}
 		return 0;
 	}
-	if (check_structure(s, st, h, e)) {
+	if (mv_ibsim_check_structure(sc, st, e)) {
 		mv_stream_free(st);
 		return 1;
 	}

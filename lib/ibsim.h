@@ -59,6 +59,11 @@ int mv_ibsim_init(mv_ibsim *s, const mv_scene *sc, mv_err *e);
  * finds the ring meter, applies start balanced and the scene's papillary
  * motion. */
 int mv_ibsim_init_structure(mv_ibsim *s, const mv_scene *sc, mv_stream *st, mv_err *e);
+/* What the scene asks of a structure stream st: the partition and targets
+ * (need_partition, meter_ring), valve links at most link_max cells of the
+ * finest spacing, the stream's box (metadata box) the scene's.  mv-ibamr
+ * applies it too, so IBAMR gets only what mv-ibsim would run. */
+int mv_ibsim_check_structure(const mv_scene *sc, const mv_stream *st, mv_err *e);
 void mv_ibsim_free(mv_ibsim *s);
 /* Sets the uniform force for t^{n+1/2} and takes one step (the midpoint
  * IB step of ib.h when there is a structure). */

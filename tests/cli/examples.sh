@@ -52,7 +52,7 @@ shrink() {
 		echo 's/--checkpoint-every 100/--checkpoint-every 10 --steps 20/; s/--restart ibsim.ckpt/--restart ibsim.ckpt --steps 10/'
 		;;
 	mv-ibamr.1)
-		echo 's/-N 128/-N 32/; s/-N 512/-N 32/; s/--dx 0.046875/--dx 0.1875/' ;;
+		echo 's/-N 128/-N 32/; s/-N 512/-N 32/; s/--dx 0.046875/--dx 0.1875/; s/n=128,128,256/n=32,32,64/' ;;
 	mv-tune.1)
 		# the server runs until stopped: one SIGINT (its status then 0; timeout
 		# --foreground, or it signals the whole group and a second SIGINT kills)

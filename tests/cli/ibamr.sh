@@ -188,4 +188,28 @@ expect_fail "no DIR: usage error" 2 'expected the output directory DIR' $B/mv-ib
 expect_fail "a bad --dt: usage error" 2 '\-\-dt x: expected a number > 0' $B/mv-ibamr --dt x $T/x5
 expect_fail "--name with a slash: refused" 1 "name 'a/b'" $B/mv-ibamr $S --name a/b $T/x6 $T/v.mv
 
+# the chamber's checks (mv-ibsim's) and ranges, before anything is written
+expect_fail "a valve remeshed for another grid: refused as mv-ibsim refuses it (link_max)" 1 \
+	'mv-ibamr: .*chamber.scene: links row [0-9]+ .* cm long, more than link_max 1 x h = 0.1875 cm: .*mv-remesh --dx 0.1875$' \
+	$B/mv-ibamr $S --set n=32,32,64 $T/x8 $T/v.mv
+expect_fail "mv-ibsim refuses the same structure" 1 'more than link_max 1 x h = 0.1875 cm' \
+	$B/mv-ibsim -q -j1 --scene chamber --set n=32,32,64 --dump-structure $T/v.mv
+expect_fail "the authors' N = 32 files on the paper's grid: refused without link_max=0" 1 \
+	'is 0.8574 cm long, more than link_max 1 x h = 0.04688 cm' $B/mv-ibamr -S n=128,128,256 $T/x9 $T/run32.mv
+sed 's/^box 3$/box 2.5/' $T/v.mv >$T/box.mv
+expect_fail "a partition for another box: refused" 1 'partition fills the box \[-2.5, 2.5\]\^2.*scene.s box is \[-3, 3\]' \
+	$B/mv-ibamr $S $T/x10 $T/box.mv
+expect_fail "--dt 1e300: longer than the run" 1 'mv-ibamr: --dt 1e\+300 s: longer than the run \(t_end - t_start = 0.8 s\)' \
+	$B/mv-ibamr $S --dt 1e300 $T/x11 $T/v.mv
+expect_fail "--dt 1e-3: too coarse for the drive's 600 harmonics" 1 \
+	'--dt 0.001 s: .*600 harmonics of the 0.8 s period need dt <= period/\(2 n\) = 0.0006667 s' \
+	$B/mv-ibamr $S --dt 1e-3 $T/x12 $T/v.mv
+expect_fail "--dt 1e-300: more steps than IBAMR counts" 1 "--dt 1e-300 s: .* steps in 0.8 s: more than IBAMR's int" \
+	$B/mv-ibamr $S --dt 1e-300 $T/x13 $T/v.mv
+expect_fail "the scene's dt is checked too" 1 "the scene's dt 5 s: longer than the run" \
+	$B/mv-ibamr $S --set dt_auto=off --set dt=5 $T/x14 $T/v.mv
+$B/mv-ibamr -q $S --dt 6.6e-4 $T/dtok $T/v.mv
+check "--dt 6.6e-4, within period/(2 n), is taken" grep -q '^DT         = 0.00066' $T/dtok/input3d
+check "refused by the checks: nothing written" \
+	test ! -e $T/x8 -a ! -e $T/x9 -a ! -e $T/x10 -a ! -e $T/x11 -a ! -e $T/x12 -a ! -e $T/x13 -a ! -e $T/x14
 check "after the refusals no temporary directory is left" test "$(leftovers)" = 0
