@@ -92,6 +92,9 @@ parse(int argc, char **argv, opts *o)
 		mv_cli_opterr("--plot %s: the name holds a quote, backslash or newline", o->plot);
 	if (o->slice > o->period)
 		mv_cli_opterr("--slices %g: expected at most the period %g s", o->slice, o->period);
+	else if (o->slice > 0 && !(o->period / o->slice <= MV_FLUX_MAXSLICES))
+		mv_cli_opterr("--slices %g: %.3g slices a beat of %g s, at most %d", o->slice,
+		              o->period / o->slice, o->period, MV_FLUX_MAXSLICES);
 	if (o->wav && o->plot && !strcmp(o->wav, o->plot))
 		mv_cli_opterr("--wav and --plot name the same file %s", o->wav);
 	return mv_cli_opterrs() ? mv_cli_usage_status() : -1;

@@ -28,7 +28,7 @@ usage(void)
 	       "%s: %s.\n"
 	       "  -s, --scene NAME|FILE     scene (data/scenes/NAME.scene or a path)\n"
 	       "  -S, --set KEY=VALUE       override one scene key (repeatable)\n"
-	       "  -j, --threads N           threads (default: all cores; 1 below 32768 cells)\n"
+	       "  -j, --threads N           threads, 1 .. 1024 (default: all cores; 1 below 32768 cells)\n"
 	       "      --drive FILE          driving pressure: mv-pressure -c series or 't dp' table\n"
 	       "      --steps N             run N steps (default: to the scene's t_end)\n"
 	       "      --dt SECONDS|auto     time step (auto: dt_safety x the IB stability estimate)\n"
@@ -56,6 +56,18 @@ count_opt(const char *name, const char *arg, long min, long *v)
 	return 0;
 }
 
+/* libgomp fails inside its thread start-up far beyond this (-j 100000:
+ * a segfault); no machine this runs on has more cores. */
+#define MAX_THREADS 1024
+
+static void
+threads_opt(const char *arg, options *o)
+{
+	o->threads_set = 1;
+	if (!count_opt("threads", arg, 1, &o->threads) && o->threads > MAX_THREADS)
+		mv_cli_opterr("--threads %s: expected at most %d", arg, MAX_THREADS);
+}
+
 /* Returns -1 to go on, else the exit status. */
 static int
 parse(int argc, char **argv, options *o)
@@ -74,8 +86,7 @@ parse(int argc, char **argv, options *o)
 
 	*o = (options){.threads = sysconf(_SC_NPROCESSORS_ONLN), .steps = -1, .ckpt_every = -1,
 	               .out_every = -1};
-	if (o->threads < 1)
-		o->threads = 1;
+	o->threads = o->threads < 1 ? 1 : o->threads > MAX_THREADS ? MAX_THREADS : o->threads;
 	while ((c = getopt_long(argc, argv, "s:S:j:qhV", longopts, NULL)) != -1) {
 		switch (c) {
 		case 's': o->scene = optarg; break;
@@ -85,7 +96,7 @@ parse(int argc, char **argv, options *o)
 			else
 				o->sets[o->nsets++] = optarg;
 			break;
-		case 'j': count_opt("threads", optarg, 1, &o->threads), o->threads_set = 1; break;
+		case 'j': threads_opt(optarg, o); break;
 		case 'n': count_opt("steps", optarg, 0, &o->steps); break;
 		case 'c': count_opt("checkpoint-every", optarg, 0, &o->ckpt_every); break;
 		case 'o': count_opt("output-every", optarg, 0, &o->out_every); break;

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -55,15 +56,37 @@ mv_cli_init(int argc, char **argv)
 	}
 }
 
+/* The kernel names a process after the file it executes: started again
+ * through /proc/self/exe it is "exe" in ps, pgrep and top, so it takes
+ * back the name of its argv[0]. */
+static void
+keep_name(const char *argv0)
+{
+	char comm[32] = "";
+	const char *slash = argv0 ? strrchr(argv0, '/') : NULL;
+	FILE *f = fopen("/proc/self/comm", "r");
+
+	if (!f)
+		return;
+	if (!fgets(comm, sizeof comm, f))
+		comm[0] = 0;
+	fclose(f);
+	if (argv0 && !strcmp(comm, "exe\n"))
+		prctl(PR_SET_NAME, slash ? slash + 1 : argv0, 0, 0, 0);
+}
+
 /* Spinning threads cost most where the cores are shared: a waiting
  * thread takes a core from the one it waits for (a 2-thread chamber run
  * on 2 shared cores took 2.5x the time of a passive one). */
 void
 mv_cli_wait_passive(char **argv)
 {
-	if (getenv("OMP_WAIT_POLICY") || getenv("GOMP_SPINCOUNT") || setenv("OMP_WAIT_POLICY", "passive", 1))
+	if (getenv("OMP_WAIT_POLICY") || getenv("GOMP_SPINCOUNT")) {
+		keep_name(argv[0]);
 		return;
-	execv("/proc/self/exe", argv);
+	}
+	if (!setenv("OMP_WAIT_POLICY", "passive", 1))
+		execv("/proc/self/exe", argv);
 }
 
 const char *

@@ -422,6 +422,9 @@ mv_flux_slices(const mv_flux_samples *s, const mv_flux_beat *b, long nb, int ski
 
 	if (!(width > 0) || !(width <= period))
 		return mv_err_set(e, "slice width %g s: expected > 0 and at most the period %g s", width, period);
+	if (!(period / width <= MV_FLUX_MAXSLICES))
+		return mv_err_set(e, "slice width %g s: %.3g slices a beat of %g s, at most %d", width,
+		                  period / width, period, MV_FLUX_MAXSLICES);
 	ns = slice_count(period, width);
 	if (!(out = mv_alloc((size_t)((nb + 1) * ns), sizeof *out)))
 		return mv_err_set(e, "%ld slices of %ld beats: out of memory", ns, nb);

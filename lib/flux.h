@@ -66,8 +66,9 @@ int mv_flux_summary(const mv_flux_beat *b, long nb, int skip_first, mv_flux_beat
  * a beat, v[k * *nslice + j] for beat k of b[0..nb-1], and in row nb their
  * mean over the beats mv_flux_summary averages (the complete ones, from
  * the second if skip_first).  A slice a partial beat does not reach is
- * NaN.  *v allocated.  0, or 1 with e: width not in (0, period], or no
- * beat to average. */
+ * NaN.  *v allocated.  0, or 1 with e: width not in (0, period], more
+ * than MV_FLUX_MAXSLICES slices a beat, or no beat to average. */
+#define MV_FLUX_MAXSLICES 10000
 int mv_flux_slices(const mv_flux_samples *s, const mv_flux_beat *b, long nb, int skip_first,
                    double period, double width, double **v, long *nslice, mv_err *e);
 /* Mean flow (L/min) and the mean flow while Q > 0 (ml/s) of a beat. */

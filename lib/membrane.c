@@ -67,7 +67,14 @@ mv_membrane_build(const mv_scene *sc, mv_stream **out, long *ncurves, mv_err *e)
 	sh = (shape){.a = sc->radius[0], .layers = sc->layers, .rings = 1, .off = sc->spacing * h,
 	             .c = {sc->centre[0], sc->centre[1], sc->centre[2]}};
 	sh.b = sc->structure == MV_STRUCT_ELLIPSE && sc->radius[1] > 0 ? sc->radius[1] : sh.a;
-	sh.np = lround(2 * M_PI * sqrt(sh.a * sh.b) / (sc->ds * h));
+	double np = 2 * M_PI * sqrt(sh.a * sh.b) / (sc->ds * h),
+	       rings = sc->structure == MV_STRUCT_CYLINDER ? sc->size[2] / (sc->ds * h) : 1;
+	/* refused before anything is made: ds 1e-5 asked for 6 GB of stream */
+	if (!(np * rings * (double)sh.layers <= MV_MEMBRANE_MAXPOINTS))
+		return mv_err_set(e, "structure: ds %g cells makes %.3g points (%.3g a curve), more than "
+		                  "%g: give a larger ds", sc->ds, np * rings * (double)sh.layers, np,
+		                  (double)MV_MEMBRANE_MAXPOINTS);
+	sh.np = lround(np);
 	sh.kappa = sc->stiffness / sc->layers;
 	if (sh.np < 3 || sh.a - sh.off * 0.5 * (sh.layers - 1) <= 0 ||
 	    sh.b - sh.off * 0.5 * (sh.layers - 1) <= 0)

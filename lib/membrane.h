@@ -17,6 +17,8 @@
  * links between rings.  *ncurves gets the number of closed curves.
  * Vertex columns x y z region layer; links a b region law kappa rest;
  * metadata structure, layers, spacing, points_per_curve, curves. */
+#define MV_MEMBRANE_MAXPOINTS 1000000
+/* More than MV_MEMBRANE_MAXPOINTS points in all is refused. */
 int mv_membrane_build(const mv_scene *sc, mv_stream **out, long *ncurves, mv_err *e);
 
 #endif
