@@ -1,6 +1,7 @@
 /* mv-ibsim: the incompressible fluid solver of the valve simulation, run
  * as a scene file describes (see mv-ibsim(1), mv-scene(5)). */
 #include <errno.h>
+#include <fcntl.h>
 #include <getopt.h>
 #include <math.h>
 #include <poll.h>
@@ -145,6 +146,10 @@ load_scene(const options *o, mv_scene *sc, mv_err *e)
 	if (o->checkpoint && snprintf(sc->checkpoint, sizeof sc->checkpoint, "%s", o->checkpoint) >=
 	                         (int)sizeof sc->checkpoint)
 		return mv_err_set(e, "--checkpoint: path too long");
+	if (sc->need_drive && !*sc->drive && !o->dump && !o->print_scene)
+		return mv_err_set(e, "%s: the scene needs a drive (need_drive on): give --drive FILE, "
+		                  "e.g. of mv-pressure --scenario normal -c > drive.txt (without it the "
+		                  "series has no dp and mv-flux cannot read it)", sc->source);
 	return mv_scene_check(sc, e);
 }
 
@@ -177,38 +182,46 @@ stdin_unread(void)
 	return poll(&p, 1, 0) == 1 && (p.revents & POLLIN) && read(0, &c, 1) == 1;
 }
 
+/* Whether a --set gives key (with its '='). */
 static int
-dt_given(const options *o)
+set_given(const options *o, const char *key)
 {
 	int i;
 
 	for (i = 0; i < o->nsets; i++)
-		if (!strncmp(o->sets[i], "dt=", 3) || !strncmp(o->sets[i], "dt_auto=", 8))
+		if (!strncmp(o->sets[i], key, strlen(key)))
 			return 1;
-	return o->dt != NULL;
+	return 0;
+}
+
+static int
+dt_given(const options *o)
+{
+	return o->dt || set_given(o, "dt=") || set_given(o, "dt_auto=");
 }
 
 /* The structure: the STRUCTURE operand or stdin when the scene reads a
  * stream, or, on a restart, the one its checkpoint holds (with its dt
- * unless --dt or --set dt gives another). */
+ * unless --dt or --set dt gives another; its checkpoint file the one it
+ * goes on writing unless --checkpoint or --set checkpoint names another). */
 static int
 read_structure(const options *o, mv_scene *sc, mv_checkpoint *ck, mv_stream **st, mv_err *e)
 {
 	*st = NULL;
 	if (o->restart) {
-		if (o->input)
+		if (o->input || stdin_unread())
 			return mv_err_set(e, "--restart takes the structure from its checkpoint: give no "
-			                  "STRUCTURE operand");
+			                  "STRUCTURE operand%s", o->input ? "" : " (a stream is on stdin)");
 		if (mv_checkpoint_open(ck, o->restart, e))
 			return 1;
 		if (!dt_given(o))
 			sc->dt = ck->dt, sc->dt_auto = 0;
+		if (!o->checkpoint && !set_given(o, "checkpoint="))
+			snprintf(sc->checkpoint, sizeof sc->checkpoint, "%s", o->restart);
 		sc->start = MV_START_RELEASED;   /* the anchors are the checkpoint's */
 		sc->link_max = 0;   /* checked as built; a loaded valve's links stretch */
 		*st = ck->structure;
 		ck->structure = NULL;
-		if (*st && sc->structure != MV_STRUCT_STREAM)
-			sc->structure = MV_STRUCT_STREAM;
 		return 0;
 	}
 	if (o->input)   /* an operand is the structure to use, whatever the scene makes */
@@ -231,11 +244,32 @@ stdin_unread_after(const options *o)
 	return !o->restart && !o->input && !o->dump && stdin_unread();
 }
 
+/* A signal only marks the stop (mv_ibsim_run saves the state after the
+ * step); a second one, say during the checkpoint's write, is counted
+ * and the save still completes. */
 static void
 on_signal(int sig)
 {
 	(void)sig;
-	mv_ibsim_interrupt = 1;
+	mv_ibsim_interrupt++;
+}
+
+/* The handler stays installed (sigaction, not signal(): glibc's System V
+ * signal() under _XOPEN_SOURCE resets it after the first).  restart 0
+ * while the input is read, so a read of a pipe that has not delivered
+ * stops at once; 1 during the run, so no write of rows or checkpoint is
+ * cut short. */
+static void
+catch_signals(int restart)
+{
+	struct sigaction sa;
+
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_signal;
+	sa.sa_flags = restart ? SA_RESTART : 0;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGINT, &sa, NULL);
+	sigaction(SIGTERM, &sa, NULL);
 }
 
 static void
@@ -270,12 +304,63 @@ setup(const options *o, mv_scene *sc, mv_ibsim *s, mv_err *e)
 	}
 	rc = mv_fft_setup((int)o->threads, o->measure, e) || mv_ibsim_init_structure(s, sc, st, e) ||
 	     (o->restart && mv_ibsim_restore(s, &ck, e));
+	if (!rc && o->restart && o->ckpt_every < 0 && !set_given(o, "checkpoint_every="))
+		s->sc.checkpoint_every = s->saved_checkpoint_every;
+	if (!rc && o->restart)
+		mv_cli_note(o->quiet, "continuing %s from step %ld, t = %.9g s", o->restart, ck.step,
+		            mv_fluid_time(&s->fl));
 	if (!rc && o->restart && s->fl.dt != ck.dt)
 		mv_cli_note(o->quiet, "restart with dt %g s (the checkpoint's %g s): the time goes on "
 		            "from %.9g s, the first step's convection is Euler", s->fl.dt, ck.dt,
 		            mv_fluid_time(&s->fl));
 	mv_checkpoint_close(&ck);
 	return rc;
+}
+
+/* A checkpoint file already there that this run did not start from is
+ * another run's state: say so before this run replaces it. */
+static void
+note_old_checkpoint(const options *o, const mv_scene *sc)
+{
+	struct stat a, b;
+
+	if (stat(sc->checkpoint, &a))
+		return;
+	if (o->restart && !stat(o->restart, &b) && a.st_dev == b.st_dev && a.st_ino == b.st_ino)
+		return;
+	mv_cli_note(0, "note: %s holds an earlier run's state; this run replaces it when it saves "
+	            "its own", sc->checkpoint);
+}
+
+/* Is stdout a series this output goes on (a non-empty file opened to
+ * append, >>)?  A restart then writes one comment line for its header. */
+static int
+appending(void)
+{
+	struct stat sb;
+	int fl = fcntl(1, F_GETFL);
+
+	return fl >= 0 && (fl & O_APPEND) && !fstat(1, &sb) && S_ISREG(sb.st_mode) && sb.st_size > 0;
+}
+
+/* The header, or on a restart appended to its series one line that says
+ * where the rows go on from. */
+static void
+header(const options *o, const mv_ibsim *s)
+{
+	if (!o->restart || !appending())
+		mv_ibsim_header(s, stdout, mv_cli_cmdline());
+	if (o->restart)
+		printf("# continued from %s at step %ld, t = %.9g s: %s\n", o->restart, s->fl.step,
+		       mv_fluid_time(&s->fl), mv_cli_cmdline());
+}
+
+/* A stop before the first step: there is no state to save yet. */
+static int
+stopped_early(void)
+{
+	return mv_cli_fail("interrupted before the first step (while reading the input or setting "
+	                   "up): no state to save, nothing written");
 }
 
 int
@@ -290,9 +375,7 @@ main(int argc, char **argv)
 	int rc, structured;
 
 	mv_cli_wait_passive(argv);
-	/* from the start: a stop during setup becomes a stop after the first step */
-	signal(SIGINT, on_signal);
-	signal(SIGTERM, on_signal);
+	catch_signals(0);
 	mv_cli_init(argc, argv);
 	if ((rc = parse(argc, argv, &o)) >= 0)
 		return rc;
@@ -304,9 +387,9 @@ main(int argc, char **argv)
 	}
 	if (!o.threads_set && cells(&sc) < 32768)
 		o.threads = 1;   /* small grids: thread start-up and barriers cost more than they save */
-	if (setup(&o, &sc, &s, &e)) {
+	if (setup(&o, &sc, &s, &e) || mv_ibsim_interrupt) {
 		mv_ibsim_free(&s);
-		return mv_cli_fail("%s", e.msg);
+		return mv_ibsim_interrupt ? stopped_early() : mv_cli_fail("%s", e.msg);
 	}
 	if (o.dump) {
 		rc = mv_ibsim_structure(&s, &st, &e) || mv_stream_write(st, stdout, mv_cli_cmdline(), &e);
@@ -317,6 +400,7 @@ main(int argc, char **argv)
 		mv_ibsim_free(&s);
 		return mv_cli_fail("%s", e.msg);
 	}
+	note_old_checkpoint(&o, &s.sc);
 	if (s.dt_estimate > 0 && s.fl.dt > s.sc.dt_safety * s.dt_estimate)
 		mv_cli_note(0, "warning: dt %g s is beyond the suggested %.3g s (dt_safety %g x the "
 		            "explicit IB estimate %.3g s; see --dt auto)", s.fl.dt,
@@ -327,7 +411,13 @@ main(int argc, char **argv)
 	s.progress = o.quiet ? NULL : note;
 	if (getenv("MV_IBSIM_STOP_AFTER"))   /* a stop on a signal, at a known step (tests) */
 		s.stop_after = atol(getenv("MV_IBSIM_STOP_AFTER"));
-	mv_ibsim_header(&s, stdout, mv_cli_cmdline());
+	s.save_last = s.sc.checkpoint_every || o.checkpoint || set_given(&o, "checkpoint=") || o.restart;
+	catch_signals(1);
+	if (mv_ibsim_interrupt) {
+		mv_ibsim_free(&s);
+		return stopped_early();
+	}
+	header(&o, &s);
 	rc = (!o.restart && mv_ibsim_write_row(&s, stdout, &e)) || mv_ibsim_run(&s, last, stdout, &e);
 	structured = s.ib != NULL;
 	if (!o.quiet) {

@@ -57,8 +57,8 @@ total(const long *len, int n)
 }
 
 /* FNV-1a, 64 bits: cheap, and any changed byte changes it. */
-static uint64_t
-fnv(uint64_t h, const void *p, size_t n)
+uint64_t
+mv_checkpoint_hash(uint64_t h, const void *p, size_t n)
 {
 	const unsigned char *b = p;
 	size_t i;
@@ -67,7 +67,8 @@ fnv(uint64_t h, const void *p, size_t n)
 		h = (h ^ b[i]) * 1099511628211u;
 	return h;
 }
-#define FNV_START 14695981039346656037u
+#define fnv mv_checkpoint_hash
+#define FNV_START MV_CHECKPOINT_HASH_START
 
 typedef struct {
 	FILE *f;

@@ -1,7 +1,7 @@
 /* checkpoint.h: everything a run needs to go on, in one file, so a
  * restarted run reproduces the uninterrupted one bit for bit.
  *
- *   mv-checkpoint 2
+ *   mv-checkpoint 3
  *   fluid <grid, boundaries, rho, mu, convection, viscosity, exact pressure>
  *   step S have_old H doubles D dt <hex> t_base <hex> step_base B
  *   <D raw doubles: u, p^{n-1/2}, the last step's explicit terms>
@@ -19,12 +19,13 @@
 #define MV_CHECKPOINT_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "err.h"
 #include "fluid.h"
 #include "stream.h"
 
-#define MV_CHECKPOINT_VERSION 2
+#define MV_CHECKPOINT_VERSION 3
 #define MV_CHECKPOINT_MAXSTATE 16
 
 /* A checkpoint read and checked, not yet loaded into a fluid. */
@@ -54,5 +55,9 @@ int mv_checkpoint_open(mv_checkpoint *ck, const char *path, mv_err *e);
  * terms (have_old 0). */
 int mv_checkpoint_load(const mv_checkpoint *ck, mv_fluid *fl, mv_err *e);
 void mv_checkpoint_close(mv_checkpoint *ck);
+/* FNV-1a 64 of n bytes at p, going on from h (MV_CHECKPOINT_HASH_START
+ * to begin): the file's checksum, and a fingerprint of a run's inputs. */
+#define MV_CHECKPOINT_HASH_START 14695981039346656037u
+uint64_t mv_checkpoint_hash(uint64_t h, const void *p, size_t n);
 
 #endif

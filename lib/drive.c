@@ -9,11 +9,11 @@
 #include "drive.h"
 #include "text.h"
 
-/* Fields on the first data line of path (0 if none, -1 with e on error).
- * Lines are read whole (mv_text): a fixed buffer would read the tail of a
- * long comment as a data point. */
+/* Fields on the first data line of path (0 if none, -1 with e on error),
+ * its number in *at.  Lines are read whole (mv_text): a fixed buffer
+ * would read the tail of a long comment as a data point. */
 static int
-first_line_fields(const char *path, mv_err *e)
+first_line_fields(const char *path, long *at, mv_err *e)
 {
 	char *line, *tok, *save;
 	mv_text r;
@@ -24,6 +24,7 @@ first_line_fields(const char *path, mv_err *e)
 	if ((rc = mv_text_next(&r, &line, e)) > 0)
 		for (tok = strtok_r(line, " \t\r\n", &save); tok; tok = strtok_r(NULL, " \t\r\n", &save))
 			n++;
+	*at = r.line;
 	mv_text_close(&r);
 	return rc < 0 ? -1 : n;
 }
@@ -55,13 +56,17 @@ int
 mv_drive_read(mv_drive *s, const char *path, mv_err *e)
 {
 	char *line;
-	long cap = 0;
+	long cap = 0, at = 0;
 	mv_text r;
 	int rc;
 
 	*s = (mv_drive){0};
-	if ((rc = first_line_fields(path, e)) < 0)
+	if ((rc = first_line_fields(path, &at, e)) < 0)
 		return 1;
+	if (rc > 2)   /* mv-pressure's own table: t, p_atrial, p_ventricular, dp */
+		return mv_err_set(e, "%s:%ld: %d numbers: expected the series of mv-pressure -c (its "
+		                  "first line one number, the period) or a table 't dp' of two columns "
+		                  "(mv-pressure without -c writes four: give its -c series)", path, at, rc);
 	if (rc == 1) {
 		s->fourier = 1;
 		return mv_pressure_harmonics_read(&s->fs, path, e);

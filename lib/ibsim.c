@@ -3,6 +3,8 @@
  * density is -P / (box length), as in the paper's setup, so forward flow
  * (atrium to ventricle) runs toward -drive_axis. */
 #include <errno.h>
+#include <inttypes.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -310,8 +312,7 @@ structure(mv_ibsim *s, mv_stream *st, mv_err *e)
 	const mv_scene *sc = &s->sc;
 	double h = grid_h(sc);
 
-	if (sc->structure >= MV_STRUCT_MEMBRANE) {
-		mv_stream_free(st);
+	if (sc->structure >= MV_STRUCT_MEMBRANE && !st) {   /* a stream: a restart's, as generated */
 		if (mv_membrane_build(sc, &st, &s->ncurves, e)) {
 			mv_stream_free(st);
 			return 1;
@@ -599,16 +600,103 @@ mv_ibsim_write_row(mv_ibsim *s, FILE *f, mv_err *e)
 
 /* ---- state and checkpoints ------------------------------------------- */
 
+/* The run's scalars in a checkpoint: the ring's flux and its lagged value
+ * for the straightener, and checkpoint_every (a restart goes on with it). */
+enum { NSTATE = 3 };
+
+/* The drive's numbers as one hash (0: no drive): a restart with another
+ * drive would join two scenarios in one series. */
+static uint64_t
+drive_hash(const mv_ibsim *s)
+{
+	const mv_drive *d = &s->drive;
+	const mv_pressure_harmonics *f = &d->fs;
+	uint64_t h = MV_CHECKPOINT_HASH_START;
+
+	if (!s->have_drive)
+		return 0;
+	if (d->fourier) {
+		h = mv_checkpoint_hash(h, &f->period, sizeof f->period);
+		h = mv_checkpoint_hash(h, &f->a0, sizeof f->a0);
+		h = mv_checkpoint_hash(h, f->a, (size_t)f->n * sizeof *f->a);
+		return mv_checkpoint_hash(h, f->b, (size_t)f->n * sizeof *f->b);
+	}
+	h = mv_checkpoint_hash(h, d->t, (size_t)d->n * sizeof *d->t);
+	return mv_checkpoint_hash(h, d->v, (size_t)d->n * sizeof *d->v);
+}
+
+/* A generated structure's keys: a restart takes the structure from its
+ * checkpoint, so keys that would make another one must be the run's. */
+static size_t
+generator_keys(const mv_scene *sc, char *buf, size_t size)
+{
+	if (sc->structure < MV_STRUCT_MEMBRANE)
+		return (size_t)snprintf(buf, size, " structure=%s",
+		                        sc->structure == MV_STRUCT_NONE ? "none" : "stream");
+	return (size_t)snprintf(buf, size, " structure=%s ds=%.17g layers=%ld spacing=%.17g "
+	                        "radius=%.17g,%.17g centre=%.17g,%.17g,%.17g stiffness=%.17g",
+	                        sc->structure == MV_STRUCT_MEMBRANE ? "membrane"
+	                        : sc->structure == MV_STRUCT_ELLIPSE ? "ellipse" : "cylinder",
+	                        sc->ds, sc->layers, sc->spacing, sc->radius[0], sc->radius[1],
+	                        sc->centre[0], sc->centre[1], sc->centre[2], sc->stiffness);
+}
+
 void
 mv_ibsim_physics(const mv_ibsim *s, char *buf, size_t size)
 {
 	const mv_scene *sc = &s->sc;
+	size_t len;
 
-	snprintf(buf, size, "kernel %d interpolation %d drive %d axis %d force %.17g "
-	         "%.17g %.17g straightener %d at %.17g eta %.17g flux %d meter_ring %d points %ld",
-	         sc->kernel, sc->interpolation, s->have_drive, sc->drive_axis,
-	         sc->force[0], sc->force[1], sc->force[2], sc->straightener, sc->straightener_at,
-	         sc->straightener_eta, sc->straightener_flux, sc->meter_ring, s->ib ? s->ib->n : 0);
+	len = (size_t)snprintf(buf, size, "kernel=%s interpolation=%s drive=%016" PRIx64
+	                       " drive_axis=%d force=%.17g,%.17g,%.17g straightener=%d "
+	                       "straightener_at=%.17g straightener_eta=%.17g straightener_flux=%d "
+	                       "meter_ring=%d wall_margin=%.17g points=%ld",
+	                       mv_kernel_name(sc->kernel),
+	                       sc->interpolation == MV_INTERP_DIVFREE ? "divfree" : "standard",
+	                       drive_hash(s), sc->drive_axis, sc->force[0], sc->force[1], sc->force[2],
+	                       sc->straightener, sc->straightener_at, sc->straightener_eta,
+	                       sc->straightener_flux, sc->meter_ring, sc->wall_margin,
+	                       s->ib ? s->ib->n : 0);
+	if (len < size)
+		generator_keys(sc, buf + len, size - len);
+}
+
+/* The value of key in a physics line ("key=value ..."), its length in *n;
+ * NULL when the line has no such key. */
+static const char *
+physics_value(const char *line, const char *key, size_t klen, size_t *n)
+{
+	const char *p = line;
+
+	for (; *p; p += strcspn(p, " "), p += *p == ' ')
+		if (!strncmp(p, key, klen) && p[klen] == '=') {
+			*n = strcspn(p + klen + 1, " ");
+			return p + klen + 1;
+		}
+	return NULL;
+}
+
+/* "key (the checkpoint's a, this run's b)" for each key whose values
+ * differ between physics lines ck and run, into buf; returns their count. */
+static int
+physics_diff(const char *ck, const char *run, char *buf, size_t size)
+{
+	const char *p = ck;
+	size_t len = 0;
+	int n = 0;
+
+	buf[0] = 0;
+	for (; *p && len < size; p += strcspn(p, " "), p += *p == ' ') {
+		size_t klen = strcspn(p, "= "), na = 0, nb = 0;
+		const char *a = physics_value(ck, p, klen, &na), *b = physics_value(run, p, klen, &nb);
+		if (a && b && na == nb && !strncmp(a, b, na))
+			continue;
+		n++;
+		len += (size_t)snprintf(buf + len, size - len, "%s%.*s (the checkpoint's %.*s, this "
+		                        "run's %.*s)", len ? ", " : "", (int)klen, p, (int)na,
+		                        a ? a : "", (int)(b ? nb : 4), b ? b : "none");
+	}
+	return n;
 }
 
 int
@@ -627,26 +715,35 @@ int
 mv_ibsim_checkpoint(mv_ibsim *s, const char *path, mv_err *e)
 {
 	char run[1024];
-	double state[2] = {s->q_ring, s->q_lag};
+	double state[NSTATE] = {s->q_ring, s->q_lag, (double)s->sc.checkpoint_every};
 	mv_stream *st = NULL;
 
 	mv_ibsim_physics(s, run, sizeof run);
 	if (s->ib && mv_ibsim_structure(s, &st, e))
 		return 1;
-	return mv_checkpoint_write(&s->fl, run, state, 2, st, path, e);
+	return mv_checkpoint_write(&s->fl, run, state, NSTATE, st, path, e);
 }
 
 int
 mv_ibsim_restore(mv_ibsim *s, const mv_checkpoint *ck, mv_err *e)
 {
-	char run[1024];
+	char run[1024], diff[1500];
 
 	mv_ibsim_physics(s, run, sizeof run);
-	if (strcmp(run, ck->run))
-		return mv_err_set(e, "--restart %s: checkpoint of another run: its physics '%s', the "
-		                  "scene's '%s'", ck->path, ck->run, run);
-	if (ck->nstate != 2)
-		return mv_err_set(e, "--restart %s: %d state values, expected 2", ck->path, ck->nstate);
+	if (strcmp(run, ck->run)) {
+		int n = physics_diff(ck->run, run, diff, sizeof diff);
+		if (!n)
+			return mv_err_set(e, "--restart %s: checkpoint of another run: its physics '%s', "
+			                  "this run's '%s'", ck->path, ck->run, run);
+		return mv_err_set(e, "--restart %s: checkpoint of another run: %s differ%s (give the "
+		                  "run's own --drive, scene and keys)", ck->path, diff, n > 1 ? "" : "s");
+	}
+	if (ck->nstate != NSTATE)
+		return mv_err_set(e, "--restart %s: %d state values, expected %d", ck->path, ck->nstate,
+		                  NSTATE);
+	if (!(ck->state[2] >= 0 && ck->state[2] <= (double)LONG_MAX))
+		return mv_err_set(e, "--restart %s: checkpoint_every %g: expected a step count >= 0",
+		                  ck->path, ck->state[2]);
 	/* the motion is the run's, kept in its structure like the anchors */
 	if (s->motion_replaced)
 		return mv_err_set(e, "--restart %s: papillary_shift and papillary_times are not the "
@@ -658,6 +755,7 @@ mv_ibsim_restore(mv_ibsim *s, const mv_checkpoint *ck, mv_err *e)
 		return mv_err_set(e, "--restart %s: the structure's time %.17g s is not the fluid's "
 		                  "%.17g s", ck->path, s->ib->time, mv_fluid_time(&s->fl));
 	s->q_ring = ck->state[0], s->q_lag = ck->state[1];
+	s->saved_checkpoint_every = (long)ck->state[2];
 	return 0;
 }
 
@@ -737,7 +835,8 @@ mv_ibsim_check_outputs(const mv_ibsim *s, mv_err *e)
 {
 	const mv_scene *sc = &s->sc;
 
-	return (sc->checkpoint_every && probe(sc->checkpoint, "checkpoint", e)) ||
+	/* always: a signal saves the state there */
+	return probe(sc->checkpoint, "checkpoint, --checkpoint: where a stop saves the state", e) ||
 	       ((sc->output_every || sc->structure_every) && probe(sc->output, "output", e));
 }
 
@@ -792,17 +891,26 @@ progress(mv_ibsim *s, long first, long last, double t0, double *tnote)
 	s->progress(line);
 }
 
-/* A stop on a signal: the state as it is now, in the checkpoint. */
+/* A stop on a signal: the state as it is now, in the checkpoint, named
+ * by its full path (a scene's default is relative to where the run was
+ * started). */
 static int
 interrupted(mv_ibsim *s, mv_err *e)
 {
 	const mv_scene *sc = &s->sc;
 	double t = mv_fluid_time(&s->fl);
+	char *full;
 
 	if (mv_ibsim_checkpoint(s, sc->checkpoint, e))
-		return mv_err_prefix(e, "interrupted at step %ld, t = %.9g s; checkpoint failed", s->fl.step, t);
-	return mv_err_set(e, "interrupted at step %ld, t = %.9g s; state saved in %s (go on with "
-	                  "--restart %s)", s->fl.step, t, sc->checkpoint, sc->checkpoint);
+		return mv_err_prefix(e, "interrupted at step %ld, t = %.9g s; checkpoint failed (%s, if "
+		                     "there, is an earlier state, not this one's)", s->fl.step, t,
+		                     sc->checkpoint);
+	full = realpath(sc->checkpoint, NULL);
+	mv_err_set(e, "interrupted at step %ld, t = %.9g s; state saved in %s (continue with "
+	           "--restart %s and the run's other options)", s->fl.step, t,
+	           full ? full : sc->checkpoint, full ? full : sc->checkpoint);
+	free(full);
+	return 1;
 }
 
 void
@@ -850,5 +958,9 @@ mv_ibsim_run(mv_ibsim *s, long last, FILE *rows, mv_err *e)
 			return interrupted(s, e);
 		progress(s, first, last, t0, &tnote);
 	}
+	/* the end is where a continued run starts (unless just written) */
+	if (s->save_last && s->fl.step > first &&
+	    !(s->sc.checkpoint_every && s->fl.step % s->sc.checkpoint_every == 0))
+		return mv_ibsim_checkpoint(s, s->sc.checkpoint, e);
 	return 0;
 }

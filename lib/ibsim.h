@@ -44,6 +44,8 @@ typedef struct {
 	mv_pvd field_index, valve_index;
 	void (*progress)(const char *line);   /* NULL: quiet */
 	long stop_after;           /* > 0: stop as on a signal after this step (tests) */
+	int save_last;             /* write a checkpoint at the end of mv_ibsim_run too */
+	long saved_checkpoint_every;   /* the checkpoint's checkpoint_every (mv_ibsim_restore) */
 } mv_ibsim;
 
 /* Set (by a signal handler) to stop mv_ibsim_run after the current step
@@ -53,7 +55,8 @@ extern volatile sig_atomic_t mv_ibsim_interrupt;
 /* Builds the fluid and its initial field; reads the drive series. */
 int mv_ibsim_init(mv_ibsim *s, const mv_scene *sc, mv_err *e);
 /* The same with the structure: the scene's generated one, or st (taken;
- * the scene's structure must be "stream" then).  With dt_auto the scene's
+ * the scene's structure must be "stream" then, or a generated one that
+ * st is: a checkpoint's).  With dt_auto the scene's
  * dt becomes dt_safety x the estimate (s->sc.dt).  Checks that the
  * structure suits the scene (link_max, need_partition, the stream's box),
  * finds the ring meter, applies start balanced and the scene's papillary
@@ -70,23 +73,26 @@ void mv_ibsim_header(const mv_ibsim *s, FILE *f, const char *cmdline);
 /* One row, flushed. */
 int mv_ibsim_write_row(mv_ibsim *s, FILE *f, mv_err *e);
 
-/* The run's physics as one line; a checkpoint must match it. */
+/* The run's physics as one line of key=value words (the drive's numbers
+ * as a hash, a generated structure's keys); a checkpoint must match it. */
 void mv_ibsim_physics(const mv_ibsim *s, char *buf, size_t size);
 /* Writes the whole run state to path (checkpoint.h). */
 int mv_ibsim_checkpoint(mv_ibsim *s, const char *path, mv_err *e);
 /* Takes the state of checkpoint ck (its structure already given to
- * mv_ibsim_init_structure): fluid, structure velocities and time, meter;
- * its physics line must be this run's. */
+ * mv_ibsim_init_structure): fluid, structure velocities and time, meter,
+ * saved_checkpoint_every; its physics line must be this run's (else the
+ * message names the keys that differ). */
 int mv_ibsim_restore(mv_ibsim *s, const mv_checkpoint *ck, mv_err *e);
 /* Steps to step last, writing a row every diag_every steps (and the
- * last) to rows, snapshots and checkpoints as the scene says; stops with
- * a checkpoint on mv_ibsim_interrupt.  On a blow-up it stops saying
+ * last) to rows, snapshots and checkpoints as the scene says (and one at
+ * the end with save_last); stops with a checkpoint on mv_ibsim_interrupt.  On a blow-up it stops saying
  * where and when; the last good checkpoint stays. */
 int mv_ibsim_run(mv_ibsim *s, long last, FILE *rows, mv_err *e);
 /* Where the time of the run's steps went: "fluid 12.3 ms (40 %), force
  * ..." per step, into buf. */
 void mv_ibsim_cost(const mv_ibsim *s, char *buf, size_t size);
-/* Checks before any work that the run's output files can be written. */
+/* Checks before any work that the run's output files can be written,
+ * the checkpoint's whether or not checkpoint_every asks for one. */
 int mv_ibsim_check_outputs(const mv_ibsim *s, mv_err *e);
 /* The structure at the current step as an mv stream (synced). */
 int mv_ibsim_structure(mv_ibsim *s, mv_stream **st, mv_err *e);

@@ -83,6 +83,7 @@ static const scene_key keys[] = {
 	K("papillary_times", T_NUMS, 5, papillary_times),
 	K("link_max", T_NUM, 1, link_max),
 	K("need_partition", T_ONOFF, 1, need_partition),
+	K("need_drive", T_ONOFF, 1, need_drive),
 };
 #define NKEYS (sizeof keys / sizeof keys[0])
 _Static_assert(NKEYS <= MV_SCENE_MAXKEYS, "mv_scene.given holds every key");

@@ -65,6 +65,7 @@ typedef struct {
 	double papillary_times[5];  /* s; NAN: the stream's motion */
 	double link_max;         /* refuse links longer than this many cells (0: any) */
 	int need_partition;      /* on: refuse a structure without its partition */
+	int need_drive;          /* on: refuse a run without a drive */
 	unsigned char given[MV_SCENE_MAXKEYS];   /* values of each key's last setting */
 	int line[MV_SCENE_MAXKEYS];   /* where it was set: the file's line, -1 --set, 0 default */
 } mv_scene;

@@ -13,6 +13,9 @@ $MVBIN/mv-remesh -q --dx 0.375 <$T/unloaded.mv >$T/remeshed.mv
 $MVBIN/mv-thicken -q --partition <$T/remeshed.mv >$T/v.mv
 $MVBIN/mv-pressure --scenario normal --coefficients >$T/drive.txt
 still="--set papillary_shift=0,0,0 --set papillary_times=0,0.1,0.46,0.5,0.8"
+# no drive: dp 0 throughout (the chamber refuses a run without --drive)
+printf '0 0\n1 0\n' >$T/zero.txt
+Z="--drive $T/zero.txt"
 
 # the series: t dp Q first, as mv-flux reads it
 $S --drive $T/drive.txt --steps 20 --set diag_every=10 $T/v.mv >$T/f
@@ -31,8 +34,8 @@ check "t_start 0.5: the first row is t = $t0" test "$t0" = 0.5
 check "t_start 0.5: dp there is the drive's ($d0 = $dp5)" num_close "$d0" "$dp5" 1e-6
 
 # start balanced: with the roots held and no drive nothing moves; released, the start kicks
-$S $still --steps 10 --set diag_every=10 $T/v.mv >$T/bal
-$S $still --set start=released --steps 10 --set diag_every=10 $T/v.mv >$T/rel
+$S $Z $still --steps 10 --set diag_every=10 $T/v.mv >$T/bal
+$S $Z $still --set start=released --steps 10 --set diag_every=10 $T/v.mv >$T/rel
 ub=$(val $T/bal umax_ib 10) ur=$(val $T/rel umax_ib 10)
 check "start balanced, no drive: max |U| $ub < 1e-8 cm/s after 10 steps" num_close "$ub" 0 1e-8
 check "start released, no drive: max |U| $ur > 1 cm/s (the targets' unbalanced load)" \
@@ -43,7 +46,7 @@ check "--dump-structure: the balanced anchors are in tx ty tz, the motion sectio
 $S --dump-structure --set papillary_shift=1,0,0 --set papillary_times=0,0.2,0.4,0.5,0.8 $T/v.mv >$T/dump2.mv
 check "papillary_shift/times: the dumped motion is the scene's" \
 	sh -c "grep -A2 '^motion' $T/dump2.mv | tail -1 | grep -qx '0.20000000000000001 1 0 0'"
-$S $still --set papillary_shift=0,0,0 --set papillary_times=0,0.1,0.46,0.5,0.8 --steps 2 $T/v.mv >/dev/null
+$S $Z $still --set papillary_shift=0,0,0 --set papillary_times=0,0.1,0.46,0.5,0.8 --steps 2 $T/v.mv >/dev/null
 check "papillary keys with the roots still run" test $? = 0
 
 # restart bit for bit with moving roots and the ring's lagged flux
@@ -60,23 +63,23 @@ printf 'X' | dd of=$T/bad.ckpt bs=1 seek=5000 conv=notrunc 2>/dev/null
 expect_fail "restart: a changed byte fails the checksum" 1 "checksum mismatch" \
 	$S --drive $T/drive.txt --restart $T/bad.ckpt --steps 1
 head -c 20000 $T/a.ckpt >$T/cut.ckpt
-expect_fail "restart: a truncated checkpoint is refused" 1 "truncated" $S --restart $T/cut.ckpt --steps 1
+expect_fail "restart: a truncated checkpoint is refused" 1 "truncated" $S $Z --restart $T/cut.ckpt --steps 1
 { cat $T/a.ckpt; echo more; } >$T/long.ckpt
 expect_fail "restart: a checkpoint with bytes after its end line is refused" 1 "appended to it" \
-	$S --restart $T/long.ckpt --steps 1
+	$S $Z --restart $T/long.ckpt --steps 1
 expect_fail "restart: another scene's checkpoint is refused" 1 "another run" \
-	$S --restart $T/a.ckpt --set straightener=off --steps 1
+	$S --drive $T/drive.txt --restart $T/a.ckpt --set straightener=off --steps 1
 expect_fail "restart: papillary keys other than the checkpoint's motion are refused" 1 \
 	"papillary_shift and papillary_times are not the checkpoint's papillary motion" \
 	$S --drive $T/drive.txt --restart $T/a.ckpt --set papillary_shift=1,0,0 \
 	--set papillary_times=0,0.1,0.46,0.5,0.8 --steps 1
 $S --drive $T/drive.txt --restart $T/a.ckpt --set papillary_shift=1.25,0,0.25 \
-	--set papillary_times=0,0.1,0.46,0.5,0.8 --steps 1 >/dev/null 2>$T/err
+	--set papillary_times=0,0.1,0.46,0.5,0.8 --steps 1 --checkpoint $T/x.ckpt >/dev/null 2>$T/err
 check "restart: the keys of the checkpoint's own motion (mv-thicken's, the paper's) run" test $? = 0
 dt0=$(awk '/^# structure/ { print $8 }' $T/full)
 check "header: the dt estimate's vertex and element kind (chordae tree links)" \
 	grep -Eq "^# dt estimate limited at vertex [0-9]+: .* [0-9]+ % from its tree links$" $T/full
-$S --drive $T/drive.txt --restart $T/a.ckpt --dt 1e-5 --steps 10 --set diag_every=10 >$T/dt 2>/dev/null
+$S --drive $T/drive.txt --restart $T/a.ckpt --dt 1e-5 --steps 10 --set diag_every=10 --checkpoint $T/x.ckpt >$T/dt 2>/dev/null
 t40=$(val $T/full t 40) t50=$(val $T/dt t 50)
 check "restart with --dt 1e-5 (was $dt0): applied, time goes on ($t40 + 1e-4 = $t50)" \
 	awk -v a="$t40" -v b="$t50" 'BEGIN { d = b - a - 1e-4; exit !(d < 1e-12 && d > -1e-12) }'
@@ -109,11 +112,11 @@ check "blow-up: the kept checkpoint restarts with a smaller dt" test $? = 0
 
 # the structure must suit the scene
 $MVBIN/mv-thicken -q <$T/remeshed.mv >$T/nopart.mv
-expect_fail "no partition: refused" 1 "no partition .*mv-thicken --partition" $S $T/nopart.mv
+expect_fail "no partition: refused" 1 "no partition .*mv-thicken --partition" $S $Z $T/nopart.mv
 expect_fail "links longer than h: refused, names the remesh" 1 "links row [0-9]+ .*more than link_max.*mv-remesh --dx 0.1875" \
-	$S --set n=32,32,64 $T/v.mv
+	$S $Z --set n=32,32,64 $T/v.mv
 expect_fail "a box that is not the stream's: refused" 1 "metadata box 3.*scene's box" \
-	$S --set lo=-4,-4,-9 --set size=8,8,12 $T/v.mv
+	$S $Z --set lo=-4,-4,-9 --set size=8,8,12 $T/v.mv
 cp $T/v.mv $T/in
 expect_fail "a stream on stdin the scene would ignore: refused" 1 "would ignore the stream" \
 	$MVBIN/mv-ibsim -q --scene duct --steps 1
@@ -128,10 +131,10 @@ expect_fail "meter_ring without a structure stream: refused" 1 "meter_ring needs
 	$MVBIN/mv-ibsim -q --scene duct --set meter_ring=on --steps 1
 
 # snapshots: field and valve under their own names, each with a .pvd index
-$S --steps 4 --set structure_every=2 --set output_every=4 --set output_axis=z --set output=$T/snap $T/v.mv >/dev/null
+$S $Z --steps 4 --set structure_every=2 --set output_every=4 --set output_axis=z --set output=$T/snap $T/v.mv >/dev/null
 check "snapshots: snap_valve_000002.mv, .vtp and snap_field_000004.vtk" \
 	test -s $T/snap_valve_000002.mv -a -s $T/snap_valve_000004.vtp -a -s $T/snap_field_000004.vtk
 check "snapshots: snap_valve.pvd lists 2, snap_field.pvd 1" \
 	sh -c "[ \$(grep -c DataSet $T/snap_valve.pvd) = 2 ] && [ \$(grep -c DataSet $T/snap_field.pvd) = 1 ]"
 expect_fail "an output directory that does not exist: refused before any step" 1 "cannot write /nonexistent" \
-	$S --steps 4 --set structure_every=2 --set output=/nonexistent/x $T/v.mv
+	$S $Z --steps 4 --set structure_every=2 --set output=/nonexistent/x $T/v.mv

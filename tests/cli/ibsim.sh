@@ -65,7 +65,7 @@ $S --scene shear-layer --set n=32,32 --set dt=0.012 --set cfl_max=0.9 --checkpoi
 rc=$?
 check "guard: exit 1 ($rc) with step, time and where" \
 	sh -c "[ $rc -eq 1 ] && grep -Eq 'step [0-9]+, t = .*CFL .* > limit 0.9 .*at face' $T/g.err"
-check "guard: the last good checkpoint is kept" grep -q '^mv-checkpoint 2' $T/g.ckpt
+check "guard: the last good checkpoint is kept" grep -q '^mv-checkpoint 3' $T/g.ckpt
 
 # Snapshots: VTK image data, full field and a plane
 (cd $T && $OLDPWD/$MVBIN/mv-ibsim -q -j1 --scene taylor-green-3d --steps 2 --output-every 2 \
