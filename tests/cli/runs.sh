@@ -51,7 +51,7 @@ expect_fail "--checkpoint in a missing directory: refused before any step" 1 \
 	$S --steps 5 --checkpoint /nonexistent/x.ckpt $T/v.mv
 
 # --- 1, 5. two signals: the second is noted, the state saved where the message says ---
-$S --steps 20 --checkpoint $T/s.ckpt $T/v.mv >/dev/null
+$S --steps 20 --checkpoint-every 20 --checkpoint $T/s.ckpt $T/v.mv >/dev/null
 $C --drive $T/drive.txt --steps 100000 --checkpoint $T/s.ckpt $T/v.mv >$T/sig 2>$T/sig.err &
 pid=$!
 i=0
@@ -65,7 +65,7 @@ check "two SIGINTs: exit 1 ($rc, not killed by the second), interrupted at step 
 check "... the state saved under its full path, named in the message" \
 	grep -q "state saved in $T/s.ckpt (continue with --restart $T/s.ckpt" $T/sig.err
 check "... the checkpoint is the stop's (step $(step_of $T/s.ckpt)), not the earlier run's (20)" \
-	test "$(step_of $T/s.ckpt)" = "$at"
+	sh -c "[ -n '$at' ] && [ '$(step_of $T/s.ckpt)' = '$at' ]"
 check "... the earlier run's checkpoint was announced as about to be replaced" \
 	grep -q "note: $T/s.ckpt holds an earlier run's state" $T/sig.err
 check "... the series ends with a whole row" sh -c "tail -c 1 $T/sig | od -c | grep -q '\\\\n'"
@@ -85,7 +85,7 @@ check "... exit 1 ($rc), says nothing was saved, writes nothing" \
 	sh -c "[ $rc -eq 1 ] && grep -q '^mv-ibsim: interrupted before the first step .*no state to save, nothing written' $T/e.err && [ ! -s $T/e ] && [ ! -e $T/e.ckpt ]"
 
 # --- 2. a restart must be the run's: the drive, a generated structure, no stream ---
-$S --steps 20 --checkpoint $T/n.ckpt $T/v.mv >/dev/null
+$S --steps 20 --checkpoint-every 20 --checkpoint $T/n.ckpt $T/v.mv >/dev/null
 expect_fail "a restart with the high drive of a normal run's checkpoint: refused, naming the drive" 1 \
 	"^mv-ibsim: --restart .*n.ckpt: checkpoint of another run: drive \(the checkpoint's [0-9a-f]{16}, this run's [0-9a-f]{16}\) differs" \
 	$C -q --drive $T/high.txt --restart $T/n.ckpt --steps 1
@@ -101,7 +101,7 @@ expect_fail "... with a stream on stdin (which it would not read): refused" 1 \
 	$S --restart $T/n.ckpt --steps 1
 rm -f $T/in
 M="$B/mv-ibsim -q -j1 --scene membrane2d --set n=16,16"
-$M --steps 5 --checkpoint $T/m.ckpt >/dev/null
+$M --steps 5 --checkpoint-every 5 --checkpoint $T/m.ckpt >/dev/null
 expect_fail "a membrane's restart with another stiffness (its structure is the checkpoint's): refused" 1 \
 	"checkpoint of another run: stiffness \(the checkpoint's [0-9.e+]*, this run's 2\) differs" \
 	$M --set stiffness=2 --restart $T/m.ckpt --steps 1
