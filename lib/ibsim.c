@@ -835,8 +835,12 @@ mv_ibsim_check_outputs(const mv_ibsim *s, mv_err *e)
 {
 	const mv_scene *sc = &s->sc;
 
-	/* always: a signal saves the state there */
-	return probe(sc->checkpoint, "checkpoint, --checkpoint: where a stop saves the state", e) ||
+	if (!*sc->checkpoint && sc->checkpoint_every)
+		return mv_err_set(e, "%s: checkpoint_every %ld with checkpoint none: no file to write",
+		                  sc->source, sc->checkpoint_every);
+	/* whether or not checkpoint_every asks: a signal saves the state there */
+	return (*sc->checkpoint &&
+	        probe(sc->checkpoint, "checkpoint, --checkpoint: where a stop saves the state", e)) ||
 	       ((sc->output_every || sc->structure_every) && probe(sc->output, "output", e));
 }
 
@@ -901,6 +905,9 @@ interrupted(mv_ibsim *s, mv_err *e)
 	double t = mv_fluid_time(&s->fl);
 	char *full;
 
+	if (!*sc->checkpoint)
+		return mv_err_set(e, "interrupted at step %ld, t = %.9g s; state not saved (checkpoint "
+		                  "none)", s->fl.step, t);
 	if (mv_ibsim_checkpoint(s, sc->checkpoint, e))
 		return mv_err_prefix(e, "interrupted at step %ld, t = %.9g s; checkpoint failed (%s, if "
 		                     "there, is an earlier state, not this one's)", s->fl.step, t,
@@ -959,7 +966,7 @@ mv_ibsim_run(mv_ibsim *s, long last, FILE *rows, mv_err *e)
 		progress(s, first, last, t0, &tnote);
 	}
 	/* the end is where a continued run starts (unless just written) */
-	if (s->save_last && s->fl.step > first &&
+	if (s->save_last && *s->sc.checkpoint && s->fl.step > first &&
 	    !(s->sc.checkpoint_every && s->fl.step % s->sc.checkpoint_every == 0))
 		return mv_ibsim_checkpoint(s, s->sc.checkpoint, e);
 	return 0;

@@ -4,7 +4,7 @@
 # checked before work, bounded -j and sizes, the process's name, a chamber
 # run without its drive.  The chamber on 16 x 16 x 32, a few steps.
 . tests/cli/lib.sh
-B=$MVBIN
+B=$(cd "$MVBIN" && pwd)
 
 # --- bounds: -j, generated structures, mv-flux --slices ---
 expect_fail "-j 100000 is refused (libgomp crashed on it)" 2 "^mv-ibsim: --threads 100000: expected at most 1024" \
@@ -50,6 +50,11 @@ expect_fail "--checkpoint in a missing directory: refused before any step" 1 \
 	"^mv-ibsim: cannot write /nonexistent/x.ckpt.tmp: .*where a stop saves the state" \
 	$S --steps 5 --checkpoint /nonexistent/x.ckpt $T/v.mv
 
+mkdir $T/none && (cd $T/none && $S --steps 5 -S checkpoint=none $T/v.mv >/dev/null)
+check "checkpoint none: the run ends 0 ($?) and writes no file" sh -c "[ $? -eq 0 ] && [ -z \"\$(ls -A $T/none)\" ]"
+expect_fail "checkpoint none with checkpoint_every: refused before any step" 1 \
+	"checkpoint_every 5 with checkpoint none" $S --steps 5 -S checkpoint=none --checkpoint-every 5 $T/v.mv
+
 # --- 1, 5. two signals: the second is noted, the state saved where the message says ---
 $S --steps 20 --checkpoint-every 20 --checkpoint $T/s.ckpt $T/v.mv >/dev/null
 $C --drive $T/drive.txt --steps 100000 --checkpoint $T/s.ckpt $T/v.mv >$T/sig 2>$T/sig.err &
@@ -69,6 +74,10 @@ check "... the checkpoint is the stop's (step $(step_of $T/s.ckpt)), not the ear
 check "... the earlier run's checkpoint was announced as about to be replaced" \
 	grep -q "note: $T/s.ckpt holds an earlier run's state" $T/sig.err
 check "... the series ends with a whole row" sh -c "tail -c 1 $T/sig | od -c | grep -q '\\\\n'"
+# (the chamber's default checkpoint is in the directory a run starts in:
+# one, from a run in the repository, was tracked)
+check "checkpoints are ignored by git and none is tracked" sh -c "grep -qx '*.ckpt' .gitignore && \
+	! { git rev-parse --git-dir >/dev/null 2>&1 && git ls-files | grep -q '\.ckpt\$'; }"
 
 # --- 1. a signal while the valve is still arriving on a pipe ---
 (sleep 3; cat $T/v.mv) | $C --drive $T/drive.txt --checkpoint $T/e.ckpt >$T/e 2>$T/e.err &
