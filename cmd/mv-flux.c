@@ -1,7 +1,6 @@
 /* mv-flux: the paper's flow table and Reynolds numbers from a flow series,
  * with the S1 sound and a plot on request (see mv-flux(1)). */
 #include <errno.h>
-#include <fcntl.h>
 #include <getopt.h>
 #include <math.h>
 #include <signal.h>
@@ -106,55 +105,34 @@ parse(int argc, char **argv, opts *o)
  * temporary file first also checks, before any work, that its directory
  * exists and takes files. */
 typedef struct {
-	const char *opt, *path;    /* the option; the name asked for (NULL: none) */
-	char tmp[4096];            /* the temporary file; "" when none is left */
+	const char *opt;   /* the option */
+	mv_afile a;        /* a.tmp: the temporary file, written by name */
 } side_file;
 
 static int
 side_open(side_file *f, const char *opt, const char *path, mv_err *e)
 {
 	struct stat st;
-	int fd;
 
 	f->opt = opt;
-	f->path = path;
-	f->tmp[0] = 0;
+	f->a.path = path;
+	f->a.tmp[0] = 0;
+	f->a.f = NULL;
 	if (!path)
 		return 0;
 	if (!stat(path, &st) && S_ISDIR(st.st_mode))
 		return mv_err_set(e, "--%s %s: is a directory", opt, path);
-	if (snprintf(f->tmp, sizeof f->tmp, "%s.%ld.tmp", path, (long)getpid()) >= (int)sizeof f->tmp) {
-		f->tmp[0] = 0;
-		return mv_err_set(e, "--%s %s: the name is too long", opt, path);
-	}
-	if ((fd = open(f->tmp, O_WRONLY | O_CREAT | O_EXCL, 0666)) < 0) {
-		int err = errno;
-
-		f->tmp[0] = 0;
-		return mv_err_set(e, "--%s %s: cannot create a file there: %s", opt, path, strerror(err));
-	}
-	close(fd);
+	if (mv_afile_open(&f->a, path, e))
+		return mv_err_prefix(e, "--%s %s", opt, path);
+	fclose(f->a.f);   /* its writers (the WAV writer, gnuplot) open it by name */
+	f->a.f = NULL;
 	return 0;
 }
 
 static int
 side_commit(side_file *f, mv_err *e)
 {
-	if (!f->tmp[0])
-		return 0;
-	if (rename(f->tmp, f->path))
-		return mv_err_set(e, "--%s %s: %s", f->opt, f->path, strerror(errno));
-	f->tmp[0] = 0;
-	return 0;
-}
-
-/* Removes the temporary file of an output not committed. */
-static void
-side_drop(side_file *f)
-{
-	if (f->tmp[0])
-		remove(f->tmp);
-	f->tmp[0] = 0;
+	return mv_afile_commit(&f->a, 0, e) ? mv_err_prefix(e, "--%s", f->opt) : 0;
 }
 
 /* A degenerate ring (collinear vertices, radius 0) has no Reynolds number. */
@@ -361,13 +339,13 @@ sound(const mv_flux_samples *s, const side_file *f, mv_err *e)
 	long n;
 	int rc;
 
-	if (!f->path)
+	if (!f->a.path)
 		return 0;
 	if (mv_flux_sound(s, 44100, &x, &n, e))
 		return 1;
-	rc = mv_wav_write(f->tmp, x, n, 44100, e);
+	rc = mv_wav_write(f->a.tmp, x, n, 44100, e);
 	free(x);
-	return rc ? mv_err_prefix(e, "--wav %s", f->path) : 0;
+	return rc ? mv_err_prefix(e, "--wav %s", f->a.path) : 0;
 }
 
 /* Writes the rows "t Q cumulative" for the plot.  Long series are cut to
@@ -445,17 +423,17 @@ gnuplot(const mv_flux_samples *s, const double *cum, const side_file *f, mv_err 
 	}
 	fprintf(gp, "set terminal pngcairo size 1000,600\nset output \"%s\"\n"
 	            "set xlabel 't (s)'\nset ylabel 'flow (ml/s)'\nset y2label 'cumulative flow (ml)'\n"
-	            "set ytics nomirror\nset y2tics\nset grid\nset key top left\n$d << EOD\n", f->tmp);
+	            "set ytics nomirror\nset y2tics\nset grid\nset key top left\n$d << EOD\n", f->a.tmp);
 	plot_points(gp, s, cum);
 	fprintf(gp, "EOD\nplot $d using 1:2 with lines title 'flow', "
 	            "$d using 1:3 axes x1y2 with lines title 'cumulative flow'\n");
 	bad = ferror(gp);
-	rc = gnuplot_status(pclose(gp), f->path, e);
+	rc = gnuplot_status(pclose(gp), f->a.path, e);
 	signal(SIGPIPE, old);
 	if (!rc && bad)
 		rc = mv_err_set(e, "plot: writing to gnuplot failed");
-	if (!rc && !png_complete(f->tmp))
-		rc = mv_err_set(e, "plot: gnuplot exited 0 but wrote no whole PNG for %s", f->path);
+	if (!rc && !png_complete(f->a.tmp))
+		rc = mv_err_set(e, "plot: gnuplot exited 0 but wrote no whole PNG for %s", f->a.path);
 	return rc;
 }
 
@@ -467,7 +445,7 @@ plot(const mv_flux_samples *s, const side_file *f, mv_err *e)
 	long i;
 	int rc;
 
-	if (!f->path)
+	if (!f->a.path)
 		return 0;
 	if (!(cum = mv_alloc((size_t)s->n, sizeof *cum)))
 		return mv_err_set(e, "plot: out of memory");
@@ -508,8 +486,8 @@ main(int argc, char **argv)
 	/* The output paths first, so that a bad one fails before any work. */
 	rc = side_open(&wav, "wav", o.wav, &e) || side_open(&png, "plot", o.plot, &e) ||
 	     work(&o, &wav, &png, &r, &e) || side_commit(&wav, &e) || side_commit(&png, &e);
-	side_drop(&wav);
-	side_drop(&png);
+	mv_afile_drop(&wav.a);
+	mv_afile_drop(&png.a);
 	if (!rc && o.slice > 0)
 		slice_table(&o, &r);
 	else if (!rc)

@@ -27,6 +27,7 @@
 #include "base/json.h"
 #include "base/data.h"
 #include "base/clock.h"
+#include "base/afile.h"
 #include "base/cli.h"
 #include "base/fft.h"
 /* stream/: the stream and its views: the mv stream, its report, tension laws and

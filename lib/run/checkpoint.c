@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/afile.h"
 #include "run/checkpoint.h"
 #include "base/err.h"
 #include "fluid/fluid.h"
@@ -146,33 +147,28 @@ int
 mv_checkpoint_write(const mv_fluid *fl, const char *run, const double *state, int nstate,
                     const mv_stream *structure, const char *path, mv_err *e)
 {
-	char tmp[1100], *text = NULL;
+	char *text = NULL;
 	size_t tlen = 0;
 	sink k = {.h = FNV_START};
+	mv_afile a;
 
 	if (nstate < 0 || nstate > MV_CHECKPOINT_MAXSTATE || (run && strchr(run, '\n')))
 		return mv_err_set(e, "checkpoint: bad run state");
-	if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp)
-		return mv_err_set(e, "checkpoint path too long");
 	if (structure && stream_text(structure, &text, &tlen, e))
 		return 1;
-	if (!(k.f = fopen(tmp, "wb"))) {
+	if (mv_afile_open(&a, path, e)) {
 		free(text);
-		return mv_err_set(e, "checkpoint %s: %s", tmp, strerror(errno));
+		return mv_err_prefix(e, "checkpoint");
 	}
+	k.f = a.f;
 	write_body(&k, fl, run, state, nstate, text, tlen);
 	free(text);
 	k.bad |= fprintf(k.f, "checksum %016" PRIx64 "\nend\n", k.h) < 0;
-	k.bad |= ferror(k.f);
-	if (fclose(k.f) || k.bad) {
-		remove(tmp);
-		return mv_err_set(e, "checkpoint %s: write failed (disk full?)", tmp);
+	if (k.bad) {
+		mv_afile_drop(&a);
+		return mv_err_set(e, "checkpoint %s.tmp: write failed (disk full?)", path);
 	}
-	if (rename(tmp, path)) {
-		remove(tmp);
-		return mv_err_set(e, "checkpoint %s: %s", path, strerror(errno));
-	}
-	return 0;
+	return mv_afile_commit(&a, 0, e) ? mv_err_prefix(e, "checkpoint") : 0;
 }
 
 static int

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/afile.h"
 #include "run/checkpoint.h"
 #include "base/clock.h"
 #include "base/err.h"
@@ -757,29 +758,6 @@ mv_ibsim_restore(mv_ibsim *s, const mv_checkpoint *ck, mv_err *e)
 
 /* ---- the time loop and its outputs ----------------------------------- */
 
-/* Writes through path.tmp and renames, so no reader ever sees half a file. */
-static int
-atomic_open(const char *path, char *tmp, size_t size, FILE **f, mv_err *e)
-{
-	if (snprintf(tmp, size, "%s.tmp", path) >= (int)size)
-		return mv_err_set(e, "%s: path too long", path);
-	if (!(*f = fopen(tmp, "w")))
-		return mv_err_set(e, "%s: %s", tmp, strerror(errno));
-	return 0;
-}
-
-static int
-atomic_close(const char *path, const char *tmp, FILE *f, int rc, mv_err *e)
-{
-	if ((fclose(f) || rc) && !rc)
-		rc = mv_err_set(e, "%s: write failed (disk full?)", tmp);
-	if (!rc && rename(tmp, path))
-		rc = mv_err_set(e, "%s: %s", path, strerror(errno));
-	if (rc)
-		remove(tmp);
-	return rc;
-}
-
 static int
 write_field(mv_ibsim *s, long n, mv_err *e)
 {
@@ -794,19 +772,19 @@ write_field(mv_ibsim *s, long n, mv_err *e)
 static int
 write_valve(mv_ibsim *s, long n, mv_err *e)
 {
-	char path[600], tmp[620];
+	char path[600];
 	mv_stream *st;
 	int fmt, rc = 0;
-	FILE *f;
+	mv_afile a;
 
 	if (mv_ibsim_structure(s, &st, e))
 		return 1;
 	for (fmt = 0; fmt < 2 && !rc; fmt++) {
 		snprintf(path, sizeof path, "%s_valve_%06ld.%s", s->sc.output, n, fmt ? "vtp" : "mv");
-		if (atomic_open(path, tmp, sizeof tmp, &f, e))
+		if (mv_afile_open(&a, path, e))
 			return 1;
-		rc = fmt ? mv_vtk_write(st, f, MV_VTK_XML, e) : mv_stream_write(st, f, "mv-ibsim", e);
-		rc = atomic_close(path, tmp, f, rc, e);
+		rc = fmt ? mv_vtk_write(st, a.f, MV_VTK_XML, e) : mv_stream_write(st, a.f, "mv-ibsim", e);
+		rc = mv_afile_commit(&a, rc, e);
 	}
 	return rc || mv_pvd_add(&s->valve_index, mv_fluid_time(&s->fl), path, e);
 }
@@ -815,14 +793,14 @@ write_valve(mv_ibsim *s, long n, mv_err *e)
 static int
 probe(const char *prefix, const char *key, mv_err *e)
 {
-	char path[600];
-	FILE *f;
+	mv_afile a;
 
-	snprintf(path, sizeof path, "%s.tmp", prefix);
-	if (!(f = fopen(path, "w")))
-		return mv_err_set(e, "cannot write %s: %s (scene key %s)", path, strerror(errno), key);
-	fclose(f);
-	remove(path);
+	if (mv_afile_open(&a, prefix, e)) {
+		size_t n = strlen(e->msg);
+		snprintf(e->msg + n, sizeof e->msg - n, " (scene key %s)", key);
+		return 1;
+	}
+	mv_afile_drop(&a);
 	return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/afile.h"
 #include "base/err.h"
 #include "fluid/fluid.h"
 #include "fluid/grid.h"
@@ -87,7 +88,7 @@ mv_snapshot_write(const mv_fluid *fl, const char *path, int axis, double at, mv_
 	const mv_grid *g = &fl->g;
 	int from[3] = {0, 0, 0}, to[3], d;
 	long cells = 1;
-	char tmp[1100];
+	mv_afile a;
 	FILE *f;
 
 	for (d = 0; d < 3; d++)
@@ -100,10 +101,9 @@ mv_snapshot_write(const mv_fluid *fl, const char *path, int axis, double at, mv_
 	for (d = 0; d < 3; d++)
 		cells *= to[d] - from[d];
 	/* through a temporary name: a kill or a full disk leaves no half file */
-	if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp)
-		return mv_err_set(e, "%s: path too long", path);
-	if (!(f = fopen(tmp, "w")))
-		return mv_err_set(e, "%s: %s", tmp, strerror(errno));
+	if (mv_afile_open(&a, path, e))
+		return 1;
+	f = a.f;
 	fprintf(f, "# vtk DataFile Version 3.0\nmv-ibsim step %ld t %.17g\nASCII\nDATASET STRUCTURED_POINTS\n",
 	        fl->step, mv_fluid_time(fl));
 	fprintf(f, "DIMENSIONS %d %d %d\nORIGIN", to[0] - from[0], to[1] - from[1], to[2] - from[2]);
@@ -116,9 +116,5 @@ mv_snapshot_write(const mv_fluid *fl, const char *path, int axis, double at, mv_
 	each_cell(fl, from, to, f, 1);
 	fprintf(f, "VECTORS vorticity double\n");
 	each_cell(fl, from, to, f, 2);
-	if (ferror(f) | fclose(f) || rename(tmp, path)) {
-		remove(tmp);
-		return mv_err_set(e, "%s: write failed (disk full?)", path);
-	}
-	return 0;
+	return mv_afile_commit(&a, 0, e);
 }

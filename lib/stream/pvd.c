@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/afile.h"
 #include "base/err.h"
 #include "stream/pvd.h"
 
@@ -66,27 +67,21 @@ mv_pvd_open(mv_pvd *x, const char *path, double keep_before, mv_err *e)
 int
 mv_pvd_add(mv_pvd *x, double t, const char *file, mv_err *e)
 {
-	char tmp[620];
+	mv_afile a;
 	FILE *f;
 	long i;
-	int bad;
 
 	if (append(x, t, file))
 		return mv_err_set(e, "%s: out of memory", x->path);
-	snprintf(tmp, sizeof tmp, "%s.tmp", x->path);
-	if (!(f = fopen(tmp, "w")))
-		return mv_err_set(e, "%s: %s", tmp, strerror(errno));
+	if (mv_afile_open(&a, x->path, e))
+		return 1;
+	f = a.f;
 	fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
 	           "  <Collection>\n");
 	for (i = 0; i < x->n; i++)
 		fprintf(f, "    <DataSet timestep=\"%.9g\" file=\"%s\"/>\n", x->t[i], x->file[i]);
 	fprintf(f, "  </Collection>\n</VTKFile>\n");
-	bad = ferror(f);
-	if (fclose(f) || bad || rename(tmp, x->path)) {
-		remove(tmp);
-		return mv_err_set(e, "%s: write failed", x->path);
-	}
-	return 0;
+	return mv_afile_commit(&a, 0, e);
 }
 
 void

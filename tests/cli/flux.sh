@@ -149,7 +149,7 @@ expect_fail "--paper-ring of radius 0" 1 "^mv-flux: $T/r0.mv: ring area 0 cm\^2,
 
 # Side outputs: checked before any work, never mixed into the table,
 # renamed into place only when all went well.
-expect_fail "--plot into a missing directory" 1 '^mv-flux: --plot /nonexistent/x.png: cannot create a file there: No such file or directory$' sh -c "$F --plot /nonexistent/x.png <'$T/pl'"
+expect_fail "--plot into a missing directory" 1 '^mv-flux: --plot /nonexistent/x.png: cannot write /nonexistent/x.png.tmp: No such file or directory$' sh -c "$F --plot /nonexistent/x.png <'$T/pl'"
 expect_fail "... checked before the input is read" 1 '^mv-flux: --plot /nonexistent/x.png: ' $F --plot /nonexistent/x.png /nonexistent
 expect_fail "--wav into a directory" 1 "^mv-flux: --wav $T: is a directory$" $F --wav "$T" "$T/pl"
 expect_fail "--plot name with a quote" 2 '^mv-flux: --plot a"b.png: the name holds a quote' $F --plot 'a"b.png' "$T/pl"
@@ -171,8 +171,8 @@ expect_fail "no gnuplot" 1 '^mv-flux: plot: cannot run gnuplot \(exit status 127
 # nothing under the name asked for.
 sh -c 'ulimit -f 20; exec "$0" --wav "$1" "$2"' $F "$T/k.wav" "$T/pl" >/dev/null 2>&1
 check "a kill while writing the WAV leaves no k.wav" test ! -e "$T/k.wav"
-rm -f "$T"/k.wav.*.tmp
-expect_fail "a write error on the WAV" 1 '^mv-flux: --wav .*/k.wav: .*k.wav.[0-9]*.tmp: write error$' sh -c 'ulimit -f 20; trap "" XFSZ; exec "$0" --wav "$1" "$2"' $F "$T/k.wav" "$T/pl"
+rm -f "$T"/k.wav.tmp
+expect_fail "a write error on the WAV" 1 '^mv-flux: --wav .*/k.wav: .*k.wav.tmp: write error$' sh -c 'ulimit -f 20; trap "" XFSZ; exec "$0" --wav "$1" "$2"' $F "$T/k.wav" "$T/pl"
 check "... no k.wav nor temporary file" test ! -e "$T/k.wav" -a -z "$(ls "$T" | grep '\.tmp$')"
 rm -f "$T/in"
 expect_fail "bad --period" 2 '^mv-flux: --period 0: expected a number > 0 \(s\)' $F --period 0 "$T/pl"
