@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "err.h"
+#include "force.h"
 #include "stream.h"
 #include "params.h"
 #include "mesh.h"
@@ -146,6 +147,28 @@ roots(const verts *v, mv_judge *jd)
 	}
 }
 
+/* Links far shorter than their law's length (judge.h). */
+static int
+collapsed(const mv_stream *s, mv_judge *jd, mv_err *e)
+{
+	const mv_table *v = mv_stream_table(s, "vertices"), *l = mv_stream_table(s, "links");
+	mv_law *w;
+	long r;
+
+	jd->shortest = INFINITY;
+	if (!l || !l->n)
+		return 0;
+	if (mv_force_laws(s, &w, e))
+		return 1;
+	for (r = 0; r < l->n; r++) {
+		double ratio = w[r].len > 0 ? mv_force_length(v, l, r) / w[r].len : INFINITY;
+		jd->collapsed += ratio < MV_JUDGE_SHORT;
+		jd->shortest = fmin(jd->shortest, ratio);
+	}
+	free(w);
+	return 0;
+}
+
 int
 mv_judge_valve(const mv_stream *s, mv_judge *jd, mv_err *e)
 {
@@ -160,7 +183,7 @@ mv_judge_valve(const mv_stream *s, mv_judge *jd, mv_err *e)
 	free_edge(&v, &L, 0, jd);
 	free_edge(&v, &L, 1, jd);
 	roots(&v, jd);
-	if (mv_intersect_leaflets(s, &jd->cross, e))
+	if (mv_intersect_leaflets(s, &jd->cross, e) || collapsed(s, jd, e))
 		return mv_err_prefix(e, "judging the valve");
 	if (mv_info_link_stats(s, "tension", jd->tension, MV_INFO_MAXREG, &jd->ntension) > 0 ||
 	    mv_info_link_stats(s, NULL, jd->length, MV_INFO_MAXREG, &jd->nlength) > 0 ||

@@ -32,7 +32,15 @@ typedef struct {
 	/* Distinct papillary roots (cm) and their depth below the ring plane. */
 	double root[MV_JUDGE_ROOTS][3], depth[MV_JUDGE_ROOTS];
 	int nroot;
+	/* Links shorter than MV_JUDGE_SHORT times their law's own length
+	 * (lscale of the design law, rest of the others): a valve collapsed
+	 * by a coefficient far out of scale (every solve of the paper's
+	 * coefficients keeps them above 0.4).  shortest: the least ratio. */
+	long collapsed;
+	double shortest;
 } mv_judge;
+
+#define MV_JUDGE_SHORT 0.1
 
 /* Judges a solved design stream (mv-equilibrium's output; a stream of
  * mv-constitute too).  0, or 1 with e. */

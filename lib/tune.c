@@ -38,6 +38,7 @@ struct mv_tune {
 	entry hist[MV_TUNE_HISTORY];
 	int nh, cur;        /* entries; the current one */
 	long rev;
+	mv_tune_info last;  /* of the last change, undo or redo */
 };
 
 /* A solve under way: the design's mesh (then its valve), its problem, the
@@ -355,6 +356,7 @@ keep(mv_tune *t, const mv_tune_design *d, int rc, work *w, mv_err *e)
 	}
 	push(t, d, w->x, t->Jn, &w->in);
 	install(t, w->m);
+	t->last = w->in;
 	return 0;
 }
 
@@ -465,6 +467,13 @@ go_to(mv_tune *t, int i, const char *what, mv_err *e)
 		mv_stream_free(m);
 		return mv_err_prefix(e, "%s", what);
 	}
+	/* the entry's own change is not what this step did: an undo of
+	 * N 32 -> 256 is N 256 -> 32, and nothing was solved */
+	t->last = h->info;
+	differences(&t->hist[t->cur].d, &h->d, t->last.changed, sizeof t->last.changed);
+	t->last.iterations = t->last.stages = 0;
+	t->last.seconds = 0;
+	t->last.warm = 1;
 	t->cur = i;
 	install(t, m);
 	t->rev++;
@@ -514,7 +523,7 @@ mv_tune_current(const mv_tune *t)
 const mv_tune_info *
 mv_tune_last(const mv_tune *t)
 {
-	return &t->hist[t->cur].info;
+	return &t->last;
 }
 
 const mv_stream *

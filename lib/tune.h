@@ -76,6 +76,8 @@ int mv_tune_redos(const mv_tune *t);
 /* Counts the changes, undos and redos (0 after the first solve). */
 long mv_tune_rev(const mv_tune *t);
 const mv_tune_design *mv_tune_current(const mv_tune *t);
+/* What the last change, undo or redo did: an undo or redo names the
+ * step it took ("N 256 -> 32") and solved nothing (iterations, stages 0). */
 const mv_tune_info *mv_tune_last(const mv_tune *t);
 /* The solved valve: vertices, links with length and tension, metadata
  * pressure, residual, iterations. */

@@ -93,7 +93,9 @@ mv_tunejson_judge(mv_json *j, const mv_judge *jd)
 	mv_json_nums(j, jd->gap, 2);
 	mv_json_raw(j, ",\"touch\":");
 	mv_json_num(j, jd->touch);
-	mv_json_raw(j, ",\"intersections\":%ld", jd->cross.pairs);
+	mv_json_raw(j, ",\"intersections\":%ld,\"collapsed\":%ld,\"shortest\":", jd->cross.pairs,
+	            jd->collapsed);
+	mv_json_num(j, isfinite(jd->shortest) ? jd->shortest : 0);
 	stats(j, "tension", jd->tension, jd->ntension);
 	stats(j, "length", jd->length, jd->nlength);
 	stats(j, "strain", jd->strain, jd->nstrain);

@@ -24,9 +24,11 @@
 #include "tunejson.h"
 #include "tunesrv.h"
 
-/* The connections served at once, and how long one may sit idle (s). */
-#define MV_TUNESRV_CONNECTIONS 16
-#define MV_TUNESRV_TIMEOUT 10
+/* The connections served at once (a thread each), and how long one may
+ * sit idle (s): 16 and 10 s let 40 idle connections hold a request back
+ * 15 s; a browser keeps 6 per server and opens new ones when these close. */
+#define MV_TUNESRV_CONNECTIONS 128
+#define MV_TUNESRV_TIMEOUT 3
 #define MV_TUNESRV_FIELDS 64
 
 typedef struct {
@@ -143,6 +145,10 @@ rejudge(mv_tunesrv *s)
 
 	if (mv_judge_valve(mv_tune_valve(s->t), &s->judge, &e))
 		say(s, "%s", e.msg);
+	else if (s->judge.collapsed)
+		say(s, "rev %ld: warning: %ld links shorter than %g of their law's length (shortest %.3g): "
+		    "a collapsed valve?", mv_tune_rev(s->t), s->judge.collapsed, MV_JUDGE_SHORT,
+		    s->judge.shortest);
 }
 
 /* {"ok":true,"state":...} and, with valve, "valve":... */
@@ -182,8 +188,11 @@ form(char *body, field *f, int *n, answer *a)
 		*eq = 0;
 		f[*n].key = tok;
 		f[*n].val = eq + 1;
-		MHD_http_unescape(f[*n].key);
-		MHD_http_unescape(f[*n].val);
+		/* %00 would end the C string early: "alpha_ant=1.9%00xyz" read as 1.9 */
+		if (MHD_http_unescape(f[*n].key) != strlen(f[*n].key) ||
+		    MHD_http_unescape(f[*n].val) != strlen(f[*n].val))
+			return fail(a, MHD_HTTP_BAD_REQUEST, "field '%.40s': a NUL byte (%%00): expected text",
+			            f[*n].key);
 		for (i = 0; i < *n; i++)
 			if (!strcmp(f[i].key, tok))
 				return fail(a, MHD_HTTP_BAD_REQUEST, "'%.40s' given twice", tok);
@@ -347,6 +356,15 @@ unlink_in(const mv_tunesrv *s, const char *name)
 	unlink(path);
 }
 
+/* A save that fails for another reason than a taken name (the folder
+ * removed, not writable, the disk full): errno's word, not "all taken". */
+static int
+cannot_create(const mv_tunesrv *s, const char *name, int err, answer *a)
+{
+	return fail(a, MHD_HTTP_INTERNAL_SERVER_ERROR, "save: cannot create %s/%s: %s", s->o.savedir, name,
+	            strerror(err));
+}
+
 /* tune-NNN.params and tune-NNN.mv, the first NNN free for both. */
 static int
 do_save(mv_tunesrv *s, answer *a)
@@ -354,17 +372,22 @@ do_save(mv_tunesrv *s, answer *a)
 	char np[32], nv[32];
 	FILE *fp, *fv;
 	mv_err e;
-	int i;
+	int i, err;
 
 	for (i = 1; i < 1000; i++) {
 		snprintf(np, sizeof np, "tune-%03d.params", i);
 		snprintf(nv, sizeof nv, "tune-%03d.mv", i);
-		if (!(fp = create(s, np)))
+		if (!(fp = create(s, np)) && errno != EEXIST)
+			return cannot_create(s, np, errno, a);
+		if (!fp)
 			continue;
 		if ((fv = create(s, nv)))
 			break;
+		err = errno;
 		fclose(fp);
 		unlink_in(s, np);
+		if (err != EEXIST)
+			return cannot_create(s, nv, err, a);
 	}
 	if (i == 1000)
 		return fail(a, MHD_HTTP_CONFLICT, "save: tune-001 .. tune-999 are all taken in %s",
@@ -471,7 +494,10 @@ ours(mv_tunesrv *s, struct MHD_Connection *c, int post, answer *a)
 	snprintf(h2, sizeof h2, "localhost:%d", s->port);
 	snprintf(o1, sizeof o1, "http://%s", h1);
 	snprintf(o2, sizeof o2, "http://%s", h2);
-	if (host && strcmp(host, h1) && strcmp(host, h2))
+	/* a request without Host could come from anywhere (HTTP/1.0): refused too */
+	if (!host)
+		return fail(a, MHD_HTTP_FORBIDDEN, "no Host header: this server answers %s only", h1);
+	if (strcmp(host, h1) && strcmp(host, h2))
 		return fail(a, MHD_HTTP_FORBIDDEN, "Host '%.60s': this server answers %s only", host, h1);
 	if (post && origin && strcmp(origin, o1) && strcmp(origin, o2))
 		return fail(a, MHD_HTTP_FORBIDDEN, "Origin '%.60s': only this server's page may post",

@@ -29,6 +29,13 @@ let renderer, scene, camera, controls, loadedGroup = null, unloadedGroup = null;
 let lastRange = null;
 let arrived = 0;             // when the last answer came (ms)
 
+// A solution is not a valve when links end far shorter than their law's
+// length (a coefficient far out of scale): said, not only drawn.
+function collapseWarning(j) {
+  return j.collapsed > 0 ? '\nwarning: ' + j.collapsed + ' links shorter than 0.1 of their law\'s length' +
+    ' (shortest ' + fmt(j.shortest, 3) + '): a collapsed valve?' : '';
+}
+
 function status(text, error) {
   $('status').textContent = text;
   $('status').className = error ? 'error' : '';
@@ -183,6 +190,7 @@ function judgeText(j) {
     lines.push('  ' + n.padEnd(10) + j.touching[i] + '/' + j.edge[i] + ' points within ' + fmt(j.touch, 3) +
       ' cm, largest gap ' + fmt(j.gap[i], 3) + ' cm'));
   lines.push('leaflet intersections (mv-info): ' + j.intersections);
+  lines.push('links shorter than 0.1 of their law\'s length: ' + j.collapsed + ' (shortest ' + fmt(j.shortest, 3) + ')');
   const byRegion = {};
   j.tension.forEach((t) => { byRegion[t.region] = { t }; });
   j.length.forEach((t) => { (byRegion[t.region] = byRegion[t.region] || {}).l = t; });
@@ -272,19 +280,64 @@ function resize() {
   draw();
 }
 
-function draw() { if (renderer) renderer.render(scene, camera); }
+function draw() {
+  if (!renderer) return;
+  renderer.render(scene, camera);
+  placeLabels();
+}
+
+// The box around what is drawn (both valves when the unloaded one is
+// beside the loaded): the view is fitted to it, from any direction.
+function drawnBox() {
+  const box = new THREE.Box3();
+  [loadedGroup, unloadedGroup].forEach((g) => { if (g) box.expandByObject(g); });
+  if (box.isEmpty()) box.set(new THREE.Vector3(-3, -3, -4), new THREE.Vector3(2, 3, 1));
+  return box;
+}
 
 function viewFrom(which) {
   if (!camera) return;
-  const c = new THREE.Vector3(-0.5, unloadedGroup ? 3 : 0, -1.2);
-  const far = unloadedGroup ? 17 : 11;
+  const box = drawnBox(), c = box.getCenter(new THREE.Vector3());
+  const r = box.getSize(new THREE.Vector3()).length() / 2;
+  // the narrower of the vertical and horizontal fields of view holds the sphere
+  const half = Math.atan(Math.tan(camera.fov * Math.PI / 360) * Math.min(1, camera.aspect));
+  const far = 1.05 * r / Math.sin(half);
+  const dir = which === 'atrium' ? new THREE.Vector3(0, 0, 1) : which === 'side' ? new THREE.Vector3(0, -1, 0.06)
+    : new THREE.Vector3(0.6, -0.7, 0.45);   // three quarters
   camera.up.set(which === 'atrium' ? 1 : 0, 0, which === 'atrium' ? 0 : 1);
-  if (which === 'atrium') camera.position.set(c.x, c.y, c.z + far);
-  else if (which === 'side') camera.position.set(c.x, c.y - far, c.z + 1);
-  else camera.position.set(c.x + 0.6 * far, c.y - 0.7 * far, c.z + 0.45 * far);   // three quarters
+  camera.position.copy(c).addScaledVector(dir.normalize(), far);
   controls.target.copy(c);
   controls.update();
   draw();
+  document.body.dataset.fit = fits(box) ? 'inside' : 'cut';
+}
+
+// Whether every corner of box is on screen from the camera as it is.
+function fits(box) {
+  camera.updateMatrixWorld();
+  for (let i = 0; i < 8; i++) {
+    const p = new THREE.Vector3(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z);
+    p.project(camera);
+    if (Math.abs(p.x) > 1 || Math.abs(p.y) > 1) return false;
+  }
+  return true;
+}
+
+// Names over the two valves when both are drawn, where each one's top is
+// on screen.
+function placeLabels() {
+  const both = loadedGroup && unloadedGroup;
+  [['label-loaded', loadedGroup], ['label-unloaded', unloadedGroup]].forEach(([id, g]) => {
+    const l = $(id);
+    l.style.display = both ? 'block' : 'none';
+    if (!both) return;
+    const b = new THREE.Box3().setFromObject(g), p = b.getCenter(new THREE.Vector3());
+    p.z = b.max.z;
+    p.project(camera);
+    const v = $('view');
+    l.style.left = Math.round((p.x + 1) / 2 * v.clientWidth) + 'px';
+    l.style.top = Math.round((1 - p.y) / 2 * v.clientHeight) + 'px';
+  });
 }
 
 // Triangles of the leaflet quads (j, k) whose corners exist; a quad
@@ -384,9 +437,11 @@ function showValve(v) {
   lastRange = tensionRange(v);
   legend(lastRange);
   if (!refresh(loadedGroup, v, lastRange)) {
+    const fresh = !loadedGroup;
     dispose(loadedGroup);
     loadedGroup = valveGroup(v, lastRange);
     scene.add(loadedGroup);
+    if (fresh) viewFrom('oblique');
   }
   draw();
 }
@@ -401,6 +456,8 @@ async function showUnloaded() {
     unloadedGroup = valveGroup(j.valve, lastRange || tensionRange(j.valve));
     unloadedGroup.position.set(0, 6, 0);   // beside the loaded valve, toward +y
     scene.add(unloadedGroup);
+    $('label-loaded').textContent = 'loaded, ' + Number(state.pressure.toPrecision(4)) + ' mmHg';
+    $('label-unloaded').textContent = 'unloaded, p = 0 (collagen law)';
     $('judge').textContent = judgeText(state.judge) + '\n\nthe unloaded valve (p = 0, collagen law):\n' + judgeText(j.judge);
     viewFrom('oblique');
   } catch (e) { status('unloaded valve: ' + e.message, true); }
@@ -415,9 +472,12 @@ function apply(j) {
   fillPanel();
   if (j.valve) showValve(j.valve);
   const s = state.solve;
-  status('revision ' + state.rev + ': ' + s.changed + '\n' + s.iterations + ' Newton steps' +
-    (s.stages > 1 ? ' in ' + s.stages + ' stages' : '') + (s.warm ? ' from the previous solution' : ' from the mesh') +
-    ', |F| ' + fmt(s.residual, 3) + ' dyn, solved in ' + fmt(s.seconds, 3) + ' s');
+  // an undo or redo solves nothing (stages 0): the kept solution's residual
+  status('revision ' + state.rev + ': ' + s.changed + '\n' + (s.stages === 0 ? 'a kept solution, nothing solved' :
+    s.iterations + ' Newton steps' + (s.stages > 1 ? ' in ' + s.stages + ' stages' : '') +
+    (s.warm ? ' from the previous solution' : ' from the mesh')) +
+    ', |F| ' + fmt(s.residual, 3) + ' dyn' + (s.stages === 0 ? '' : ', solved in ' + fmt(s.seconds, 3) + ' s') +
+    collapseWarning(state.judge), state.judge.collapsed > 0);
   $('judge').textContent = judgeText(state.judge);
   if ($('unloaded').checked) showUnloaded();
   document.title = 'mv-tune rev ' + state.rev;

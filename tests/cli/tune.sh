@@ -24,6 +24,19 @@ port=${port%/}
 expect_fail "a second server on the same port: a clear failure" 1 "cannot listen on 127.0.0.1:$port" \
 	"$M/mv-tune" -q -N 32 --port "$port"
 python3 tests/cli/tune_api.py "$TUNE_URL" "$T/run"
+# a save into a folder that is gone names the folder's error, not "all taken"
+mv "$T/run" "$T/run.moved"
+python3 -c '
+import http.client, json, sys, urllib.parse
+u = urllib.parse.urlparse(sys.argv[1])
+c = http.client.HTTPConnection(u.hostname, u.port, timeout=30)
+c.request("POST", "/api/save", body="", headers={"Content-Type": "application/x-www-form-urlencoded"})
+r = c.getresponse()
+print(r.status, json.loads(r.read())["error"])
+' "$TUNE_URL" >"$T/gone" 2>&1
+mv "$T/run.moved" "$T/run"
+check "a save into a removed folder: 500, the folder's error ($(cat "$T/gone"))" \
+	grep -q "^500 save: cannot create .*/run/tune-001.params: No such file or directory$" "$T/gone"
 
 # the saved coefficients rebuild the saved valve through the pipeline
 p=$(awk '$1 == "pressure" { print $2 }' "$T/run/tune-001.mv")

@@ -6,6 +6,7 @@ import http.client
 import json
 import os
 import re
+import socket
 import sys
 import threading
 import time
@@ -120,6 +121,9 @@ BAD = [
     ('PUT', 'PUT', '/api/set', 'alpha_ant=1', {}, 405, 'POST only'),
     ('undo with a stranger key', 'POST', '/api/undo', 'x=1', {}, 400, 'only rev'),
     ('a redo with nothing to redo', 'POST', '/api/redo', '', {}, 409, 'nothing to redo'),
+    # %00 ended the C string: read as alpha_ant=1.9 and as the key alpha_ant
+    ('a NUL in a value', 'POST', '/api/set', 'alpha_ant=1.9%00xyz', {}, 400, 'NUL byte'),
+    ('a NUL in a key', 'POST', '/api/set', 'alpha_ant%00x=1.9', {}, 400, 'NUL byte'),
 ]
 
 
@@ -133,6 +137,52 @@ def bad(st):
     now = state()
     check('after all the bad requests: rev %d, alpha_ant %s, unchanged' % (now['rev'], param(now, 'alpha_ant')),
           now['rev'] == st['rev'] and now['params'] == st['params'] and now['N'] == st['N'])
+
+
+def raw(text):
+    """The status code of a request written by hand (no Host header)."""
+    with socket.create_connection((H, int(P)), timeout=30) as c:
+        c.sendall(text.encode())
+        head = c.recv(4096).decode('latin-1')
+    m = re.match(r'HTTP/1\.[01] (\d+)', head)
+    return int(m.group(1)) if m else 0, head
+
+
+def no_host():
+    s, head = raw('GET /api/state HTTP/1.0\r\n\r\n')
+    check('a request without Host: 403 (got %d), naming it' % s, s == 403 and 'no Host header' in head)
+
+
+def idle():
+    """40 connections that send nothing, then a normal request: answered at
+    once (16 threads and a 10 s timeout held it back 15 s)."""
+    socks = [socket.create_connection((H, int(P)), timeout=30) for _ in range(40)]
+    t0 = time.time()
+    s, j, _ = request('GET', '/api/state')
+    dt = time.time() - t0
+    for c in socks:
+        c.close()
+    check('40 idle connections: a request answered in %.2f s (< 2 s)' % dt, s == 200 and dt < 2)
+    socks = [socket.create_connection((H, int(P)), timeout=30)]
+    time.sleep(4)
+    closed = socks[0].recv(10) == b''
+    socks[0].close()
+    check('an idle connection is closed after 3 s', closed)
+
+
+def collapse(st):
+    """alpha_ant 1e6 is in range and solves to a collapsed valve: said."""
+    s, j, _ = request('POST', '/api/set', 'rev=%d&alpha_ant=1e6' % st['rev'])
+    jd = (j or {}).get('state', {}).get('judge', {})
+    check('alpha_ant 1e6: 200 and %s links far shorter than their law\'s length (shortest %s)' %
+          (jd.get('collapsed'), jd.get('shortest')), s == 200 and jd.get('collapsed', 0) > 0 and jd['shortest'] < 0.1)
+    check('the paper\'s valve: no such link (shortest %s)' % st['judge']['shortest'],
+          st['judge']['collapsed'] == 0 and st['judge']['shortest'] > 0.1)
+    s, j, _ = request('POST', '/api/undo', '')
+    check('undo of alpha_ant 1e6 names its step: %s' % (j or {}).get('state', {}).get('solve', {}).get('changed'),
+          s == 200 and j['state']['solve']['changed'] == 'alpha_ant[1] 1000000 -> 1.8375' and
+          j['state']['solve']['stages'] == 0)
+    return j['state']
 
 
 def concurrent(st):
@@ -161,8 +211,12 @@ def concurrent(st):
 def history(st):
     s, j, _ = request('POST', '/api/undo', 'rev=%d' % st['rev'])
     check('undo: back to N 32', s == 200 and j['state']['N'] == 32 and j['state']['redo'] == 1)
+    check('undo: the status names the undone step (%s)' % j['state']['solve']['changed'],
+          j['state']['solve']['changed'] == 'N 128 -> 32')
     s, j, _ = request('POST', '/api/redo', '')
     check('redo: N 128 again', s == 200 and j['state']['N'] == 128)
+    check('redo: the status names the step (%s)' % j['state']['solve']['changed'],
+          j['state']['solve']['changed'] == 'N 32 -> 128')
     s, j, _ = request('POST', '/api/undo', '')
     check('undo again: N 32, alpha_ant +5% still', s == 200 and j['state']['N'] == 32 and j['state']['undo'] == 1)
     return j['state']
@@ -211,8 +265,11 @@ def unloaded():
 
 st = first_state()
 pages()
+no_host()
+idle()
 st = change(st)
 bad(st)
+st = collapse(st)
 st = concurrent(st)
 st = history(st)
 edge_rows(st)

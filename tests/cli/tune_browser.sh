@@ -26,6 +26,10 @@ check "the page's control changed alpha_ant and shows revision 1" \
 check "the page shows what changed" grep -q 'revision 1: alpha_ant\[1\] 1.75 -&gt; 1.9' "$T/dom.html"
 check "the page shows the unloaded valve's judgement" grep -q 'the unloaded valve (p = 0, collagen law)' "$T/dom.html"
 check "the page shows how it was solved" grep -q '[0-9] Newton steps from the previous solution' "$T/dom.html"
+check "the two valves side by side are labelled" \
+	sh -c "grep -q 'id=\"label-loaded\" class=\"vlabel\" style=\"display: block;[^\"]*\">loaded, 100 mmHg<' '$T/dom.html' &&
+	       grep -q 'id=\"label-unloaded\" class=\"vlabel\" style=\"display: block;[^\"]*\">unloaded, p = 0' '$T/dom.html'"
+check "the view is fitted to both valves (every corner of their box on screen)" grep -q 'data-fit="inside"' "$T/dom.html"
 python3 -c '
 import json, sys, urllib.request
 s = json.load(urllib.request.urlopen(sys.argv[1] + "api/state"))["state"]
@@ -36,6 +40,7 @@ check "the server re-solved: rev 1, alpha_ant 1.9, warm, converged" [ $? -eq 0 ]
 check "the server's log has the change" grep -q "rev 1: alpha_ant\[1\] 1.75 -> 1.9" "$T/tune.log"
 # the view is right of the 440 px panel; the legend and keys sit in its
 # bottom 100 px: count above them
+[ -n "$MV_TUNE_SHOT" ] && cp "$T/shot.png" "$MV_TUNE_SHOT"
 set -- $(python3 tests/cli/png_ink.py "$T/shot.png" 450 600)
 check "screenshot ${1}x$2: the valve is drawn ($3 dark, $4 coloured pixels of 330000)" \
 	[ "${3:-0}" -gt 15000 -a "${4:-0}" -gt 8000 ]

@@ -94,8 +94,14 @@ test_change_undo(mv_tune *t, const mv_tune_design *d0)
 	CHECK(!mv_tune_undo(t, &e) && gap(mv_tune_valve(t), v0) < 1e-12 &&
 	          mv_params_get(&mv_tune_current(t)->par, "alpha_ant") == 1.75,
 	      "undo: the first valve and design again");
+	CHECK(!strcmp(mv_tune_last(t)->changed, "alpha_ant[1] 1.8375 -> 1.75") &&
+	          mv_tune_last(t)->iterations == 0,
+	      "undo names its own step, nothing solved: '%s', %ld steps", mv_tune_last(t)->changed,
+	      mv_tune_last(t)->iterations);
 	CHECK(!mv_tune_redo(t, &e) && gap(mv_tune_valve(t), c1) < 1e-7 && mv_tune_redos(t) == 0,
 	      "redo: the changed valve again");
+	CHECK(!strcmp(mv_tune_last(t)->changed, "alpha_ant[1] 1.75 -> 1.8375"),
+	      "redo names its step: '%s'", mv_tune_last(t)->changed);
 	CHECK(mv_tune_redo(t, &e) && strstr(e.msg, "nothing to redo"), "redo at the end: %s", e.msg);
 	CHECK(mv_tune_rev(t) == 3 && mv_tune_undos(t) == 1, "rev %ld undos %d", mv_tune_rev(t),
 	      mv_tune_undos(t));
