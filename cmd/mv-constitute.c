@@ -126,8 +126,11 @@ unloaded(options *o, mv_stream *s, mv_err *e)
 	/* the loaded stream is an equilibrium of the new law at its pressure */
 	if (o->no_relax)
 		return mv_constitute_assign(s, &o->law, e) || mv_constitute_strain(s, e);
+	/* the continuation (on by default) starts at the design pressure: a
+	 * stream without it is not mv-equilibrium's, whatever --tangent says */
 	if (o->so.nw.track > 0 && mv_meta_double(s, "pressure", &o->so.nw.p_from, e))
-		return mv_err_prefix(e, "--tangent: the design pressure");
+		return mv_err_prefix(e, "expected the loaded valve of mv-equilibrium, which records its design "
+		                     "pressure (a stream of mv-mesh?)");
 	return mv_constitute_assign(s, &o->law, e) || mv_clisolve_stream(&o->so, s, o->p, e) ||
 	       mv_constitute_strain(s, e);
 }

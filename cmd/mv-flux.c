@@ -90,7 +90,7 @@ parse(int argc, char **argv, opts *o)
 	o->input = mv_cli_operand(argc, argv, 1);
 	if (o->plot && strpbrk(o->plot, "\"\\\n"))    /* it goes into a gnuplot string */
 		mv_cli_opterr("--plot %s: the name holds a quote, backslash or newline", o->plot);
-	if (o->slice > o->period)
+	if (o->slice > 0 && o->period > 0 && o->slice > o->period)   /* both given and valid */
 		mv_cli_opterr("--slices %g: expected at most the period %g s", o->slice, o->period);
 	if (o->wav && o->plot && !strcmp(o->wav, o->plot))
 		mv_cli_opterr("--wav and --plot name the same file %s", o->wav);

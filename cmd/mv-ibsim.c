@@ -243,6 +243,11 @@ last_step(const options *o, const mv_ibsim *s, long *last, mv_err *e)
 		return mv_err_set(e, "t_end %g s at dt %g s is %.3g steps: too many", s->sc.t_end,
 		                  s->fl.dt, n);
 	*last = n < (double)s->fl.step ? s->fl.step : lround(n);
+	/* 0 steps to t_end ran silently with exit 0 (a restart at its end) */
+	if (o->steps < 0 && *last == s->fl.step)
+		return mv_err_set(e, "%s at t = %.9g s, t_end %g s: nothing to run (a later end: --set "
+		                  "t_end=T)", o->restart ? "the checkpoint is" : "the run starts",
+		                  mv_fluid_time(&s->fl), s->sc.t_end);
 	return 0;
 }
 

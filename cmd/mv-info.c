@@ -61,7 +61,9 @@ main(int argc, char **argv)
 		return mv_cli_usage_status();
 	if (mv_stream_read_path(&s, input, &e))
 		return mv_cli_fail("%s", e.msg);
-	if (cross)
+	if (mv_info_validate(s, &e))
+		rc = 1;
+	else if (cross)
 		rc = mv_intersect_leaflets(s, &x, &e);
 	else
 		rc = !quiet && mv_info_report(s, stdout, &e);

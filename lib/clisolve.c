@@ -268,7 +268,10 @@ nested_report(void *ctx, long N, const mv_stream *m, double seconds, const char 
 	const mv_clisolve *c = ctx;
 
 	if (why) {
-		mv_cli_note(c->quiet, "no nested iteration (%s): solving at N = %ld alone", why, N);
+		if (N > 0)
+			mv_cli_note(c->quiet, "no nested iteration (%s): solving at N = %ld alone", why, N);
+		else
+			mv_cli_note(c->quiet, "no nested iteration (%s): solving the stream alone", why);
 		return;
 	}
 	mv_cli_note(c->quiet, "nested: N = %ld solved: |F| %s dyn in %s steps (%.3f s)", N,
@@ -280,9 +283,13 @@ mv_clisolve_nested(mv_clisolve *c, mv_stream *s, double p, long nmin, int strict
 {
 	mv_nested_ops ops = {nested_solve, nested_report, c};
 	int levels;
+	long N;
 
+	/* a bad N is the stream's fault, not that of an option not given */
+	if (!strict && mv_meta_get(s, "N") && mv_meta_long(s, "N", &N, e))
+		return 1;
 	if (mv_nested(s, p, nmin, strict, &c->nw, &ops, &levels, e))
-		return mv_err_prefix(e, "--nested");
+		return strict ? mv_err_prefix(e, "--nested") : mv_err_prefix(e, "nested iteration (--nested 0: none)");
 	if (levels)
 		c->smooth = MV_NESTED_SWEEPS;
 	return 0;

@@ -79,6 +79,11 @@ mv_constitute_assign(mv_stream *s, const mv_constitute_opts *o, mv_err *e)
 		return mv_err_set(e, "constitute: the law's unit tension at the design strain %g is %g: "
 		                  "expected finite and > 0 (lambda %g, estar %g)", o->strain, t1,
 		                  o->lambda, o->estar);
+	/* a second assignment would take the unloaded valve for the loaded one
+	 * and halve every kappa: the rest lengths mark mv-constitute's output */
+	if (t && mv_table_num(t, "rest"))
+		return mv_err_set(e, "links: column rest: the stream already has rest lengths (the output of "
+		                  "mv-constitute?): expected the loaded valve of mv-equilibrium");
 	if (design_state(s, e) || mv_table_add_num(t, "kappa") < 0 || mv_table_add_num(t, "rest") < 0)
 		return 1;
 	kap = mv_table_num(t, "kappa"), rest = mv_table_num(t, "rest");

@@ -225,8 +225,9 @@ data_row(reader *rd, mv_flux_samples *s, char *line, mv_err *e)
 	v[0] = rd->v[rd->col[0]];
 	v[1] = rd->v[rd->col[1]];
 	v[2] = rd->v[rd->col[2]];
+	/* %.10g: the digits mv-ibsim writes, not 0.0089660820790000005 */
 	if (s->n && !(v[0] > s->t[s->n - 1]))
-		return mv_err_set(e, "%s:%ld: time %.17g does not follow %.17g: times must increase",
+		return mv_err_set(e, "%s:%ld: time %.10g does not follow %.10g: times must increase",
 		                  rd->r.name, rd->line, v[0], s->t[s->n - 1]);
 	return push(s, &rd->cap, v, e);
 }
@@ -635,6 +636,9 @@ mv_flux_sound(const mv_flux_samples *s, long rate, double **x, long *n, mv_err *
 	long m;
 	int rc;
 
+	if (s->n < 3)   /* the spline's own message named knots, not rows */
+		return mv_err_set(e, "sound: %ld rows of flow: expected at least 3 (a cubic spline through them)",
+		                  s->n);
 	if (rate < 1 || span * (double)rate > 1e9)
 		return mv_err_set(e, "sound: %g s at %ld Hz is too long", span, rate);
 	m = (long)floor(span * (double)rate) + 1;

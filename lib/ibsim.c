@@ -590,7 +590,7 @@ mv_ibsim_write_row(mv_ibsim *s, FILE *f, mv_err *e)
 
 	mv_ibsim_row(s, v);
 	for (i = 0; i < s->ncol; i++)
-		fprintf(f, i ? " %.10g" : "%.0f", v[i]);
+		fprintf(f, i ? " %.10g" : "%.0f", v[i] + 0.0);   /* + 0.0: -0 (a zero flux) as 0 */
 	fputc('\n', f);
 	if (fflush(f) || ferror(f))
 		return mv_err_set(e, "writing the series: %s", strerror(errno));

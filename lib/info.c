@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "err.h"
+#include "force.h"
 #include "info.h"
 #include "stream.h"
 
@@ -117,6 +118,23 @@ link_stats(FILE *f, const mv_stream *s, const char *name, const char *unit)
 		fprintf(f, "  %-16s %10ld %14.6g %14.6g %14.6g\n", st[k].region, st[k].n, st[k].min,
 		        st[k].mean, st[k].max);
 	return 0;
+}
+
+int
+mv_info_validate(const mv_stream *s, mv_err *e)
+{
+	mv_targets tg;
+	mv_law *w = NULL;
+	int rc = 0;
+
+	if (mv_stream_table(s, "links"))
+		rc = mv_force_laws(s, &w, e);
+	free(w);
+	if (!rc && (mv_stream_table(s, "targets") || mv_stream_table(s, "motion"))) {
+		rc = mv_force_targets_read(s, &tg, e);
+		mv_force_targets_free(&tg);
+	}
+	return rc;
 }
 
 int

@@ -77,6 +77,12 @@ mv_nested(mv_stream *s, double p, long nmin, int strict, const mv_newton_opts *n
 	double t0;
 
 	*levels = 0;
+	/* a stream without N (not a mesh's) has no coarser levels */
+	if (!strict && !mv_meta_get(s, "N")) {
+		if (ops->report)
+			ops->report(ops->ctx, 0, NULL, 0, "no metadata N");
+		return 0;
+	}
 	if (mv_meta_long(s, "N", &N, e))
 		return 1;
 	for (k = N; k % 2 == 0 && k / 2 >= nmin && n < 16; k /= 2)

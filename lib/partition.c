@@ -120,6 +120,21 @@ find_ring(const mv_table *v, ring_view *r, mv_err *e)
 	return 0;
 }
 
+/* A box that cuts the ring leaves a few net points outside the valve and
+ * no partition around it. */
+static int
+ring_in_box(const ring_view *r, const mv_partition_opts *o, double radius, mv_err *e)
+{
+	long j;
+
+	for (j = 0; j < r->N; j++)
+		if (!inside_box(r->x[r->P[j]], r->y[r->P[j]], o->box))
+			return mv_err_set(e, "partition: box %g cm: ring vertex j %ld at (%g, %g) cm is outside it: "
+			                  "expected a half-width larger than the ring (radius %g cm)", o->box, j + 1,
+			                  r->x[r->P[j]], r->y[r->P[j]], radius);
+	return 0;
+}
+
 static int
 add_rings(net *w, const ring_view *r, const mv_partition_opts *o, double radius, mv_partition_stats *st)
 {
@@ -313,6 +328,8 @@ mv_partition_add(mv_stream *s, const mv_partition_opts *o, mv_partition_stats *s
 		return mv_err_prefix(e, "partition");
 	w.base = v->n;
 	rc = find_ring(v, &r, e);
+	if (!rc)
+		rc = ring_in_box(&r, o, radius, e);
 	if (!rc && (add_rings(&w, &r, o, radius, &st) || add_rays(&w, &r, o) || add_grid(&w, &r, o) ||
 	            append(s, &w, tau, N)))
 		rc = mv_err_set(e, "out of memory");

@@ -161,7 +161,7 @@ put(mv_scene *sc, const scene_key *k, int i, const char *tok, const char *where,
 {
 	char *base = (char *)sc + k->off;
 	const char *const *w = words_of(k->type);
-	long lv;
+	long lv, lo;
 
 	if (k->type == T_AXIS && !strcmp(tok, "none")) {
 		*(int *)base = -1;
@@ -199,8 +199,11 @@ put(mv_scene *sc, const scene_key *k, int i, const char *tok, const char *where,
 		return 0;
 	case T_INT:
 	case T_LONG:
-		if (mv_opt_long(tok, &lv) || lv < 0 || lv > 1L << 30)
-			return mv_err_set(e, "%s: %s: expected a whole number >= 0, got '%s'", where, k->key, tok);
+		/* the grid's n is at least 4 a side (the ib5 kernel's reach) */
+		lo = !strcmp(k->key, "n") ? 4 : 0;
+		if (mv_opt_long(tok, &lv) || lv < lo || lv > 1L << 30)
+			return mv_err_set(e, "%s: %s: expected a whole number >= %ld, got '%s'", where, k->key, lo,
+			                  tok);
 		if (k->type == T_INT)
 			((int *)base)[i] = (int)lv;
 		else
@@ -258,7 +261,9 @@ read_file(mv_scene *sc, const char *path, mv_err *e)
 		return mv_err_set(e, "%s: %s", path, strerror(errno));
 	if (fstat(fileno(f), &st) || !S_ISREG(st.st_mode)) {
 		fclose(f);
-		return mv_err_set(e, "%s: not a scene file (a directory?)", path);
+		return mv_err_set(e, "%s: %s: expected a regular file (a scene)", path,
+		                  S_ISDIR(st.st_mode) ? "a directory" : S_ISCHR(st.st_mode) ? "a device"
+		                  : S_ISFIFO(st.st_mode) ? "a pipe" : "not a regular file");
 	}
 	/* whole lines, however long: a comment's tail is never a key */
 	while (!rc && getline(&line, &cap, f) >= 0) {

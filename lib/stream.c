@@ -991,6 +991,76 @@ read_rows(reader *r, mv_stream *s, mv_table *t, const struct section *sec)
 	return rc;
 }
 
+/* ---- links and targets that would count twice ------------------------------ */
+
+/* A link from a vertex to itself has no direction; a pair linked twice,
+ * or a vertex with two targets, doubles a force without a word.  Rows
+ * are sorted by their key (the pair, or the vertex) and neighbours
+ * compared: the message names the later row. */
+typedef struct {
+	long lo, hi, row;
+} pair_key;
+
+static int
+pair_cmp(const void *pa, const void *pb)
+{
+	const pair_key *a = pa, *b = pb;
+
+	if (a->lo != b->lo)
+		return a->lo < b->lo ? -1 : 1;
+	if (a->hi != b->hi)
+		return a->hi < b->hi ? -1 : 1;
+	return a->row < b->row ? -1 : a->row > b->row;
+}
+
+static int
+repeated_row(reader *r, const mv_table *t, const pair_key *k, long n)
+{
+	long i, worst = -1, first = -1;
+
+	for (i = 1; i < n; i++)
+		if (k[i - 1].lo == k[i].lo && k[i - 1].hi == k[i].hi && (worst < 0 || k[i].row < worst))
+			worst = k[i].row, first = k[i - 1].row;
+	if (worst < 0)
+		return 0;
+	r->line = t->line[worst];
+	if (!strcmp(t->name, "targets"))
+		return rd_err(r, "vertex %ld already has a target (row %ld, line %ld): expected one target "
+		              "per vertex", (long)mv_table_num(t, "vertex")[worst], first + 1, t->line[first]);
+	return rd_err(r, "vertices %ld and %ld are already linked (row %ld, line %ld): expected one "
+	              "link per pair", (long)mv_table_num(t, "a")[worst], (long)mv_table_num(t, "b")[worst],
+	              first + 1, t->line[first]);
+}
+
+static int
+check_repeats(reader *r, const mv_table *t)
+{
+	const int links = !strcmp(t->name, "links");
+	const double *a = mv_table_num(t, links ? "a" : "vertex"), *b = links ? mv_table_num(t, "b") : a;
+	pair_key *k;
+	long i;
+	int rc;
+
+	if (!t->n || (!links && strcmp(t->name, "targets")))
+		return 0;
+	for (i = 0; links && i < t->n; i++)
+		if (a[i] == b[i]) {
+			r->line = t->line[i];
+			return rd_err(r, "link from vertex %ld to itself: expected two vertices", (long)a[i]);
+		}
+	if (!(k = mv_alloc((size_t)t->n, sizeof *k)))
+		return rd_err(r, "out of memory");
+	for (i = 0; i < t->n; i++) {
+		k[i].lo = (long)(a[i] < b[i] ? a[i] : b[i]);
+		k[i].hi = (long)(a[i] < b[i] ? b[i] : a[i]);
+		k[i].row = i;
+	}
+	qsort(k, (size_t)t->n, sizeof *k, pair_cmp);
+	rc = repeated_row(r, t, k, t->n);
+	free(k);
+	return rc;
+}
+
 static int
 read_meta(reader *r, mv_stream *s, char *line)
 {
@@ -1014,6 +1084,10 @@ read_meta(reader *r, mv_stream *s, char *line)
 		              "'_', '-' or '.')", key);
 	if (!*val)
 		return rd_err(r, "metadata '%s' has no value", key);
+	/* the last would win: two values of one key are a damaged stream */
+	if (mv_meta_get(s, key))
+		return rd_err(r, "metadata '%s' given twice (first '%.60s', then '%.60s')", key,
+		              mv_meta_get(s, key), val);
 	for (char *end = val + strlen(val); end > val && (end[-1] == ' ' || end[-1] == '\t');)
 		*--end = 0;
 	if (meta_put(s, key, val))
@@ -1057,7 +1131,7 @@ read_body(reader *r, mv_stream *s)
 			if (read_header(r, s, tok, n, sec))
 				return 1;
 			t = mv_stream_table(s, sec->name);
-			if (read_rows(r, s, t, sec))
+			if (read_rows(r, s, t, sec) || check_repeats(r, t))
 				return 1;
 			continue;
 		}

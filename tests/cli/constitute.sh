@@ -77,7 +77,8 @@ d=$(maxdx "$T/ul64" "$T/ua64")
 check "--factor lu and auto: the same unloaded valve (|dX| $d <= 1e-12 cm)" small "$d" 1e-12
 expect_fail "--factor x refused" 2 "--factor x" "$M/mv-constitute" --factor x "$T/l32"
 grep -v '^pressure ' "$T/l32" >"$T/nop"
-expect_fail "--tangent without the design pressure" 1 "--tangent: the design pressure" \
+expect_fail "a stream without the design pressure: not mv-equilibrium's (not blamed on --tangent)" 1 \
+	"^mv-constitute: expected the loaded valve of mv-equilibrium, which records its design pressure \(a stream of mv-mesh\?\): metadata: missing 'pressure'" \
 	"$M/mv-constitute" --tangent 1 "$T/nop"
 expect_fail "--tangent x refused" 2 "--tangent x: expected an integer" "$M/mv-constitute" --tangent x "$T/l32"
 

@@ -147,7 +147,7 @@ check "drive: mean w $a equals the integrated force $w" \
 	num_close "$a" "$w" "$(awk -v a="$a" 'BEGIN { print (a < 0 ? -a : a) * 1e-8 }')"
 
 # scene files read whole lines; a directory is no scene; each per-axis key takes dim values
-expect_fail "a directory as the scene: refused" 1 "/tmp: not a scene file" $S --scene /tmp --steps 1
+expect_fail "a directory as the scene: refused" 1 "/tmp: a directory: expected a regular file \\(a scene\\)" $S --scene /tmp --steps 1
 { printf '# note '; head -c 1100 /dev/zero | tr '\0' x; printf ' stiffness 5\n'; cat data/scenes/membrane2d.scene; } >$T/long.scene
 check "a long comment's tail sets no key" sh -c "$S --scene $T/long.scene --print-scene | grep -qx 'stiffness 1000000'"
 expect_fail "--set n=48 on a 2D scene: refused (one per axis)" 1 "n: 1 value for a 2D box: expected 2" \
