@@ -99,8 +99,11 @@ chamber: deps
 	@$(MAKE) --no-print-directory all
 	@$(MAKE) --no-print-directory -f data/chamber.mk MVBIN=$(BIN)
 
+# mandoc's lint, then what it does not see: a number given to Fl, and
+# groff (man -l) rendering a page otherwise than mandoc (scripts/lint-man.py)
 lint-man:
 	mandoc -Tlint -W warning $(MAN1) $(MAN5) $(MAN7)
+	python3 scripts/lint-man.py $(MAN1) $(MAN5) $(MAN7)
 
 install: all
 	mkdir -p $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(MANDIR)/man1 \

@@ -113,3 +113,10 @@ rm -f "$T/in"
 "$B/mv-ibsim" -q -j1 --scene chamber --set n=16,16,32 --drive "$T/drive.txt" --steps 1 "$T/v.mv" >"$T/f"
 check "chamber step 0: no field is -0 ($(grep '^0 ' "$T/f"))" \
 	sh -c "grep -q '^0 0 ' '$T/f' && ! grep '^0 ' '$T/f' | grep -Eq '(^| )-0( |$)'"
+
+# --- 15. a wrong MV_DATA is an error naming it, no fall back (mv-intro(7)) ---
+expect_fail "MV_DATA without the scene: refused, not the shipped scene" 1 \
+	"^mv-ibsim: scene 'duct': $T/nowhere/scenes/duct.scene: not found \(MV_DATA is set\)" \
+	env MV_DATA="$T/nowhere" "$B/mv-ibsim" -q -s duct --steps 1
+expect_fail "MV_DATA without params/default.txt: mv-mesh refuses too" 1 "$T/nowhere/params/default.txt: not found \(MV_DATA is set\)" \
+	sh -c "'$B/mv-ring' -N 32 | MV_DATA='$T/nowhere' '$B/mv-mesh'"
