@@ -994,52 +994,65 @@ read_rows(reader *r, mv_stream *s, mv_table *t, const struct section *sec)
 /* ---- links and targets that would count twice ------------------------------ */
 
 /* A link from a vertex to itself has no direction; a pair linked twice,
- * or a vertex with two targets, doubles a force without a word.  Rows
- * are sorted by their key (the pair, or the vertex) and neighbours
- * compared: the message names the later row. */
-typedef struct {
-	long lo, hi, row;
-} pair_key;
-
+ * or a vertex with two targets, doubles a force without a word.  The rows
+ * are bucketed by their lower vertex (a counting sort, rows in order
+ * within a bucket) and each bucket's other ends marked: O(rows +
+ * vertices), a few per cent of reading.  The message names the earliest
+ * row that repeats one before it, as a serial reader would. */
 static int
-pair_cmp(const void *pa, const void *pb)
+repeat_err(reader *r, const mv_table *t, long later, long first)
 {
-	const pair_key *a = pa, *b = pb;
-
-	if (a->lo != b->lo)
-		return a->lo < b->lo ? -1 : 1;
-	if (a->hi != b->hi)
-		return a->hi < b->hi ? -1 : 1;
-	return a->row < b->row ? -1 : a->row > b->row;
-}
-
-static int
-repeated_row(reader *r, const mv_table *t, const pair_key *k, long n)
-{
-	long i, worst = -1, first = -1;
-
-	for (i = 1; i < n; i++)
-		if (k[i - 1].lo == k[i].lo && k[i - 1].hi == k[i].hi && (worst < 0 || k[i].row < worst))
-			worst = k[i].row, first = k[i - 1].row;
-	if (worst < 0)
-		return 0;
-	r->line = t->line[worst];
+	r->line = t->line[later];
 	if (!strcmp(t->name, "targets"))
 		return rd_err(r, "vertex %ld already has a target (row %ld, line %ld): expected one target "
-		              "per vertex", (long)mv_table_num(t, "vertex")[worst], first + 1, t->line[first]);
+		              "per vertex", (long)mv_table_num(t, "vertex")[later], first + 1, t->line[first]);
 	return rd_err(r, "vertices %ld and %ld are already linked (row %ld, line %ld): expected one "
-	              "link per pair", (long)mv_table_num(t, "a")[worst], (long)mv_table_num(t, "b")[worst],
+	              "link per pair", (long)mv_table_num(t, "a")[later], (long)mv_table_num(t, "b")[later],
 	              first + 1, t->line[first]);
 }
 
+/* The earliest row whose (lo, hi) an earlier row has, into *later and
+ * *first (-1: none); start (nv + 1), byrow (n), seen and stamp (nv) are
+ * the caller's scratch. */
+static void
+find_repeat(const double *a, const double *b, long n, long nv, long *start, long *byrow, long *seen,
+            long *stamp, long *later, long *first)
+{
+	long i, k;
+
+	for (i = 0; i <= nv; i++)
+		start[i] = 0;
+	for (i = 0; i < n; i++)
+		start[(long)fmin(a[i], b[i]) + 1]++;
+	for (i = 0; i < nv; i++)
+		start[i + 1] += start[i];
+	for (i = 0; i < n; i++)
+		byrow[start[(long)fmin(a[i], b[i])]++] = i;
+	for (i = nv; i > 0; i--)   /* start[lo] was moved to the bucket's end */
+		start[i] = start[i - 1];
+	start[0] = 0;
+	for (i = 0; i < nv; i++)
+		stamp[i] = -1;
+	*later = *first = -1;
+	for (k = 0; k < nv; k++)
+		for (i = start[k]; i < start[k + 1]; i++) {
+			long row = byrow[i], hi = (long)fmax(a[row], b[row]);
+			if (stamp[hi] != k) {
+				stamp[hi] = k, seen[hi] = row;
+			} else if (*later < 0 || row < *later) {
+				*later = row, *first = seen[hi];
+			}
+		}
+}
+
 static int
-check_repeats(reader *r, const mv_table *t)
+check_repeats(reader *r, const mv_stream *s, const mv_table *t)
 {
 	const int links = !strcmp(t->name, "links");
 	const double *a = mv_table_num(t, links ? "a" : "vertex"), *b = links ? mv_table_num(t, "b") : a;
-	pair_key *k;
-	long i;
-	int rc;
+	long nv = mv_stream_table(s, "vertices")->n, i, later = -1, first = -1;
+	long *start, *byrow, *seen, *stamp;
+	int ok;
 
 	if (!t->n || (!links && strcmp(t->name, "targets")))
 		return 0;
@@ -1048,17 +1061,14 @@ check_repeats(reader *r, const mv_table *t)
 			r->line = t->line[i];
 			return rd_err(r, "link from vertex %ld to itself: expected two vertices", (long)a[i]);
 		}
-	if (!(k = mv_alloc((size_t)t->n, sizeof *k)))
+	start = mv_alloc((size_t)nv + 1, sizeof *start), byrow = mv_alloc((size_t)t->n, sizeof *byrow);
+	seen = mv_alloc((size_t)nv, sizeof *seen), stamp = mv_alloc((size_t)nv, sizeof *stamp);
+	if ((ok = start && byrow && seen && stamp))
+		find_repeat(a, b, t->n, nv, start, byrow, seen, stamp, &later, &first);
+	free(start), free(byrow), free(seen), free(stamp);
+	if (!ok)
 		return rd_err(r, "out of memory");
-	for (i = 0; i < t->n; i++) {
-		k[i].lo = (long)(a[i] < b[i] ? a[i] : b[i]);
-		k[i].hi = (long)(a[i] < b[i] ? b[i] : a[i]);
-		k[i].row = i;
-	}
-	qsort(k, (size_t)t->n, sizeof *k, pair_cmp);
-	rc = repeated_row(r, t, k, t->n);
-	free(k);
-	return rc;
+	return later < 0 ? 0 : repeat_err(r, t, later, first);
 }
 
 static int
@@ -1131,7 +1141,7 @@ read_body(reader *r, mv_stream *s)
 			if (read_header(r, s, tok, n, sec))
 				return 1;
 			t = mv_stream_table(s, sec->name);
-			if (read_rows(r, s, t, sec) || check_repeats(r, t))
+			if (read_rows(r, s, t, sec) || check_repeats(r, s, t))
 				return 1;
 			continue;
 		}
