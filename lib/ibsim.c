@@ -544,12 +544,14 @@ static void
 dt_limit_line(const mv_ibsim *s, FILE *f)
 {
 	const mv_ib_dt_limit *l = &s->dt_limit;
+	/* links without a kind column are of kind "links": not "its links links" */
+	const int kindless = !strcmp(l->kind, "links");
 
 	if (l->vertex >= 0)
 		fprintf(f, "# dt estimate limited at vertex %ld: stiffness %.4g dyn/cm, %.0f %% from "
-		           "its targets, %.0f %% from its %s links\n",
+		           "its targets, %.0f %% from its %s%slinks\n",
 		        l->vertex + 1, l->k_total, 100 * l->k_targets / l->k_total,
-		        100 * l->k_kind / l->k_total, l->kind);
+		        100 * l->k_kind / l->k_total, kindless ? "" : l->kind, kindless ? "" : " ");
 }
 
 void

@@ -77,9 +77,9 @@ for f in ring mesh eq un r th; do
 done
 
 # --- 14. messages that misled ---
-expect_fail "mv-flux --period -1: one complaint, not also one about --slices" 2 \
-	'^mv-flux: --period -1: expected a number > 0 \(s\)$' sh -c "$B/mv-flux --period -1 2>&1 >/dev/null | grep -v '^Try' >&2; exit 2"
-check "... and nothing about --slices" sh -c "! $B/mv-flux --period -1 </dev/null 2>&1 | grep -q slices"
+expect_fail "mv-flux --period -1 is refused" 2 '^mv-flux: --period -1: expected a number > 0 \(s\)$' "$B/mv-flux" --period -1
+check "... with one complaint, not also one about --slices, which was not given ($(head -2 "$T/err" | tail -1))" \
+	sh -c "[ \$(wc -l <'$T/err') -eq 2 ] && ! grep -q slices '$T/err'"
 awk 'BEGIN { print "# step t dp Q"; for (i = 0; i < 4; i++) printf "%d %.10g 1 %g\n", i, i * 0.1, (i < 2) ? 5 : -5 }' >"$T/q4"
 head -3 "$T/q4" >"$T/in"
 expect_fail "mv-flux --wav on 2 rows names rows, not spline knots" 1 \
@@ -120,3 +120,6 @@ expect_fail "MV_DATA without the scene: refused, not the shipped scene" 1 \
 	env MV_DATA="$T/nowhere" "$B/mv-ibsim" -q -s duct --steps 1
 expect_fail "MV_DATA without params/default.txt: mv-mesh refuses too" 1 "$T/nowhere/params/default.txt: not found \(MV_DATA is set\)" \
 	sh -c "'$B/mv-ring' -N 32 | MV_DATA='$T/nowhere' '$B/mv-mesh'"
+"$B/mv-ibsim" -q -j1 -s ellipse2d --steps 0 >"$T/e"
+check "the dt note of kindless links says 'its links', not 'its links links'" \
+	sh -c "grep -q '^# dt estimate limited at vertex [0-9]*: .* from its links$' '$T/e' && ! grep -q 'links links' '$T/e'"
