@@ -42,7 +42,7 @@ shrink() {
 	mv-ibsim.1)
 		echo 's/-N 128/-N 64/; s/--dx 0.1875/--dx 0.375/'
 		echo 's/--scene chamber/--scene chamber --set n=16,16,32/'
-		echo 's/t_end=0.01 /t_end=0.0004 /; s/t_end=2.4/t_end=0.0006/'
+		echo 's/t_end=0.01 /t_end=0.0004 /; s/t_end=2.4/t_end=0.0006/; s/t_end=3.2/t_end=0.0008/'
 		echo 's/structure_every=125/structure_every=10/; s/--checkpoint-every 2000/--checkpoint-every 20/'
 		# a short run has no complete beat: mv-flux reads three synthetic ones
 		echo 's/mv-flux --skip-first < flow.txt/mv-flux --skip-first < beats.txt/'

@@ -20,13 +20,14 @@ done
 check "no .c in lib/ includes mv.h" sh -c "! grep -l '#include \"mv.h\"' lib/*/*.c"
 check "lib/ holds only mv.h and the layer folders" sh -c "[ \"\$(ls lib/*.[ch])\" = lib/mv.h ]"
 
-# the may-use table: the rows of mv-intro(7)'s layer table (folder in the
-# first cell, the folders it may use in the last)
+# the may-use table: mv-intro(7)'s layer entries (".It folder", then a
+# line "...; may use: a, b." or "may use: nothing ...")
 mayuse() {
 	awk '/^\.\\" layers:/ { on = 1; next }
 	     on && /^\.El/ { exit }
-	     on && /^\.It [a-z]/ { n = split($0, c, / Ta /); sub(/^\.It /, "", c[1]);
-	                           u = c[n]; if (u == "\\(em") u = ""; print c[1], u }' man/mv-intro.7
+	     on && /^\.It / { d = $2; next }
+	     on && d && /may use: / { u = $0; sub(/.*may use: /, "", u); sub(/\.$/, "", u);
+	                              gsub(/,/, "", u); if (u ~ /^nothing/) u = ""; print d, u; d = "" }' man/mv-intro.7
 }
 table=$(mayuse)
 check "mv-intro(7) has the layer table (9 folders)" [ "$(echo "$table" | wc -l)" -eq 9 ]
