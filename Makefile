@@ -48,6 +48,8 @@ $(O)/lib/%.o: lib/%.c
 
 $(O)/lib/tunesrv.o: MV_CFLAGS += $(HTTP_CFLAGS)
 $(BIN)/mv-tune: MV_LIBS += $(HTTP_LIBS)
+# NLopt: only mv-fit's optimizer (lib/fitopt.c) uses it
+$(BIN)/mv-fit: MV_LIBS += -lnlopt
 
 $(LIB_A): $(LIB_OBJ)
 	@rm -f $@

@@ -486,6 +486,75 @@ mv_equil_fn(mv_equil *q, mv_newton_fn *f)
 	f->ctx = q;
 }
 
+void
+mv_equil_set_law(mv_equil *q, long link, double k, double len)
+{
+	q->law[link].k = k;
+	q->law[link].len = len;
+}
+
+void
+mv_equil_law_get(const mv_equil *q, long link, double *k, double *len)
+{
+	*k = q->law[link].k;
+	*len = q->law[link].len;
+}
+
+long
+mv_equil_unknown(const mv_equil *q, long v)
+{
+	return q->uid[v] >= 0 ? 3 * q->uid[v] : -1;
+}
+
+void
+mv_equil_link(const mv_equil *q, const double *x, long l, double *L, double *T, double *dT)
+{
+	double d[3];
+
+	*T = link_state(q, x, l, d, L, dT);
+}
+
+/* e_l of link l at x (0 for a link of length 0). */
+static void
+link_dir(const mv_equil *q, const double *x, long l, double d[3])
+{
+	double L, dT;
+
+	link_state(q, x, l, d, &L, &dT);
+	L = L > 0 ? 1 / L : 0;
+	d[0] *= L, d[1] *= L, d[2] *= L;
+}
+
+void
+mv_equil_gather(const mv_equil *q, const double *x, const double *lam, double *w)
+{
+	double d[3];
+	long l, ua, ub;
+	int c;
+
+	for (l = 0; l < q->nl; l++) {
+		link_dir(q, x, l, d);
+		ua = q->uid[q->la[l]], ub = q->uid[q->lb[l]];
+		for (c = 0, w[l] = 0; c < 3; c++)
+			w[l] += d[c] * ((ua >= 0 ? lam[3 * ua + c] : 0) - (ub >= 0 ? lam[3 * ub + c] : 0));
+	}
+}
+
+void
+mv_equil_scatter(const mv_equil *q, const double *x, const double *c, double *F)
+{
+	double d[3];
+	long l;
+
+	for (l = 0; l < q->nl; l++) {
+		if (c[l] == 0)
+			continue;
+		link_dir(q, x, l, d);
+		add3(F, q->uid[q->la[l]], d, c[l]);
+		add3(F, q->uid[q->lb[l]], d, -c[l]);
+	}
+}
+
 int
 mv_equil_store(const mv_equil *q, const double *x, mv_stream *s, mv_err *e)
 {

@@ -44,6 +44,21 @@ void mv_equil_fn(mv_equil *q, mv_newton_fn *f);
  * there in res[0], res[1]. */
 int mv_equil_smooth(mv_equil *q, double *x, double p, int sweeps, double omega, double res[2],
                     mv_err *e);
+/* For the coefficients' derivatives (fit.h).  A link's tension law
+ * coefficients (law.h: tmax and lscale of a decreasing law) replaced. */
+void mv_equil_set_law(mv_equil *q, long link, double k, double len);
+void mv_equil_law_get(const mv_equil *q, long link, double *k, double *len);
+/* The offset of vertex v's unknowns in x (3 per point), -1 when fixed. */
+long mv_equil_unknown(const mv_equil *q, long v);
+/* Link l at x: its length, tension and dT/dL. */
+void mv_equil_link(const mv_equil *q, const double *x, long l, double *L, double *T,
+                   double *dT);
+/* The residual is F = sum over links of T_l g_l, g_l = e_l at end a and
+ * -e_l at end b (e_l the unit vector a to b, fixed ends dropped):
+ * w_l = lam . g_l for every link (gather), and F += sum c_l g_l
+ * (scatter). */
+void mv_equil_gather(const mv_equil *q, const double *x, const double *lam, double *w);
+void mv_equil_scatter(const mv_equil *q, const double *x, const double *c, double *F);
 /* Writes x into s's vertices and each link's length (cm) and tension
  * (dyn) into link columns "length" and "tension".  s must be the stream q
  * was built from. */

@@ -17,6 +17,7 @@
 #include "mesh.h"
 #include "opt.h"
 #include "params.h"
+#include "ring.h"
 #include "stream.h"
 
 static long
@@ -587,4 +588,52 @@ done:
 	free(b.idx);
 	free(b.tree_base);
 	return rc;
+}
+
+int
+mv_mesh_rebuild(const mv_stream *s, long N, const mv_params *p, mv_stream **out, mv_err *e)
+{
+	mv_ring_opts ro;
+	mv_stream *ring = NULL;
+	int rc;
+
+	mv_ring_defaults(&ro);
+	ro.N = N;
+	if (mv_meta_double(s, "radius", &ro.radius, e) || mv_meta_double(s, "dip", &ro.dip, e) ||
+	    mv_meta_double(s, "anterior_angle", &ro.anterior, e))
+		return 1;
+	rc = mv_ring_build(&ro, &ring, e) || mv_mesh_build(ring, p, out, e);
+	mv_stream_free(ring);
+	return rc;
+}
+
+/* 1 unless the number columns name of table sec agree exactly in a and b. */
+static int
+same_column(const mv_stream *a, const mv_stream *b, const char *sec, const char *name)
+{
+	const mv_table *ta = mv_stream_table(a, sec), *tb = mv_stream_table(b, sec);
+	const double *ca = ta ? mv_table_num(ta, name) : NULL, *cb = tb ? mv_table_num(tb, name) : NULL;
+	long i;
+
+	if (!ca || !cb || ta->n != tb->n)
+		return 0;
+	for (i = 0; i < ta->n; i++)
+		if (ca[i] != cb[i])
+			return 0;
+	return 1;
+}
+
+int
+mv_mesh_same_coeffs(const mv_stream *a, const mv_stream *b)
+{
+	return same_column(a, b, "links", "tmax") && same_column(a, b, "links", "lscale");
+}
+
+int
+mv_mesh_same_links(const mv_stream *a, const mv_stream *b)
+{
+	const mv_table *va = mv_stream_table(a, "vertices"), *vb = mv_stream_table(b, "vertices");
+
+	return va && vb && va->n == vb->n && same_column(a, b, "links", "a") &&
+	       same_column(a, b, "links", "b");
 }

@@ -57,4 +57,13 @@ double mv_mesh_tau(const mv_params *p);
  * gen), with the initial guess of mv-model(7) sections 2 and 4. */
 int mv_mesh_build(const mv_stream *ring, const mv_params *p, mv_stream **out, mv_err *e);
 
+/* The design mesh at N with coefficients p from the ring metadata of s
+ * (radius, dip, anterior_angle): the mesh s would be if p made it. */
+int mv_mesh_rebuild(const mv_stream *s, long N, const mv_params *p, mv_stream **out, mv_err *e);
+/* 1 when the links of a and b carry the same coefficients (tmax,
+ * lscale), exactly. */
+int mv_mesh_same_coeffs(const mv_stream *a, const mv_stream *b);
+/* 1 when a and b have the same vertex count and the same links (a, b). */
+int mv_mesh_same_links(const mv_stream *a, const mv_stream *b);
+
 #endif

@@ -55,6 +55,8 @@
 #include "tune.h"
 #include "tunejson.h"
 #include "tunesrv.h"
+/* the automated tuner (mv-fit): coefficients fitted with adjoint gradients */
+#include "fit.h"
 /* the drive and the flow through the ring */
 #include "fourier.h"
 #include "pressure.h"

@@ -7,7 +7,6 @@
 #include "nested.h"
 #include "newton.h"
 #include "params.h"
-#include "ring.h"
 #include "stream.h"
 #include "uv.h"
 
@@ -16,35 +15,9 @@
 static int
 rebuilt_mesh(const mv_stream *s, long N, mv_stream **out, mv_err *e)
 {
-	mv_ring_opts ro;
 	mv_params pa;
-	mv_stream *ring = NULL;
-	int rc;
 
-	mv_ring_defaults(&ro);
-	ro.N = N;
-	if (mv_meta_double(s, "radius", &ro.radius, e) || mv_meta_double(s, "dip", &ro.dip, e) ||
-	    mv_meta_double(s, "anterior_angle", &ro.anterior, e) || mv_params_defaults(&pa, e))
-		return 1;
-	rc = mv_ring_build(&ro, &ring, e) || mv_mesh_build(ring, &pa, out, e);
-	mv_stream_free(ring);
-	return rc;
-}
-
-/* 1 unless the number columns name of table sec agree exactly in a and b. */
-static int
-same_column(const mv_stream *a, const mv_stream *b, const char *sec, const char *name)
-{
-	const mv_table *ta = mv_stream_table(a, sec), *tb = mv_stream_table(b, sec);
-	const double *ca = ta ? mv_table_num(ta, name) : NULL, *cb = tb ? mv_table_num(tb, name) : NULL;
-	long i;
-
-	if (!ca || !cb || ta->n != tb->n)
-		return 0;
-	for (i = 0; i < ta->n; i++)
-		if (ca[i] != cb[i])
-			return 0;
-	return 1;
+	return mv_params_defaults(&pa, e) || mv_mesh_rebuild(s, N, &pa, out, e);
 }
 
 /* Refuses a stream whose coefficients the default parameters do not
@@ -58,7 +31,7 @@ check_rebuild(const mv_stream *s, long N, mv_err *e)
 
 	if (rebuilt_mesh(s, N, &m, e))
 		return mv_err_prefix(e, "rebuilding the mesh");
-	ok = same_column(s, m, "links", "tmax") && same_column(s, m, "links", "lscale");
+	ok = mv_mesh_same_coeffs(s, m);
 	mv_stream_free(m);
 	if (!ok)
 		return mv_err_set(e, "the default coefficients do not rebuild this mesh's "

@@ -463,7 +463,7 @@ mv_newton_solve(const mv_newton_fn *f, double *x, double p_goal, const mv_newton
 		rc = mv_err_set(e, "out of memory");
 	if (!rc && o->track > 0)
 		rc = track(&w, x, p_goal, e);
-	else if (!rc && (rc = solve_at(&w, x, p_goal, e)))
+	else if (!rc && (rc = solve_at(&w, x, p_goal, e)) && o->maxcont >= 0)
 		rc = continuation(&w, x, x0, p_goal, e);
 	mv_krylov_free(w.k);
 	if (rc)

@@ -48,7 +48,8 @@ typedef struct {
 	long maxit;          /* most steps per load (100) */
 	int maxhalve;        /* line search down to s = 2^-maxhalve (20) */
 	int line;            /* MV_LINE_* (first) */
-	long maxcont;        /* most continuation solves after p_easy (20) */
+	long maxcont;        /* most continuation solves after p_easy (20; < 0:
+	                        no continuation, a failure at the goal fails) */
 	double p_easy;       /* continuation start (0) */
 	/* Inexact Newton (0: off, every step factors): solve J d = -F by GMRES
 	 * preconditioned with the last factorization, at most `krylov`

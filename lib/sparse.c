@@ -656,9 +656,11 @@ done:
 	return rc;
 }
 
-/* One solve with `irstep` refinement steps at most. */
+/* One solve of system sys (UMFPACK_A or UMFPACK_At) with `irstep`
+ * refinement steps at most; a Cholesky factor is of a symmetric matrix,
+ * its own transpose. */
 static int
-solve_with(mv_sparse *A, const double *b, double *x, double irstep, mv_err *e)
+solve_with(mv_sparse *A, int sys, const double *b, double *x, double irstep, mv_err *e)
 {
 	double t0 = mv_clock_now(), control[UMFPACK_CONTROL];
 	int status;
@@ -674,7 +676,7 @@ solve_with(mv_sparse *A, const double *b, double *x, double irstep, mv_err *e)
 		return mv_err_set(e, "sparse matrix: solve before factorization");
 	memcpy(control, A->control, sizeof control);
 	control[UMFPACK_IRSTEP] = irstep;
-	status = umfpack_dl_solve(UMFPACK_A, A->Ap, A->Ai, A->Ax, x, b, A->numeric, control,
+	status = umfpack_dl_solve(sys, A->Ap, A->Ai, A->Ax, x, b, A->numeric, control,
 	                          A->info);
 	A->st.t_solve += mv_clock_now() - t0;
 	A->st.nsolve++;
@@ -686,13 +688,19 @@ solve_with(mv_sparse *A, const double *b, double *x, double irstep, mv_err *e)
 int
 mv_sparse_solve(mv_sparse *A, const double *b, double *x, mv_err *e)
 {
-	return solve_with(A, b, x, A->control[UMFPACK_IRSTEP], e);
+	return solve_with(A, UMFPACK_A, b, x, A->control[UMFPACK_IRSTEP], e);
+}
+
+int
+mv_sparse_solve_transpose(mv_sparse *A, const double *b, double *x, mv_err *e)
+{
+	return solve_with(A, UMFPACK_At, b, x, A->control[UMFPACK_IRSTEP], e);
 }
 
 int
 mv_sparse_solve_factor(mv_sparse *A, const double *b, double *x, mv_err *e)
 {
-	return solve_with(A, b, x, 0, e);
+	return solve_with(A, UMFPACK_A, b, x, 0, e);
 }
 
 void

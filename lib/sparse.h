@@ -65,6 +65,11 @@ int mv_sparse_factor(mv_sparse *A, mv_err *e);
 /* Solves A x = b with the last factorization and at most the set number
  * of iterative refinement steps (UMFPACK's default 2). */
 int mv_sparse_solve(mv_sparse *A, const double *b, double *x, mv_err *e);
+/* Solves A^T x = b with the last factorization (no new one) and the
+ * refinement of mv_sparse_solve against the assembled values: the
+ * adjoint solve at a solution whose Jacobian was factored one Newton step
+ * before (mv-fit). */
+int mv_sparse_solve_transpose(mv_sparse *A, const double *b, double *x, mv_err *e);
 /* MV_FACTOR_* (auto). */
 void mv_sparse_set_factor(mv_sparse *A, int kind);
 /* Most iterative refinement steps of mv_sparse_solve (0: none). */
