@@ -294,8 +294,17 @@ progress(void *ctx, const mv_fit_step *st)
 		n += (size_t)snprintf(moved + n, sizeof moved - n, " %s %+.3g%%", mv_fit_key(f, i),
 		                      100 * (st->s[i] - 1));
 	}
-	mv_cli_note(0, "eval %3ld  phi %.6e  |grad| %.3e  step %.3e %s", st->eval, st->phi, st->gnorm,
-	            st->step, moved);
+	if (st->no_equilibrium) {
+		mv_cli_note(0, "eval %3ld  no equilibrium (past a fold): penalized  step %.3e %s", st->eval,
+		            st->step, moved);
+		return;
+	}
+	if (st->has_grad)
+		mv_cli_note(0, "eval %3ld  phi %.6e  |grad| %.3e  step %.3e %s", st->eval, st->phi,
+		            st->gnorm, st->step, moved);
+	else
+		mv_cli_note(0, "eval %3ld  phi %.6e  |grad|     -      step %.3e %s", st->eval, st->phi,
+		            st->step, moved);
 }
 
 static void
@@ -379,10 +388,11 @@ summary(const options *o, const mv_fit *f, const double *s, const mv_fit_result 
 	if (o->target)
 		mv_cli_note(o->quiet, "largest distance to the target over the free vertices %.3e cm",
 		            r->misfit);
-	mv_cli_note(o->quiet, "%ld evaluations: %ld solves (%ld factorizations), %ld adjoint "
-	            "back-substitutions (no factorization); seconds: solves %.3f adjoint %.3f total %.3f",
-	            r->evals, r->solves, r->factorizations, r->adjoint_solves, r->t_solve, r->t_adjoint,
-	            r->t_total);
+	mv_cli_note(o->quiet, "%ld evaluations (%ld without an equilibrium): %ld solves (%ld "
+	            "factorizations), %ld adjoint back-substitutions (%ld factorizations); seconds: "
+	            "solves %.3f adjoint %.3f total %.3f",
+	            r->evals + r->failed_solves, r->failed_solves, r->solves, r->factorizations,
+	            r->adjoint_solves, r->adjoint_factorizations, r->t_solve, r->t_adjoint, r->t_total);
 }
 
 /* ---- the checks of --check-gradient and --compare-fd ------------------- */
@@ -422,6 +432,8 @@ compare_fd(const options *o, mv_fit *f, mv_err *e)
 
 	for (i = 0; i < m; i++)
 		s[i] = 1;
+	if (mv_fit_eval(f, s, &phi, NULL, e))   /* the start solved: both below begin there */
+		return 1;
 	c0 = *mv_fit_counts(f);
 	t0 = mv_clock_now();
 	if (mv_fit_eval(f, s, &phi, ga, e))
@@ -432,9 +444,11 @@ compare_fd(const options *o, mv_fit *f, mv_err *e)
 	if (mv_fit_grad_fd(f, s, o->gradient_fd, gf, e))
 		return 1;
 	tf = mv_clock_now() - t0;
-	printf("# adjoint: %.4f s (%ld factorizations, solve and adjoint); central differences "
-	       "h %g: %.4f s (%ld factorizations)\n", ta, c1.factorizations - c0.factorizations,
-	       o->gradient_fd, tf, mv_fit_counts(f)->factorizations - c1.factorizations);
+	printf("# adjoint: %.4f s (the solve %ld factorizations, the adjoint %ld); central "
+	       "differences h %g: %.4f s (%ld factorizations)\n", ta,
+	       c1.factorizations - c0.factorizations,
+	       c1.adjoint_factorizations - c0.adjoint_factorizations, o->gradient_fd, tf,
+	       mv_fit_counts(f)->factorizations - c1.factorizations);
 	printf("# key adjoint fd rel_diff\n");
 	for (i = 0; i < m; i++)
 		printf("%s %.12e %.12e %.3e\n", mv_fit_key(f, i), ga[i], gf[i],

@@ -15,6 +15,10 @@
 #include "sparse.h"
 #include "stream.h"
 
+/* Steps of the laws a failed solve is retried in: past 5 halvings the
+ * point is taken to lie past a fold (no equilibrium on this branch). */
+#define MV_FIT_HALVINGS 5
+
 /* Region names of --vary and their coefficients. */
 static const struct {
 	const char *name, *keys;
@@ -332,7 +336,7 @@ newton(mv_fit *f, int warm, mv_newton_result *r, mv_err *e)
 	int rc;
 
 	if (warm)
-		o.maxcont = -1, o.maxit = 30;
+		o.maxcont = -1, o.maxit = 20;
 	rc = mv_newton_solve(&f->fn, f->x, f->p, &o, f->J, r, e);
 
 	mv_sparse_get_stats(f->J, &st);
@@ -362,7 +366,7 @@ solve_path(mv_fit *f, mv_newton_result *r, mv_err *e)
 		t = fmin(1, done + step);
 		set_laws_between(f, (t - done) / (1 - done));
 		if (newton(f, 1, r, e)) {
-			if (++halvings > 12)
+			if (++halvings > MV_FIT_HALVINGS)
 				return 1;
 			memcpy(f->x, f->xok, (size_t)f->n * sizeof *f->x);
 			step /= 2;
@@ -401,7 +405,12 @@ solve(mv_fit *f, const double *s, mv_err *e)
 	f->res = r.res, f->iterations = r.iterations;
 	f->r.solves++;
 	f->r.t_solve += mv_clock_now() - t0;
-	return rc ? mv_err_prefix(e, "the equilibrium solve") : 0;
+	if (!rc)
+		return 0;
+	memcpy(f->x, f->xok, (size_t)f->n * sizeof *f->x);   /* the next start */
+	f->r.failed_solves++;
+	mv_err_prefix(e, "the equilibrium solve");
+	return 2;
 }
 
 double
@@ -429,9 +438,14 @@ adjoint(mv_fit *f, const double *s, double *grad, mv_err *e)
 	long l;
 	int i;
 
+	mv_sparse_stats a, b;
+
+	mv_sparse_get_stats(f->J, &a);
 	if (assemble(f, e) || mv_sparse_solve_transpose(f->J, f->g, f->lam, e))
 		return mv_err_prefix(e, "the adjoint solve");
+	mv_sparse_get_stats(f->J, &b);
 	f->r.adjoint_solves++;
+	f->r.adjoint_factorizations += b.nnumeric - a.nnumeric;
 	mv_equil_gather(f->q, f->x, f->lam, f->w);
 	for (i = 0; i < f->m; i++)
 		for (l = 0; l < f->nl; l++)
@@ -447,8 +461,10 @@ mv_fit_eval(mv_fit *f, const double *s, double *phi, double *grad, mv_err *e)
 	double gx[MV_FIT_MAXVARY];
 	long l;
 
-	if (solve(f, s, e))
-		return 1;
+	int rc = solve(f, s, e);
+
+	if (rc)
+		return rc;
 	for (l = 0; l < f->nl; l++)
 		mv_equil_link(f->q, f->x, l, &f->L[l], &f->T[l], &f->dT[l]);
 	memset(gx, 0, sizeof gx);

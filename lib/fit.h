@@ -75,12 +75,16 @@ typedef struct {
 	long eval;          /* 1-based */
 	double phi, gnorm;  /* objective, |dPhi/ds|_2 */
 	double step;        /* max_i |s_i - s_i(previous evaluation)| */
+	int has_grad;       /* the optimizer asked for the gradient */
+	int no_equilibrium; /* none found: phi is the penalty */
 	int moved[3];       /* the coefficients furthest from the start (-1: none) */
 	const double *s;    /* the variables */
 } mv_fit_step;
 
 typedef struct {
 	long evals, solves, factorizations, adjoint_solves;
+	long failed_solves;  /* evaluations without an equilibrium */
+	long adjoint_factorizations;   /* made by the adjoint solves: 0 */
 	double phi0, phi, gnorm;
 	double misfit;      /* max over free vertices |X - Y| with a target (cm), else 0 */
 	double t_solve, t_adjoint, t_total;   /* seconds */
@@ -102,7 +106,9 @@ int mv_fit_new(mv_fit **f, const mv_stream *s, const mv_params *p0, const mv_fit
 void mv_fit_free(mv_fit *f);
 int mv_fit_size(const mv_fit *f);
 /* Phi and dPhi/ds (grad may be NULL) at s: solves the equilibrium from
- * the last solution. */
+ * the last solution.  0; 2 with e when no equilibrium was found there (the
+ * coefficients are past a fold of the design: the optimizer is told a
+ * large value); 1 with e on other failures. */
 int mv_fit_eval(mv_fit *f, const double *s, double *phi, double *grad, mv_err *e);
 /* The same gradient by central differences of step h in every s_i (two
  * solves each), for comparison. */

@@ -13,6 +13,7 @@
 #include "fitimpl.h"
 
 #define MV_FIT_STEP0 0.05
+#define MV_FIT_FOLD 1e3
 
 typedef struct {
 	mv_fit *f;
@@ -21,6 +22,7 @@ typedef struct {
 	void *ctx;
 	double prev[MV_FIT_MAXVARY];
 	double scale;   /* the optimizer sees scale Phi */
+	double last_grad[MV_FIT_MAXVARY];
 	long first;     /* evaluations before the run */
 	int failed;
 	mv_err *e;
@@ -43,6 +45,18 @@ movers(const mv_fit *f, const double *s, int moved[3])
 	}
 }
 
+/* A point past a fold gets a value far above the start's and the last
+ * gradient: the line search steps back. */
+static double
+no_equilibrium(run *r, double *grad, unsigned n)
+{
+	unsigned i;
+
+	for (i = 0; grad && i < n; i++)
+		grad[i] = r->last_grad[i];
+	return MV_FIT_FOLD * r->f->r.phi0;
+}
+
 static double
 objective(unsigned n, const double *s, double *grad, void *data)
 {
@@ -50,19 +64,26 @@ objective(unsigned n, const double *s, double *grad, void *data)
 	mv_fit_step st;
 	double phi = 0, g2 = 0;
 	unsigned i;
+	int rc = r->failed ? 1 : mv_fit_eval(r->f, s, &phi, grad, r->e);
 
-	if (r->failed || mv_fit_eval(r->f, s, &phi, grad, r->e)) {
+	if (rc == 1) {
 		r->failed = 1;
 		nlopt_force_stop(r->opt);
 		return HUGE_VAL;
 	}
-	st.eval = r->f->r.evals - r->first;
+	st.no_equilibrium = rc == 2;
+	if (rc == 2)
+		phi = no_equilibrium(r, grad, n);
+	st.eval = r->f->r.evals + r->f->r.failed_solves - r->first;
 	st.phi = phi;
 	st.step = 0;
+	st.has_grad = grad != NULL;
 	for (i = 0; i < n; i++) {
 		g2 += grad ? grad[i] * grad[i] : 0;
 		st.step = st.eval > 1 ? fmax(st.step, fabs(s[i] - r->prev[i])) : 0;
 		r->prev[i] = s[i];
+		if (grad && rc == 0)
+			r->last_grad[i] = grad[i];
 	}
 	st.gnorm = sqrt(g2);
 	st.s = s;
@@ -103,13 +124,14 @@ mv_fit_run(mv_fit *f, double *s, void (*report)(void *ctx, const mv_fit_step *st
 	r.f = f, r.report = report, r.ctx = ctx, r.e = e;
 	if (mv_fit_eval(f, s, &f->r.phi0, grad, e))
 		return 1;
+	memcpy(r.last_grad, grad, (size_t)f->m * sizeof *grad);
 	/* the first quasi-Newton step is along the gradient: scaled, it moves
 	 * no coefficient by more than 5 % (a longer one may leave the
 	 * equilibrium's branch) */
 	for (i = 0; i < f->m; i++)
 		gmax = fmax(gmax, fabs(grad[i]));
 	r.scale = gmax > 0 ? MV_FIT_STEP0 / gmax : 1;
-	r.first = f->r.evals;
+	r.first = f->r.evals + f->r.failed_solves;
 	if (!(r.opt = nlopt_create(algorithm(f->o.algorithm), (unsigned)f->m)) || configure(&r, f)) {
 		nlopt_destroy(r.opt);
 		return mv_err_set(e, "NLopt: cannot set up the optimizer");
