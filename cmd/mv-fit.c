@@ -444,10 +444,10 @@ compare_fd(const options *o, mv_fit *f, mv_err *e)
 	if (mv_fit_grad_fd(f, s, o->gradient_fd, gf, e))
 		return 1;
 	tf = mv_clock_now() - t0;
-	printf("# adjoint: %.4f s (the solve %ld factorizations, the adjoint %ld); central "
-	       "differences h %g: %.4f s (%ld factorizations)\n", ta,
-	       c1.factorizations - c0.factorizations,
-	       c1.adjoint_factorizations - c0.adjoint_factorizations, o->gradient_fd, tf,
+	printf("# adjoint: %.4f s, of it the adjoint solve %.4f s (%ld factorizations, the solve "
+	       "%ld); central differences h %g: %.4f s (%ld factorizations)\n", ta,
+	       c1.t_adjoint - c0.t_adjoint, c1.adjoint_factorizations - c0.adjoint_factorizations,
+	       c1.factorizations - c0.factorizations, o->gradient_fd, tf,
 	       mv_fit_counts(f)->factorizations - c1.factorizations);
 	printf("# key adjoint fd rel_diff\n");
 	for (i = 0; i < m; i++)

@@ -42,7 +42,7 @@ mv_fit_defaults(mv_fit_opts *o)
 	/* to the solve's last digits, each factorization one Newton step: a
 	 * warm start converges in a few */
 	o->nw.tol = 1e-6;
-	o->nw.polish = 3;
+	o->nw.polish = 1;
 	o->nw.stall = 10;
 	o->nw.krylov = 0;
 }
@@ -381,8 +381,30 @@ solve_path(mv_fit *f, mv_newton_result *r, mv_err *e)
 	return 0;
 }
 
-/* The equilibrium at s from the last solution; from the mesh's own guess
- * (with the continuation in pressure) when that fails. */
+/* x = xok + dX, J dX = -dF/ds (s - s_ok): the tangent predictor from the
+ * last solution, one back-substitution with the factors there. */
+static void
+predict(mv_fit *f, const double *s)
+{
+	mv_err e;
+	long l, k;
+	int i;
+
+	for (l = 0; l < f->nl; l++)
+		for (i = 0, f->c[l] = 0; i < f->m; i++)
+			f->c[l] += mv_fit_dtension(f, l, i, f->s_ok) * (s[i] - f->s_ok[i]);
+	memset(f->F, 0, (size_t)f->n * sizeof *f->F);
+	mv_equil_scatter(f->q, f->xok, f->c, f->F);
+	for (k = 0; k < f->n; k++)
+		f->F[k] = -f->F[k];
+	if (mv_sparse_solve(f->J, f->F, f->lam, &e))
+		return;   /* no predictor: Newton starts at xok */
+	for (k = 0; k < f->n; k++)
+		f->x[k] = f->xok[k] + f->lam[k];
+}
+
+/* The equilibrium at s: Newton from the predictor; in steps of the laws
+ * from the last solution when that fails. */
 static int
 solve(mv_fit *f, const double *s, mv_err *e)
 {
@@ -391,7 +413,9 @@ solve(mv_fit *f, const double *s, mv_err *e)
 	int rc;
 
 	wanted_laws(f, s);
-	memcpy(f->s_last, s, (size_t)f->m * sizeof *s);
+	if (f->state_ok)
+		predict(f, s);
+	f->state_ok = 0;
 	set_laws_between(f, 1);
 	rc = newton(f, f->solved, &r, e);
 	if (rc)
@@ -467,6 +491,8 @@ mv_fit_eval(mv_fit *f, const double *s, double *phi, double *grad, mv_err *e)
 		return rc;
 	for (l = 0; l < f->nl; l++)
 		mv_equil_link(f->q, f->x, l, &f->L[l], &f->T[l], &f->dT[l]);
+	memcpy(f->s_ok, s, (size_t)f->m * sizeof *s);
+	f->state_ok = 1;
 	memset(gx, 0, sizeof gx);
 	*phi = mv_fit_objective(f, s, gx);
 	f->r.evals++;
@@ -512,7 +538,7 @@ mv_fit_hessian(mv_fit *f, double *H, mv_err *e)
 	for (i = 0; i < f->m; i++) {
 		double *Si = S + (size_t)i * f->n;
 		for (l = 0; l < f->nl; l++)
-			f->c[l] = -mv_fit_dtension(f, l, i, f->s_last);
+			f->c[l] = -mv_fit_dtension(f, l, i, f->s_ok);
 		memset(f->F, 0, (size_t)f->n * sizeof *f->F);
 		mv_equil_scatter(f->q, f->x, f->c, f->F);
 		if (mv_sparse_solve(f->J, f->F, Si, e)) {   /* J dX/ds_i = -dF/ds_i */
@@ -537,7 +563,7 @@ mv_fit_store(const mv_fit *f, mv_stream *out, mv_params *p, mv_err *e)
 {
 	mv_table *t = mv_stream_table(out, "links");
 	double *tmax = t ? mv_table_num(t, "tmax") : NULL, *ls = t ? mv_table_num(t, "lscale") : NULL;
-	const double *s = f->s_last;
+	const double *s = f->s_ok;
 	double logs[MV_FIT_MAXVARY];
 	mv_param *q;
 	long l;

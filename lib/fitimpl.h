@@ -16,7 +16,8 @@ struct mv_fit {
 	int m;
 	char key[MV_FIT_MAXVARY][32];
 	double p0[MV_FIT_MAXVARY], lo[MV_FIT_MAXVARY], hi[MV_FIT_MAXVARY];   /* bounds on s */
-	double s_last[MV_FIT_MAXVARY];   /* s of the last solve */
+	double s_ok[MV_FIT_MAXVARY];     /* s of xok, whose links' L, T, dT are */
+	int state_ok;                    /* in L, T, dT */
 	mv_equil *q;
 	mv_newton_fn fn;
 	mv_sparse *J;

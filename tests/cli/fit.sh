@@ -40,7 +40,7 @@ check "fit: the Taylor error falls as eps^2 (coaptation, tension)" \
 check "fit: adjoint and central differences agree to 1e-6" \
 	awk '!/^#/ { n++; if (!($4 < 1e-6)) exit 1 } END { exit n != 5 }' $T/fd
 check "fit: the adjoint gradient needs no factorization of its own" \
-	grep -q '^# adjoint: .*, the adjoint 0)' $T/fd
+	grep -q '^# adjoint: .* the adjoint solve .* (0 factorizations' $T/fd
 
 # recovery from three perturbations (5, 6 and 7 coefficients, 10-30 %)
 recover() {
