@@ -31,6 +31,7 @@ usage(const void *ctx)
 	printf("usage: %s --vary LIST [goals] [options] [mesh.mv] > fitted.mv\n"
 	       "%s: %s.\n"
 	       "  -p, --pressure P            load, mmHg (suffix dyn: dyn/cm^2); default 100\n"
+	       "      --pressure-dyn P        load in dyn/cm^2\n"
 	       "      --params FILE           start coefficients, as given to mv-mesh\n"
 	       "  -P, --param K=V             override one start coefficient (repeatable)\n"
 	       "      --vary LIST             coefficients to fit, comma separated; region names\n"
