@@ -1,6 +1,6 @@
 /* fitimpl.h: the fitting problem's state, shared by fit.c (the problem,
- * the adjoint), fitgoal.c (the objective) and fitopt.c (the optimizer).
- * Private to those three. */
+ * the adjoint), fitgoal.c (the objective) and fitopt.c (the optimizer),
+ * private to those three, not part of the public API (mv.h). */
 #ifndef MV_FITIMPL_H
 #define MV_FITIMPL_H
 

@@ -145,6 +145,39 @@ cholesky_cases(void)
 	mv_sparse_free(B);
 }
 
+/* Max |x - y| after solving A^T x = b for b = A^T y (y_i = cos(i)), A the
+ * unsymmetric grid matrix of skew; factored at skew0 first, so that skew
+ * != skew0 solves with older factors and refinement against the values. */
+static double
+transpose_error(long m, double skew0, double skew)
+{
+	long n = m * m, i, j;
+	double y[100], b[100], x[100], u[100], Au[100], err = 0;
+	mv_sparse *A = mv_sparse_new(n, MV_ORDER_AMD, MV_STRAT_AUTO);
+	mv_err e;
+
+	if (!A || grid_matrix(A, m, 1, 0.5, skew0) || mv_sparse_finish(A, &e) ||
+	    mv_sparse_factor(A, &e) || grid_matrix(A, m, 1, 0.5, skew) || mv_sparse_finish(A, &e)) {
+		mv_sparse_free(A);
+		return INFINITY;
+	}
+	for (i = 0; i < n; i++)
+		y[i] = cos((double)i);
+	for (j = 0; j < n; j++) {   /* (A^T y)_j = y . A e_j */
+		memset(u, 0, sizeof u);
+		u[j] = 1;
+		mv_sparse_mul(A, u, Au);
+		for (i = 0, b[j] = 0; i < n; i++)
+			b[j] += y[i] * Au[i];
+	}
+	if (mv_sparse_solve_transpose(A, b, x, &e))
+		err = INFINITY;
+	for (i = 0; i < n; i++)
+		err = fmax(err, fabs(x[i] - y[i]));
+	mv_sparse_free(A);
+	return err;
+}
+
 int
 main(void)
 {
@@ -155,6 +188,12 @@ main(void)
 	mv_err e;
 	long i;
 
+	err = transpose_error(10, 0.3, 0.3);
+	CHECK(err < 1e-12, "transposed solve of an unsymmetric matrix (max error %.2e)", err);
+	err = transpose_error(10, 0.3, 0.301);
+	CHECK(err < 1e-9, "transposed solve with the factors of a nearby matrix, refined (%.2e)",
+	      err);
+	err = 0;
 	/* b = A x for x_i = sin(i): solve must return x */
 	for (i = 0; i < n; i++)
 		x[i] = sin((double)i);
