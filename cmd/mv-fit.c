@@ -474,6 +474,45 @@ write_params(const char *path, const mv_params *p, mv_err *e)
 	return rc;
 }
 
+/* The valve mv-mesh --params FILE | mv-equilibrium makes of the fitted
+ * coefficients (from the mesh's guess): the same equilibrium, or another
+ * one of the design equations. */
+static int
+resolve_note(const options *o, const mv_stream *s, const mv_params *pf, mv_err *e)
+{
+	const mv_table *a = mv_stream_table(s, "vertices"), *b;
+	mv_stream *m = NULL;
+	mv_clisolve c;
+	double d = 0, dx, dy, dz;
+	long N, i;
+	int rc;
+
+	mv_clisolve_defaults(&c, 20, 0);
+	c.quiet = 1;
+	if (mv_meta_long(s, "N", &N, e) || mv_mesh_rebuild(s, N, pf, &m, e))
+		return 1;
+	if ((rc = mv_clisolve_stream(&c, m, o->p, e))) {
+		mv_cli_note(o->quiet, "mv-mesh --params %s | mv-equilibrium: no solution (%s)",
+		            o->params_out, e->msg);
+		mv_stream_free(m);
+		return 0;
+	}
+	b = mv_stream_table(m, "vertices");
+	for (i = 0; i < a->n && i < b->n; i++) {
+		dx = mv_table_num(a, "x")[i] - mv_table_num(b, "x")[i];
+		dy = mv_table_num(a, "y")[i] - mv_table_num(b, "y")[i];
+		dz = mv_table_num(a, "z")[i] - mv_table_num(b, "z")[i];
+		d = fmax(d, sqrt(dx * dx + dy * dy + dz * dz));
+	}
+	mv_cli_note(o->quiet, "mv-mesh --params %s | mv-equilibrium (the recipe, from the mesh's "
+	            "guess): %s, largest distance %.3e cm", o->params_out,
+	            d < 1e-6 ? "the same valve" : "ANOTHER equilibrium of the fitted coefficients", d);
+	if (d >= 1e-6)
+		judge_line(o->quiet, "that one", m);
+	mv_stream_free(m);
+	return 0;
+}
+
 static int
 fit(const options *o, mv_fit *f, mv_stream *s, const mv_params *p0, mv_err *e)
 {
@@ -494,7 +533,8 @@ fit(const options *o, mv_fit *f, mv_stream *s, const mv_params *p0, mv_err *e)
 	if (o->target && !o->quiet && identifiability(o, f, e))
 		return 1;
 	mv_meta_set(s, "params", "%s", o->params_out ? o->params_out : "mv-fit");
-	return o->params_out && write_params(o->params_out, &pf, e);
+	return o->params_out && (write_params(o->params_out, &pf, e) ||
+	                         (!o->quiet && resolve_note(o, s, &pf, e)));
 }
 
 static int

@@ -58,6 +58,8 @@ recover C alpha_ant,b_ant,beta_ant,a_hoops,mult_post,mult_comm,root_ratio -P alp
 	-P b_ant=1.8 -P beta_ant=1.25 -P a_hoops=2.4 -P mult_post=1.3 -P mult_comm=2.3 -P root_ratio=0.5
 check "fit: the progress names the coefficients that moved" grep -q 'eval .* a_post +' $T/A.err
 check "fit: the report counts the adjoint back-substitutions" grep -q 'adjoint back-substitutions' $T/A.err
+check "fit: mv-mesh --params-out | mv-equilibrium is the fitted valve" \
+	grep -q 'mv-equilibrium (the recipe, from the mesh.s guess): the same valve' $T/A.err
 check "fit: well-conditioned fits are not called unidentifiable" sh -c "! grep -q 'not identifiable' $T/A.err"
 "$B/mv-ring" -N 32 | "$B/mv-mesh" --params $T/A.txt >$T/remade.mv 2>$T/err
 check "fit: mv-mesh reads --params-out and makes the fitted links" \
