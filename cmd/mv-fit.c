@@ -1,7 +1,6 @@
 /* mv-fit: the design's coefficients fitted to a target valve or to design
  * goals by an optimizer with adjoint gradients (see mv-fit(1)). */
 #include <getopt.h>
-#include <gsl/gsl_eigen.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -330,50 +329,29 @@ judge_line(int quiet, const char *what, const mv_stream *s)
 static int
 identifiability(const options *o, mv_fit *f, mv_err *e)
 {
-	int m = mv_fit_size(f), i, k, big = 0;
-	double H[MV_FIT_MAXVARY * MV_FIT_MAXVARY], lmin, lmax;
-	gsl_matrix_view hv = gsl_matrix_view_array(H, (size_t)m, (size_t)m);
-	gsl_vector *ev = gsl_vector_alloc((size_t)m);
-	gsl_matrix *evec = gsl_matrix_alloc((size_t)m, (size_t)m);
-	gsl_eigen_symmv_workspace *w = gsl_eigen_symmv_alloc((size_t)m);
-	int rc = 1;
+	double val[MV_FIT_MAXVARY], vec[MV_FIT_MAXVARY * MV_FIT_MAXVARY], lmin, lmax, c;
+	char dir[512] = "";
+	size_t n = 0;
+	int m = mv_fit_size(f), k, big = 0;
 
-	if (!ev || !evec || !w) {
-		mv_err_set(e, "out of memory");
-		goto done;
-	}
-	if (mv_fit_hessian(f, H, e))
-		goto done;
-	gsl_eigen_symmv(&hv.matrix, ev, evec, w);
-	gsl_eigen_symmv_sort(ev, evec, GSL_EIGEN_SORT_VAL_ASC);
-	lmin = gsl_vector_get(ev, 0), lmax = gsl_vector_get(ev, (size_t)m - 1);
+	if (mv_fit_hessian_eigen(f, val, vec, e))
+		return 1;
+	lmin = val[0], lmax = val[m - 1];
 	mv_cli_note(o->quiet, "Hessian of the target (cm^2 per unit s^2): eigenvalues %.3e .. %.3e, "
 	            "condition %.3e", lmin, lmax, lmax / fmax(lmin, 1e-300));
 	/* a direction whose curvature is below 1e-12 of the largest moves the
 	 * valve by less than the solve resolves: its coefficients are not
 	 * told apart by the geometry */
-	if (lmin < 1e-12 * lmax) {
-		char dir[512] = "";
-		size_t n = 0;
-		for (k = 0; k < m; k++) {
-			double c = gsl_matrix_get(evec, (size_t)k, 0);
-			if (fabs(c) > 0.1) {
-				n += (size_t)snprintf(dir + n, sizeof dir - n, " %+.3f %s", c, mv_fit_key(f, k));
-				big++;
-			}
+	if (!(lmin < 1e-12 * lmax))
+		return 0;
+	for (k = 0; k < m; k++)
+		if (fabs(c = vec[k * m]) > 0.1 && n < sizeof dir) {
+			n += (size_t)snprintf(dir + n, sizeof dir - n, " %+.3f %s", c, mv_fit_key(f, k));
+			big++;
 		}
-		mv_cli_note(o->quiet, "not identifiable: the geometry does not tell apart%s "
-		            "(the direction%s of curvature %.1e)", big > 1 ? " the combination" : "", dir,
-		            lmin);
-	}
-	for (i = 0; i < m; i++)
-		(void)i;
-	rc = 0;
-done:
-	gsl_vector_free(ev);
-	gsl_matrix_free(evec);
-	gsl_eigen_symmv_free(w);
-	return rc;
+	mv_cli_note(o->quiet, "not identifiable: the geometry does not tell apart%s (the direction%s "
+	            "of curvature %.1e)", big > 1 ? " the combination" : "", dir, lmin);
+	return 0;
 }
 
 static void

@@ -591,3 +591,70 @@ mv_fit_counts(const mv_fit *f)
 {
 	return &f->r;
 }
+
+/* One Jacobi rotation zeroing A[p][q] of the symmetric m x m A, V the
+ * accumulated rotations. */
+static void
+jacobi_rotate(double *A, double *V, int m, int p, int q)
+{
+	double th = 0.5 * (A[q * m + q] - A[p * m + p]) / A[p * m + q];
+	double t = (th >= 0 ? 1 : -1) / (fabs(th) + sqrt(th * th + 1)), c = 1 / sqrt(t * t + 1);
+	double sn = t * c, a, b;
+	int k;
+
+	for (k = 0; k < m; k++) {   /* A = J^T A J, column then row */
+		a = A[k * m + p], b = A[k * m + q];
+		A[k * m + p] = c * a - sn * b, A[k * m + q] = sn * a + c * b;
+	}
+	for (k = 0; k < m; k++) {
+		a = A[p * m + k], b = A[q * m + k];
+		A[p * m + k] = c * a - sn * b, A[q * m + k] = sn * a + c * b;
+	}
+	for (k = 0; k < m; k++) {
+		a = V[k * m + p], b = V[k * m + q];
+		V[k * m + p] = c * a - sn * b, V[k * m + q] = sn * a + c * b;
+	}
+}
+
+/* Cyclic Jacobi: the m x m symmetric problem is small (m <= 48). */
+static void
+symmetric_eigen(double *A, int m, double *val, double *V)
+{
+	double off;
+	int sweep, p, q, i, j;
+
+	for (i = 0; i < m * m; i++)
+		V[i] = i % (m + 1) == 0;
+	for (sweep = 0; sweep < 100; sweep++) {
+		for (p = 0, off = 0; p < m; p++)
+			for (q = p + 1; q < m; q++)
+				off += A[p * m + q] * A[p * m + q];
+		if (off == 0)
+			break;
+		for (p = 0; p < m; p++)
+			for (q = p + 1; q < m; q++)
+				if (A[p * m + q] != 0)
+					jacobi_rotate(A, V, m, p, q);
+	}
+	for (i = 0; i < m; i++)
+		val[i] = A[i * m + i];
+	for (i = 0; i < m; i++)   /* ascending, vectors along */
+		for (j = i + 1; j < m; j++)
+			if (val[j] < val[i]) {
+				double t = val[i];
+				val[i] = val[j], val[j] = t;
+				for (p = 0; p < m; p++)
+					t = V[p * m + i], V[p * m + i] = V[p * m + j], V[p * m + j] = t;
+			}
+}
+
+int
+mv_fit_hessian_eigen(mv_fit *f, double *val, double *vec, mv_err *e)
+{
+	double H[MV_FIT_MAXVARY * MV_FIT_MAXVARY];
+
+	if (mv_fit_hessian(f, H, e))
+		return 1;
+	symmetric_eigen(H, f->m, val, vec);
+	return 0;
+}

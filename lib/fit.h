@@ -120,6 +120,10 @@ int mv_fit_run(mv_fit *f, double *s, void (*report)(void *ctx, const mv_fit_step
 /* Gauss-Newton Hessian of the target term at the last evaluation: H (m x m,
  * row-major) = w S^T W S, S = dX/ds by forward solves with the factors. */
 int mv_fit_hessian(mv_fit *f, double *H, mv_err *e);
+/* Its eigenvalues, ascending, into val[m] and the eigenvectors into the
+ * columns of vec (m x m, row-major): a direction of curvature near zero is
+ * a combination of coefficients the geometry does not tell apart. */
+int mv_fit_hessian_eigen(mv_fit *f, double *val, double *vec, mv_err *e);
 /* The loaded valve of the last evaluation into out (a copy of the mesh
  * stream: positions, length, tension, tmax, lscale, metadata pressure,
  * residual, iterations) and its coefficients into p (a copy of p0). */
