@@ -27,7 +27,7 @@ maxdist() {
 	awk 'FNR == 1 { f++ } /^vertices/ { v = 1; next } /^links/ { v = 0 }
 	     v && f == 1 { x[++n] = $1; y[n] = $2; z[n] = $3 }
 	     v && f == 2 { i++; d = sqrt(($1 - x[i])^2 + ($2 - y[i])^2 + ($3 - z[i])^2); if (d > m) m = d }
-	     END { printf "%.1e", m }' "$1" "$2"
+	     END { if (n == 0 || i != n) printf "nan"; else printf "%.1e", m }' "$1" "$2"
 }
 maxrel() {
 	awk -v keys="$2" 'BEGIN { n = split(keys, k, ",") } FNR == 1 { f++ } /^#/ { next }
@@ -73,6 +73,16 @@ row() {
 	echo
 	echo "# identifiability at N = 64: the Hessian of the fit above"
 	grep 'Hessian' $W/logA64 | sed 's/^mv-fit: /# /'
+	echo "# pairs the geometry cannot tell apart (the unit tension is tau_pressure / tau_length;"
+	echo "# a tree's tensions are tree_scale times its kind's mult): the fit reaches the target,"
+	echo "# the coefficients need not come back, the Hessian says so"
+	for pv in "-P tau_pressure=110 tau_pressure,tau_length" \
+	          "-P tree_scale=0.8 tree_scale,mult_ant,mult_comm,mult_post"; do
+		set -- $pv
+		"$MVBIN/mv-fit" $1 $2 --vary $3 --target $W/eq64.mv <$W/eq64.mv >$W/f.mv 2>$W/logd
+		echo "# --vary $3 from $2: largest distance to the target $(maxdist $W/f.mv $W/eq64.mv) cm"
+		grep 'Hessian\|not identifiable\|%)$' $W/logd | sed 's/^mv-fit: /#   /'
+	done
 	echo
 } >$W/out
 [ -f "$out" ] && sed -n '/^== design-goal study/,$p' "$out" >>$W/out

@@ -338,7 +338,7 @@ identifiability(const options *o, mv_fit *f, mv_err *e)
 		return 1;
 	lmin = val[0], lmax = val[m - 1];
 	mv_cli_note(o->quiet, "Hessian of the target (cm^2 per unit s^2): eigenvalues %.3e .. %.3e, "
-	            "condition %.3e", lmin, lmax, lmax / fmax(lmin, 1e-300));
+	            "condition %.3e", lmin, lmax, lmin > 0 ? lmax / lmin : INFINITY);
 	/* a direction whose curvature is below 1e-12 of the largest moves the
 	 * valve by less than the solve resolves: its coefficients are not
 	 * told apart by the geometry */
