@@ -55,6 +55,7 @@
 #include "design/remesh.h"
 #include "design/thicken.h"
 #include "design/partition.h"
+#include "design/fit.h"
 /* tune/: the tuner (mv-tune): live design solves, what a tuner judges, the
  * page's server */
 #include "tune/judge.h"
