@@ -246,6 +246,24 @@ last_step(const options *o, const mv_ibsim *s, long *last, mv_err *e)
 	return 0;
 }
 
+/* start relaxed: the Newton history and the result, for the run log. */
+static void
+relax_report(const options *o, const mv_ibsim *s)
+{
+	const mv_relax_result *r = &s->relax;
+
+	if (!r->nlog || o->quiet)
+		return;
+	for (int i = 0; i < r->nlog; i++)
+		if (!r->log[i].start)
+			mv_cli_note(0, "start relaxed: Newton step %ld |F| %.3e dyn s %g (%.2f s)",
+			            r->log[i].iter, r->log[i].res, r->log[i].s, r->log[i].sec);
+	if (s->relaxed)
+		mv_cli_note(0, "start relaxed: %ld unknowns, %ld Newton steps, |F|_2 %.3e -> %.3e dyn "
+	            "(max at a vertex %.3e), largest move %.4g cm (vertex %ld), %.2f s", r->unknowns,
+	            r->iterations, r->res0, r->res, r->fmax, r->move, r->move_vertex, r->sec);
+}
+
 static int
 setup(const options *o, mv_scene *sc, mv_ibsim *s, mv_err *e)
 {
@@ -259,6 +277,7 @@ setup(const options *o, mv_scene *sc, mv_ibsim *s, mv_err *e)
 	}
 	rc = mv_fft_setup((int)o->threads, o->measure, e) || mv_ibsim_init_structure(s, sc, st, e) ||
 	     (o->restart && mv_ibsim_restore(s, &ck, e));
+	relax_report(o, s);   /* on a failure too: the steps say why */
 	if (!rc && o->restart && s->fl.dt != ck.dt)
 		mv_cli_note(o->quiet, "restart with dt %g s (the checkpoint's %g s): the time goes on "
 		            "from %.9g s, the first step's convection is Euler", s->fl.dt, ck.dt,

@@ -7,8 +7,11 @@
 #   make -f data/chamber.mk normal               # one scenario's outputs
 #   make -f data/chamber.mk -j4 THREADS=1        # the four runs side by side
 #   make -f data/chamber.mk PARAM=tree_scale=1.0 # a design coefficient changed
-#   make -f data/chamber.mk OUT=chamber-32-edge PARAM="edge_rows=1 alpha_edge=0.25"
-#                                                # the paper's coarse-grid edge connectors
+#   make -f data/chamber.mk GRID=64              # the paper's coarse grid, its edge change
+#   make -f data/chamber.mk GRID=64 EDGES=none OUT=chamber-64-none
+#                                                # the same without it (the unadjusted valve)
+#   make -f data/chamber.mk GRID=32 EDGES=paper OUT=chamber-32-edge
+#                                                # the edge change on another grid
 #   make -f data/chamber.mk help                 # this text
 #
 # Variables:
@@ -20,6 +23,16 @@
 #              mv-remesh --dx h.  A beat (0.8 s) takes about 9 minutes at 32
 #              on two cores, 2 h at 64 and 66 h at 128 with the paper's dt
 #              (bench/results/chamber-speed.txt).
+#   EDGES      paper or none: the paper's coarse-grid change to the valve,
+#              or none.  paper is one edge-connector row at each
+#              commissure with alpha_edge = 0.25 (mv-mesh -P edge_rows=1
+#              -P alpha_edge=0.25, before PARAM): at a coarse h the
+#              kernel's width closes part of the orifice, and the paper
+#              (section "Convergence" under "Fluid-structure interaction")
+#              opened it so to get the fine grid's flows at dx = 9.375e-2
+#              cm, GRID=64 here.  Default paper at GRID=64, none at the
+#              others (GRID=128 is the paper's fine grid, N = 512, without
+#              it).  The valve's history (mv-info) records the mv-mesh -P.
 #   SCENARIOS  the pressure scenarios (default normal low high
 #              no-atrial-systole; data/pressure/NAME.txt).
 #   BEATS      beats for every scenario; BEATS_NAME for one (BEATS_normal=4).
@@ -47,6 +60,9 @@
 #   slices.txt            the volume in each eighth of a beat, 0.1 s (mv-flux
 #                         --slices): early filling, diastasis, atrial kick,
 #                         closure
+#   change.txt            the beat-to-beat change of flux.txt's total,
+#                         positive, negative and systolic volumes (ml) and
+#                         Qmax (ml/s), each beat against the one before
 #   flow.png              flow and cumulative flow (mv-flux --plot)
 #   valve-peak.png        the valve at peak filling (the snapshot nearest
 #                         the largest Q of the last beat)
@@ -60,7 +76,7 @@
 # Targets: all (default), valve, drives, runs, tables, plots, pictures,
 # summary, NAME (one scenario), help, clean (removes OUT, runs included).
 #
-# Dependencies: the valve on PARAMS, PARAM, GRID; the drives on the pressure
+# Dependencies: the valve on PARAMS, PARAM, EDGES, GRID; the drives on the pressure
 # points only; a run on the valve, its drive and its settings (BEATS,
 # PERIOD, FRAMES, SET); tables, plots and pictures on the run.  Settings
 # are recorded in OUT/valve.opts and OUT/NAME/run.opts, rewritten only when
@@ -83,6 +99,7 @@ THREADS    ?=
 FRAMES     ?= 40
 MIDSYSTOLE ?= 0.65
 PERIOD     ?= 0.8
+EDGES      ?= $(if $(filter 64,$(GRID)),paper,none)
 
 N_16 = 64
 N_32 = 128
@@ -101,12 +118,20 @@ $(error GRID=$(GRID): expected 32, 48, 64 or 128 (or 16, a test size))
 endif
 $(foreach s,$(SCENARIOS),$(if $(wildcard data/pressure/$s.txt),,\
   $(error SCENARIOS: '$s' is not a scenario of data/pressure/ ($(notdir $(basename $(wildcard data/pressure/*.txt)))))))
+ifeq ($(filter paper none,$(EDGES)),)
+$(error EDGES=$(EDGES): expected paper (the paper's coarse-grid edge connectors) or none)
+endif
 ifeq ($(wildcard $(PARAMS)),)
 $(error PARAMS=$(PARAMS): no such file)
 endif
 ifeq ($(strip $(SCENARIOS)),)
 $(error SCENARIOS is empty)
 endif
+
+# the design overrides: the edge change, then PARAM (which wins)
+EDGE_PARAM_paper = edge_rows=1 alpha_edge=0.25
+EDGE_PARAM_none  =
+MESH_PARAM = $(strip $(EDGE_PARAM_$(EDGES)) $(PARAM))
 
 # beats NAME: BEATS_NAME, else BEATS, else 3 for normal and 2 for the others
 beats = $(or $(BEATS_$1),$(BEATS),$(if $(filter normal,$1),3,2))
@@ -123,7 +148,7 @@ changed = $(shell printf '%s\n' $(call sq,$2) | cmp -s - $1 2>/dev/null || echo 
 stamp = $(if $(call changed,$1,$2),$(if $(dry),$(eval $1: FORCE ; @echo $1: a setting changed),$(shell mkdir -p $(dir $1) && \
   printf '%s\n' $(call sq,$2) >$1.new && mv -f $1.new $1)))
 ifneq ($(if $(MAKECMDGOALS),$(filter-out help clean,$(MAKECMDGOALS)),all),)
-$(call stamp,$(OUT)/valve.opts,N=$(N) DX=$(DX) PARAMS=$(PARAMS) PARAM=$(PARAM))
+$(call stamp,$(OUT)/valve.opts,N=$(N) DX=$(DX) PARAMS=$(PARAMS) PARAM=$(MESH_PARAM))
 $(foreach s,$(SCENARIOS),$(call stamp,$(OUT)/$s/run.opts,BEATS=$(call beats,$s) PERIOD=$(PERIOD) FRAMES=$(FRAMES) GRID=$(GRID) SET=$(SET)))
 endif
 
@@ -132,25 +157,26 @@ DRIVES   = $(SCENARIOS:%=$(OUT)/drive-%.txt)
 RUNS     = $(SCENARIOS:%=$(OUT)/%/flow.txt)
 TABLES   = $(SCENARIOS:%=$(OUT)/%/flux.txt)
 SLICES   = $(SCENARIOS:%=$(OUT)/%/slices.txt)
+CHANGES  = $(SCENARIOS:%=$(OUT)/%/change.txt)
 PLOTS    = $(SCENARIOS:%=$(OUT)/%/flow.png)
 PICTURES = $(SCENARIOS:%=$(OUT)/%/valve-peak.png) $(if $(filter -,$(MIDSYSTOLE)),,$(SCENARIOS:%=$(OUT)/%/valve-midsystole.png))
 
-all: $(VALVE) $(DRIVES) $(RUNS) $(TABLES) $(SLICES) $(PLOTS) $(PICTURES) $(OUT)/summary.txt
+all: $(VALVE) $(DRIVES) $(RUNS) $(TABLES) $(SLICES) $(CHANGES) $(PLOTS) $(PICTURES) $(OUT)/summary.txt
 valve: $(VALVE)
 drives: $(DRIVES)
 runs: $(RUNS)
-tables: $(TABLES) $(SLICES)
+tables: $(TABLES) $(SLICES) $(CHANGES)
 plots: $(PLOTS)
 pictures: $(PICTURES)
 summary: $(OUT)/summary.txt
-$(SCENARIOS): %: $(OUT)/%/flux.txt $(OUT)/%/slices.txt $(OUT)/%/flow.png $(OUT)/%/valve-peak.png \
+$(SCENARIOS): %: $(OUT)/%/flux.txt $(OUT)/%/slices.txt $(OUT)/%/change.txt $(OUT)/%/flow.png $(OUT)/%/valve-peak.png \
   $(if $(filter -,$(MIDSYSTOLE)),,$(OUT)/%/valve-midsystole.png)
 
 # The valve of the README's pipeline, remeshed for the grid, with the
 # chamber's partition.  A stage that fails cuts the stream short, and the
 # next stage stops on the missing 'end' line, so the pipeline fails too.
 $(VALVE): $(PARAMS) $(OUT)/valve.opts
-	$(MVBIN)/mv-ring -N $(N) | $(MVBIN)/mv-mesh --params $(PARAMS) $(addprefix -P ,$(PARAM)) | \
+	$(MVBIN)/mv-ring -N $(N) | $(MVBIN)/mv-mesh --params $(PARAMS) $(addprefix -P ,$(MESH_PARAM)) | \
 	  $(MVBIN)/mv-equilibrium -q | $(MVBIN)/mv-constitute -q | $(MVBIN)/mv-remesh -q --dx $(DX) | \
 	  $(MVBIN)/mv-thicken -q --partition >$@.tmp
 	mv $@.tmp $@
@@ -172,6 +198,14 @@ $(OUT)/%/flux.txt: $(OUT)/%/flow.txt
 
 $(OUT)/%/slices.txt: $(OUT)/%/flow.txt
 	$(MVBIN)/mv-flux $(call flux_beats,$*) --slices $(shell awk 'BEGIN { print $(PERIOD) / 8 }') $< >$@.tmp
+	mv $@.tmp $@
+
+# beat k's columns 4-7 (volumes) and 9 (Qmax) less beat k-1's, whole beats only
+$(OUT)/%/change.txt: $(OUT)/%/flux.txt
+	awk 'BEGIN { print "# beat-to-beat change of flux.txt: beat k less beat k-1"; \
+	  print "# beat dtotal[ml] dpositive[ml] dnegative[ml] dsystolic[ml] dQmax[ml/s]" } \
+	  /^# partial/ { exit } $$1 ~ /^[0-9]+$$/ { if (n++) printf "%d %.6g %.6g %.6g %.6g %.6g\n", $$1, \
+	  $$4 - t, $$5 - p, $$6 - g, $$7 - y, $$9 - q; t = $$4; p = $$5; g = $$6; y = $$7; q = $$9 }' $< >$@.tmp
 	mv $@.tmp $@
 
 $(OUT)/%/flow.png: $(OUT)/%/flow.txt

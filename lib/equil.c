@@ -275,17 +275,10 @@ add_block(const mv_equil *q, mv_sparse *J, long r, long c, const double B[9], do
 static double
 link_matrix(const mv_equil *q, const double *x, long l, double B[9])
 {
-	double d[3], L, T, dT, g, h;
-	int r, c;
+	const double *a = pos(q, x, q->la[l]), *b = pos(q, x, q->lb[l]);
+	double d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
 
-	T = link_state(q, x, l, d, &L, &dT);
-	for (r = 0; r < 3; r++)
-		for (c = 0; c < 3; c++) {
-			g = L > 0 ? d[r] * d[c] / (L * L) : 0;
-			h = L > 0 ? T / L : 0;
-			B[3 * r + c] = dT * g + h * ((r == c) - g);
-		}
-	return L;
+	return mv_force_link_block(&q->law[l], d, 0, B);
 }
 
 static int

@@ -186,6 +186,24 @@ mv_force_links_at(const mv_table *l, const mv_law *w, long nv, const double *X, 
 }
 
 double
+mv_force_link_block(const mv_law *w, const double d[3], int convex, double B[9])
+{
+	double L = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), dT = 0, T, g, h;
+	int r, c;
+
+	T = L > 0 ? mv_law_tension(w, L, &dT) : 0;
+	h = L > 0 ? T / L : w->law == MV_LAW_LINEAR && w->len == 0 ? w->k : 0;
+	if (convex)
+		dT = fmax(dT, 0), h = fmax(h, 0);
+	for (r = 0; r < 3; r++)
+		for (c = 0; c < 3; c++) {
+			g = L > 0 ? d[r] * d[c] / (L * L) : 0;
+			B[3 * r + c] = dT * g + h * ((r == c) - g);
+		}
+	return L;
+}
+
+double
 mv_force_energy(const mv_table *l, const mv_law *w, const double *X)
 {
 	const double *a = mv_table_num(l, "a"), *b = mv_table_num(l, "b");

@@ -29,6 +29,13 @@ int mv_force_links(const mv_stream *s, const mv_law *w, double *F, double *T, do
  * (T e = kappa (X_b - X_a) = 0), else it is an error. */
 int mv_force_links_at(const mv_table *l, const mv_law *w, long nv, const double *X, double *F,
                       double *T, double *L, mv_err *e);
+/* The Jacobian block of a link of law w whose ends differ by d = X_b - X_a:
+ * B = T'(L) e e^T + (T/L)(I - e e^T), e = d/L, so dF_a/dX_b = B and
+ * dF_a/dX_a = -B.  A link of zero length: kappa I when linear with rest
+ * length 0, else 0.  convex: T' and T/L taken as at least 0, so B is
+ * positive semi-definite (a stiffness that descends the energy).
+ * Returns L. */
+double mv_force_link_block(const mv_law *w, const double d[3], int convex, double B[9]);
 /* Stored energy of the links at X (erg): sum of mv_law_energy. */
 double mv_force_energy(const mv_table *l, const mv_law *w, const double *X);
 

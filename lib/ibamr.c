@@ -25,6 +25,7 @@
 #include "law.h"
 #include "opt.h"
 #include "pressure.h"
+#include "relax.h"
 #include "scene.h"
 #include "stream.h"
 
@@ -36,6 +37,7 @@ typedef struct {
 	const double *x, *y, *z, *layer, *j, *k, *a, *b, *kappa, *rest;
 	const mv_col *vreg, *lreg, *law;
 	mv_targets tg;        /* anchors as the scene starts them */
+	double *X;            /* 3 per vertex: the stream's x y z, or start relaxed's */
 	long N, layers;
 	int collagen;         /* the collagen law of the stream, -1 none */
 	double lambda, estar;
@@ -180,28 +182,36 @@ scene_motion(model *m, const mv_scene *sc, mv_err *e)
 	return 0;
 }
 
+/* The vertices' positions X[3i + d] (cm), the stream's. */
+static int
+positions(model *m, mv_err *e)
+{
+	long n = m->v->n;
+
+	if (!(m->X = mv_alloc(3 * (size_t)n + 1, sizeof *m->X)))
+		return mv_err_set(e, "out of memory");
+	for (long i = 0; i < n; i++)
+		m->X[3 * i] = m->x[i], m->X[3 * i + 1] = m->y[i], m->X[3 * i + 2] = m->z[i];
+	return 0;
+}
+
 /* start balanced (mv-ibsim): each anchor where its spring balances the
  * link force on its vertex, X_t = X - F/k with k summed over the
  * vertex's targets, so the structure starts at rest. */
 static int
-balance(model *m, const mv_stream *s, double t0, mv_err *e)
+balance(model *m, const mv_law *w, double t0, mv_err *e)
 {
 	long n = m->v->n, i;
-	double *X = mv_alloc(3 * (size_t)n + 1, sizeof *X), *F = mv_alloc(3 * (size_t)n + 1, sizeof *F);
-	double *ks = mv_alloc((size_t)n + 1, sizeof *ks), d0[3], u0[3];
-	mv_law *w = NULL;
+	double *F = mv_alloc(3 * (size_t)n + 1, sizeof *F), *ks = mv_alloc((size_t)n + 1, sizeof *ks);
+	double d0[3], u0[3];
 	int d, rc = 1;
 
-	if (!X || !F || !ks) {
+	if (!F || !ks) {
 		rc = mv_err_set(e, "out of memory");
 		goto out;
 	}
-	for (i = 0; i < n; i++)
-		X[3 * i] = m->x[i], X[3 * i + 1] = m->y[i], X[3 * i + 2] = m->z[i];
-	if (mv_force_laws(s, &w, e) || mv_force_links_at(m->l, w, n, X, F, NULL, NULL, e)) {
-		mv_err_prefix(e, "start balanced");
+	if (mv_force_links_at(m->l, w, n, m->X, F, NULL, NULL, e))
 		goto out;
-	}
 	for (i = 0; i < m->tg.n; i++)
 		ks[m->tg.v[i]] += m->tg.k[i];
 	for (i = 0; i < m->tg.n; i++) {
@@ -210,12 +220,33 @@ balance(model *m, const mv_stream *s, double t0, mv_err *e)
 			continue;
 		mv_force_target_at(&m->tg, i, t0, d0, u0);
 		for (d = 0; d < 3; d++)
-			m->tg.X0[3 * i + d] += X[3 * v + d] - F[3 * v + d] / ks[v] - d0[d];
+			m->tg.X0[3 * i + d] += m->X[3 * v + d] - F[3 * v + d] / ks[v] - d0[d];
 	}
 	rc = 0;
 out:
-	free(X), free(F), free(ks), free(w);
+	free(F), free(ks);
 	return rc;
+}
+
+/* The scene's start: balanced moves the anchors, relaxed the vertices
+ * (mv-ibsim's, relax.h). */
+static int
+start(model *m, const mv_stream *s, const mv_scene *sc, mv_err *e)
+{
+	mv_relax_result r;
+	mv_law *w = NULL;
+	int rc = 0;
+
+	if (sc->start == MV_START_RELEASED)
+		return 0;
+	if (mv_force_laws(s, &w, e))
+		rc = 1;
+	else if (sc->start == MV_START_BALANCED)
+		rc = balance(m, w, sc->t_start, e);
+	else
+		rc = mv_relax(m->l, w, m->v->n, &m->tg, sc->t_start, m->X, &r, e);
+	free(w);
+	return rc ? mv_err_prefix(e, "start %s", mv_scene_start_name(sc->start)) : 0;
 }
 
 static int
@@ -225,7 +256,7 @@ load(model *m, const mv_stream *s, const mv_scene *sc, mv_err *e)
 	if (sc->dim != 3)
 		return mv_err_set(e, "%s: dim %d: the IBAMR chamber is three-dimensional", sc->source, sc->dim);
 	return columns(m, s, e) || laws(m, s, e) || partition(m, s, e) || targets(m, s, e) ||
-	       scene_motion(m, sc, e) || (sc->start == MV_START_BALANCED && balance(m, s, sc->t_start, e));
+	       scene_motion(m, sc, e) || positions(m, e) || start(m, s, sc, e);
 }
 
 /* ---- the structure files (mv-model(7) section 7.8) ------------------- */
@@ -248,7 +279,7 @@ write_vertex(FILE *f, const model *m, const mv_scene *sc)
 
 	fprintf(f, "%ld\n", m->v->n + MV_IBAMR_TRACERS);
 	for (i = 0; i < m->v->n; i++)
-		fprintf(f, "%.14f\t %.14f\t %.14f\n", m->x[i], m->y[i], m->z[i]);
+		fprintf(f, "%.14f\t %.14f\t %.14f\n", m->X[3 * i], m->X[3 * i + 1], m->X[3 * i + 2]);
 	for (i = 0; i < MV_IBAMR_TRACERS; i++) {
 		mv_ibamr_tracer(sc, i, X);
 		fprintf(f, "%.14f\t %.14f\t %.14f\n", X[0], X[1], X[2]);
@@ -613,7 +644,7 @@ input_application(FILE *f, const model *m, const mv_scene *sc, const mv_ibamr_op
 	        o->name, last, ax, -MV_MMHG / sc->size[ax]);
 	fprintf(f, "   papillary_file        = \"%s.papillary\"\n"
 	        "   target_positions_file = \"%s.target_positions\"   // anchors at t = 0 (start %s)\n",
-	        o->name, o->name, sc->start == MV_START_BALANCED ? "balanced" : "released");
+	        o->name, o->name, mv_scene_start_name(sc->start));
 	fprintf(f, "   straightener          = %s\n   straightener_center   = %.17g\n"
 	        "   straightener_half_width = DX_%c\n   straightener_eta      = %.17g   // rho/(4 dt) unless set\n"
 	        "   straightener_flux     = \"%s\"   // mean velocity Q/A, Q the last step's\n"
@@ -821,5 +852,6 @@ mv_ibamr_write(const mv_stream *s, const mv_scene *sc, const mv_pressure_harmoni
 			*stp = st;
 	}
 	mv_force_targets_free(&m.tg);
+	free(m.X);
 	return rc;
 }

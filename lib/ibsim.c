@@ -258,6 +258,22 @@ balance_targets(mv_ibsim *s, mv_err *e)
 	return 0;
 }
 
+/* start relaxed: the anchors stay where the stream puts them (the
+ * paper's: on the vertices) and the structure moves to its static
+ * equilibrium with them at t_start (relax.h), so the first step starts at
+ * rest without the balanced start's moved anchors. */
+static int
+relax_structure(mv_ibsim *s, mv_err *e)
+{
+	mv_ib *ib = s->ib;
+
+	if (mv_relax(ib->links, ib->law, ib->n, &ib->tg, s->sc.t_start, ib->X, &s->relax, e))
+		return mv_err_prefix(e, "%s: start relaxed (start balanced and released solve nothing)",
+		                     s->sc.source);
+	s->relaxed = 1;
+	return 0;
+}
+
 static int
 same_motion(const mv_motion *a, const mv_motion *b)
 {
@@ -346,7 +362,8 @@ structure(mv_ibsim *s, mv_stream *st, mv_err *e)
 			return mv_err_set(e, "structure: metadata curves: expected a count >= 1");
 		s->ncurves = (long)c;
 	}
-	if (sc->start == MV_START_BALANCED && balance_targets(s, e))
+	if ((sc->start == MV_START_BALANCED && balance_targets(s, e)) ||
+	    (sc->start == MV_START_RELAXED && relax_structure(s, e)))
 		return 1;
 	s->dt_estimate = mv_ib_dt_estimate(s->ib, sc->rho, h, sc->dim, &s->dt_limit);
 	if (sc->dt_auto) {

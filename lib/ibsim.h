@@ -13,6 +13,7 @@
 #include "fluid.h"
 #include "ib.h"
 #include "pvd.h"
+#include "relax.h"
 #include "scene.h"
 #include "drive.h"
 #include "stream.h"
@@ -30,6 +31,8 @@ typedef struct {
 	double dt_estimate;        /* explicit IB stability estimate (s), 0: none */
 	mv_ib_dt_limit dt_limit;   /* where the estimate comes from */
 	int motion_replaced;       /* the scene's papillary keys changed the stream's motion */
+	int relaxed;               /* start relaxed was solved: relax holds its report */
+	mv_relax_result relax;
 	/* the valve ring meter (meter_ring on): layer 0's partition ring 1 */
 	long nmeter;
 	long *meter_v;             /* its vertices, in ring order */
@@ -56,8 +59,8 @@ int mv_ibsim_init(mv_ibsim *s, const mv_scene *sc, mv_err *e);
  * the scene's structure must be "stream" then).  With dt_auto the scene's
  * dt becomes dt_safety x the estimate (s->sc.dt).  Checks that the
  * structure suits the scene (link_max, need_partition, the stream's box),
- * finds the ring meter, applies start balanced and the scene's papillary
- * motion. */
+ * finds the ring meter, applies the scene's papillary motion and start
+ * balanced or relaxed (relaxed: at the motion's t_start positions). */
 int mv_ibsim_init_structure(mv_ibsim *s, const mv_scene *sc, mv_stream *st, mv_err *e);
 void mv_ibsim_free(mv_ibsim *s);
 /* Sets the uniform force for t^{n+1/2} and takes one step (the midpoint

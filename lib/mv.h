@@ -42,6 +42,7 @@
 #include "krylov.h"
 #include "newton.h"
 #include "equil.h"
+#include "relax.h"
 #include "nested.h"
 #include "clisolve.h"
 #include "constitute.h"

@@ -98,7 +98,13 @@ static const char *const struct_words[] = {"none", "stream", "membrane", "ellips
 static const char *const kernel_words[] = {"ib3", "ib4", "ib5", "ib6", NULL};
 static const char *const interp_words[] = {"standard", "divfree", NULL};
 static const char *const straight_words[] = {"mean", "ring", NULL};
-static const char *const start_words[] = {"released", "balanced", NULL};
+static const char *const start_words[] = {"released", "balanced", "relaxed", NULL};
+
+const char *
+mv_scene_start_name(int start)
+{
+	return start >= 0 && start <= MV_START_RELAXED ? start_words[start] : "?";
+}
 
 static const char *const *
 words_of(int type)

@@ -60,7 +60,7 @@ typedef struct {
 	/* the valve in its chamber (data/scenes/chamber.scene) */
 	int meter_ring;          /* on: Q, the flux through the valve ring (meter.h) */
 	int straightener_flux;   /* MV_STRAIGHT_*: the mean velocity the straightener keeps */
-	int start;               /* MV_START_*: target anchors as given or balanced */
+	int start;               /* MV_START_*: released, balanced or relaxed */
 	double papillary_shift[3];  /* cm; NAN: the stream's motion */
 	double papillary_times[5];  /* s; NAN: the stream's motion */
 	double link_max;         /* refuse links longer than this many cells (0: any) */
@@ -73,9 +73,14 @@ typedef struct {
  * ring's flux of the last step over the box's cross-section (the paper). */
 enum { MV_STRAIGHT_MEAN, MV_STRAIGHT_RING };
 /* Targets at t = 0: anchored where the stream puts them (default: on
- * their vertices), or where each spring balances its vertex's link
- * force, X_t = X - F/k, so nothing moves until the drive does. */
-enum { MV_START_RELEASED, MV_START_BALANCED };
+ * their vertices, released), or where each spring balances its vertex's
+ * link force, X_t = X - F/k (balanced), or at the stream's anchors with
+ * the structure moved to its static equilibrium under its links and
+ * springs (relaxed, relax.h): in the last two nothing moves until the
+ * drive does. */
+enum { MV_START_RELEASED, MV_START_BALANCED, MV_START_RELAXED };
+/* The word of a MV_START_* code ("released", ...). */
+const char *mv_scene_start_name(int start);
 
 /* Defaults, then the scene name (data/scenes/NAME.scene) or path. */
 int mv_scene_load(mv_scene *sc, const char *name, mv_err *e);

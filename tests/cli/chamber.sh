@@ -1,6 +1,6 @@
 # mv-ibsim --scene chamber: the valve in the test chamber on a small grid
 # (16 x 16 x 32, the N = 64 valve remeshed for it): the series' columns,
-# the balanced start, restart bit for bit with moving roots, the single
+# the relaxed and balanced starts, restart bit for bit with moving roots, the single
 # checkpoint (checksum, a new dt), a stop on SIGTERM, a blow-up, the
 # structure's refusals, snapshots and their indexes.
 . tests/cli/lib.sh
@@ -30,14 +30,34 @@ t0=$(val $T/ts t 0) d0=$(val $T/ts dp 0)
 check "t_start 0.5: the first row is t = $t0" test "$t0" = 0.5
 check "t_start 0.5: dp there is the drive's ($d0 = $dp5)" num_close "$d0" "$dp5" 1e-6
 
-# start balanced: with the roots held and no drive nothing moves; released, the start kicks
-$S $still --steps 10 --set diag_every=10 $T/v.mv >$T/bal
+# start relaxed (the default) and balanced: with the roots held and no
+# drive nothing moves; released, the start kicks
+$S $still --steps 10 --set diag_every=10 $T/v.mv >$T/rlx 2>$T/rlx.err
+$S $still --set start=balanced --steps 10 --set diag_every=10 $T/v.mv >$T/bal
 $S $still --set start=released --steps 10 --set diag_every=10 $T/v.mv >$T/rel
-ub=$(val $T/bal umax_ib 10) ur=$(val $T/rel umax_ib 10)
+ux=$(val $T/rlx umax_ib 10) ub=$(val $T/bal umax_ib 10) ur=$(val $T/rel umax_ib 10)
+check "start relaxed, no drive: max |U| $ux < 1e-8 cm/s after 10 steps" num_close "$ux" 0 1e-8
 check "start balanced, no drive: max |U| $ub < 1e-8 cm/s after 10 steps" num_close "$ub" 0 1e-8
 check "start released, no drive: max |U| $ur > 1 cm/s (the targets' unbalanced load)" \
 	awk -v u="$ur" 'BEGIN { exit !(u > 1) }'
-$S --dump-structure $T/v.mv >$T/dump.mv
+check "start relaxed: no note on stderr under -q" test ! -s $T/rlx.err
+$MVBIN/mv-ibsim -j1 --scene chamber --set n=16,16,32 $still --steps 0 $T/v.mv >/dev/null 2>$T/rlx.log
+res=$(sed -n 's/.*start relaxed: .* Newton steps, |F|_2 [^ ]* -> \([^ ]*\) dyn.*/\1/p' $T/rlx.log)
+check "start relaxed: the run log has the Newton steps and |F|_2 $res < 1e-6 dyn at the end" \
+	sh -c "grep -q 'start relaxed: Newton step 1 ' $T/rlx.log && awk -v r='$res' 'BEGIN { exit !(r != \"\" && r < 1e-6) }'"
+$S --dump-structure --set start=released $T/v.mv >$T/dump-rel.mv
+$S --dump-structure $T/v.mv >$T/dump-rlx.mv
+# the first target: its anchor (tx) and its vertex's x, given and relaxed
+anchor0() { awk '$1 == "targets" { t = 1; for (i = 2; i <= NF; i++) if ($i == "tx") c = i - 2; next } t { print $c; exit }' "$1"; }
+vx=$(awk '$1 == "targets" { t = 1; next } t { print $1; exit }' $T/dump-rlx.mv)
+vpos() { awk -v n="$2" '$1 == "vertices" { v = 1; i = 0; next } v { if (i++ == n) { print $1; exit } }' "$1"; }
+a_rlx=$(anchor0 $T/dump-rlx.mv)
+x_rel=$(vpos $T/dump-rel.mv "$vx") x_rlx=$(vpos $T/dump-rlx.mv "$vx")
+check "start relaxed: the first target's anchor is its vertex's given place ($a_rlx = $x_rel)" \
+	num_close "$a_rlx" "$x_rel" 1e-12
+check "start relaxed: that vertex moved to its equilibrium ($x_rlx, was $x_rel)" \
+	awk -v a="$x_rlx" -v b="$x_rel" 'BEGIN { exit !(a - b > 1e-6 || b - a > 1e-6) }'
+$S --dump-structure --set start=balanced $T/v.mv >$T/dump.mv
 check "--dump-structure: the balanced anchors are in tx ty tz, the motion section is kept" \
 	sh -c "grep -q '^targets [0-9]* vertex k eta moving tx ty tz' $T/dump.mv && grep -q '^motion 5 t dx dy dz' $T/dump.mv"
 $S --dump-structure --set papillary_shift=1,0,0 --set papillary_times=0,0.2,0.4,0.5,0.8 $T/v.mv >$T/dump2.mv

@@ -18,7 +18,7 @@ check "the study makes at GRID=16 (exit $rc$( [ $rc -eq 0 ] || echo ": $(grep -v
 newer() { [ -n "$(find "$1" -prune -newer "$2")" ]; }
 png() { for f in "$@"; do head -c 8 "$f" | od -An -c | grep -q 'P   N   G' || return 1; done; }
 for s in normal low high no-atrial-systole; do
-	for f in flow.txt flux.txt flow.png valve-peak.png valve-midsystole.png frames/run_valve.pvd; do
+	for f in flow.txt flux.txt change.txt flow.png valve-peak.png valve-midsystole.png frames/run_valve.pvd; do
 		check "$s/$f is there, not empty" test -s "$S/$s/$f"
 	done
 	check "$s: the pictures are PNG" png "$S/$s/flow.png" "$S/$s/valve-peak.png" "$S/$s/valve-midsystole.png"
@@ -33,6 +33,11 @@ for s in normal low high no-atrial-systole; do
 		/^# beat v1/ { cols = NF - 2 } $1 ~ /^[0-9]+$/ { n++; s = 0; for (i = 2; i <= NF; i++) s += $i
 			d = s - total[$1]; if (d < 0) d = -d; if (d > 1e-6 * (1 + (s < 0 ? -s : s))) bad++ }
 		END { exit !(cols == 8 && n > 0 && !bad) }' "$S/$s/slices.txt"
+	check "$s/change.txt: beats 2 to $b, each total the difference of flux.txt's" awk -v t="$S/$s/flux.txt" -v b=$b '
+		BEGIN { while ((getline l <t) > 0) { split(l, w, " "); if (w[1] ~ /^[0-9]+$/) total[w[1]] = w[4] } }
+		$1 ~ /^[0-9]+$/ { n++; d = $2 - (total[$1] - total[$1 - 1]); if (d < 0) d = -d
+			if ($1 != n + 1 || d > 1e-5 * (1 + (total[$1] < 0 ? -total[$1] : total[$1]))) bad++ }
+		END { exit !(n == b - 1 && !bad) }' "$S/$s/change.txt"
 	n=$(grep -c 'DataSet' "$S/$s/frames/run_valve.pvd")
 	check "$s: 4 snapshots in the last beat ($n)" test "$n" -eq 4
 done
@@ -88,6 +93,25 @@ check "the next make resumes" grep -q "resuming at step" "$T/log"
 grep -v '^#' "$T/ref/normal/flow.txt" >"$T/ref.rows"
 grep -v '^#' "$R/normal/flow.txt" >"$T/r.rows" 2>/dev/null
 check "... to the rows of the uninterrupted run, bit for bit" cmp -s "$T/r.rows" "$T/ref.rows"
+
+# The paper's coarse grid: GRID=64 builds the N = 256 valve with the
+# paper's edge change, EDGES=none without it; GRID=128 (the fine grid,
+# N = 512) has none; at a tiny size the change reaches the valve's history.
+mesh_line() { make --no-print-directory -s -n -f data/chamber.mk MVBIN="$MVBIN" OUT="$T/dry" "$@" valve | grep -o 'mv-ring -N [0-9]* | [^|]*mv-mesh [^|]*'; }
+l64=$(mesh_line GRID=64) l64n=$(mesh_line GRID=64 EDGES=none) l128=$(mesh_line GRID=128) l32=$(mesh_line GRID=32)
+check "GRID=64: N = 256 with -P edge_rows=1 -P alpha_edge=0.25 ($l64)" \
+	sh -c "echo '$l64' | grep -q -- '-N 256 .*-P edge_rows=1 -P alpha_edge=0.25'"
+check "GRID=64 EDGES=none: the unadjusted valve ($l64n)" sh -c "echo '$l64n' | grep -q -- '-N 256 ' && ! echo '$l64n' | grep -q edge_rows"
+check "GRID=128: N = 512 without the change ($l128)" sh -c "echo '$l128' | grep -q -- '-N 512 ' && ! echo '$l128' | grep -q edge_rows"
+check "GRID=32: without the change ($l32)" sh -c "echo '$l32' | grep -q -- '-N 128 ' && ! echo '$l32' | grep -q edge_rows"
+lp=$(mesh_line GRID=64 PARAM=alpha_edge=0.5)
+check "GRID=64 PARAM=alpha_edge=0.5: PARAM comes after the change, so it wins ($lp)" \
+	sh -c "echo '$lp' | grep -q -- '-P alpha_edge=0.25 -P alpha_edge=0.5'"
+mk OUT="$T/edge" EDGES=paper valve >"$T/log" 2>&1
+check "GRID=16 EDGES=paper: the valve's history has the change" \
+	grep -q '^# mv-mesh --params [^ ]* -P edge_rows=1 -P alpha_edge=0.25$' "$T/edge/valve.mv"
+check "... and the default GRID=16 valve has not" sh -c "grep -q '^# mv-mesh --params [^ ]*$' '$S/valve.mv'"
+expect_fail "EDGES=some is refused" 2 'EDGES=some: expected paper' mk OUT="$T/bad" EDGES=some
 
 # Bad settings fail at once, saying which.
 expect_fail "GRID=20 is refused" 2 'GRID=20: expected 32, 48, 64 or 128' mk OUT="$T/bad" GRID=20

@@ -79,13 +79,13 @@ for kv in 'MU  = 0.04' 'RHO = 1' 'DELTA_FUNCTION      = "IB_5"' 'DT         = 1.
 	'structure_names = "valve"' 'stokes_precond_type = "PROJECTION_PRECONDITIONER"' 'collagen_law          = "collagen"'; do
 	check "input3d: $kv" grep -qF "$kv" $I
 done
-$B/mv-ibamr -q --set n=128,128,256 --dt 2e-6 $T/grid $T/run32.mv
+$B/mv-ibamr -q --set n=128,128,256 --set start=released --dt 2e-6 $T/grid $T/run32.mv
 check "input3d: --set n=128,128,256 and --dt 2e-6" \
 	sh -c "grep -q '^N_X = 128$' $T/grid/input3d && grep -q '^N_Z = 256$' $T/grid/input3d && grep -q '^DT         = 1.9999999999999999e-06$' $T/grid/input3d"
 check "input3d: no-slip faces 0-3 of each component, none on the periodic z faces" \
 	sh -c "test \$(grep -c 'acoef_function_[0-3] = \"1.0\"' $I) = 12 && ! grep -q 'acoef_function_[45]' $I"
 
-# the defaults: the files are the structure mv-ibsim simulates, balanced start included
+# the defaults: the files are the structure mv-ibsim simulates, relaxed start included
 S="--scene chamber --set n=16,16,32"
 unloaded 64 | $B/mv-remesh -q --dx 0.375 | $B/mv-thicken -q --partition >$T/v.mv
 $B/mv-ibsim -q -j1 $S --dump-structure $T/v.mv >$T/dump.mv
@@ -95,8 +95,11 @@ check "round trip: positions, springs, stiffnesses, rest lengths, targets, ancho
 $B/mv-ibamr -q $S --set start=released $T/rel $T/v.mv
 check "round trip: the comparison sees the released start's anchors" \
 	sh -c "! awk -v dir=$T/rel -v name=valve -f tests/cli/ibamr.awk $T/dump.mv 2>/dev/null"
-check "balanced start: anchors differ from the vertices" \
-	sh -c "! cmp -s $T/def/valve.target_positions $T/rel/valve.target_positions"
+check "relaxed start: the anchors are the released start's, the vertices are not" \
+	sh -c "cmp -s $T/def/valve.target_positions $T/rel/valve.target_positions && ! cmp -s $T/def/valve.vertex $T/rel/valve.vertex"
+$B/mv-ibamr -q $S --set start=balanced $T/bal $T/v.mv
+check "balanced start: anchors differ from the vertices, the vertices are the stream's" \
+	sh -c "! cmp -s $T/bal/valve.target_positions $T/rel/valve.target_positions && cmp -s $T/bal/valve.vertex $T/rel/valve.vertex"
 $B/mv-ibamr -q $S --name mitral_tree_64 $T/named $T/v.mv
 check "--name: the files' stem and structure_names" \
 	sh -c "test -s $T/named/mitral_tree_64.spring && grep -q 'structure_names = \"mitral_tree_64\"' $T/named/input3d"
