@@ -257,7 +257,21 @@ finite_table(const result *r, mv_err *e)
 		if (finite_row(what, &r->b[k], &r->g, e))
 			return 1;
 	}
-	return finite_row("summary", &r->sum, &r->g, e);
+	return r->used ? finite_row("summary", &r->sum, &r->g, e) : 0;
+}
+
+/* The summary's comment: what it averages, or why there is no row. */
+static void
+summary_note(const opts *o, const result *r, const char *qmax)
+{
+	const char *after = o->skip_first ? " after the first" : "";
+
+	if (!r->used)
+		printf("# summary: none, no complete beat%s: the rows above are all the series holds\n",
+		       after);
+	else
+		printf("# summary: mean per beat over %ld complete beat%s%s%s\n", r->used,
+		       r->used == 1 ? "" : "s", after, qmax);
 }
 
 static void
@@ -294,9 +308,9 @@ table(const opts *o, const result *r)
 		snprintf(label, sizeof label, "%ld", k + 1);
 		row(label, &r->b[k], g);
 	}
-	printf("# summary: mean per beat over %ld complete beat%s%s; Qmax the largest\n", r->used,
-	       r->used == 1 ? "" : "s", o->skip_first ? " after the first" : "");
-	row("all", &r->sum, g);
+	summary_note(o, r, "; Qmax the largest");
+	if (r->used)
+		row("all", &r->sum, g);
 }
 
 /* Every volume of the slice table is finite, or none is written. */
@@ -305,7 +319,7 @@ finite_slices(const result *r, mv_err *e)
 {
 	long k, j;
 
-	for (k = 0; k <= r->nb; k++)
+	for (k = 0; k < r->nb + (r->used > 0); k++)
 		for (j = 0; j < r->nslice; j++) {
 			double v = r->slices[k * r->nslice + j];
 			char what[32] = "summary";
@@ -337,8 +351,11 @@ slice_table(const opts *o, const result *r)
 	putchar('\n');
 	for (k = 0; k <= r->nb; k++) {
 		if (k == r->nb)
-			printf("# summary: mean per beat over %ld complete beat%s%s\nall", r->used,
-			       r->used == 1 ? "" : "s", o->skip_first ? " after the first" : "");
+			summary_note(o, r, "");
+		if (k == r->nb && !r->used)
+			break;
+		if (k == r->nb)
+			printf("all");
 		else if (!r->b[k].complete)
 			printf("# partial beat: %.6g s of %g, left out of the summary (nan: a slice it does "
 			       "not reach)\n%ld", r->b[k].duration, o->period, k + 1);
@@ -483,7 +500,7 @@ work(const opts *o, const side_file *wav, const side_file *png, result *r, mv_er
 {
 	return geometry(o, &r->g, e) || mv_flux_read(&r->s, o->input, e) ||
 	       mv_flux_beats(&r->s, o->period, &r->b, &r->nb, e) ||
-	       mv_flux_summary(r->b, r->nb, o->skip_first, &r->sum, &r->used, e) || finite_table(r, e) ||
+	       (mv_flux_summary(r->b, r->nb, o->skip_first, &r->sum, &r->used), finite_table(r, e)) ||
 	       (o->slice > 0 && (mv_flux_slices(&r->s, r->b, r->nb, o->skip_first, o->period, o->slice,
 	                                        &r->slices, &r->nslice, e) || finite_slices(r, e))) ||
 	       sound(&r->s, wav, e) || plot(&r->s, png, e);

@@ -436,20 +436,15 @@ mv_flux_slices(const mv_flux_samples *s, const mv_flux_beat *b, long nb, int ski
 		for (j = 0; j < ns; j++)
 			out[nb * ns + j] += out[k * ns + j];
 	}
-	if (!used) {
-		free(out);
-		return mv_err_set(e, "no complete beat%s to average", skip_first ? " after the first" : "");
-	}
-	for (j = 0; j < ns; j++)
-		out[nb * ns + j] /= (double)used;
+	for (j = 0; j < ns; j++)   /* no beat to average: nan */
+		out[nb * ns + j] = used ? out[nb * ns + j] / (double)used : NAN;
 	*v = out;
 	*nslice = ns;
 	return 0;
 }
 
-int
-mv_flux_summary(const mv_flux_beat *b, long nb, int skip_first, mv_flux_beat *sum, long *used,
-                mv_err *e)
+void
+mv_flux_summary(const mv_flux_beat *b, long nb, int skip_first, mv_flux_beat *sum, long *used)
 {
 	long k, n = 0;
 
@@ -469,8 +464,11 @@ mv_flux_summary(const mv_flux_beat *b, long nb, int skip_first, mv_flux_beat *su
 		sum->forward_time += b[k].forward_time;
 		sum->qmax = fmax(sum->qmax, b[k].qmax);
 	}
-	if (!n)
-		return mv_err_set(e, "no complete beat%s to summarise", skip_first ? " after the first" : "");
+	*used = n;
+	if (!n) {   /* nothing to average: zeros, and no Qmax */
+		sum->qmax = NAN;
+		return;
+	}
 	sum->duration /= (double)n;
 	sum->total /= (double)n;
 	sum->positive /= (double)n;
@@ -478,8 +476,6 @@ mv_flux_summary(const mv_flux_beat *b, long nb, int skip_first, mv_flux_beat *su
 	sum->systolic /= (double)n;
 	sum->forward_time /= (double)n;
 	sum->complete = 1;
-	*used = n;
-	return 0;
 }
 
 /* ml/s to L/min in one factor, so that no step overflows before the result. */

@@ -57,17 +57,18 @@ void mv_flux_free(mv_flux_samples *s);
  * inf: the caller checks what it writes. */
 int mv_flux_beats(const mv_flux_samples *s, double period, mv_flux_beat **out, long *nbeats, mv_err *e);
 /* The complete beats from the first (second if skip_first) on, averaged
- * per beat (qmax: the largest), into *sum; *used gets their number.
- * 0, or 1 with e when there is none. */
-int mv_flux_summary(const mv_flux_beat *b, long nb, int skip_first, mv_flux_beat *sum, long *used,
-                    mv_err *e);
+ * per beat (qmax: the largest), into *sum; *used gets their number.  A
+ * series of no such beat (one shorter than a beat, or one beat and a
+ * partial one with skip_first) has *used = 0 and sum all zeros, qmax NaN:
+ * its table is its beats alone. */
+void mv_flux_summary(const mv_flux_beat *b, long nb, int skip_first, mv_flux_beat *sum, long *used);
 /* The volume (ml) through the ring in each slice [t0 + j width, t0 + (j + 1)
  * width] of every beat (the last slice ends with the beat): *nslice slices
  * a beat, v[k * *nslice + j] for beat k of b[0..nb-1], and in row nb their
  * mean over the beats mv_flux_summary averages (the complete ones, from
- * the second if skip_first).  A slice a partial beat does not reach is
- * NaN.  *v allocated.  0, or 1 with e: width not in (0, period], or no
- * beat to average. */
+ * the second if skip_first; NaN when there is none).  A slice a partial
+ * beat does not reach is NaN.  *v allocated.  0, or 1 with e: width not
+ * in (0, period]. */
 int mv_flux_slices(const mv_flux_samples *s, const mv_flux_beat *b, long nb, int skip_first,
                    double period, double width, double **v, long *nslice, mv_err *e);
 /* Mean flow (L/min) and the mean flow while Q > 0 (ml/s) of a beat. */

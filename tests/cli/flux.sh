@@ -128,8 +128,23 @@ printf '# t[s] dp[dyn/cm^2] Q[ml/s]\n0 1 2\n0.8 1 2\n' >"$T/in"
 expect_fail "dp in another unit" 1 "^mv-flux: <stdin>:1: header gives 'dp\[dyn/cm\^2\]': dp is read in mmHg$" $F
 printf '# empty\n' >"$T/in"
 expect_fail "empty series" 1 'needs at least two' $F
+# A series that is not a whole beat: its partial beat, and no summary row.
 printf '# t dp Q\n0 1 2\n0.5 1 2\n' >"$T/in"
-expect_fail "--skip-first with one beat" 1 'no complete beat after the first' $F --skip-first
+$F <"$T/in" >"$T/out"
+check "0.5 s of a beat: exit 0, its partial beat 1 from 0 to 0.5 s, 1 ml" \
+	sh -c "grep -q '^# partial beat: 0.5 s of 0.8' '$T/out' && grep -q '^1 0 0.5 1 1 0 0 ' '$T/out'"
+check "... no summary row, a comment saying why" \
+	sh -c "! grep -q '^all' '$T/out' && grep -q '^# summary: none, no complete beat:' '$T/out'"
+$F --slices 0.1 <"$T/in" >"$T/out"
+check "... --slices: its five slices of 0.2 ml, nan beyond, no mean row" \
+	sh -c "grep -q '^1 0.2 0.2 0.2 0.2 0.2 nan nan nan$' '$T/out' && ! grep -q '^all' '$T/out'"
+printf '# t dp Q\n0 1 2\n0.8 1 2\n1.0 1 4\n' >"$T/in"
+$F --skip-first <"$T/in" >"$T/out"
+check "a beat and 0.2 s, --skip-first: both rows, beat 2 partial (0.8 to 1 s, 0.6 ml), no summary" \
+	sh -c "grep -q '^1 0 0.8 1.6 ' '$T/out' && grep -q '^2 0.8 1 0.6 ' '$T/out' && \
+	       grep -q '^# partial beat: 0.2 s' '$T/out' && grep -q '^# summary: none, no complete beat after the first' '$T/out' && ! grep -q '^all' '$T/out'"
+$F <"$T/in" >"$T/out"
+check "... without --skip-first: the summary is beat 1's" grep -q '^all 0 0.8 1.6 1.6 ' "$T/out"
 printf '# t dp Q\n0 1 2\n0.4 1 2\n0.8 1 2\n' >"$T/in"
 expect_fail "--wav without systole" 1 'no flow while dp < 0' $F --wav "$T/x.wav"
 check "... and no WAV left behind" test ! -e "$T/x.wav"

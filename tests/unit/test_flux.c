@@ -81,9 +81,42 @@ test_piecewise_linear(void)
 	CHECK_NEAR(mv_flux_mean_lpm(&b[1]), 60 / 0.8 * 0.06, 1e-10, "beat 2 mean flow (L/min)");
 	CHECK_NEAR(b[2].t1, 1.84, 1e-12, "partial beat ends with the series");
 	CHECK_NEAR(b[2].total, 30 + (300 + q_pl(1.84)) / 2 * 0.04, 1e-9, "partial beat total");
-	CHECK(!mv_flux_summary(b, nb, 1, &sum, &used, &e) && used == 1, "summary skips the first and the partial");
+	mv_flux_summary(b, nb, 1, &sum, &used);
+	CHECK(used == 1, "summary skips the first and the partial (%ld)", used);
 	CHECK_NEAR(sum.total, 60, 1e-10, "summary total per beat");
 	CHECK_NEAR(mv_flux_forward_mean(&sum), pos / z, 1e-9, "summary mean forward flow");
+	mv_flux_summary(b + 1, 2, 1, &sum, &used);   /* beat 2 and the partial one */
+	CHECK(used == 0 && sum.total == 0 && isnan(sum.qmax),
+	      "one beat and a partial one, skipping the first: nothing to average (%ld)", used);
+	mv_flux_summary(b + 2, 1, 0, &sum, &used);
+	CHECK(used == 0, "a partial beat alone: nothing to average (%ld)", used);
+	free(b);
+	mv_flux_free(&s);
+}
+
+/* A series shorter than a beat is one partial beat, its volumes the
+ * series': 0 .. 0.3 s of the piecewise-linear flow. */
+static void
+test_partial_only(void)
+{
+	mv_flux_samples s;
+	mv_flux_beat *b, sum;
+	char *path = series_file(31, 0.01, dp_pl, q_pl);
+	long nb = 0, used = 1;
+	mv_err e = {""};
+
+	if (!path || mv_flux_read(&s, path, &e) || mv_flux_beats(&s, 0.8, &b, &nb, &e)) {
+		CHECK(0, "a partial series: %s", e.msg);
+		return;
+	}
+	remove(path);
+	CHECK(nb == 1 && !b[0].complete, "0.3 s of a 0.8 s beat: one partial beat (%ld)", nb);
+	CHECK_NEAR(b[0].t0, 0, 1e-15, "its span starts with the series");
+	CHECK_NEAR(b[0].t1, 0.3, 1e-12, "and ends with it");
+	CHECK_NEAR(b[0].qmax, 300, 1e-10, "its Qmax");
+	CHECK_NEAR(b[0].positive, 30 + (300 + q_pl(0.3)) / 2 * 0.1, 1e-9, "its forward volume");
+	mv_flux_summary(b, nb, 0, &sum, &used);
+	CHECK(used == 0, "no complete beat to average (%ld)", used);
 	free(b);
 	mv_flux_free(&s);
 }
@@ -168,8 +201,17 @@ test_slices(void)
 	v = NULL;
 	CHECK(mv_flux_slices(&s, b, nb, 0, 0.8, 0.9, &v, &ns, &e) && strstr(e.msg, "at most the period"),
 	      "a slice wider than the period is refused (%s)", e.msg);
-	CHECK(mv_flux_slices(&s, b, 1, 1, 0.8, 0.1, &v, &ns, &e) && strstr(e.msg, "no complete beat after"),
-	      "no beat to average is refused (%s)", e.msg);
+	v = NULL;
+	CHECK(!mv_flux_slices(&s, b, 1, 1, 0.8, 0.1, &v, &ns, &e) && ns == 8 && isnan(v[ns]),
+	      "no beat to average: a mean of nan (%s)", e.msg);
+	if (v) {
+		double sum = 0;
+
+		for (j = 0; j < ns; j++)
+			sum += v[j];
+		CHECK_NEAR(sum, b[0].total, 1e-10, "... and beat 1's slices, adding up to its total");
+	}
+	free(v);
 	free(b);
 	mv_flux_free(&s);
 }
@@ -369,6 +411,7 @@ int
 main(void)
 {
 	test_piecewise_linear();
+	test_partial_only();
 	test_sinusoid();
 	test_slices();
 	test_reynolds();
