@@ -164,6 +164,17 @@ test_sinusoid(void)
 /* Slices of 0.15 s of the sinusoid (the sixth [0.75, 0.8]), against
  * k 100 (cos wa - cos wb) + 50 (b - a); samples every 3 ms, so no slice
  * boundary falls on a sample. */
+/* The sum of n values. */
+static double
+row_sum(const double *v, long n)
+{
+	double sum = 0;
+
+	for (long j = 0; j < n; j++)
+		sum += v[j];
+	return sum;
+}
+
 static void
 test_slices(void)
 {
@@ -190,13 +201,8 @@ test_slices(void)
 		CHECK(fabs(v[nb * ns + j] - (v[1 * ns + j] + v[2 * ns + j]) / 2) < 1e-12,
 		      "summary slice %ld: the mean of beats 2 and 3", j + 1);
 	}
-	if (v) {
-		double sum = 0;
-
-		for (j = 0; j < ns; j++)
-			sum += v[j];
-		CHECK_NEAR(sum, b[0].total, 1e-10, "beat 1's slices add up to its total");
-	}
+	if (v)
+		CHECK_NEAR(row_sum(v, ns), b[0].total, 1e-10, "beat 1's slices add up to its total");
 	free(v);
 	v = NULL;
 	CHECK(mv_flux_slices(&s, b, nb, 0, 0.8, 0.9, &v, &ns, &e) && strstr(e.msg, "at most the period"),
@@ -204,13 +210,8 @@ test_slices(void)
 	v = NULL;
 	CHECK(!mv_flux_slices(&s, b, 1, 1, 0.8, 0.1, &v, &ns, &e) && ns == 8 && isnan(v[ns]),
 	      "no beat to average: a mean of nan (%s)", e.msg);
-	if (v) {
-		double sum = 0;
-
-		for (j = 0; j < ns; j++)
-			sum += v[j];
-		CHECK_NEAR(sum, b[0].total, 1e-10, "... and beat 1's slices, adding up to its total");
-	}
+	if (v)
+		CHECK_NEAR(row_sum(v, ns), b[0].total, 1e-10, "... and beat 1's slices, adding up to its total");
 	free(v);
 	free(b);
 	mv_flux_free(&s);
