@@ -26,7 +26,7 @@ mkdir -p "$work" bench/results
 . bench/chamber-valve.inc
 valve() { chamber_valve "$1" "$work/valve-$1.mv"; }
 run() { # grid dt-option t_end name: the window's series into $work/NAME.txt
-	"$MVBIN/mv-ibsim" -q -j"$THREADS" --scene chamber --set n=$1,$1,$(($1 * 2)) $2 \
+	"$MVBIN/mv-ibsim" -q -j"$THREADS" --scene chamber --set start=balanced --set n=$1,$1,$(($1 * 2)) $2 \
 		--drive "$work/drive.txt" --set t_start=0.5 --set t_end=$3 --set diag_every=10 \
 		"$work/valve-$1.mv" >"$work/$4.txt" 2>"$work/$4.err"
 }

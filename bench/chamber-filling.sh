@@ -15,7 +15,7 @@ mkdir -p "$work" bench/results
 
 . bench/chamber-valve.inc
 run() { # grid: the series into $work/filling-GRID.txt
-	"$MVBIN/mv-ibsim" -q -j"$THREADS" --scene chamber --set n=$1,$1,$(($1 * 2)) \
+	"$MVBIN/mv-ibsim" -q -j"$THREADS" --scene chamber --set start=balanced --set n=$1,$1,$(($1 * 2)) \
 		--drive "$work/drive.txt" --set t_end="$T_END" --set checkpoint=none \
 		--set output=none "$work/valve-$1.mv" >"$work/filling-$1.txt" 2>"$work/filling-$1.err"
 }
