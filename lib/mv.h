@@ -48,6 +48,7 @@
 #include "design/krylov.h"
 #include "design/newton.h"
 #include "design/equil.h"
+#include "design/relax.h"
 #include "design/nested.h"
 #include "design/clisolve.h"
 #include "design/constitute.h"
