@@ -185,17 +185,36 @@ mv_fluid_step_with(mv_fluid *fl, int (*predict)(mv_fluid *, int, mv_err *), mv_e
 	return 0;
 }
 
+/* Sum of squares (NaN propagates) and max |v| (NaN ignored, as fmax
+ * does) over the stored points of the thread's share [q0, q1): a vector
+ * loop (the guard runs it every step), so the compare, not fmax. */
+MV_SIMD_CLONES static void
+norms_range(const double *v, long q0, long q1, double *sumsq, double *amax)
+{
+	double ss = 0, am = 0;
+
+#pragma omp simd reduction(+ : ss) reduction(max : am)
+	for (long q = q0; q < q1; q++) {
+		double a = fabs(v[q]);
+		ss += v[q] * v[q];
+		am = a > am ? a : am;
+	}
+	*sumsq = ss, *amax = am;
+}
+
 /* Sum of squares (NaN propagates) and max |v| over the stored points. */
 static void
 norms(const mv_stag *s, const double *v, double *sumsq, double *amax)
 {
 	double ss = 0, am = 0;
-	long q;
 
-#pragma omp parallel for schedule(static) reduction(+ : ss) reduction(max : am)
-	for (q = 0; q < s->size; q++) {
-		ss += v[q] * v[q];
-		am = fmax(am, fabs(v[q]));
+#pragma omp parallel reduction(+ : ss) reduction(max : am)
+	{
+		long q0, q1;
+		double t_ss, t_am;
+		mv_thread_rows(s->size, &q0, &q1);
+		norms_range(v, q0, q1, &t_ss, &t_am);
+		ss += t_ss, am = fmax(am, t_am);
 	}
 	*sumsq = ss, *amax = am;
 }

@@ -825,6 +825,17 @@ mv_ibsim_cost(const mv_ibsim *s, char *buf, size_t size)
 			                        100 * c[k] / total);
 }
 
+/* The fluid's guard after a step, its time in the fluid's cost. */
+static int
+guard(mv_ibsim *s, mv_err *e)
+{
+	double t0 = mv_clock_now();
+	int rc = mv_fluid_guard(&s->fl, s->sc.cfl_max, e);
+
+	s->cost[MV_IB_COST_FLUID] += mv_clock_now() - t0;
+	return rc;
+}
+
 int
 mv_ibsim_run(mv_ibsim *s, long last, FILE *rows, mv_err *e)
 {
@@ -837,7 +848,7 @@ mv_ibsim_run(mv_ibsim *s, long last, FILE *rows, mv_err *e)
 	if (s->sc.checkpoint_every && s->fl.step == 0 && mv_ibsim_checkpoint(s, s->sc.checkpoint, e))
 		return 1;
 	while (s->fl.step < last) {
-		if (mv_ibsim_step(s, e) || mv_fluid_guard(&s->fl, s->sc.cfl_max, e))
+		if (mv_ibsim_step(s, e) || guard(s, e))
 			return s->sc.checkpoint_every
 			               ? mv_err_prefix(e, "unstable (the last good checkpoint, %s, is kept; "
 			                               "restart from it with a smaller --dt)", s->sc.checkpoint)

@@ -295,11 +295,19 @@ locate_range(mv_interact *it, const double *X, long from, long to)
 
 /* slot_weights for slots from .. to - 1 (the AVX2 clone rounds with
  * roundsd, not a call to floor). */
+/* How many slots ahead the point loops fetch a point's own data (its
+ * position, force or velocity, stored in point order: a gather the
+ * long loop bodies would otherwise wait on). */
+enum { AHEAD = 8 };
+
 MV_SIMD_CLONES static void
 weights_range(mv_interact *it, long from, long to)
 {
-	for (long i = from; i < to; i++)
+	for (long i = from; i < to; i++) {
+		if (i + AHEAD < to)
+			__builtin_prefetch(it->x + 3 * it->order[i + AHEAD]);
 		slot_weights(it, i, it->x + 3 * it->order[i]);
+	}
 }
 
 int
@@ -458,6 +466,8 @@ interp_range(const mv_interact *it, long from, long to, double *const *u, double
 {
 	for (long i = from; i < to; i++) {
 		long p = it->order[i];
+		if (i + AHEAD < to)
+			__builtin_prefetch(U + 3 * it->order[i + AHEAD], 1);
 		for (int c = 0; c < it->g->dim; c++)
 			U[3 * p + c] = interp_slot(it, i, c, u[c]);
 	}
@@ -594,6 +604,8 @@ spread_range(const mv_interact *it, long from, long to, const double *F, double 
 
 	for (i = from; i < to; i++) {
 		long p = it->order[i];
+		if (i + AHEAD < to)
+			__builtin_prefetch(F + 3 * it->order[i + AHEAD]);
 		for (c = 0; c < it->g->dim; c++)
 			if (F[3 * p + c] != 0)
 				spread_slot(it, i, c, F[3 * p + c] * iv, f[c], lo, hi);
