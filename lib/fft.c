@@ -163,6 +163,160 @@ mv_fft_r2r(int rank, const int *n, const long *stride, const int *kind, double *
 	return 0;
 }
 
+/* The complex form of a block whose slowest axis is periodic: the
+ * periodic axis by r2c (much faster in FFTW than a strided halfcomplex
+ * one), the other axes' r2r kinds on the real and imaginary parts of its
+ * output, kept in one buffer of the last shape used. */
+typedef struct {
+	entry k;                /* shape, kinds, alignment, threads (k.plan unused) */
+	int forward;
+	fftw_plan axis, rest;   /* the periodic axis; the others on the complex buffer */
+} rc_entry;
+
+static rc_entry *rcache;
+static int nrcache, rcachecap;
+static fftw_complex *cbuf;
+static long cbuf_len;
+
+/* Points of the other axes (all but axis 0) and the complex buffer's
+ * stride of axis a (compact, the last axis fastest). */
+static long
+rest_points(int rank, const int *n)
+{
+	long m = 1;
+
+	for (int a = 1; a < rank; a++)
+		m *= n[a];
+	return m;
+}
+
+static long
+cstride(int rank, const int *n, int a)
+{
+	long st = 1;
+
+	for (int b = a + 1; b < rank; b++)
+		st *= n[b];
+	return st;
+}
+
+/* The two plans of a forward (r2c, then the kinds) or backward (the
+ * kinds, then c2r) transform, made on scratch arrays as make_plan's. */
+static int
+make_rc(rc_entry *c)
+{
+	const entry *k = &c->k;
+	int rank = k->rank, nc = k->n[0] / 2 + 1, a;
+	long m = rest_points(rank, k->n), extent = 1, shift = k->align / (long)sizeof(double);
+	fftw_iodim axis = {k->n[0], (int)k->stride[0], (int)m}, loops[2], dims[2], hloops[2];
+	fftw_r2r_kind kinds[2];
+	unsigned flags = (unsigned)planner | FFTW_DESTROY_INPUT;
+	double *scratch;
+	fftw_complex *cs;
+
+	for (a = 0; a < rank; a++)
+		extent += (long)(k->n[a] - 1) * k->stride[a];
+	for (a = 1; a < rank; a++) {
+		int cs_a = (int)cstride(rank, k->n, a);
+		loops[a - 1] = c->forward ? (fftw_iodim){k->n[a], (int)k->stride[a], cs_a}
+		                          : (fftw_iodim){k->n[a], cs_a, (int)k->stride[a]};
+		dims[a - 1] = (fftw_iodim){k->n[a], 2 * cs_a, 2 * cs_a};
+		kinds[a - 1] = fftw_kind(k->kind[a]);
+	}
+	hloops[0] = (fftw_iodim){nc, (int)(2 * m), (int)(2 * m)};
+	hloops[1] = (fftw_iodim){2, 1, 1};
+	scratch = fftw_alloc_real((size_t)(extent + shift + 1));
+	cs = fftw_alloc_complex((size_t)(nc * m));
+	if (!scratch || !cs) {
+		fftw_free(scratch), fftw_free(cs);
+		return 1;
+	}
+	fftw_plan_with_nthreads(nthreads);
+	if (c->forward) {
+		c->axis = fftw_plan_guru_dft_r2c(1, &axis, rank - 1, loops, scratch + shift, cs, flags);
+	} else {
+		axis.is = (int)m, axis.os = (int)k->stride[0];
+		c->axis = fftw_plan_guru_dft_c2r(1, &axis, rank - 1, loops, cs, scratch + shift, flags);
+	}
+	c->rest = fftw_plan_guru_r2r(rank - 1, dims, 2, hloops, (double *)cs, (double *)cs, kinds, flags);
+	fftw_free(scratch), fftw_free(cs);
+	if (c->axis && c->rest)
+		return 0;
+	if (c->axis)
+		fftw_destroy_plan(c->axis);
+	if (c->rest)
+		fftw_destroy_plan(c->rest);
+	return 1;
+}
+
+/* The cached entry of this transform, made if new; NULL when out of
+ * memory or FFTW cannot plan it. */
+static rc_entry *
+rc_plans(int forward, int rank, const int *n, const long *stride, const int *kind, int align)
+{
+	rc_entry *c;
+	int i;
+
+	for (i = 0; i < nrcache; i++)
+		if (rcache[i].forward == forward && same(&rcache[i].k, rank, n, stride, kind, align))
+			return &rcache[i];
+	if (nrcache == rcachecap) {
+		rc_entry *grown = mv_grow(rcache, (size_t)(rcachecap ? 2 * rcachecap : 8), sizeof *rcache);
+		if (!grown)
+			return NULL;
+		rcache = grown;
+		rcachecap = rcachecap ? 2 * rcachecap : 8;
+	}
+	c = &rcache[nrcache];
+	*c = (rc_entry){.k = {.rank = rank, .align = align, .threads = nthreads}, .forward = forward};
+	memcpy(c->k.n, n, (size_t)rank * sizeof *n);
+	memcpy(c->k.stride, stride, (size_t)rank * sizeof *stride);
+	memcpy(c->k.kind, kind, (size_t)rank * sizeof *kind);
+	if (make_rc(c))
+		return NULL;
+	nrcache++;
+	return c;
+}
+
+double *
+mv_fft_rc_forward(int rank, const int *n, const long *stride, const int *kind, double *data,
+                  mv_err *e)
+{
+	long len = (n[0] / 2 + 1) * rest_points(rank, n);
+	rc_entry *c;
+
+	if (rank < 2 || rank > 3 || kind[0] != MV_FFT_R2HC)
+		return mv_err_set(e, "fft: complex form needs rank 2 or 3 and a periodic first axis"), NULL;
+	if (!threads_ready && mv_fft_setup(1, 0, e))
+		return NULL;
+	if (len > cbuf_len) {
+		fftw_free(cbuf);
+		if (!(cbuf = fftw_alloc_complex((size_t)len)))
+			return cbuf_len = 0, mv_err_set(e, "fft: out of memory"), NULL;
+		cbuf_len = len;
+	}
+	if (!(c = rc_plans(1, rank, n, stride, kind, fftw_alignment_of(data))))
+		return mv_err_set(e, "fft: FFTW could not plan a rank-%d complex-form transform", rank), NULL;
+	fftw_execute_dft_r2c(c->axis, data, cbuf);
+	fftw_execute_r2r(c->rest, (double *)cbuf, (double *)cbuf);
+	return (double *)cbuf;
+}
+
+int
+mv_fft_rc_backward(int rank, const int *n, const long *stride, const int *kind, double *data,
+                   mv_err *e)
+{
+	rc_entry *c;
+
+	if (!cbuf || kind[0] != MV_FFT_HC2R)
+		return mv_err_set(e, "fft: no complex form to transform back");
+	if (!(c = rc_plans(0, rank, n, stride, kind, fftw_alignment_of(data))))
+		return mv_err_set(e, "fft: FFTW could not plan a rank-%d complex-form transform", rank);
+	fftw_execute_r2r(c->rest, (double *)cbuf, (double *)cbuf);
+	fftw_execute_dft_c2r(c->axis, cbuf, data);
+	return 0;
+}
+
 void
 mv_fft_cleanup(void)
 {
@@ -173,6 +327,13 @@ mv_fft_cleanup(void)
 	free(cache);
 	cache = NULL;
 	ncache = cachecap = 0;
+	for (i = 0; i < nrcache; i++)
+		fftw_destroy_plan(rcache[i].axis), fftw_destroy_plan(rcache[i].rest);
+	free(rcache);
+	rcache = NULL;
+	nrcache = rcachecap = 0;
+	fftw_free(cbuf);
+	cbuf = NULL, cbuf_len = 0;
 	if (threads_ready)
 		fftw_cleanup_threads();
 	threads_ready = 0;

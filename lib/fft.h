@@ -29,6 +29,18 @@ void mv_fft_free(double *p);
  * n[a] points spaced stride[a] doubles apart and transform kind[a]. */
 int mv_fft_r2r(int rank, const int *n, const long *stride, const int *kind, double *data,
                mv_err *e);
+/* The same separable transform of a block whose first (slowest) axis is
+ * periodic, in complex form: forward (kind[0] MV_FFT_R2HC, the other
+ * axes' forward kinds) returns the library's buffer holding, for k = 0 ..
+ * n[0]/2 and the other axes' indices (the last fastest), the complex
+ * coefficient k (re, im: the halfcomplex pair of frequency k) of the
+ * other axes' transform; backward (kind[0] MV_FFT_HC2R, the backward
+ * kinds) transforms that buffer back into data, unnormalised.  Rank 2 or
+ * 3.  NULL or 1 with e set on failure. */
+double *mv_fft_rc_forward(int rank, const int *n, const long *stride, const int *kind, double *data,
+                          mv_err *e);
+int mv_fft_rc_backward(int rank, const int *n, const long *stride, const int *kind, double *data,
+                       mv_err *e);
 /* Logical size of a kind on n points (the factor forward∘inverse gives). */
 double mv_fft_logical(int kind, int n);
 /* The unnormalised complex transform X_j = sum_{k<m} x_k exp(-2 pi i j k
