@@ -185,6 +185,17 @@ mv_fluid_step_with(mv_fluid *fl, int (*predict)(mv_fluid *, int, mv_err *), mv_e
 	return 0;
 }
 
+void
+mv_fluid_clear_force(mv_fluid *fl)
+{
+#pragma omp parallel   /* the threads share the stores: one alone does not fill the bandwidth */
+	for (int c = 0; c < fl->g.dim; c++) {
+		long q0, q1;
+		mv_thread_rows(fl->g.u[c].size, &q0, &q1);
+		memset(fl->f[c] + q0, 0, (size_t)(q1 - q0) * sizeof *fl->f[c]);
+	}
+}
+
 /* Sum of squares (NaN propagates) and max |v| (NaN ignored, as fmax
  * does) over the stored points of the thread's share [q0, q1): a vector
  * loop (the guard runs it every step), so the compare, not fmax. */

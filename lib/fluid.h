@@ -49,7 +49,7 @@ typedef struct {
 	long step;
 	double t_base;             /* time = t_base + (step - step_base) dt: a restart with */
 	long step_base;            /* another dt goes on from its time (checkpoint.h) */
-	double *w[3], *div, *phi;  /* work; phi: last pressure increment */
+	double *w[3], *div, *phi;  /* work (u^n after a step); phi: last pressure increment */
 	struct mv_predict *pred;   /* the predictor's sweep state (predict.c) */
 	int exact;                 /* coupled solve in use (walls, implicit viscosity) */
 	int cg_iters;              /* its iterations in the last step */
@@ -65,8 +65,11 @@ typedef struct {
 
 int mv_fluid_init(mv_fluid *fl, const mv_fluid_opts *o, mv_err *e);
 void mv_fluid_free(mv_fluid *fl);
-/* One step: u^n -> u^{n+1}, using f and force as set by the caller. */
+/* One step: u^n -> u^{n+1}, using f and force as set by the caller;
+ * u^n is left in w. */
 int mv_fluid_step(mv_fluid *fl, mv_err *e);
+/* f = 0 (in parallel). */
+void mv_fluid_clear_force(mv_fluid *fl);
 double mv_fluid_time(const mv_fluid *fl);
 /* Diagnostics of the current state (uses the divergence work array). */
 void mv_fluid_diag_get(mv_fluid *fl, mv_fluid_diag *d);

@@ -150,32 +150,23 @@ lap(mv_ib *ib, int k, double *t0)
 	*t0 = now;
 }
 
-/* um = u: u^n, kept for the midpoint velocity. */
+/* um = (u^n + u^{n+1})/2 after the fluid's step (which leaves u^n in
+ * its work arrays w: no copy of u^n kept), so that one interpolation
+ * gives U^{n+1/2} (J is linear: round-off apart, the mean of the two
+ * interpolations). */
 static void
-keep_un(mv_ib *ib, double *const *u)
-{
-	const mv_grid *g = ib->it.g;
-
-	for (int c = 0; c < g->dim; c++)
-		memcpy(ib->um[c], u[c], (size_t)g->u[c].size * sizeof *u[c]);
-}
-
-/* um = (um + u)/2: the mean of u^n and u^{n+1}, so that one
- * interpolation gives U^{n+1/2} (J is linear: round-off apart, the mean
- * of the two interpolations). */
-static void
-mean_u(mv_ib *ib, double *const *u)
+mean_u(mv_ib *ib, const mv_fluid *fl)
 {
 	const mv_grid *g = ib->it.g;
 
 #pragma omp parallel   /* one region for all components: each start wakes the threads */
 	for (int c = 0; c < g->dim; c++) {
 		double *m = ib->um[c];
-		const double *v = u[c];
+		const double *un = fl->w[c], *v = fl->u[c];
 		long q, size = g->u[c].size;
 #pragma omp for simd schedule(static) nowait
 		for (q = 0; q < size; q++)
-			m[q] = 0.5 * (m[q] + v[q]);
+			m[q] = 0.5 * (un[q] + v[q]);
 	}
 }
 
@@ -185,6 +176,7 @@ mv_ib_step(mv_ib *ib, mv_fluid *fl, mv_err *e)
 	double dt = fl->dt, th = ib->time + 0.5 * dt, t0 = mv_clock_now();
 	long i, n3 = 3 * ib->n;
 
+#pragma omp parallel for simd schedule(static)
 	for (i = 0; i < n3; i++)
 		ib->Xh[i] = ib->X[i] + 0.5 * dt * ib->U[i];
 	if (mv_ib_force(ib, ib->Xh, ib->U, th, ib->F, e))
@@ -201,14 +193,13 @@ mv_ib_step(mv_ib *ib, mv_fluid *fl, mv_err *e)
 	else if (mv_dfib_spread(ib->df, ib->F, fl->f, e))
 		return mv_err_prefix(e, "t = %.9g s", th);
 	lap(ib, MV_IB_COST_SPREAD, &t0);
-	keep_un(ib, fl->u);
-	lap(ib, MV_IB_COST_INTERP, &t0);
 	if (mv_fluid_step(fl, e))
 		return 1;
 	lap(ib, MV_IB_COST_FLUID, &t0);
-	mean_u(ib, fl->u);
+	mean_u(ib, fl);
 	if (velocity(ib, ib->um, ib->Ua, th, e))
 		return 1;
+#pragma omp parallel for simd schedule(static)
 	for (i = 0; i < n3; i++)
 		ib->X[i] += dt * ib->Ua[i];
 	ib->time = mv_fluid_time(fl);

@@ -460,11 +460,8 @@ mv_ibsim_step(mv_ibsim *s, mv_err *e)
 		double th = s->fl.t_base + ((double)(s->fl.step - s->fl.step_base) + 0.5) * sc->dt;
 		s->fl.force[sc->drive_axis] -= mv_drive_eval(&s->drive, th) * MV_MMHG / sc->size[sc->drive_axis];
 	}
-	if (sc->straightener || s->ib) {
-		int c;
-		for (c = 0; c < sc->dim; c++)
-			memset(s->fl.f[c], 0, (size_t)s->fl.g.u[c].size * sizeof *s->fl.f[c]);
-	}
+	if (sc->straightener || s->ib)
+		mv_fluid_clear_force(&s->fl);
 	if (sc->straightener)
 		mv_fluid_straightener(&s->fl, sc->drive_axis, sc->straightener_at,
 		                      sc->straightener_eta > 0 ? sc->straightener_eta : sc->rho / (4 * sc->dt),

@@ -132,6 +132,7 @@ mv_interact_free(mv_interact *it)
 			free(it->to[d][c]), free(it->sgn[d][c]), free(it->plain[d][c]);
 	}
 	free(it->first), free(it->w), free(it->base), free(it->order), free(it->rowslot), free(it->x), free(it->cell);
+	free(it->count);
 	*it = (mv_interact){0};
 }
 
@@ -213,26 +214,42 @@ locate(mv_interact *it, const double *X, long p, mv_err *e)
 }
 
 /* Counting sort of the points by row key and the slot ranges of the
- * rows. */
+ * rows, in parallel: thread t counts and then places the points of its
+ * share of them after those of the threads before it, so the order is
+ * the serial sort's (by key, then by point). */
 static int
 bin(mv_interact *it, mv_err *e)
 {
 	const mv_grid *g = it->g;
-	int n = g->n[g->dim - 1];
-	long p, b, per = g->dim == 3 ? g->n[1] : 1, nk = n * per;
-	long *count = calloc((size_t)nk + 1, sizeof *count);
+	int n = g->n[g->dim - 1], T = omp_get_max_threads();
+	long per = g->dim == 3 ? g->n[1] : 1, nk = n * per;
 
-	if (!count)
+	if (T > it->ncount && !grow(&it->count, (size_t)T * (size_t)(nk + 1), sizeof *it->count))
 		return mv_err_set(e, "interact: out of memory");
-	for (p = 0; p < it->np; p++)
-		count[it->cell[p] + 1]++;
-	for (b = 0; b < nk; b++)
-		count[b + 1] += count[b];
-	for (b = 0; b <= nk; b++)
-		it->rowslot[b] = count[b];
-	for (p = 0; p < it->np; p++)
-		it->order[count[it->cell[p]]++] = p;
-	free(count);
+	it->ncount = T > it->ncount ? T : it->ncount;
+#pragma omp parallel num_threads(T)
+	{
+		int t = omp_get_thread_num(), nt = omp_get_num_threads();
+		long p0 = it->np * t / nt, p1 = it->np * (t + 1) / nt, *cnt = it->count + t * (nk + 1);
+		memset(cnt, 0, (size_t)(nk + 1) * sizeof *cnt);
+		for (long p = p0; p < p1; p++)
+			cnt[it->cell[p]]++;
+#pragma omp barrier
+#pragma omp single
+		{   /* cnt[b] of thread t becomes its first slot in row b */
+			long at = 0;
+			for (long b = 0; b < nk; b++) {
+				it->rowslot[b] = at;
+				for (int u = 0; u < nt; u++) {
+					long *c = it->count + u * (nk + 1) + b, k = *c;
+					*c = at, at += k;
+				}
+			}
+			it->rowslot[nk] = at;
+		}
+		for (long p = p0; p < p1; p++)
+			it->order[cnt[it->cell[p]]++] = p;
+	}
 	return 0;
 }
 

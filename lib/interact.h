@@ -40,6 +40,8 @@ typedef struct {
 	                              rowslot[r] .. rowslot[r+1]-1 */
 	double *x;                 /* work: wrapped positions [3p + d] */
 	long *cell;                /* work: row key of point p */
+	long *count;               /* work: the sort's row counts, per thread */
+	int ncount;                /* threads count has room for */
 	int *map[3][3];            /* map[c][d][i + PAD]: stored offset of node i along d, component c */
 	int *to[3][2];             /* to[d][f][i + PAD]: stored index of node i along d, set f */
 	double *sgn[3][2];         /* its image sign: 1, -1, or 0 on a wall face */
