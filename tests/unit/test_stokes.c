@@ -48,9 +48,9 @@ residual(const mv_grid *g, const mv_stag *s, double a, double b, unsigned seed)
 }
 
 static void
-one_grid(int dim, const int *bc, const char *name)
+sized_grid(int dim, const int *bc, const int *n, const char *name)
 {
-	int n[3] = {8, 6, 10}, c;
+	int c;
 	double h[3] = {0.1, 0.13, 0.07}, lo[3] = {0, 0, 0};
 	mv_grid g;
 	mv_err e;
@@ -69,6 +69,12 @@ one_grid(int dim, const int *bc, const char *name)
 	mv_grid_free(&g);
 }
 
+static void
+one_grid(int dim, const int *bc, const char *name)
+{
+	sized_grid(dim, bc, (const int[3]){8, 6, 10}, name);
+}
+
 int
 main(void)
 {
@@ -83,6 +89,9 @@ main(void)
 	one_grid(3, duct, "3D duct");
 	one_grid(3, mix, "3D free-slip/periodic/no-slip");
 	one_grid(3, box, "3D box");
+	/* an odd periodic last axis: its complex form keeps (n + 1)/2 coefficients */
+	sized_grid(3, duct, (const int[3]){8, 6, 9}, "3D duct, 9 periodic cells");
+	sized_grid(2, pp, (const int[3]){6, 7, 1}, "2D periodic, 7 cells in y");
 	mv_fft_cleanup();
 	return t_done();
 }
