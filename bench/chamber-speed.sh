@@ -1,117 +1,164 @@
-# bench chamber-speed: the cost of a step of the valve in the chamber,
-# split by part (mv-ibsim's cost line), per thread count and grid, and the
-# wall time of one beat it projects.
-#   32 x 32 x 64 (N = 128 valve, --dt auto): STEPS steps on 1 and 2
-#   threads, REPEATS times interleaved (the best of each), for this build
-#   and, when BEFORE names the bin directory of an earlier build (for
-#   instance the one before the speed work), for that build in the same
-#   run: the before/after table.
-#   BIG grids (default "64 128"; "none": skip): 64 x 64 x 128 with the
-#   N = 256 valve (--dt auto) and 128 x 128 x 256 with the N = 512 valve
-#   at the paper's dt 1.5e-6 s, BIG_STEPS steps each on 2 threads, with
-#   the peak memory, the core-seconds per step and the projected beat.
-# Writes bench/results/chamber-speed.txt.  About 25 minutes with the
-# defaults on two cores; run it on a quiet machine.
-out=bench/results/chamber-speed.txt
-: "${STEPS:=300}" "${REPEATS:=2}" "${BIG:=64 128}" "${BIG_STEPS:=200}" "${BEFORE:=}"
+# bench chamber-speed: the cost of a step of the valve in the chamber, this
+# build against an earlier one, on the study's valve (mv-mesh -P
+# edge_rows=1 -P alpha_edge=0.25, N = 4 GRID, its partition) for each grid
+# of GRIDS (default "32 64 128"): GRID x GRID x 2 GRID, --dt auto (128:
+# the paper's dt 1.5e-6 s), STEPS steps from rest, REPEATS times
+# interleaved build by build (the best of each kept: interference only
+# adds time), 2 threads, and 1 thread on the grids of ONE (default "32
+# 64").  Per point family: the same runs on the valve without its
+# partition (mv-thicken without --partition, the full valve's dt) give
+# the valve's cost; the partition's is the difference of the parts that
+# go with the points (force, weights, spread, interp).
+#   BEFORE: the bin directory of the earlier build; unset, the build of
+#   commit BEFORE_COMMIT (default 885f10a, before issue 26's work), made
+#   in a scratch clone under the work directory.
+#   REPEATS_BIG, STEPS_BIG: repeats and steps at 128 (default REPEATS,
+#   STEPS); FAMILY_BIG: repeats of its valve-only runs (default 1).
+#   REPEATS=0 (one grid in GRIDS): no runs, the table of the rows an
+#   earlier, interrupted run of that grid left in the work directory.
+# Each timing: the wall time of the steps (the run's less that of a
+# one-step run, so the setup is left out), mv-ibsim's cost line per part,
+# and the load average when it started.  Writes
+# bench/results/chamber-speed.txt (MV_BENCH_OUT: elsewhere).  About 40
+# minutes on two quiet cores.
+out=${MV_BENCH_OUT:-bench/results/chamber-speed.txt}
+: "${STEPS:=300}" "${REPEATS:=3}" "${GRIDS:=32 64 128}" "${ONE:=32 64}" "${BEFORE:=}"
+: "${BEFORE_COMMIT:=885f10a}" "${REPEATS_BIG:=$REPEATS}" "${STEPS_BIG:=$STEPS}" "${FAMILY_BIG:=1}"
 : "${OMP_WAIT_POLICY:=passive}"; export OMP_WAIT_POLICY
 work=${MV_BENCH_WORK:-bench/work/speed}
-[ -z "$BEFORE" ] || [ -x "$BEFORE/mv-ibsim" ] ||
-	{ echo "chamber-speed: BEFORE=$BEFORE: no mv-ibsim there" >&2; exit 1; }
 mkdir -p "$work" bench/results
+MV_DATA=$PWD/data; export MV_DATA   # both builds read this tree's scenes
+if [ -z "$BEFORE" ]; then
+	src=$work/before-$BEFORE_COMMIT
+	if [ ! -x "$src/bin/mv-ibsim" ]; then
+		rm -rf "$src"
+		git clone -q . "$src" && git -C "$src" checkout -q "$BEFORE_COMMIT" &&
+			make -C "$src" -j2 all >"$work/before-build.log" 2>&1 ||
+			{ echo "chamber-speed: cannot build commit $BEFORE_COMMIT (see $work/before-build.log)" >&2; exit 1; }
+	fi
+	BEFORE=$src/bin
+fi
+[ -x "$BEFORE/mv-ibsim" ] || { echo "chamber-speed: BEFORE=$BEFORE: no mv-ibsim there" >&2; exit 1; }
 "$MVBIN/mv-pressure" --scenario normal --coefficients >"$work/drive.txt" || exit 1
 
 . bench/chamber-valve.inc
-valve() { chamber_valve "$1" "$work/valve-$1.mv"; }
-# run BIN GRID THREADS STEPS DT-OPTION [ENV-ARG...]: one run from rest
-# (under env ENV-ARG...); prints
-# "ms/step force weights spread fluid interp meter straightener output
-# dt peak-MB" (ms per step for the parts) or fails
-run() {
-	bin=$1 g=$2 j=$3 n=$4 dtopt=$5
-	shift 5
-	env "$@" /usr/bin/time -f "peak %M" "$bin/mv-ibsim" -j"$j" --scene chamber --set n=$g,$g,$((2 * g)) \
-		$dtopt --steps "$n" --drive "$work/drive.txt" --set checkpoint=none --set output=none \
-		"$work/valve-$g.mv" >"$work/out" 2>"$work/log" || return 1
-	dt=$(awk '/^# structure/ { print $8; exit }' "$work/out")
-	awk -v dt="$dt" '/cost per step over/ {
-		for (i = 1; i <= NF; i++) if ($i == "ms,") v[++k] = $(i - 1); else if ($i == "ms") v[++k] = $(i - 1)
-	} /^peak/ { mb = $2 / 1024 } END {
-		if (!k) exit 1
-		for (i = 1; i <= k; i++) printf "%s ", v[i]; printf "%s %.0f\n", dt, mb }' "$work/log"
+# valve GRID: $work/study-GRID.mv (with its partition) and
+# $work/study-GRID-valve.mv (without)
+valve() {
+	chamber_valve "$1" "$work/study-$1.mv" -P edge_rows=1 -P alpha_edge=0.25 &&
+		{ [ -s "$work/study-$1-valve.mv" ] ||
+			"$MVBIN/mv-thicken" -q <"$work/study-$1.mv.design" >"$work/study-$1-valve.mv"; }
 }
-best() { # the row with the least ms/step of several
+# run BIN GRID THREADS STEPS FILE DT-OPTION...: one run from rest; prints
+# "wall-s ms/step force weights spread fluid interp meter straightener
+# output dt load cpu-s" (the cost line's ms per step; cpu: user + system
+# seconds of all threads) or fails
+run() {
+	bin=$1 g=$2 j=$3 n=$4 file=$5
+	shift 5
+	load=$(cut -d' ' -f1 /proc/loadavg)
+	/usr/bin/time -f "wall %e %U %S" "$bin/mv-ibsim" -j"$j" --scene chamber --set n=$g,$g,$((2 * g)) \
+		"$@" --steps "$n" --drive "$work/drive.txt" --set checkpoint=none --set output=none \
+		"$file" >"$work/out" 2>"$work/log" || return 1
+	dt=$(awk '/^# structure/ { print $8; exit }' "$work/out")
+	awk -v dt="$dt" -v load="$load" 'BEGIN {
+		split("steps: force weights spread fluid interp meter straightener output", name)
+		for (i = 1; i <= 9; i++) at[name[i]] = i
+	} /cost per step over/ {   # a part that took no time is left out of the line: 0
+		for (i = 3; i <= NF; i++) if (($i == "ms," || $i == "ms") && ($(i - 2) in at)) v[at[$(i - 2)]] = $(i - 1)
+	} /^wall/ { w = $2; c = $3 + $4 } END {
+		if (!(1 in v)) exit 1
+		printf "%s ", w; for (i = 1; i <= 9; i++) printf "%s ", v[i] + 0; printf "%s %s %s\n", dt, load, c }' "$work/log"
+}
+# timed BIN GRID THREADS FILE DT-OPTION...: run's line with fields 1 and
+# 13 the wall and CPU ms per step of the steps alone: a STEPS run less a
+# one-step run
+timed() {
+	bin=$1 g=$2 j=$3 file=$4
+	shift 4
+	set -- "$(run "$bin" "$g" "$j" 1 "$file" "$@")" "$(run "$bin" "$g" "$j" "$steps" "$file" "$@")" || return 1
+	[ -n "$1" ] && [ -n "$2" ] || return 1
+	echo "$1 $2" | awk -v n="$steps" '{ m = NF / 2; printf "%.2f", 1000 * ($(m + 1) - $1) / (n - 1)
+		for (i = m + 2; i < NF; i++) printf " %s", $i; printf " %.2f\n", 1000 * ($NF - $m) / (n - 1) }'
+}
+best() { # the row with the least wall ms/step of several
 	sort -g | head -1
 }
-row() { # label threads row
-	echo "$3" | awk -v l="$1" -v j="$2" '{ printf "%-8s %-3s %-8.1f", l, j, $1
-		for (i = 2; i <= 9; i++) printf " %-6.2f", $i; printf "\n" }'
+# row BUILD THREADS FAMILY LINE ("-": a part not attributed)
+row() {
+	echo "$4" | awk -v b="$1" -v j="$2" -v f="$3" '{ printf "%-7s %-3s %-10s %-9.1f %-8.1f", b, j, f, $1, $2
+		for (i = 3; i <= 10; i++) if ($i == "-") printf " %-6s", "-"; else printf " %-6.2f", $i
+		printf " %-5s %s\n", $12, $13 }'
 }
-{
-	echo "# the cost of a step of the valve in the chamber (mv-ibsim's cost line, ms per step)"
-	echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
-	echo "# load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)"
-	echo "# date: $(date -u +%Y-%m-%dT%H:%MZ); command: make bench BENCH=chamber-speed"
-	echo "#"
-	valve 32 || { echo "# the valve for the 32 grid failed"; exit 1; }
-	echo "## 32 x 32 x 64, N = 128 valve ($(awk '/^vertices/ { print $2; exit }' "$work/valve-32.mv") points), --dt auto, $STEPS steps from rest, best of $REPEATS"
-	echo "# build    -j  ms/step  force  weights spread fluid  interp meter  straigh output"
-	builds="after"; [ -n "$BEFORE" ] && builds="before after"
-	for b in $builds; do
-		for j in 1 2; do : >"$work/rows-$b-$j"; done
-	done
+# partition LINE-ALL LINE-VALVE: the parts that go with the points
+# (force, weights, spread, interp) of all less the valve's, their sum as
+# the wall and cost columns; the grid's parts (fluid, meter,
+# straightener, output) are the same work in both runs: "-"
+partition() {
+	echo "$1 $2" | awk '{ m = NF / 2; split("3 4 5 7", k, " ")
+		for (i in k) { d[k[i]] = $(k[i]) - $(m + k[i]); sum += d[k[i]] }
+		printf "%.3f %.3f %.3f %.3f %.3f - %.3f - - - %s - -\n", sum, sum, d[3], d[4], d[5], d[7], $11 }'
+}
+for_grid() {
+	g=$1
+	valve "$g" || { echo "# the valves for the $g grid failed"; return; }
+	full=$work/study-$g.mv alone=$work/study-$g-valve.mv
+	dtopt=""; [ "$g" = 128 ] && dtopt="--dt 1.5e-6"
+	reps=$REPEATS fam=$REPEATS steps=$STEPS
+	[ "$g" = 128 ] && reps=$REPEATS_BIG fam=$FAMILY_BIG steps=$STEPS_BIG
+	threads=2; case " $ONE " in *" $g "*) threads="1 2" ;; esac
+	[ "$reps" -gt 0 ] && for f in "$work"/rows-*; do rm -f "$f"; done
 	r=0
-	while [ $r -lt "$REPEATS" ]; do
-		for b in $builds; do
+	while [ $r -lt "$reps" ]; do
+		for b in before after; do
 			bin=$MVBIN; [ $b = before ] && bin=$BEFORE
-			for j in 1 2; do run "$bin" 32 $j "$STEPS" "" >>"$work/rows-$b-$j" || echo "# $b -j$j failed: $(grep -v '^peak' "$work/log" | tail -1)"; done
+			for j in $threads; do
+				# shellcheck disable=SC2086
+				timed "$bin" "$g" $j "$full" $dtopt >>"$work/rows-$b-$j" ||
+					echo "# $g $b -j$j failed: $(grep -v '^wall' "$work/log" | tail -1)"
+			done
+			if [ $r -lt "$fam" ]; then
+				dt=$(best <"$work/rows-$b-2" | awk '{ print $11 }')
+				timed "$bin" "$g" 2 "$alone" --dt "$dt" --set need_partition=off --set meter_ring=off \
+					>>"$work/rows-$b-valve" || echo "# $g $b valve alone failed: $(grep -v '^wall' "$work/log" | tail -1)"
+			fi
 		done
 		r=$((r + 1))
 	done
-	for b in $builds; do
-		for j in 1 2; do row $b $j "$(best <"$work/rows-$b-$j")"; done
+	pts=$(awk '/^vertices/ { print $2; exit }' "$full") vpts=$(awk '/^vertices/ { print $2; exit }' "$alone")
+	dt=$(best <"$work/rows-after-2" | awk '{ print $11 }')
+	echo "## $g x $g x $((2 * g)), N = $((4 * g)) study valve: $pts points (valve $vpts, partition $((pts - vpts))), dt $dt s, $steps steps from rest, best of $(grep -c . "$work/rows-after-2") interleaved (valve alone: of $(grep -c . "$work/rows-after-valve"))"
+	echo "# build  -j  family     wall[ms]  cost[ms] force  weights spread fluid  interp meter  straigh output load  cpu[ms]"
+	for b in before after; do
+		for j in $threads; do row $b $j all "$(best <"$work/rows-$b-$j")"; done
+		a=$(best <"$work/rows-$b-2") v=$(best <"$work/rows-$b-valve")
+		row $b 2 valve "$v"
+		row $b 2 partition "$(partition "$a" "$v")"
 	done
-	for b in $builds; do
-		set -- $(best <"$work/rows-$b-1") ; one=$1 dt=${10}
-		set -- $(best <"$work/rows-$b-2") ; two=$1
+	for b in before after; do
+		set -- $(best <"$work/rows-$b-2"); two=$1 dt=${11}
+		one=""; [ "$threads" = "1 2" ] && { set -- $(best <"$work/rows-$b-1"); one=$1; }
 		awk -v b=$b -v a="$one" -v c="$two" -v dt="$dt" 'BEGIN {
-			printf "# %s: 2 threads %.2f x faster than 1; a beat (0.8 s, %d steps of %.4g s): %.1f min on 2 threads, %.1f min on 1\n",
-			       b, a / c, 0.8 / dt, dt, 0.8 / dt * c / 60000, 0.8 / dt * a / 60000 }'
+			printf "# %s: a beat (0.8 s, %d steps of %.4g s) %.1f min on 2 threads", b, 0.8 / dt, dt, 0.8 / dt * c / 60000
+			if (a != "") printf "; 2 threads %.2f x faster than 1", a / c
+			printf "; %.3f core-s a step on 2\n", 2 * c / 1000 }'
 	done
-	[ -n "$BEFORE" ] && {
-		set -- $(best <"$work/rows-before-2"); bt=$1
-		set -- $(best <"$work/rows-after-2"); echo "$bt $1" | awk '{ printf "# after against before, 2 threads: %.2f x faster\n", $1 / $2 }'
-	}
+	set -- $(best <"$work/rows-before-2"); bt=$1
+	set -- $(best <"$work/rows-after-2"); echo "$bt $1" | awk '{ printf "# after against before, 2 threads: %.2f x faster\n", $1 / $2 }'
 	echo "#"
-	echo "## 2 threads by OpenMP wait policy (this build, $STEPS steps, best of $REPEATS)"
-	echo "# policy           ms/step  force  weights spread fluid  interp meter  straigh output"
-	for w in passive spin10k spin100k active; do
-		case $w in
-		passive) set -- OMP_WAIT_POLICY=passive ;;
-		active) set -- OMP_WAIT_POLICY=active ;;
-		spin10k) set -- -u OMP_WAIT_POLICY GOMP_SPINCOUNT=10000 ;;
-		spin100k) set -- -u OMP_WAIT_POLICY GOMP_SPINCOUNT=100000 ;;
-		esac
-		: >"$work/rows-wait"
-		r=0
-		while [ $r -lt "$REPEATS" ]; do run "$MVBIN" 32 2 "$STEPS" "" "$@" >>"$work/rows-wait"; r=$((r + 1)); done
-		best <"$work/rows-wait" | awk -v l=$w '{ printf "%-18s %-8.1f", l, $1; for (i = 2; i <= 9; i++) printf " %-6.2f", $i; printf "\n" }'
-	done
-	echo "# passive: threads sleep at once when idle (mv-ibsim's default); spinN: GOMP_SPINCOUNT=N"
-	echo "# spins before sleeping; active: they spin while idle (a busy core for each)"
-	[ "$BIG" = none ] && BIG=""
-	[ -n "$BIG" ] && echo "#" &&
-	echo "## finer grids, 2 threads, $BIG_STEPS steps from rest" &&
-	echo "# grid         points  dt[s]      ms/step  core-s/step  peak[MB]  beat[h]  parts (ms): force weights spread fluid interp meter straightener output"
-	for g in $BIG; do
-		valve $g || { echo "# the valve for the $g grid failed"; continue; }
-		dtopt=""; [ $g = 128 ] && dtopt="--dt 1.5e-6"
-		set -- $(run "$MVBIN" $g 2 "$BIG_STEPS" "$dtopt") || { echo "# grid $g failed: $(tail -1 "$work/log")"; continue; }
-		awk -v g=$g -v p="$(awk '/^vertices/ { print $2; exit }' "$work/valve-$g.mv")" -v ms=$1 -v dt=${10} -v mb=${11} \
-			-v parts="$2 $3 $4 $5 $6 $7 $8 $9" 'BEGIN {
-			printf "%-12s %-7s %-10.4g %-8.0f %-12.3f %-9s %-8.1f %s\n", g "x" g "x" 2 * g, p, dt, ms,
-			       2 * ms / 1000, mb, 0.8 / dt * ms / 3.6e6, parts }'
-	done
-	[ -n "$BIG" ] && echo "# core-s/step = 2 threads x wall; the paper's run: about 34 core-s per step (84 cores, 0.4 s)"
+}
+{
+	echo "# the cost of a step of the valve in the chamber: wall ms per step of the steps (setup left out)"
+	echo "# and mv-ibsim's cost line per part (ms per step; this build's fluid includes the guard, the"
+	echo "# before build's cost line leaves it out); family valve: the valve without its partition at"
+	echo "# the same dt, partition: all less valve; load: the 1-minute load average at the run's start;"
+	echo "# cpu: user + system ms per step of all threads (time spent waiting for a core not counted)"
+	echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+	echo "# before: $BEFORE; after: $MVBIN ($(git rev-parse --short HEAD 2>/dev/null))"
+	echo "# load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)"
+	echo "# date: $(date -u +%Y-%m-%dT%H:%MZ); command: make bench BENCH=chamber-speed"
+	echo "#"
+	for g in $GRIDS; do for_grid "$g"; done
+	echo "# load average at the end: $(cut -d' ' -f1-3 /proc/loadavg); date: $(date -u +%Y-%m-%dT%H:%MZ)"
 } >"$out"
 cat "$out"
