@@ -14,6 +14,9 @@
 #   in a scratch clone under the work directory.
 #   REPEATS_BIG, STEPS_BIG: repeats and steps at 128 (default REPEATS,
 #   STEPS); FAMILY_BIG: repeats of its valve-only runs (default 1).
+#   AGREE_STEPS (default 300; 0: none): on the first grid, one more run
+#   of that many steps per build (2 threads, a row every 10 steps), and
+#   how far their flow series (Q, Q_plane) are apart.
 #   REPEATS=0 (one grid in GRIDS): no runs, the table of the rows an
 #   earlier, interrupted run of that grid left in the work directory.
 # Each timing: the wall time of the steps (the run's less that of a
@@ -23,7 +26,7 @@
 # minutes on two quiet cores.
 out=${MV_BENCH_OUT:-bench/results/chamber-speed.txt}
 : "${STEPS:=300}" "${REPEATS:=3}" "${GRIDS:=32 64 128}" "${ONE:=32 64}" "${BEFORE:=}"
-: "${BEFORE_COMMIT:=885f10a}" "${REPEATS_BIG:=$REPEATS}" "${STEPS_BIG:=$STEPS}" "${FAMILY_BIG:=1}"
+: "${AGREE_STEPS:=300}" "${BEFORE_COMMIT:=885f10a}" "${REPEATS_BIG:=$REPEATS}" "${STEPS_BIG:=$STEPS}" "${FAMILY_BIG:=1}"
 : "${OMP_WAIT_POLICY:=passive}"; export OMP_WAIT_POLICY
 work=${MV_BENCH_WORK:-bench/work/speed}
 mkdir -p "$work" bench/results
@@ -99,6 +102,22 @@ partition() {
 		for (i in k) { d[k[i]] = $(k[i]) - $(m + k[i]); sum += d[k[i]] }
 		printf "%.3f %.3f %.3f %.3f %.3f - %.3f - - - %s - -\n", sum, sum, d[3], d[4], d[5], d[7], $11 }'
 }
+# agree GRID FILE DT-OPTION...: the two builds' series side by side
+agree() {
+	g=$1 file=$2
+	shift 2
+	for b in before after; do
+		bin=$MVBIN; [ $b = before ] && bin=$BEFORE
+		"$bin/mv-ibsim" -j2 --scene chamber --set n=$g,$g,$((2 * g)) "$@" --steps "$AGREE_STEPS" \
+			--drive "$work/drive.txt" --set checkpoint=none --set output=none --set diag_every=10 \
+			"$file" >"$work/series-$b" 2>"$work/log" || { echo "# agreement: the $b run failed"; return; }
+	done
+	awk 'FNR == 1 { f++ } /^#/ { next } f == 1 { q[$1] = $4; p[$1] = $5; next }
+	     ($1 in q) { n++; for (c = 4; c <= 5; c++) { o = c == 4 ? q[$1] : p[$1]; d = $c - o
+	       if (d < 0) d = -d; if (o < 0) o = -o; if (d > dm) dm = d; if (o > om) om = o } }
+	     END { printf "# flow agreement, %d rows over %s steps (2 threads): max |after - before| of Q and Q_plane %.3g ml/s, %.3g of their max %.4g ml/s\n",
+	           n, steps, dm, (om > 0 ? dm / om : 0), om }' steps="$AGREE_STEPS" "$work/series-before" "$work/series-after"
+}
 for_grid() {
 	g=$1
 	valve "$g" || { echo "# the valves for the $g grid failed"; return; }
@@ -145,6 +164,8 @@ for_grid() {
 	done
 	set -- $(best <"$work/rows-before-2"); bt=$1
 	set -- $(best <"$work/rows-after-2"); echo "$bt $1" | awk '{ printf "# after against before, 2 threads: %.2f x faster\n", $1 / $2 }'
+	# shellcheck disable=SC2086
+	[ "$g" = "${GRIDS%% *}" ] && [ "$AGREE_STEPS" -gt 0 ] && [ "$reps" -gt 0 ] && agree "$g" "$full" $dtopt
 	echo "#"
 }
 {
