@@ -5,7 +5,7 @@
 # valve is where the beat's motion puts it) and runs to t_end, through
 # the ventricular pressure's rise to 120 mmHg at 0.58 s, the stiffest
 # moment of the beat.  Per grid: dt of --dt auto (the scene's
-# dt_safety x the estimate), wall time per simulated second, the
+# dt_factor x the estimate), wall time per simulated second, the
 # systolic flow (ml, t_start..t_end) and the closing transient (the most
 # negative Q).  Then the largest stable dt, by bisection on log dt to
 # 10 %, beside --dt auto's.  A long bench (hours at 64 x 64 x 128):

@@ -32,6 +32,6 @@ stable() { # n k dt
 		done
 	done
 	echo "# The estimate has the right scaling (dt ~ h / sqrt(k)) when the ratio column is constant;"
-	echo "# --dt auto takes dt_safety (scene key) times the estimate."
+	echo "# --dt auto takes dt_factor (scene key) times the estimate."
 } >"$out"
 cat "$out"

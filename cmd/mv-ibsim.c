@@ -32,7 +32,7 @@ usage(void)
 	       "  -j, --threads N           threads, 1 .. 1024 (default: all cores; 1 below 32768 cells)\n"
 	       "      --drive FILE          driving pressure: mv-pressure -c series or 't dp' table\n"
 	       "      --steps N             run N steps (default: to the scene's t_end)\n"
-	       "      --dt SECONDS|auto     time step (auto: dt_safety x the IB stability estimate)\n"
+	       "      --dt SECONDS|auto     time step (auto: dt_factor x the IB stability estimate)\n"
 	       "      --dump-structure      write the structure the run uses (mv stream) and exit\n"
 	       "      --checkpoint-every N  write a checkpoint every N steps\n"
 	       "      --checkpoint FILE     checkpoint file (default: the scene's)\n"
@@ -425,10 +425,10 @@ main(int argc, char **argv)
 		return mv_cli_fail("%s", e.msg);
 	}
 	note_old_checkpoint(&o, &s.sc);
-	if (s.dt_estimate > 0 && s.fl.dt > s.sc.dt_safety * s.dt_estimate)
-		mv_cli_note(0, "warning: dt %g s is beyond the suggested %.3g s (dt_safety %g x the "
+	if (s.dt_estimate > 0 && s.fl.dt > s.sc.dt_factor * s.dt_estimate)
+		mv_cli_note(0, "warning: dt %g s is beyond the suggested %.3g s (dt_factor %g x the "
 		            "explicit IB estimate %.3g s; see --dt auto)", s.fl.dt,
-		            s.sc.dt_safety * s.dt_estimate, s.sc.dt_safety, s.dt_estimate);
+		            s.sc.dt_factor * s.dt_estimate, s.sc.dt_factor, s.dt_estimate);
 	mv_cli_note(o.quiet, "%s: %ld steps of dt %.4g s, viscosity %s (mu dt/(rho h^2) = %.3g), %ld "
 	            "threads", sc.source, last - s.fl.step, s.fl.dt,
 	            s.fl.visc == MV_VISC_EXPLICIT ? "explicit" : "implicit", s.fl.visc_number, o.threads);

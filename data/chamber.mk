@@ -41,7 +41,7 @@
 #   PARAMS     the design parameter file (mv-mesh --params), default
 #              data/params/default.txt.
 #   PARAM      coefficient overrides key=value ..., each passed as mv-mesh -P.
-#   SET        further mv-ibsim options, e.g. SET='-S dt_safety=10'.
+#   SET        further mv-ibsim options, e.g. SET='-S dt_factor=10'.
 #   THREADS    mv-ibsim -j (default: all cores).  Not a setting of the run:
 #              changing it reruns nothing.
 #   FRAMES     snapshots of the structure in the last beat (default 40, one

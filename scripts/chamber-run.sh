@@ -9,7 +9,7 @@
 # checkpoint DIR/run.ckpt and mv-ibsim's notes and progress (steps/s, ETA)
 # in DIR/run.log.
 #
-# The time step is the scene's automatic one (dt_safety x the explicit IB
+# The time step is the scene's automatic one (dt_factor x the explicit IB
 # estimate), shortened so that a beat is a whole number of steps: every beat
 # then ends on a step, which mv-flux needs to count it as complete, and the
 # snapshots fall at exact fractions of the beat.  A checkpoint is written at

@@ -22,7 +22,7 @@
 #include "stream/force.h"
 #include "fluid/grid.h"
 #include "run/ibamr.h"
-#include "run/ibsim.h"
+#include "run/chamber.h"
 #include "ib/kernel.h"
 #include "stream/law.h"
 #include "base/opt.h"
@@ -258,7 +258,7 @@ load(model *m, const mv_stream *s, const mv_scene *sc, mv_err *e)
 	if (sc->dim != 3)
 		return mv_err_set(e, "%s: dim %d: the IBAMR chamber is three-dimensional", sc->source, sc->dim);
 	return columns(m, s, e) || laws(m, s, e) || partition(m, s, e) || targets(m, s, e) ||
-	       mv_ibsim_check_structure(sc, s, e) || scene_motion(m, sc, e) || positions(m, e) ||
+	       mv_chamber_check_structure(sc, s, e) || scene_motion(m, sc, e) || positions(m, e) ||
 	       start(m, s, sc, e);
 }
 

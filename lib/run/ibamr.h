@@ -33,7 +33,7 @@ typedef struct {
  * as the scene sc simulates it: sc's papillary motion when it sets one,
  * the balanced start when sc says so (mv-ibsim's anchors X - F/k).  The
  * springs in the authors' order with the authors' kappa (mv-ibamr(1)).
- * s must suit sc as mv-ibsim requires (mv_ibsim_check_structure) and the
+ * s must suit sc as mv-ibsim requires (mv_chamber_check_structure) and the
  * dt be in range, or nothing is written.  All files go first into a
  * temporary directory beside dir, renamed at the end: on failure nothing
  * is left.  st may be NULL.  0 or 1. */

@@ -6,23 +6,23 @@
 #include <inttypes.h>
 #include <limits.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "base/afile.h"
+#include "run/chamber.h"
 #include "run/checkpoint.h"
 #include "base/clock.h"
 #include "base/err.h"
 #include "fluid/flows.h"
 #include "fluid/fluid.h"
-#include "stream/force.h"
 #include "fluid/grid.h"
 #include "ib/ib.h"
 #include "run/ibsim.h"
 #include "ib/kernel.h"
 #include "run/membrane.h"
-#include "ib/meter.h"
 #include "base/opt.h"
 #include "stream/pvd.h"
 #include "run/scene.h"
@@ -35,49 +35,9 @@ volatile sig_atomic_t mv_ibsim_interrupt;
 
 /* s->cost: the structure's parts (ib.h's order), then the run's own. */
 enum { COST_METER = MV_IB_NCOST, COST_STRAIGHT, COST_OUTPUT, NCOST };
+_Static_assert(NCOST == MV_IBSIM_NCOST, "ibsim.h's MV_IBSIM_NCOST counts these parts");
 static const char *const cost_names[NCOST] = {"force", "weights", "spread", "fluid", "interp",
                                               "meter", "straightener", "output"};
-
-static void
-columns(mv_ibsim *s)
-{
-	const mv_scene *sc = &s->sc;
-	int d, walls = 0;
-
-	for (d = 0; d < sc->dim; d++)
-		walls |= sc->bc[d] != MV_BC_PERIODIC;
-	s->ncol = 0;
-	s->col[s->ncol++] = "step";
-	s->col[s->ncol++] = "t";
-	if (s->have_drive)
-		s->col[s->ncol++] = "dp";
-	if (s->nmeter)
-		s->col[s->ncol++] = "Q";
-	if (sc->meter_axis >= 0 && s->nmeter) {
-		s->col[s->ncol++] = "Q_plane";
-		s->col[s->ncol++] = "leak";
-	}
-	s->col[s->ncol++] = "ke";
-	s->col[s->ncol++] = "umax";
-	s->col[s->ncol++] = "divmax";
-	s->col[s->ncol++] = "cfl";
-	if (walls)
-		s->col[s->ncol++] = "slip";
-	if (s->fl.exact)
-		s->col[s->ncol++] = "cg_iters";
-	if (sc->init == MV_INIT_TAYLOR_GREEN)
-		s->col[s->ncol++] = "tg_error";
-	if (sc->meter_axis >= 0 && !s->nmeter) {
-		s->col[s->ncol++] = "flux";
-		s->col[s->ncol++] = "mean";
-	}
-	if (s->ib)
-		s->col[s->ncol++] = "umax_ib";
-	if (s->ncurves) {
-		s->col[s->ncol++] = "area";
-		s->col[s->ncol++] = "jump";
-	}
-}
 
 /* Box cross-section normal to axis a (cm^2, cm in 2D). */
 static double
@@ -92,256 +52,227 @@ cross_section(const mv_scene *sc, int a)
 	return area;
 }
 
-/* ---- the structure against the scene -------------------------------- */
+/* ---- the diagnostics row: one table of {name, when, value} ---------- */
+
+/* When a column is in the row. */
+enum { ALWAYS, DRIVE, RING, PLANE_RING, PLANE_ONLY, WALLS, EXACT, TAYLOR_GREEN, IB, CURVES };
 
 static int
-has_region(const mv_table *t, const char *region)
+has_walls(const mv_scene *sc)
 {
-	mv_col *r = t ? mv_table_word(t, "region") : NULL;
+	int d, w = 0;
 
-	return r && mv_col_find(r, region) >= 0;
+	for (d = 0; d < sc->dim; d++)
+		w |= sc->bc[d] != MV_BC_PERIODIC;
+	return w;
 }
 
-/* The longest valve link must be at most link_max cells: a longer one
- * lets fluid through the structure between its points.  The partition
- * (regions net_*) is not remeshed: its outer rings' links reach 1.06 h at
- * every resolution of mv-model(7) section 7.2, and every one of its points is held
- * by a target. */
 static int
-check_links(const mv_scene *sc, const mv_stream *st, double h, mv_err *e)
+holds(const mv_ibsim *s, int when)
 {
-	const mv_table *v = mv_stream_table(st, "vertices"), *l = mv_stream_table(st, "links");
-	long r, worst = -1;
-	double lmax = 0;
-
-	if (!(sc->link_max > 0) || !l)
-		return 0;
-	mv_col *reg = mv_table_word(l, "region");
-
-	for (r = 0; r < l->n; r++) {
-		double len;
-		if (reg && !strncmp(mv_col_str(reg, r), "net_", 4))
-			continue;
-		len = mv_force_length(v, l, r);
-		if (len > lmax)
-			lmax = len, worst = r;
+	switch (when) {
+	case DRIVE: return s->have_drive;
+	case RING: return s->ring.n > 0;
+	case PLANE_RING: return s->sc.meter_axis >= 0 && s->ring.n > 0;
+	case PLANE_ONLY: return s->sc.meter_axis >= 0 && !s->ring.n;
+	case WALLS: return has_walls(&s->sc);
+	case EXACT: return s->fl.exact;
+	case TAYLOR_GREEN: return s->sc.init == MV_INIT_TAYLOR_GREEN;
+	case IB: return s->ib != NULL;
+	case CURVES: return s->ncurves > 0;
+	default: return 1;
 	}
-	if (lmax > sc->link_max * h) {
-		char row[80];
-		return mv_err_set(e, "%s: %s (region %s) is %.4g cm long, more than link_max %g x h = "
-		                  "%.4g cm: the structure does not suit this grid; remesh it for the "
-		                  "grid, mv-remesh --dx %g", sc->source,
-		                  mv_table_row(l, worst, row, sizeof row),
-		                  reg ? mv_col_str(reg, worst) : "?", lmax, sc->link_max,
-		                  sc->link_max * h, h);
-	}
-	return 0;
 }
 
-/* The stream's box (metadata box: the half width of x and y) must be the
- * scene's. */
-static int
-check_box(const mv_scene *sc, const mv_stream *st, mv_err *e)
-{
-	double b;
-	int d;
-
-	if (!mv_meta_get(st, "box") || sc->dim != 3)
-		return 0;
-	if (mv_meta_double(st, "box", &b, e))
-		return mv_err_prefix(e, "structure");
-	for (d = 0; d < 2; d++)
-		if (fabs(sc->lo[d] + b) > 1e-9 * b || fabs(sc->size[d] - 2 * b) > 1e-9 * b)
-			return mv_err_set(e, "%s: the structure's partition fills the box [-%g, %g]^2 "
-			                  "(metadata box %g) but the scene's box is [%g, %g] in %c", sc->source,
-			                  b, b, b, sc->lo[d], sc->lo[d] + sc->size[d], "xy"[d]);
-	return 0;
-}
-
-/* The finest grid spacing (cm): what the structure's spacing is held to. */
 static double
-grid_h(const mv_scene *sc)
+v_step(mv_ibsim *s, const mv_fluid_diag *dg)
 {
-	double h = INFINITY;
-
-	for (int d = 0; d < sc->dim; d++)
-		h = fmin(h, sc->size[d] / sc->n[d]);
-	return h;
+	(void)dg;
+	return (double)s->fl.step;
 }
 
-int
-mv_ibsim_check_structure(const mv_scene *sc, const mv_stream *st, mv_err *e)
+static double
+v_dp(mv_ibsim *s, const mv_fluid_diag *dg)
 {
-	if (sc->need_partition && !has_region(mv_stream_table(st, "vertices"), "net_ring"))
-		return mv_err_set(e, "%s: the structure has no partition (vertices of region net_ring): "
-		                  "without it the flow goes round the valve; build it with mv-thicken "
-		                  "--partition", sc->source);
-	if ((sc->need_partition || sc->meter_ring) && !mv_stream_table(st, "targets"))
-		return mv_err_set(e, "%s: the structure has no targets: nothing holds the ring and the "
-		                  "partition (mv-thicken writes them)", sc->source);
-	return check_links(sc, st, grid_h(sc), e) || check_box(sc, st, e);
+	return mv_drive_eval(&s->drive, dg->t);
 }
 
-/* The meter: layer 0's partition ring 1, the first N vertices of region
- * net_ring (N the ring's point count, metadata N), in ring order. */
-static int
-find_meter(mv_ibsim *s, mv_err *e)
+static double
+v_q(mv_ibsim *s, const mv_fluid_diag *dg)
 {
-	const mv_stream *st = s->ib->s;
-	const mv_table *v = mv_stream_table(st, "vertices");
-	mv_col *reg = mv_table_word(v, "region");
-	const double *layer = mv_table_num(v, "layer");
-	int code = reg ? mv_col_find(reg, "net_ring") : -1;
-	long N, i, k = 0;
-
-	if (code < 0 || mv_meta_long(st, "N", &N, e) || N < 3)
-		return mv_err_set(e, "%s: meter_ring: the structure has no partition ring (region "
-		                  "net_ring) and ring size N: build it with mv-thicken --partition",
-		                  s->sc.source);
-	s->meter_v = mv_alloc((size_t)N, sizeof *s->meter_v);
-	s->meter_X = mv_alloc(3 * (size_t)N, sizeof *s->meter_X);
-	s->meter_U = mv_alloc(3 * (size_t)N, sizeof *s->meter_U);
-	if (!s->meter_v || !s->meter_X || !s->meter_U)
-		return mv_err_set(e, "meter: out of memory");
-	for (i = 0; i < v->n && k < N; i++)
-		if (reg->code[i] == code && (!layer || layer[i] == 0))
-			s->meter_v[k++] = i;
-	if (k < N)
-		return mv_err_set(e, "%s: meter_ring: %ld net_ring vertices in layer 0, the ring has N = "
-		                  "%ld", s->sc.source, k, N);
-	s->nmeter = N;
-	return 0;
+	(void)dg;
+	return s->q_ring;
 }
 
-/* Flux through the ring polygon (ml/s, forward > 0) at the structure's
- * current positions and velocities, minus what the moving ring sweeps. */
-static int
-ring_flux(mv_ibsim *s, double *q, mv_err *e)
+static double
+v_cg(mv_ibsim *s, const mv_fluid_diag *dg)
 {
-	double flux, area[3];
-	long i;
-	int d;
-
-	for (i = 0; i < s->nmeter; i++)
-		for (d = 0; d < 3; d++) {
-			s->meter_X[3 * i + d] = s->ib->X[3 * s->meter_v[i] + d];
-			s->meter_U[3 * i + d] = s->ib->U[3 * s->meter_v[i] + d];
-		}
-	if (mv_meter_flux(&s->fl.g, s->fl.u, s->nmeter, s->meter_X, s->meter_U, &flux, area, e))
-		return mv_err_prefix(e, "t = %.9g s: ring meter", mv_fluid_time(&s->fl));
-	if (!s->meter_sign)   /* forward is toward -drive_axis: orient by the first area */
-		s->meter_sign = area[s->sc.drive_axis] > 0 ? -1 : 1;
-	*q = s->meter_sign * flux;
-	return 0;
+	(void)dg;
+	return s->fl.cg_iters;
 }
 
-/* start balanced: each target's anchor where its spring balances the
- * link force on its vertex at the start, X_t = X - F/k (k summed over
- * the vertex's targets), so the structure starts at rest with the fluid. */
-static int
-balance_targets(mv_ibsim *s, mv_err *e)
+/* The flux through the plane meter_axis = meter_at (ml/s, toward +axis). */
+static double
+plane_flux(mv_ibsim *s)
 {
-	mv_ib *ib = s->ib;
-	mv_targets *tg = &ib->tg;
-	double *ksum = mv_alloc((size_t)ib->n + 1, sizeof *ksum), d0[3], v0[3];
-	long i;
-	int d;
-
-	if (!ksum)
-		return mv_err_set(e, "structure: out of memory");
-	memset(ib->F, 0, 3 * (size_t)ib->n * sizeof *ib->F);
-	if (ib->law && mv_force_links_at(ib->links, ib->law, ib->n, ib->X, ib->F, NULL, NULL, e)) {
-		free(ksum);
-		return mv_err_prefix(e, "start balanced");
-	}
-	for (i = 0; i < tg->n; i++)
-		ksum[tg->v[i]] += tg->k[i];
-	for (i = 0; i < tg->n; i++) {
-		long v = tg->v[i];
-		if (!(ksum[v] > 0))
-			continue;
-		mv_force_target_at(tg, i, s->sc.t_start, d0, v0);
-		for (d = 0; d < 3; d++)   /* move the anchor at the start, d0, onto X - F/k */
-			tg->X0[3 * i + d] += ib->X[3 * v + d] - ib->F[3 * v + d] / ksum[v] - d0[d];
-	}
-	free(ksum);
-	return 0;
+	return mv_fluid_flux(&s->fl, s->sc.meter_axis, s->meter_index);
 }
 
-/* start relaxed: the anchors stay where the stream puts them (the
- * paper's: on the vertices) and the structure moves to its static
- * equilibrium with them at t_start (relax.h), so the first step starts at
- * rest without the balanced start's moved anchors. */
-static int
-relax_structure(mv_ibsim *s, mv_err *e)
+/* forward flow through the plane: toward -meter_axis */
+static double
+v_q_plane(mv_ibsim *s, const mv_fluid_diag *dg)
 {
-	mv_ib *ib = s->ib;
-
-	if (mv_relax(ib->links, ib->law, ib->n, &ib->tg, s->sc.t_start, ib->X, &s->relax, e))
-		return mv_err_prefix(e, "%s: start relaxed (start balanced and released solve nothing)",
-		                     s->sc.source);
-	s->relaxed = 1;
-	return 0;
+	(void)dg;
+	return -plane_flux(s);
 }
 
-static int
-same_motion(const mv_motion *a, const mv_motion *b)
+static double
+v_leak(mv_ibsim *s, const mv_fluid_diag *dg)
 {
-	return a->n == b->n && !memcmp(a->t, b->t, (size_t)a->n * sizeof *a->t) &&
-	       !memcmp(a->d, b->d, 3 * (size_t)a->n * sizeof *a->d);
+	return v_q_plane(s, dg) - s->q_ring;
 }
 
-/* The scene's papillary_shift and papillary_times replace the stream's
- * motion; without a moving column the papillary roots' targets move.
- * Written back into the stream, so dumps and checkpoints carry it. */
-static int
-scene_motion(mv_ibsim *s, mv_err *e)
+static double
+v_flux(mv_ibsim *s, const mv_fluid_diag *dg)
 {
-	mv_targets *tg = &s->ib->tg;
-	const mv_table *v = mv_stream_table(s->ib->s, "vertices");
-	mv_col *reg = mv_table_word(v, "region");
-	int root = reg ? mv_col_find(reg, "papillary") : -1;
-	mv_motion m;
-	long i;
-
-	if (mv_force_motion_paper(s->sc.papillary_shift, s->sc.papillary_times, &m, e))
-		return 1;
-	s->motion_replaced = tg->motion.n > 0 && !same_motion(&tg->motion, &m);
-	mv_force_motion_free(&tg->motion);
-	tg->motion = m;
-	if (!tg->moving) {
-		if (root < 0 || !(tg->moving = mv_alloc((size_t)tg->n + 1, sizeof *tg->moving)))
-			return mv_err_set(e, "no papillary roots (vertices of region papillary) to move");
-		for (i = 0; i < tg->n; i++)
-			tg->moving[i] = reg->code[tg->v[i]] == root;
-	}
-	return mv_force_targets_write_motion(tg, s->ib->s, e);
+	(void)dg;
+	return plane_flux(s);
 }
 
-/* The generated structure, or the stream st (taken). */
-static int
-structure(mv_ibsim *s, mv_stream *st, mv_err *e)
+static double
+v_mean(mv_ibsim *s, const mv_fluid_diag *dg)
+{
+	(void)dg;
+	return plane_flux(s) / cross_section(&s->sc, s->sc.meter_axis);
+}
+
+static double
+v_tg_error(mv_ibsim *s, const mv_fluid_diag *dg)
 {
 	const mv_scene *sc = &s->sc;
-	double h = grid_h(sc);
+	int a = sc->plane[0], b = sc->plane[1];
 
-	if (sc->structure >= MV_STRUCT_MEMBRANE && !st) {   /* a stream: a restart's, as generated */
-		if (mv_membrane_build(sc, &st, &s->ncurves, e)) {
-			mv_stream_free(st);
+	return mv_flow_taylor_green_error(&s->fl.g, a, b, sc->init_u,
+	                                  2 * M_PI * sc->init_waves / sc->size[a], sc->mu / sc->rho,
+	                                  dg->t, s->fl.u);
+}
+
+static double
+v_umax_ib(mv_ibsim *s, const mv_fluid_diag *dg)
+{
+	double m = 0;
+	long i;
+
+	(void)dg;
+	for (i = 0; i < 3 * s->ib->n; i++)
+		m = fmax(m, fabs(s->ib->U[i]));
+	return m;
+}
+
+static double
+v_area(mv_ibsim *s, const mv_fluid_diag *dg)
+{
+	(void)dg;
+	return mv_ib_area(s->ib, 0, 1, (int)s->ncurves);
+}
+
+static double
+v_jump(mv_ibsim *s, const mv_fluid_diag *dg)
+{
+	double h = s->fl.g.h[0];
+
+	(void)dg;
+	return mv_ib_pressure_jump(s->ib, &s->fl, (0.5 * mv_kernel_support(s->sc.kernel) + 1) * h);
+}
+
+/* The row's columns in their order: a run has those whose when holds;
+ * value NULL: the fluid's diagnostic at diag in mv_fluid_diag. */
+#define DIAG(name, field) {name, ALWAYS, NULL, offsetof(mv_fluid_diag, field)}
+static const struct {
+	const char *name;
+	int when;
+	double (*value)(mv_ibsim *s, const mv_fluid_diag *dg);
+	size_t diag;
+} column[] = {
+	{"step", ALWAYS, v_step, 0},
+	DIAG("t", t),
+	{"dp", DRIVE, v_dp, 0},
+	{"Q", RING, v_q, 0},
+	{"Q_plane", PLANE_RING, v_q_plane, 0},
+	{"leak", PLANE_RING, v_leak, 0},
+	DIAG("ke", ke),
+	DIAG("umax", umax),
+	DIAG("divmax", divmax),
+	DIAG("cfl", cfl),
+	{"slip", WALLS, NULL, offsetof(mv_fluid_diag, slip)},
+	{"cg_iters", EXACT, v_cg, 0},
+	{"tg_error", TAYLOR_GREEN, v_tg_error, 0},
+	{"flux", PLANE_ONLY, v_flux, 0},
+	{"mean", PLANE_ONLY, v_mean, 0},
+	{"umax_ib", IB, v_umax_ib, 0},
+	{"area", CURVES, v_area, 0},
+	{"jump", CURVES, v_jump, 0},
+};
+#define NCOLUMN (sizeof column / sizeof column[0])
+_Static_assert(NCOLUMN <= MV_IBSIM_MAXCOL, "mv_ibsim.col holds every column");
+
+static void
+columns(mv_ibsim *s)
+{
+	size_t k;
+
+	s->ncol = 0;
+	for (k = 0; k < NCOLUMN; k++)
+		if (holds(s, column[k].when)) {
+			s->col_id[s->ncol] = (int)k;
+			s->col[s->ncol++] = column[k].name;
+		}
+}
+
+void
+mv_ibsim_row(mv_ibsim *s, double *vals)
+{
+	mv_fluid_diag dg;
+	int i;
+
+	mv_fluid_diag_get(&s->fl, &dg);
+	for (i = 0; i < s->ncol; i++) {
+		int k = s->col_id[i];
+		vals[i] = column[k].value ? column[k].value(s, &dg)
+		                          : *(const double *)((const char *)&dg + column[k].diag);
+	}
+}
+
+/* The structure the scene asks for into *st: the generated one (unless
+ * st is already one: a restart's), the stream st, or none (NULL). */
+static int
+structure_source(mv_ibsim *s, mv_stream **st, mv_err *e)
+{
+	const mv_scene *sc = &s->sc;
+
+	if (sc->structure >= MV_STRUCT_MEMBRANE && !*st) {
+		if (mv_membrane_build(sc, st, &s->ncurves, e)) {
+			mv_stream_free(*st);
+			*st = NULL;
 			return 1;
 		}
-	} else if (sc->structure == MV_STRUCT_STREAM && !st) {
+	} else if (sc->structure == MV_STRUCT_STREAM && !*st) {
 		return mv_err_set(e, "%s: structure stream: no input stream", sc->source);
-	} else if (sc->structure == MV_STRUCT_NONE) {
-		if (st) {
-			mv_stream_free(st);
-			return mv_err_set(e, "%s: the scene has no structure (structure none) but one was "
-			                  "given: refusing to drop it (use a scene with structure stream)",
-			                  sc->source);
-		}
-		return 0;
+	} else if (sc->structure == MV_STRUCT_NONE && *st) {
+		mv_stream_free(*st);
+		*st = NULL;
+		return mv_err_set(e, "%s: the scene has no structure (structure none) but one was "
+		                  "given: refusing to drop it (use a scene with structure stream)",
+		                  sc->source);
 	}
-	if (mv_ibsim_check_structure(sc, st, e)) {
+	return 0;
+}
+
+/* The structure st (taken), checked against the scene, as s->ib. */
+static int
+structure_attach(mv_ibsim *s, mv_stream *st, mv_err *e)
+{
+	if (mv_chamber_check_structure(&s->sc, st, e)) {
 		mv_stream_free(st);
 		return 1;
 	}
@@ -349,27 +280,80 @@ structure(mv_ibsim *s, mv_stream *st, mv_err *e)
 		mv_stream_free(st);
 		return mv_err_set(e, "out of memory");
 	}
-	if (mv_ib_init(s->ib, st, sc->dim, e))
-		return 1;
-	if (!isnan(sc->papillary_shift[0]) && scene_motion(s, e))
-		return mv_err_prefix(e, "%s: papillary_shift, papillary_times", sc->source);
-	if (!s->ncurves && mv_meta_get(st, "curves")) {
-		/* a generated structure come back as a stream keeps its diagnostics */
-		double c;
-		if (mv_meta_double(st, "curves", &c, e) || !(c >= 1))
-			return mv_err_set(e, "structure: metadata curves: expected a count >= 1");
-		s->ncurves = (long)c;
+	return mv_ib_init(s->ib, st, s->sc.dim, e);
+}
+
+/* A generated structure come back as a stream keeps its diagnostics. */
+static int
+structure_curves(mv_ibsim *s, mv_err *e)
+{
+	double c;
+
+	if (s->ncurves || !mv_meta_get(s->ib->s, "curves"))
+		return 0;
+	if (mv_meta_double(s->ib->s, "curves", &c, e) || !(c >= 1))
+		return mv_err_set(e, "structure: metadata curves: expected a count >= 1");
+	s->ncurves = (long)c;
+	return 0;
+}
+
+static int
+structure_start(mv_ibsim *s, mv_err *e)
+{
+	if (s->sc.start == MV_START_BALANCED)
+		return mv_chamber_balance(s->ib, s->sc.t_start, e);
+	if (s->sc.start == MV_START_RELAXED) {
+		if (mv_chamber_relax(s->ib, &s->sc, &s->relax, e))
+			return 1;
+		s->relaxed = 1;
 	}
-	if ((sc->start == MV_START_BALANCED && balance_targets(s, e)) ||
-	    (sc->start == MV_START_RELAXED && relax_structure(s, e)))
-		return 1;
-	s->dt_estimate = mv_ib_dt_estimate(s->ib, sc->rho, h, sc->dim, &s->dt_limit);
+	return 0;
+}
+
+/* The explicit IB estimate at the positions the run starts from; with
+ * dt_auto the run's dt. */
+static int
+choose_dt(mv_ibsim *s, mv_err *e)
+{
+	const mv_scene *sc = &s->sc;
+
+	s->dt_estimate = mv_ib_dt_estimate(s->ib, sc->rho, mv_scene_grid_h(sc), sc->dim, &s->dt_limit);
 	if (sc->dt_auto) {
 		if (!isfinite(s->dt_estimate))
 			return mv_err_set(e, "dt auto: the structure has no stiffness to estimate from");
-		s->sc.dt = sc->dt_safety * s->dt_estimate;
+		s->sc.dt = sc->dt_factor * s->dt_estimate;
 	}
-	return sc->meter_ring ? find_meter(s, e) : 0;
+	return 0;
+}
+
+/* The structure's steps, whose order matters: the scene's motion before
+ * the start (balanced and relaxed solve at the motion's t_start
+ * anchors), the start before the dt estimate (made where the run
+ * starts), and all of it before the fluid, which is built with that dt. */
+static int
+structure(mv_ibsim *s, mv_stream *st, mv_err *e)
+{
+	const mv_scene *sc = &s->sc;
+
+	if (structure_source(s, &st, e))
+		return 1;
+	if (!st)
+		return 0;
+	if (structure_attach(s, st, e))
+		return 1;
+	if (!isnan(sc->papillary_shift[0]) && mv_chamber_motion(s->ib, sc, &s->motion_replaced, e))
+		return mv_err_prefix(e, "%s: papillary_shift, papillary_times", sc->source);
+	return structure_curves(s, e) || structure_start(s, e) || choose_dt(s, e) ||
+	       (sc->meter_ring && mv_chamber_meter_find(&s->ring, s->ib, sc->source, e));
+}
+
+/* Q through the valve ring at the current state into s->q_ring (none
+ * without the meter). */
+static int
+ring_flux(mv_ibsim *s, mv_err *e)
+{
+	return s->ring.n &&
+	       mv_chamber_ring_flux(&s->ring, s->ib, &s->fl, s->sc.drive_axis, &s->q_ring, e);
 }
 
 int
@@ -429,9 +413,8 @@ mv_ibsim_init_structure(mv_ibsim *s, const mv_scene *sc0, mv_stream *st, mv_err 
 	              (sc->interpolation == MV_INTERP_DIVFREE && mv_ib_divfree(s->ib, e)) ||
 	              mv_ib_start(s->ib, &s->fl, e)))
 		return 1;
-	if (s->nmeter && ring_flux(s, &s->q_ring, e))
+	if (ring_flux(s, e))
 		return 1;
-	s->q_lag = s->q_ring;
 	columns(s);
 	return 0;
 }
@@ -446,7 +429,7 @@ mv_ibsim_free(mv_ibsim *s)
 		free(s->ib);
 		s->ib = NULL;
 	}
-	free(s->meter_v), free(s->meter_X), free(s->meter_U);
+	mv_chamber_meter_free(&s->ring);
 	mv_pvd_free(&s->field_index);
 	mv_pvd_free(&s->valve_index);
 }
@@ -457,9 +440,9 @@ mv_ibsim_free(mv_ibsim *s)
 static double
 straightener_mean(const mv_ibsim *s)
 {
-	if (s->sc.straightener_flux != MV_STRAIGHT_RING || !s->nmeter)
+	if (s->sc.straightener_flux != MV_STRAIGHT_RING || !s->ring.n)
 		return NAN;
-	return -s->q_lag / cross_section(&s->sc, s->sc.drive_axis);
+	return -s->q_ring / cross_section(&s->sc, s->sc.drive_axis);
 }
 
 int
@@ -488,66 +471,11 @@ mv_ibsim_step(mv_ibsim *s, mv_err *e)
 	t0 = mv_clock_now();
 	if (!s->ib)
 		s->cost[MV_IB_COST_FLUID] += t0 - t1;
-	if (s->nmeter && ring_flux(s, &s->q_ring, e))
+	if (ring_flux(s, e))
 		return 1;
-	s->q_lag = s->q_ring;
 	s->cost[COST_METER] += mv_clock_now() - t0;
 	s->cost_steps++;
 	return 0;
-}
-
-void
-mv_ibsim_row(mv_ibsim *s, double *vals)
-{
-	const mv_scene *sc = &s->sc;
-	mv_fluid_diag dg;
-	int n = 0;
-
-	mv_fluid_diag_get(&s->fl, &dg);
-	vals[n++] = (double)s->fl.step;
-	vals[n++] = dg.t;
-	if (s->have_drive)
-		vals[n++] = mv_drive_eval(&s->drive, dg.t);
-	if (s->nmeter)
-		vals[n++] = s->q_ring;
-	if (sc->meter_axis >= 0 && s->nmeter) {
-		/* forward flow through the plane: toward -meter_axis */
-		double qp = -mv_fluid_flux(&s->fl, sc->meter_axis, s->meter_index);
-		vals[n++] = qp;
-		vals[n++] = qp - s->q_ring;
-	}
-	vals[n++] = dg.ke;
-	vals[n++] = dg.umax;
-	vals[n++] = dg.divmax;
-	vals[n++] = dg.cfl;
-	if (n < s->ncol && !strcmp(s->col[n], "slip"))
-		vals[n++] = dg.slip;
-	if (s->fl.exact)
-		vals[n++] = s->fl.cg_iters;
-	if (sc->init == MV_INIT_TAYLOR_GREEN) {
-		int a = sc->plane[0], b = sc->plane[1];
-		vals[n++] = mv_flow_taylor_green_error(&s->fl.g, a, b, sc->init_u,
-		                                       2 * M_PI * sc->init_waves / sc->size[a],
-		                                       sc->mu / sc->rho, dg.t, s->fl.u);
-	}
-	if (sc->meter_axis >= 0 && !s->nmeter) {
-		double flux = mv_fluid_flux(&s->fl, sc->meter_axis, s->meter_index);
-		vals[n++] = flux;
-		vals[n++] = flux / cross_section(sc, sc->meter_axis);
-	}
-	if (s->ib) {
-		double m = 0;
-		long i;
-		for (i = 0; i < 3 * s->ib->n; i++)
-			m = fmax(m, fabs(s->ib->U[i]));
-		vals[n++] = m;
-	}
-	if (s->ncurves) {
-		double h = s->fl.g.h[0];
-		vals[n++] = mv_ib_area(s->ib, 0, 1, (int)s->ncurves);
-		vals[n++] = mv_ib_pressure_jump(s->ib, &s->fl,
-		                                (0.5 * mv_kernel_support(sc->kernel) + 1) * h);
-	}
 }
 
 /* Which vertex and which of its elements the dt estimate comes from, at
@@ -583,10 +511,10 @@ mv_ibsim_header(const mv_ibsim *s, FILE *f, const char *cmdline)
 	if (s->ib && s->ib->df)
 		fprintf(f, "# interpolation divfree: the spread force is divergence-free; jump adds the "
 		           "structure's load L^-1 D S F to the fluid's pressure\n");
-	if (s->have_drive || s->nmeter)
+	if (s->have_drive || s->ring.n)
 		fprintf(f, "# units: t s, dp = p_atrial - p_ventricular mmHg, Q ml/s (forward, atrium to "
-		           "ventricle, > 0)%s\n", s->nmeter ? "; Q through the valve ring" : "");
-	if (s->nmeter && s->sc.meter_axis >= 0)
+		           "ventricle, > 0)%s\n", s->ring.n ? "; Q through the valve ring" : "");
+	if (s->ring.n && s->sc.meter_axis >= 0)
 		fprintf(f, "# Q_plane: forward flux through the plane %c = %g cm; leak = Q_plane - Q\n",
 		        "xyz"[s->sc.meter_axis], s->sc.meter_at);
 	fputc('#', f);
@@ -613,10 +541,11 @@ mv_ibsim_write_row(mv_ibsim *s, FILE *f, mv_err *e)
 
 /* ---- state and checkpoints ------------------------------------------- */
 
-/* The run's scalars in a checkpoint: the ring's flux and its lagged value
- * for the straightener, and checkpoint_every (a restart goes on with it). */
-enum { NSTATE = 3 };
-
+/* The run's scalars in a checkpoint: the ring's flux (the next step's
+ * straightener keeps it) and checkpoint_every (a restart goes on with
+ * it).  A checkpoint written before the flux's copy for the straightener
+ * went (it was always the flux) has OLD_NSTATE: flux, copy, every. */
+enum { NSTATE = 2, OLD_NSTATE = 3 };
 /* The drive's numbers as one hash (0: no drive): a restart with another
  * drive would join two scenarios in one series. */
 static uint64_t
@@ -728,7 +657,7 @@ int
 mv_ibsim_checkpoint(mv_ibsim *s, const char *path, mv_err *e)
 {
 	char run[1024];
-	double state[NSTATE] = {s->q_ring, s->q_lag, (double)s->sc.checkpoint_every};
+	double state[NSTATE] = {s->q_ring, (double)s->sc.checkpoint_every};
 	mv_stream *st = NULL;
 
 	mv_ibsim_physics(s, run, sizeof run);
@@ -741,6 +670,7 @@ int
 mv_ibsim_restore(mv_ibsim *s, const mv_checkpoint *ck, mv_err *e)
 {
 	char run[1024], diff[1500];
+	double every;
 
 	mv_ibsim_physics(s, run, sizeof run);
 	if (strcmp(run, ck->run)) {
@@ -751,12 +681,13 @@ mv_ibsim_restore(mv_ibsim *s, const mv_checkpoint *ck, mv_err *e)
 		return mv_err_set(e, "--restart %s: checkpoint of another run: %s differ%s (give the "
 		                  "run's own --drive, scene and keys)", ck->path, diff, n > 1 ? "" : "s");
 	}
-	if (ck->nstate != NSTATE)
-		return mv_err_set(e, "--restart %s: %d state values, expected %d", ck->path, ck->nstate,
-		                  NSTATE);
-	if (!(ck->state[2] >= 0 && ck->state[2] <= (double)LONG_MAX))
+	if (ck->nstate != NSTATE && !(ck->nstate == OLD_NSTATE && ck->state[1] == ck->state[0]))
+		return mv_err_set(e, "--restart %s: %d state values, expected %d (or %d, the second the "
+		                  "first)", ck->path, ck->nstate, NSTATE, OLD_NSTATE);
+	every = ck->state[ck->nstate - 1];
+	if (!(every >= 0 && every <= (double)LONG_MAX))
 		return mv_err_set(e, "--restart %s: checkpoint_every %g: expected a step count >= 0",
-		                  ck->path, ck->state[2]);
+		                  ck->path, every);
 	/* the motion is the run's, kept in its structure like the anchors */
 	if (s->motion_replaced)
 		return mv_err_set(e, "--restart %s: papillary_shift and papillary_times are not the "
@@ -767,8 +698,8 @@ mv_ibsim_restore(mv_ibsim *s, const mv_checkpoint *ck, mv_err *e)
 	if (s->ib && s->ib->time != mv_fluid_time(&s->fl))
 		return mv_err_set(e, "--restart %s: the structure's time %.17g s is not the fluid's "
 		                  "%.17g s", ck->path, s->ib->time, mv_fluid_time(&s->fl));
-	s->q_ring = ck->state[0], s->q_lag = ck->state[1];
-	s->saved_checkpoint_every = (long)ck->state[2];
+	s->q_ring = ck->state[0];
+	s->saved_checkpoint_every = (long)every;
 	return 0;
 }
 
@@ -880,7 +811,7 @@ progress(mv_ibsim *s, long first, long last, double t0, double *tnote)
 	*tnote = now;
 	snprintf(line, sizeof line, "step %ld/%ld, t = %.6g s, %.3g steps/s, ETA %.0f s", n, last,
 	         mv_fluid_time(&s->fl), rate, (double)(last - n) / rate);
-	if (s->nmeter)
+	if (s->ring.n)
 		snprintf(line + strlen(line), sizeof line - strlen(line), ", Q = %.4g ml/s", s->q_ring);
 	s->progress(line);
 }

@@ -1,13 +1,16 @@
 /* ibsim.h: one run as a scene describes it: the fluid, its initial field,
  * the structure, the drive and straightener, the meters, the diagnostics
  * row, and the time loop with its outputs (rows, snapshots, checkpoints),
- * so a whole run is one library call. */
+ * so a whole run is one library call.  What the valve in its chamber
+ * needs beyond that (region names, the ring meter, the starts) is
+ * chamber.h's. */
 #ifndef MV_IBSIM_H
 #define MV_IBSIM_H
 
 #include <signal.h>
 #include <stdio.h>
 
+#include "run/chamber.h"
 #include "run/checkpoint.h"
 #include "base/err.h"
 #include "fluid/fluid.h"
@@ -19,13 +22,18 @@
 #include "stream/stream.h"
 
 #define MV_IBSIM_MAXCOL 20
+/* Parts of a run's wall time (mv_ibsim_cost): the structure's
+ * MV_IB_NCOST (ib.h's order), then the meter, the straightener and the
+ * outputs. */
+#define MV_IBSIM_NCOST (MV_IB_NCOST + 3)
 
 typedef struct {
 	mv_scene sc;
 	mv_fluid fl;
 	mv_drive drive;
 	int have_drive, meter_index, ncol;
-	const char *col[MV_IBSIM_MAXCOL];
+	const char *col[MV_IBSIM_MAXCOL];   /* the diagnostics row's column names */
+	int col_id[MV_IBSIM_MAXCOL];        /* and their entries in ibsim.c's table */
 	mv_ib *ib;                 /* the immersed structure (ib.h), NULL: none */
 	long ncurves;              /* closed curves of a generated structure */
 	double dt_estimate;        /* explicit IB stability estimate (s), 0: none */
@@ -33,15 +41,11 @@ typedef struct {
 	int motion_replaced;       /* the scene's papillary keys changed the stream's motion */
 	int relaxed;               /* start relaxed was solved: relax holds its report */
 	mv_relax_result relax;
-	/* the valve ring meter (meter_ring on): layer 0's partition ring 1 */
-	long nmeter;
-	long *meter_v;             /* its vertices, in ring order */
-	double *meter_X, *meter_U; /* their positions and velocities (3 nmeter) */
-	double meter_sign;         /* +-1: Q forward (toward -drive_axis) */
-	double q_ring;             /* Q after the last step (ml/s, forward > 0) */
-	double q_lag;              /* the ring's Q the next step's straightener uses */
-	/* wall seconds per part, over the steps of mv_ibsim_run (MV_IBSIM_COST_*) */
-	double cost[8];
+	mv_chamber_meter ring;     /* the valve ring meter (meter_ring on) */
+	double q_ring;             /* Q after the last step (ml/s, forward > 0): the
+	                              next step's straightener keeps it */
+	/* wall seconds per part over the steps of mv_ibsim_run (MV_IBSIM_NCOST) */
+	double cost[MV_IBSIM_NCOST];
 	long cost_steps;
 	/* outputs of mv_ibsim_run */
 	mv_pvd field_index, valve_index;
@@ -59,17 +63,13 @@ extern volatile sig_atomic_t mv_ibsim_interrupt;
 int mv_ibsim_init(mv_ibsim *s, const mv_scene *sc, mv_err *e);
 /* The same with the structure: the scene's generated one, or st (taken;
  * the scene's structure must be "stream" then, or a generated one that
- * st is: a checkpoint's).  With dt_auto the scene's
- * dt becomes dt_safety x the estimate (s->sc.dt).  Checks that the
- * structure suits the scene (link_max, need_partition, the stream's box),
- * finds the ring meter, applies the scene's papillary motion and start
- * balanced or relaxed (relaxed: at the motion's t_start positions). */
+ * st is: a checkpoint's).  In this order: checks that the structure
+ * suits the scene (mv_chamber_check_structure), applies the scene's
+ * papillary motion, starts balanced or relaxed (at the motion's t_start
+ * positions), estimates dt there (with dt_auto the scene's dt becomes
+ * dt_factor x the estimate, s->sc.dt), finds the ring meter; then builds
+ * the fluid with that dt. */
 int mv_ibsim_init_structure(mv_ibsim *s, const mv_scene *sc, mv_stream *st, mv_err *e);
-/* What the scene asks of a structure stream st: the partition and targets
- * (need_partition, meter_ring), valve links at most link_max cells of the
- * finest spacing, the stream's box (metadata box) the scene's.  mv-ibamr
- * applies it too, so IBAMR gets only what mv-ibsim would run. */
-int mv_ibsim_check_structure(const mv_scene *sc, const mv_stream *st, mv_err *e);
 void mv_ibsim_free(mv_ibsim *s);
 /* Sets the uniform force for t^{n+1/2} and takes one step (the midpoint
  * IB step of ib.h when there is a structure). */

@@ -1,5 +1,6 @@
 /* scene.c: scene files.  Each key has one entry in keys[] (type, place,
- * value count), so parsing, overrides and printing share one table. */
+ * value count, per axis or not, range), so parsing, overrides, checks and
+ * printing share one table. */
 #include <errno.h>
 #include <math.h>
 #include <stddef.h>
@@ -19,36 +20,48 @@
 enum { T_INT, T_LONG, T_NUM, T_STR, T_BC, T_ONOFF, T_VISC, T_INIT, T_AXIS, T_PLANE, T_PRES,
        T_STRUCT, T_KERNEL, T_INTERP, T_STRAIGHT, T_START, T_NUMS };
 
+/* Each key's facts: its type and place, how many values it takes (an
+ * axis key one per axis of the box, so 2D takes two), and for a number
+ * the range mv_scene_check holds its first value to. */
+enum { ANY, POSITIVE, NONNEG };   /* > 0, >= 0 */
+enum { ONE, PER_AXIS };
+
 typedef struct {
 	const char *key;
-	int type, max;   /* max values (>1: 2D takes max-1 where dim-sized) */
+	int type, max;   /* max values; PER_AXIS: dim of them */
+	int axis;        /* ONE, PER_AXIS */
+	int range;       /* T_NUM: ANY, POSITIVE, NONNEG */
+	long least;      /* T_INT, T_LONG: the smallest value */
 	size_t off;
 } scene_key;
 
-#define K(name, type, max, field) {name, type, max, offsetof(mv_scene, field)}
+#define K(name, type, max, field) {name, type, max, ONE, ANY, 0, offsetof(mv_scene, field)}
+#define AXIS(name, type, field) {name, type, 3, PER_AXIS, ANY, 0, offsetof(mv_scene, field)}
+#define NUM(name, max, range, field) {name, T_NUM, max, ONE, range, 0, offsetof(mv_scene, field)}
 static const scene_key keys[] = {
 	K("dim", T_INT, 1, dim),
-	K("n", T_INT, 3, n),
-	K("lo", T_NUM, 3, lo),
-	K("size", T_NUM, 3, size),
-	K("bc", T_BC, 3, bc),
-	K("rho", T_NUM, 1, rho),
-	K("mu", T_NUM, 1, mu),
-	K("dt", T_NUM, 1, dt),
-	K("t_end", T_NUM, 1, t_end),
+	/* the grid's n is at least 4 a side (the ib5 kernel's reach) */
+	{"n", T_INT, 3, PER_AXIS, ANY, 4, offsetof(mv_scene, n)},
+	AXIS("lo", T_NUM, lo),
+	AXIS("size", T_NUM, size),
+	AXIS("bc", T_BC, bc),
+	NUM("rho", 1, POSITIVE, rho),
+	NUM("mu", 1, NONNEG, mu),
+	NUM("dt", 1, POSITIVE, dt),
+	NUM("t_end", 1, NONNEG, t_end),
 	K("t_start", T_NUM, 1, t_start),
 	K("convection", T_ONOFF, 1, convection),
 	K("viscosity", T_VISC, 1, viscosity),
 	K("pressure", T_PRES, 1, pressure),
-	K("explicit_limit", T_NUM, 1, explicit_limit),
-	K("cfl_max", T_NUM, 1, cfl_max),
+	NUM("explicit_limit", 1, NONNEG, explicit_limit),
+	NUM("cfl_max", 1, POSITIVE, cfl_max),
 	K("init", T_INIT, 1, init),
 	K("init_plane", T_PLANE, 1, plane),
 	K("init_u", T_NUM, 1, init_u),
 	K("init_waves", T_NUM, 1, init_waves),
 	K("init_delta", T_NUM, 1, init_delta),
 	K("init_eps", T_NUM, 1, init_eps),
-	K("force", T_NUM, 3, force),
+	AXIS("force", T_NUM, force),
 	K("drive", T_STR, 1, drive),
 	K("drive_axis", T_AXIS, 1, drive_axis),
 	K("straightener", T_ONOFF, 1, straightener),
@@ -67,14 +80,14 @@ static const scene_key keys[] = {
 	K("kernel", T_KERNEL, 1, kernel),
 	K("interpolation", T_INTERP, 1, interpolation),
 	K("layers", T_LONG, 1, layers),
-	K("spacing", T_NUM, 1, spacing),
-	K("ds", T_NUM, 1, ds),
-	K("radius", T_NUM, 2, radius),
-	K("centre", T_NUM, 3, centre),
-	K("stiffness", T_NUM, 1, stiffness),
-	K("wall_margin", T_NUM, 1, wall_margin),
+	NUM("spacing", 1, POSITIVE, spacing),
+	NUM("ds", 1, POSITIVE, ds),
+	NUM("radius", 2, POSITIVE, radius),
+	AXIS("centre", T_NUM, centre),
+	NUM("stiffness", 1, NONNEG, stiffness),
+	NUM("wall_margin", 1, NONNEG, wall_margin),
 	K("dt_auto", T_ONOFF, 1, dt_auto),
-	K("dt_safety", T_NUM, 1, dt_safety),
+	NUM("dt_factor", 1, POSITIVE, dt_factor),
 	K("structure_every", T_LONG, 1, structure_every),
 	K("meter_ring", T_ONOFF, 1, meter_ring),
 	K("straightener_flux", T_STRAIGHT, 1, straightener_flux),
@@ -138,7 +151,7 @@ defaults(mv_scene *sc)
 	                 .init_eps = 0.05, .drive_axis = 2, .meter_axis = -1, .diag_every = 1,
 	                 .output_axis = -1, .kernel = MV_KERNEL_IB5, .layers = 1, .spacing = 0.5,
 	                 .ds = 0.5, .radius = {0.25, 0}, .centre = {0.5, 0.5, 0.5}, .stiffness = 1e6,
-	                 .dt_safety = 10};
+	                 .dt_factor = 10};
 	for (d = 0; d < 3; d++)
 		sc->n[d] = 32, sc->size[d] = 1;
 	for (d = 0; d < 3; d++)
@@ -206,8 +219,7 @@ put(mv_scene *sc, const scene_key *k, int i, const char *tok, const char *where,
 		return 0;
 	case T_INT:
 	case T_LONG:
-		/* the grid's n is at least 4 a side (the ib5 kernel's reach) */
-		lo = !strcmp(k->key, "n") ? 4 : 0;
+		lo = k->least;
 		if (mv_opt_long(tok, &lv) || lv < lo || lv > 1L << 30)
 			return mv_err_set(e, "%s: %s: expected a whole number >= %ld, got '%s'", where, k->key, lo,
 			                  tok);
@@ -224,16 +236,36 @@ put(mv_scene *sc, const scene_key *k, int i, const char *tok, const char *where,
 	}
 }
 
+/* Old names a scene or a script may still use, and the keys they are. */
+static const struct {
+	const char *old, *key;
+} renamed[] = {
+	{"dt_safety", "dt_factor"},   /* it multiplies the estimate: mostly by 10 */
+};
+
+/* The index in keys[] of key or of the key it is an old name of (NKEYS:
+ * none). */
+static size_t
+key_index(const char *key)
+{
+	size_t i;
+
+	for (i = 0; i < sizeof renamed / sizeof renamed[0]; i++)
+		if (!strcmp(renamed[i].old, key))
+			key = renamed[i].key;
+	for (i = 0; i < NKEYS && strcmp(keys[i].key, key); i++)
+		;
+	return i;
+}
+
 /* key and its values (whitespace- or comma-separated in vals). */
 static int
 assign(mv_scene *sc, const char *key, char *vals, const char *where, int line, mv_err *e)
 {
 	char *tok, *save;
-	size_t i;
+	size_t i = key_index(key);
 	int n = 0;
 
-	for (i = 0; i < NKEYS && strcmp(keys[i].key, key); i++)
-		;
 	if (i == NKEYS)
 		return mv_err_set(e, "%s: unknown scene key '%s' (see mv-scene(5))", where, key);
 	for (tok = strtok_r(vals, " \t\r\n,", &save); tok; tok = strtok_r(NULL, " \t\r\n,", &save)) {
@@ -345,13 +377,11 @@ mv_scene_set(mv_scene *sc, const char *keyval, mv_err *e)
 static int
 check_counts(const mv_scene *sc, mv_err *e)
 {
-	static const char *const per_axis[] = {"n", "lo", "size", "bc", "force", "centre"};
-	size_t i, j;
+	size_t i;
 
 	for (i = 0; i < NKEYS; i++)
-		for (j = 0; j < sizeof per_axis / sizeof *per_axis; j++)
-			if (!strcmp(keys[i].key, per_axis[j]) && sc->given[i] && sc->given[i] != sc->dim)
-				return mv_err_set(e, "%s: %s: %d value%s for a %dD box: expected %d, one per axis",
+		if (keys[i].axis == PER_AXIS && sc->given[i] && sc->given[i] != sc->dim)
+			return mv_err_set(e, "%s: %s: %d value%s for a %dD box: expected %d, one per axis",
 				                  sc->source, keys[i].key, sc->given[i], sc->given[i] > 1 ? "s" : "",
 				                  sc->dim, sc->dim);
 	return 0;
@@ -361,10 +391,8 @@ check_counts(const mv_scene *sc, mv_err *e)
 static const char *
 key_where(const mv_scene *sc, const char *key, char *buf, size_t size)
 {
-	size_t i;
+	size_t i = key_index(key);
 
-	for (i = 0; i < NKEYS && strcmp(keys[i].key, key); i++)
-		;
 	if (i < NKEYS && sc->line[i] < 0)
 		snprintf(buf, size, "--set");
 	else if (i < NKEYS && sc->line[i] > 0)
@@ -374,28 +402,19 @@ key_where(const mv_scene *sc, const char *key, char *buf, size_t size)
 	return buf;
 }
 
-/* Number keys and their ranges: value > lo (strict) or >= lo. */
+/* Number keys in their ranges (keys[]: the first value). */
 static int
 check_ranges(const mv_scene *sc, mv_err *e)
 {
-	static const struct {
-		const char *key;
-		double lo;
-		int strict;
-	} r[] = {{"rho", 0, 1}, {"mu", 0, 0}, {"dt", 0, 1}, {"t_end", 0, 0}, {"cfl_max", 0, 1},
-	         {"explicit_limit", 0, 0}, {"spacing", 0, 1}, {"ds", 0, 1}, {"radius", 0, 1},
-	         {"stiffness", 0, 0}, {"wall_margin", 0, 0}, {"dt_safety", 0, 1}};
 	char buf[600];
-	size_t i, k;
+	size_t i;
 
-	for (i = 0; i < sizeof r / sizeof r[0]; i++) {
-		double v;
-		for (k = 0; k < NKEYS && strcmp(keys[k].key, r[i].key); k++)
-			;
-		v = *(const double *)((const char *)sc + keys[k].off);
-		if (r[i].strict ? !(v > r[i].lo) : !(v >= r[i].lo))
-			return mv_err_set(e, "%s: %s %g: expected %s %g", key_where(sc, r[i].key, buf, sizeof buf),
-			                  r[i].key, v, r[i].strict ? ">" : ">=", r[i].lo);
+	for (i = 0; i < NKEYS; i++) {
+		const scene_key *k = &keys[i];
+		double v = k->range ? *(const double *)((const char *)sc + k->off) : 0;
+		if (k->range == POSITIVE ? !(v > 0) : k->range == NONNEG ? !(v >= 0) : 0)
+			return mv_err_set(e, "%s: %s %g: expected %s 0", key_where(sc, k->key, buf, sizeof buf),
+			                  k->key, v, k->range == POSITIVE ? ">" : ">=");
 	}
 	if (!(sc->radius[1] >= 0))
 		return mv_err_set(e, "%s: radius: the second semi-axis must be >= 0",
@@ -459,6 +478,16 @@ mv_scene_check(const mv_scene *sc, mv_err *e)
 	return 0;
 }
 
+double
+mv_scene_grid_h(const mv_scene *sc)
+{
+	double h = INFINITY;
+
+	for (int d = 0; d < sc->dim; d++)
+		h = fmin(h, sc->size[d] / sc->n[d]);
+	return h;
+}
+
 void
 mv_scene_fluid_opts(const mv_scene *sc, mv_fluid_opts *o)
 {
@@ -483,7 +512,7 @@ mv_scene_print(const mv_scene *sc, FILE *f, const char *lead)
 	for (i = 0; i < NKEYS; i++) {
 		const scene_key *k = &keys[i];
 		const char *base = (const char *)sc + k->off, *const *w = words_of(k->type);
-		int j, n = k->max == 3 ? sc->dim : k->max;
+		int j, n = k->axis == PER_AXIS ? sc->dim : k->max;
 		fprintf(f, "%s%s", lead, k->key);
 		for (j = 0; j < n; j++) {
 			if (k->type == T_PLANE) {

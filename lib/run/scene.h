@@ -54,8 +54,8 @@ typedef struct {
 	double centre[3];        /* cm */
 	double stiffness;        /* total link kappa over the layers, dyn/cm */
 	double wall_margin;      /* cm a point must keep from walls */
-	int dt_auto;             /* on: dt = dt_safety x the IB stability estimate */
-	double dt_safety;
+	int dt_auto;             /* on: dt = dt_factor x the IB stability estimate */
+	double dt_factor;        /* (the old name dt_safety is read as it) */
 	long structure_every;    /* Lagrangian snapshot (mv stream + VTK) every N steps */
 	/* the valve in its chamber (data/scenes/chamber.scene) */
 	int meter_ring;          /* on: Q, the flux through the valve ring (meter.h) */
@@ -92,6 +92,8 @@ int mv_scene_load_set(mv_scene *sc, const char *name, const char *const *sets, i
 int mv_scene_set(mv_scene *sc, const char *keyval, mv_err *e);
 /* Cross-key checks (counts against dim, positive sizes, ...). */
 int mv_scene_check(const mv_scene *sc, mv_err *e);
+/* The finest grid spacing (cm): what a structure's spacing is held to. */
+double mv_scene_grid_h(const mv_scene *sc);
 /* The fluid options the scene implies. */
 void mv_scene_fluid_opts(const mv_scene *sc, mv_fluid_opts *o);
 /* Writes every key and its value, one per line, prefixed by lead. */

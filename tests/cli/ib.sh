@@ -42,7 +42,7 @@ check "structure from stdin runs like the generated one (step 50 row)" \
 $S --scene membrane2d --steps 50 $T/s.mv >$T/r2
 check "structure file operand = stdin" test "$(grep '^50 ' $T/r2)" = "$(grep '^50 ' $T/r)"
 
-# dt auto: dt_safety (10) times the estimate; a larger dt warns
+# dt auto: dt_factor (10) times the estimate; a larger dt warns
 $S --scene membrane2d --dt auto --steps 1 >$T/auto
 check "--dt auto: dt = 10 x the estimate" awk '/^# structure/ { d = $8; e = $13 } END { exit !(d > 0 && d / e > 9.999 && d / e < 10.001) }' $T/auto
 $S --scene membrane2d --dt 1e-4 --steps 1 >/dev/null 2>$T/w

@@ -128,6 +128,18 @@ $S --scene duct --set n=16,16,8 --set drive=$T/drive.txt --print-scene >$T/p1.sc
 $S --scene $T/p1.scene --print-scene >$T/p2.scene
 check "--print-scene round-trips" cmp -s $T/p1.scene $T/p2.scene
 check "--print-scene shows overrides" grep -q '^n 16 16 8$' $T/p1.scene
+# a 2D scene's papillary_shift (not one value per axis) prints its three
+# numbers, which read back; an axis key prints two
+$S --scene membrane2d --set papillary_shift=0.1,0.2,0.3 --set papillary_times=0,1,2,3,4 \
+	--print-scene >$T/p2d1.scene
+$S --scene $T/p2d1.scene --print-scene >$T/p2d2.scene 2>$T/p2d.err
+check "--print-scene 2D: papillary_shift prints 3 numbers" grep -q '^papillary_shift 0.1 0.2 0.3$' $T/p2d1.scene
+check "--print-scene 2D: centre prints 2 (one per axis)" grep -q '^centre [^ ]* [^ ]*$' $T/p2d1.scene
+check "--print-scene 2D with papillary_shift round-trips" cmp -s $T/p2d1.scene $T/p2d2.scene
+# dt_factor's old name dt_safety is read as it
+$S --scene duct --set dt_safety=7 --print-scene >$T/old.scene
+check "dt_safety (old name) sets dt_factor" grep -q '^dt_factor 7$' $T/old.scene
+check "--print-scene names dt_factor, not dt_safety" sh -c "! grep -q dt_safety $T/old.scene"
 
 # The drive from mv-pressure: its Fourier series (-c) and its own table of
 # the same series at the half steps give the same flow (table: 10 digits)
