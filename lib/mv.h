@@ -85,11 +85,13 @@
 #include "ib/dfib.h"
 #include "ib/meter.h"
 #include "ib/ib.h"
-/* run/: the run: scenes, checkpoints, snapshots, the time loop, IBAMR export */
+/* run/: the run: scenes, checkpoints, snapshots, the valve in its chamber, the
+ * time loop, IBAMR export */
 #include "run/scene.h"
 #include "run/membrane.h"
 #include "run/checkpoint.h"
 #include "run/snapshot.h"
+#include "run/chamber.h"
 #include "run/ibsim.h"
 #include "run/ibamr.h"
 

@@ -116,6 +116,32 @@ expect_fail "a membrane's restart with another stiffness (its structure is the c
 	$M --set stiffness=2 --restart $T/m.ckpt --steps 1
 $M --restart $T/m.ckpt --steps 1 >/dev/null
 check "... and with the run's own keys it goes on" test $? -eq 0
+# a checkpoint from before the ring flux's copy went (state 3: Q, the
+# copy, checkpoint_every) still restarts, and as the new one does;
+# old_ckpt IN OUT [SECOND]: IN's state as 3 values, the second SECOND
+# (default the first), its checksum (FNV-1a 64) made again
+old_ckpt() {
+	python3 - "$@" <<'EOF'
+import re, sys
+b = open(sys.argv[1], 'rb').read()
+body = b[:b.rindex(b'checksum ')]
+m = re.search(rb'\nstate 2 (\S+) (\S+)\nstructure \d+\n', body)
+second = sys.argv[3].encode() if len(sys.argv) > 3 else m.group(1)
+body = body[:m.start(1) - 2] + b'3 ' + m.group(1) + b' ' + second + b' ' + body[m.start(2):]
+h = 0xcbf29ce484222325
+for c in body:
+    h = ((h ^ c) * 0x100000001b3) & 0xffffffffffffffff
+open(sys.argv[2], 'wb').write(body + b'checksum %016x\nend\n' % h)
+EOF
+}
+old_ckpt $T/m.ckpt $T/m3.ckpt
+$M --restart $T/m.ckpt --steps 5 --checkpoint $T/m2r.ckpt | grep -v '^#' >$T/m2.out
+$M --restart $T/m3.ckpt --steps 5 --checkpoint $T/m3r.ckpt | grep -v '^#' >$T/m3.out
+check "an old checkpoint (state 3, the copy of Q) restarts as the new one does: rows, checkpoint" \
+	sh -c "grep -aq '^state 3 ' $T/m3.ckpt && [ -s $T/m3.out ] && cmp -s $T/m2.out $T/m3.out && cmp -s $T/m2r.ckpt $T/m3r.ckpt"
+old_ckpt $T/m.ckpt $T/m4.ckpt 0x1p+0
+expect_fail "... one whose second value is not the first: refused" 1 \
+	"m4.ckpt: 3 state values, expected 2 \(or 3, the second the first\)" $M --restart $T/m4.ckpt --steps 1
 
 # --- 3. a run continued to a later t_end, appended to its first part ---
 $S --steps 50 --set diag_every=10 --checkpoint-every 20 --checkpoint $T/ref.ckpt $T/v.mv >$T/ref
@@ -133,6 +159,6 @@ check "... the header once, then one line saying where it goes on" \
 $B/mv-flux --period "$(awk -v d="$dt" 'BEGIN { printf "%.17g", 25 * d }')" $T/flow.txt >$T/fx
 check "... mv-flux reads the joined series (2 beats)" sh -c "[ \$? -eq 0 ] && grep -q '^all ' $T/fx"
 check "... checkpoint_every 20 carried over: the restart's checkpoint keeps it" \
-	sh -c "grep -a '^state 3 ' $T/c.ckpt | grep -q ' 0x1.4p+4\$'"
+	sh -c "grep -a '^state 2 ' $T/c.ckpt | grep -q ' 0x1.4p+4\$'"
 check "... the restart's last state is at step 50, in the file it started from" test "$(step_of $T/c.ckpt)" = 50
 check "... and equals the uninterrupted run's, byte for byte" cmp -s $T/c.ckpt $T/ref.ckpt
