@@ -243,7 +243,7 @@ wall_slip(const mv_fluid *fl, int c, int d)
 
 	for (r = 0; r < rows; r++) {
 		int i, ijk[3], side;
-		long base = mv_grid_row(s, r, &ijk[1], &ijk[2]);
+		mv_grid_row(s, r, &ijk[1], &ijk[2]);   /* the row's j, k; its base index is not needed */
 		for (i = s->lo[0]; i < s->lo[0] + s->cnt[0]; i++) {
 			ijk[0] = i;
 			for (side = 0; side < 2; side++) {
@@ -261,7 +261,6 @@ wall_slip(const mv_fluid *fl, int c, int d)
 				worst = fmax(worst, f * fabs(1.5 * gr[0] - 0.5 * gr[1]));
 			}
 		}
-		(void)base;
 	}
 	return worst;
 }
@@ -360,7 +359,7 @@ mv_fluid_guard(const mv_fluid *fl, double cfl_max, mv_err *e)
 {
 	const mv_grid *g = &fl->g;
 	double cfl = 0, ss, am[3];
-	int c, at[3];
+	int c, fast, at[3];
 
 	for (c = 0; c < g->dim; c++) {
 		norms(&g->u[c], fl->u[c], &ss, &am[c]);
@@ -373,11 +372,10 @@ mv_fluid_guard(const mv_fluid *fl, double cfl_max, mv_err *e)
 	}
 	if (cfl <= cfl_max)
 		return 0;
-	for (c = 1, at[0] = 0; c < g->dim; c++)
-		if (am[c] / g->h[c] > am[at[0]] / g->h[at[0]])
-			at[0] = c;
-	c = at[0];
-	mv_grid_absmax(&g->u[c], fl->u[c], at);
+	for (c = 1, fast = 0; c < g->dim; c++)
+		if (am[c] / g->h[c] > am[fast] / g->h[fast])
+			fast = c;
+	mv_grid_absmax(&g->u[fast], fl->u[fast], at);
 	return mv_err_set(e, "step %ld, t = %.9g s: CFL %.3g > limit %g (|%c velocity| %.4g cm/s at face (%d, %d, %d))",
-	                  fl->step, mv_fluid_time(fl), cfl, cfl_max, axis_name[c], am[c], at[0], at[1], at[2]);
+	                  fl->step, mv_fluid_time(fl), cfl, cfl_max, axis_name[fast], am[fast], at[0], at[1], at[2]);
 }
