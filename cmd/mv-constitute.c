@@ -77,8 +77,7 @@ one_option(void *ctx, int c, const char *arg)
 			mv_cli_opterr("--pressure-dyn %s: expected a number (dyn/cm^2)", arg);
 		break;
 	case O_TANGENT:
-		if (mv_opt_long(arg, &o->so.nw.track) || o->so.nw.track < 0)
-			mv_cli_opterr("--tangent %s: expected an integer >= 0", arg);
+		mv_cli_opt_long("tangent", arg, 0, LONG_MAX, &o->so.nw.track);
 		break;
 	case O_NORELAX:
 		o->no_relax = 1;

@@ -78,8 +78,7 @@ one_option(void *ctx, int c, const char *arg)
 			mv_cli_opterr("--pressure-dyn %s: expected a number (dyn/cm^2)", arg);
 		break;
 	case O_SEED:
-		if (mv_opt_long(arg, &o->seed) || o->seed < 0)
-			mv_cli_opterr("--seed %s: expected an integer >= 0", arg);
+		mv_cli_opt_long("seed", arg, 0, LONG_MAX, &o->seed);
 		break;
 	case O_CHECK: o->check = 1; break;
 	case O_RECIPE: o->recipe = 1; break;

@@ -162,12 +162,10 @@ optimizer_option(options *o, int c, const char *arg)
 		break;
 	case O_XTOL: positive("--xtol", arg, &o->fo.xtol_rel, 0); break;
 	case O_MAXEVAL:
-		if (mv_opt_long(arg, &o->fo.maxeval) || o->fo.maxeval < 1 || o->fo.maxeval > 100000)
-			mv_cli_opterr("--max-eval %s: expected an integer in 1 .. 100000", arg);
+		mv_cli_opt_long("max-eval", arg, 1, 100000, &o->fo.maxeval);
 		break;
 	case O_SEED:
-		if (mv_opt_long(arg, &o->seed) || o->seed < 0)
-			mv_cli_opterr("--seed %s: expected an integer >= 0", arg);
+		mv_cli_opt_long("seed", arg, 0, LONG_MAX, &o->seed);
 		break;
 	case O_FD: positive("--compare-fd", arg, &o->gradient_fd, 0); break;
 	default: mv_cli_badopt(c);

@@ -45,14 +45,6 @@ usage(void)
 	       mv_cli_name(), mv_cli_name(), purpose);
 }
 
-/* A positive number option, or an option error. */
-static void
-positive(const char *name, const char *arg, double *v, const char *unit)
-{
-	if (mv_opt_double(arg, v) || !(*v > 0))
-		mv_cli_opterr("--%s %s: expected a number > 0 (%s)", name, arg, unit);
-}
-
 /* Parses the options into o; returns -1 to go on, else the exit status. */
 static int
 parse(int argc, char **argv, opts *o)
@@ -70,15 +62,15 @@ parse(int argc, char **argv, opts *o)
 
 	while ((c = getopt_long(argc, argv, "hV", longopts, NULL)) != -1) {
 		switch (c) {
-		case 'T': positive("period", optarg, &o->period, "s"); break;
+		case 'T': mv_cli_opt_positive("period", optarg, "s", &o->period); break;
 		case 's': o->skip_first = 1; break;
-		case 'W': positive("slices", optarg, &o->slice, "s"); break;
+		case 'W': mv_cli_opt_positive("slices", optarg, "s", &o->slice); break;
 		case 'r': o->ring = optarg; break;
 		case 'P': o->paper = 1; break;
-		case 'A': positive("area", optarg, &o->area, "cm^2"); break;
-		case 'R': positive("mean-radius", optarg, &o->rbar, "cm"); break;
-		case 'd': positive("rho", optarg, &o->rho, "g/cm^3"); break;
-		case 'm': positive("mu", optarg, &o->mu, "Poise"); break;
+		case 'A': mv_cli_opt_positive("area", optarg, "cm^2", &o->area); break;
+		case 'R': mv_cli_opt_positive("mean-radius", optarg, "cm", &o->rbar); break;
+		case 'd': mv_cli_opt_positive("rho", optarg, "g/cm^3", &o->rho); break;
+		case 'm': mv_cli_opt_positive("mu", optarg, "Poise", &o->mu); break;
 		case 'w': o->wav = optarg; break;
 		case 'p': o->plot = optarg; break;
 		default:

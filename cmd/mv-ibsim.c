@@ -47,16 +47,6 @@ usage(void)
 	       mv_cli_name(), mv_cli_name(), purpose);
 }
 
-static int
-count_opt(const char *name, const char *arg, long min, long *v)
-{
-	if (mv_opt_long(arg, v) || *v < min) {
-		mv_cli_opterr("--%s %s: expected a whole number >= %ld", name, arg, min);
-		return 1;
-	}
-	return 0;
-}
-
 /* libgomp fails inside its thread start-up far beyond this (-j 100000:
  * a segfault); no machine this runs on has more cores. */
 #define MAX_THREADS 1024
@@ -65,8 +55,7 @@ static void
 threads_opt(const char *arg, options *o)
 {
 	o->threads_set = 1;
-	if (!count_opt("threads", arg, 1, &o->threads) && o->threads > MAX_THREADS)
-		mv_cli_opterr("--threads %s: expected at most %d", arg, MAX_THREADS);
+	mv_cli_opt_long("threads", arg, 1, MAX_THREADS, &o->threads);
 }
 
 /* Returns -1 to go on, else the exit status. */
@@ -98,9 +87,9 @@ parse(int argc, char **argv, options *o)
 				o->sets[o->nsets++] = optarg;
 			break;
 		case 'j': threads_opt(optarg, o); break;
-		case 'n': count_opt("steps", optarg, 0, &o->steps); break;
-		case 'c': count_opt("checkpoint-every", optarg, 0, &o->ckpt_every); break;
-		case 'o': count_opt("output-every", optarg, 0, &o->out_every); break;
+		case 'n': mv_cli_opt_long("steps", optarg, 0, LONG_MAX, &o->steps); break;
+		case 'c': mv_cli_opt_long("checkpoint-every", optarg, 0, LONG_MAX, &o->ckpt_every); break;
+		case 'o': mv_cli_opt_long("output-every", optarg, 0, LONG_MAX, &o->out_every); break;
 		case 'C': o->checkpoint = optarg; break;
 		case 'r': o->restart = optarg; break;
 		case 'm': o->measure = 1; break;

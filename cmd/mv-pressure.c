@@ -58,14 +58,11 @@ parse(int argc, char **argv, opts *o)
 				mv_cli_opterr("--smooth %s: expected a half-width >= 0 (s)", optarg);
 			break;
 		case 'n':
-			if (mv_opt_long(optarg, &v) || v < 0 || v > 1000000)
-				mv_cli_opterr("--harmonics %s: expected an integer 0..1000000", optarg);
-			else
+			if (!mv_cli_opt_long("harmonics", optarg, 0, 1000000, &v))
 				o->p.harmonics = (int)v;
 			break;
 		case 'm':
-			if (mv_opt_long(optarg, &o->p.samples) || o->p.samples < 4 || o->p.samples > (1L << 26))
-				mv_cli_opterr("--samples %s: expected an integer 4..2^26", optarg);
+			mv_cli_opt_long("samples", optarg, 4, 1L << 26, &o->p.samples);
 			break;
 		case 'c': o->coefficients = 1; break;
 		case 'd':

@@ -40,8 +40,8 @@ main(int argc, char **argv)
 	while ((c = getopt_long(argc, argv, "N:hV", longopts, NULL)) != -1) {
 		switch (c) {
 		case 'N':
-			if (mv_opt_long(optarg, &o.N) || o.N < 4 || o.N % 2 || o.N > 1L << 24)
-				mv_cli_opterr("-N %s: expected an even number of points, 4 .. %ld", optarg, 1L << 24);
+			if (!mv_cli_opt_long("N", optarg, 4, 1L << 24, &o.N) && o.N % 2)
+				mv_cli_opterr("-N %s: expected an even number of points", optarg);
 			break;
 		case 'r':
 			if (mv_opt_double(optarg, &o.radius) || o.radius <= 0)

@@ -142,8 +142,7 @@ main(int argc, char **argv)
 	while ((c = getopt_long(argc, argv, "qhV", longopts, NULL)) != -1) {
 		switch (c) {
 		case 'l':
-			if (mv_opt_long(optarg, &o.layers) || o.layers < 1 || o.layers > 1000)
-				mv_cli_opterr("--layers %s: expected an integer in 1..1000", optarg);
+			mv_cli_opt_long("layers", optarg, 1, 1000, &o.layers);
 			break;
 		case 's':
 			mv_cli_opt_positive("spacing", optarg, "cm", &o.spacing);

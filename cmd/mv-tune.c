@@ -89,8 +89,7 @@ parse(options *o, int argc, char **argv)
 				o->sets[o->nsets++] = optarg;
 			break;
 		case 'o':
-			if (mv_opt_long(optarg, &o->port) || o->port < 0 || o->port > 65535)
-				mv_cli_opterr("--port %s: expected an integer in [0, 65535]", optarg);
+			mv_cli_opt_long("port", optarg, 0, 65535, &o->port);
 			break;
 		case 'O': o->open = 1; break;
 		case 'q': o->quiet = 1; break;

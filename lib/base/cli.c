@@ -220,3 +220,20 @@ mv_cli_opt_positive(const char *opt, const char *arg, const char *unit, double *
 	if (mv_opt_double(arg, v) || !(*v > 0))
 		mv_cli_opterr("--%s %s: expected a number > 0 (%s)", opt, arg, unit);
 }
+
+int
+mv_cli_opt_long(const char *opt, const char *arg, long lo, long hi, long *v)
+{
+	const char *dashes = opt[0] && !opt[1] ? "-" : "--";
+	long l;
+
+	if (!mv_opt_long(arg, &l) && l >= lo && l <= hi) {
+		*v = l;
+		return 0;
+	}
+	if (hi == LONG_MAX)
+		mv_cli_opterr("%s%s %s: expected an integer >= %ld", dashes, opt, arg, lo);
+	else
+		mv_cli_opterr("%s%s %s: expected an integer in %ld..%ld", dashes, opt, arg, lo, hi);
+	return 1;
+}

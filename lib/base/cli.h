@@ -4,6 +4,8 @@
 #ifndef MV_CLI_H
 #define MV_CLI_H
 
+#include <limits.h>   /* LONG_MAX: mv_cli_opt_long without an upper bound */
+
 /* Remembers the program name (basename of argv[0]) and its command line. */
 void mv_cli_init(int argc, char **argv);
 /* Unless OMP_WAIT_POLICY or GOMP_SPINCOUNT is set: sets OMP_WAIT_POLICY
@@ -42,5 +44,10 @@ int mv_cli_close_stdout(void);
 /* Parses the value arg of option --opt into *v, recording an option error
  * "--opt arg: expected a number > 0 (unit)" unless it is finite and > 0. */
 void mv_cli_opt_positive(const char *opt, const char *arg, const char *unit, double *v);
+/* Parses the value arg of option opt (its name without dashes; one
+ * letter is a short option) into *v, recording an option error
+ * "--opt arg: expected an integer in lo..hi" (">= lo" where hi is
+ * LONG_MAX) unless it is a whole number in lo..hi.  Returns 0 if taken. */
+int mv_cli_opt_long(const char *opt, const char *arg, long lo, long hi, long *v);
 
 #endif

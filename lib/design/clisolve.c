@@ -29,13 +29,6 @@ mv_clisolve_defaults(mv_clisolve *c, long maxcont, double p_easy)
 }
 
 static void
-opt_count(const char *name, const char *arg, long lo, long *v)
-{
-	if (mv_opt_long(arg, v) || *v < lo)
-		mv_cli_opterr("--%s %s: expected an integer >= %ld", name, arg, lo);
-}
-
-static void
 opt_nonneg(const char *name, const char *arg, int zero_ok, double *v)
 {
 	if (mv_opt_double(arg, v) || *v < 0 || (!zero_ok && *v == 0))
@@ -60,14 +53,14 @@ mv_clisolve_option(mv_clisolve *c, int code, const char *arg)
 	switch (code) {
 	case MV_SO_TOL: opt_nonneg("tol", arg, 0, &c->nw.tol); break;
 	case MV_SO_RTOL: opt_nonneg("rtol", arg, 1, &c->nw.rtol); break;
-	case MV_SO_POLISH: opt_count("polish", arg, 0, &c->nw.polish); break;
+	case MV_SO_POLISH: mv_cli_opt_long("polish", arg, 0, LONG_MAX, &c->nw.polish); break;
 	case MV_SO_STALL: opt_nonneg("stall", arg, 1, &c->nw.stall); break;
-	case MV_SO_MAXIT: opt_count("max-iter", arg, 1, &c->nw.maxit); break;
-	case MV_SO_CONT: opt_count("max-continuations", arg, 0, &c->nw.maxcont); break;
-	case MV_SO_KRYLOV: opt_count("krylov", arg, 0, &c->nw.krylov); break;
-	case MV_SO_REFINE: opt_count("refine", arg, 0, &c->refine); break;
+	case MV_SO_MAXIT: mv_cli_opt_long("max-iter", arg, 1, LONG_MAX, &c->nw.maxit); break;
+	case MV_SO_CONT: mv_cli_opt_long("max-continuations", arg, 0, LONG_MAX, &c->nw.maxcont); break;
+	case MV_SO_KRYLOV: mv_cli_opt_long("krylov", arg, 0, LONG_MAX, &c->nw.krylov); break;
+	case MV_SO_REFINE: mv_cli_opt_long("refine", arg, 0, LONG_MAX, &c->refine); break;
 	case MV_SO_HALVE:
-		opt_count("max-halvings", arg, 0, &v);
+		mv_cli_opt_long("max-halvings", arg, 0, LONG_MAX, &v);
 		c->nw.maxhalve = v > 60 ? 60 : (int)v;
 		break;
 	case MV_SO_EASY:

@@ -44,7 +44,7 @@ for p in mv-ring mv-mesh mv-info; do
 	check "$p -V prints the version" [ $? -eq 0 ]
 	expect_fail "$p --no-such-option exits 2" 2 "Try '$p --help'" "$B/$p" --no-such-option
 done
-expect_fail "mv-ring -N 7 is a usage error" 2 "^mv-ring: -N 7: expected an even number" "$B/mv-ring" -N 7
+expect_fail "mv-ring -N 7 is a usage error" 2 "^mv-ring: -N 7: expected an even number of points$" "$B/mv-ring" -N 7
 expect_fail "mv-ring reports every option error" 2 "^mv-ring: --dip 2" "$B/mv-ring" -N 7 --dip 2
 grep -q "^mv-ring: -N 7" "$T/err"; check "... including the first one" [ $? -eq 0 ]
 expect_fail "mv-ring --radius abc" 2 "^mv-ring: --radius abc: expected a positive length" "$B/mv-ring" --radius abc
