@@ -10,29 +10,12 @@
 
 #include "base/cli.h"
 #include "base/opt.h"
+#include "base/text.h"
 #include "base/version.h"
 
 static const char *prog = "mv";
 static char cmdline[4096];
 static int nopterr;
-
-/* src into dst (size > 0) with its control bytes as \xHH, cut short to
- * fit; returns the length written. */
-static size_t
-shown(char *dst, size_t size, const char *src)
-{
-	size_t n = 0;
-
-	for (; *src && n + 4 < size; src++) {
-		unsigned char ch = (unsigned char)*src;
-		if (ch < 0x20 || ch == 0x7f)
-			n += (size_t)snprintf(dst + n, size - n, "\\x%02X", ch);
-		else
-			dst[n++] = (char)ch;
-	}
-	dst[n] = 0;
-	return n;
-}
 
 void
 mv_cli_init(int argc, char **argv)
@@ -47,12 +30,12 @@ mv_cli_init(int argc, char **argv)
 		argv[0] = slash ? slash + 1 : argv[0];   /* getopt's messages name prog, not a path */
 	}
 	cmdline[0] = 0;
-	/* shown(): a newline in an argument (a path) would end the provenance
+	/* shown as \xHH: a newline in an argument (a path) would end the provenance
 	 * comment and put the rest of the line into the stream as data */
 	for (i = 0; i < argc && len + 2 < sizeof cmdline; i++) {
 		if (i)
 			cmdline[len++] = ' ';
-		len += shown(cmdline + len, sizeof cmdline - len, i ? argv[i] : prog);
+		len += mv_text_shown(cmdline + len, sizeof cmdline - len, i ? argv[i] : prog, 0);
 	}
 }
 
@@ -109,7 +92,7 @@ vsay(const char *fmt, va_list ap)
 	char msg[2048], out[4 * sizeof msg];
 
 	vsnprintf(msg, sizeof msg, fmt, ap);
-	shown(out, sizeof out, msg);
+	mv_text_shown(out, sizeof out, msg, 0);
 	fprintf(stderr, "%s: %s\n", prog, out);
 }
 

@@ -1,4 +1,5 @@
-/* text.c: reading blank-separated plain-text tables line by line. */
+/* text.c: reading blank-separated plain-text tables line by line; input
+ * quoted in messages, its control bytes shown. */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -73,4 +74,20 @@ mv_text_close(mv_text *r)
 		fclose(r->f);
 	free(r->buf);
 	memset(r, 0, sizeof *r);
+}
+
+size_t
+mv_text_shown(char *dst, size_t size, const char *src, int ascii)
+{
+	size_t n = 0;
+
+	for (; *src && n + 4 < size; src++) {
+		unsigned char ch = (unsigned char)*src;
+		if (ch < 0x20 || ch == 0x7f || (ascii && ch > 0x7f))
+			n += (size_t)snprintf(dst + n, size - n, "\\x%02X", ch);
+		else
+			dst[n++] = (char)ch;
+	}
+	dst[n] = 0;
+	return n;
 }

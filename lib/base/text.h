@@ -28,5 +28,11 @@ int mv_text_next(mv_text *r, char **line, mv_err *e);
  * when there are more than max. */
 int mv_text_numbers(const mv_text *r, char *line, double *v, int max, mv_err *e);
 void mv_text_close(mv_text *r);
+/* src into dst (size > 0) with its control bytes as \xHH, and with
+ * (if ascii is set) every byte outside printable ASCII, cut short to
+ * fit; returns the length written.  Messages quote their input: control
+ * bytes must not reach a terminal, and a stream is ASCII, so a byte
+ * beyond it there is binary (a path on a command line may be UTF-8). */
+size_t mv_text_shown(char *dst, size_t size, const char *src, int ascii);
 
 #endif

@@ -22,6 +22,7 @@
 #include "base/err.h"
 #include "base/num.h"
 #include "base/opt.h"
+#include "base/text.h"
 #include "stream/stream.h"
 
 /* The sections this reader knows; a new section is one entry here and a
@@ -541,23 +542,6 @@ next_line(reader *r)
 static int
 rd_err(reader *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
-/* src with every byte outside printable ASCII as \xHH: messages quote
- * the input, and raw binary must not reach a terminal. */
-static void
-escape(char *dst, size_t size, const char *src)
-{
-	size_t n = 0;
-
-	for (; *src && n + 5 < size; src++) {
-		unsigned char ch = (unsigned char)*src;
-		if (ch >= 0x20 && ch < 0x7f)
-			dst[n++] = (char)ch;
-		else
-			n += (size_t)snprintf(dst + n, size - n, "\\x%02X", ch);
-	}
-	dst[n] = 0;
-}
-
 static int
 rd_err(reader *r, const char *fmt, ...)
 {
@@ -567,7 +551,7 @@ rd_err(reader *r, const char *fmt, ...)
 	va_start(ap, fmt);
 	vsnprintf(raw, sizeof raw, fmt, ap);
 	va_end(ap);
-	escape(msg, sizeof msg, raw);
+	mv_text_shown(msg, sizeof msg, raw, 1);   /* the input quoted: raw binary must not reach a terminal */
 	if (r->section)
 		return mv_err_set(r->e, "%s:%ld: %s: %s", r->name, r->line, r->section, msg);
 	return mv_err_set(r->e, "%s:%ld: %s", r->name, r->line, msg);
