@@ -22,7 +22,7 @@
 #include "design/sparse.h"
 #include "design/newton.h"
 #include "design/equil.h"
-#include "design/clisolve.h"
+#include "design/solve.h"
 #include "tune/tune.h"
 
 #define MAXREPS 64
@@ -69,7 +69,7 @@ changed(const mv_tune_design *base, const change *c, mv_tune_design *d)
 /* One row: reps warm changes (undone after each) and reps cold solves. */
 /* The seconds and Newton steps of d solved from the mesh with so. */
 static int
-solve_cold(const mv_tune_design *d, const mv_clisolve *so, double *sec, long *steps, mv_err *e)
+solve_cold(const mv_tune_design *d, const mv_solve *so, double *sec, long *steps, mv_err *e)
 {
 	mv_tune *c;
 
@@ -82,7 +82,7 @@ solve_cold(const mv_tune_design *d, const mv_clisolve *so, double *sec, long *st
 }
 
 static int
-row(mv_tune *t, const mv_clisolve *so, const mv_clisolve *recipe, const change *c, int reps,
+row(mv_tune *t, const mv_solve *so, const mv_solve *recipe, const change *c, int reps,
     mv_err *e)
 {
 	char what[64];
@@ -117,7 +117,7 @@ int
 main(int argc, char **argv)
 {
 	mv_tune_design d;
-	mv_clisolve so, recipe;
+	mv_solve so, recipe;
 	mv_tune *t = NULL;
 	mv_err e;
 	long N = argc > 1 ? atol(argv[1]) : 64;
@@ -126,7 +126,7 @@ main(int argc, char **argv)
 	if (reps < 1 || reps > MAXREPS)
 		reps = 5;
 	mv_tune_defaults(&so);
-	mv_clisolve_defaults(&recipe, 20, 0);
+	mv_solve_defaults(&recipe, 20, 0);
 	d.N = N;
 	d.p = 100 * MV_MMHG;
 	if (mv_params_defaults(&d.par, &e) || mv_tune_new(&t, &d, &so, &e)) {

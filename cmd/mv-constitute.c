@@ -11,7 +11,7 @@ static const char purpose[] = "assign the collagen law to a loaded valve and sol
 
 typedef struct {
 	mv_constitute_opts law;
-	mv_clisolve so;
+	mv_solve so;
 	double p;      /* the unloaded pressure, dyn/cm^2 (0) */
 	int no_relax;  /* write the loaded valve with the new law, no solve */
 	const char *input;
@@ -107,7 +107,7 @@ parse(options *o, int argc, char **argv)
 	memset(o, 0, sizeof *o);
 	mv_constitute_defaults(&o->law);
 	/* the unloaded solve's continuation: from 10 mmHg, at most 6 steps */
-	mv_clisolve_defaults(&o->so, 6, 10 * MV_MMHG);
+	mv_solve_defaults(&o->so, 6, 10 * MV_MMHG);
 	/* not the recipe (43 damped steps at N = 512) but one tangent step and
 	 * inexact Newton: the recipe's valve to round-off, 3 to 4 times faster
 	 * (bench/results/solvers.txt); --tangent 0 --stall 0 --krylov 0
@@ -130,7 +130,7 @@ unloaded(options *o, mv_stream *s, mv_err *e)
 	if (o->so.nw.track > 0 && mv_meta_double(s, "pressure", &o->so.nw.p_from, e))
 		return mv_err_prefix(e, "expected the loaded valve of mv-equilibrium, which records its design "
 		                     "pressure (a stream of mv-mesh?)");
-	return mv_constitute_assign(s, &o->law, e) || mv_clisolve_stream(&o->so, s, o->p, e) ||
+	return mv_constitute_assign(s, &o->law, e) || mv_solve_stream(&o->so, s, o->p, e) ||
 	       mv_constitute_strain(s, e);
 }
 

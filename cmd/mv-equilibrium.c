@@ -12,7 +12,7 @@ static const char purpose[] = "solve the valve's equations of equilibrium under 
 
 typedef struct {
 	double p;              /* dyn/cm^2 */
-	mv_clisolve so;
+	mv_solve so;
 	int check, recipe;
 	long seed, nested;   /* nested: coarsest N of the nested iteration (0: off) */
 	const char *input, *guess;
@@ -31,9 +31,9 @@ static void
 usage(const void *ctx)
 {
 	const options *o = ctx;
-	mv_clisolve r;
+	mv_solve r;
 
-	mv_clisolve_defaults(&r, 20, 0);   /* the recipe */
+	mv_solve_defaults(&r, 20, 0);   /* the recipe */
 	printf("usage: %s [-q] [-p mmHg | --pressure-dyn P] [options] [mesh.mv]\n"
 	       "%s: %s.\n"
 	       "  -p, --pressure P            load, mmHg (suffix dyn: dyn/cm^2); default 100\n"
@@ -112,7 +112,7 @@ parse(options *o, int argc, char **argv)
 	memset(o, 0, sizeof *o);
 	o->p = 100 * MV_MMHG;
 	o->seed = 1;
-	mv_clisolve_defaults(&o->so, 20, 0);   /* the recipe, then the fast route */
+	mv_solve_defaults(&o->so, 20, 0);   /* the recipe, then the fast route */
 	o->so.nw.tol = FAST_TOL;
 	o->so.nw.polish = FAST_POLISH;
 	o->so.nw.krylov = FAST_KRYLOV;
@@ -125,11 +125,11 @@ parse(options *o, int argc, char **argv)
 static void
 recipe(options *o)
 {
-	mv_clisolve r;
+	mv_solve r;
 
 	if (!o->recipe)
 		return;
-	mv_clisolve_defaults(&r, 20, 0);
+	mv_solve_defaults(&r, 20, 0);
 	if (!o->given_tol)
 		o->so.nw.tol = r.nw.tol;
 	if (!o->given_polish)
@@ -213,9 +213,9 @@ main(int argc, char **argv)
 	if (mv_cli_opterrs())
 		return mv_cli_usage_status();
 	rc = mv_stream_read_path(&s, o.input, &e) || (o.guess && start_from(o.guess, s, &e)) ||
-	     (o.nested && !o.check && mv_clisolve_nested(&o.so, s, o.p, o.nested, o.given_nested, &e)) ||
+	     (o.nested && !o.check && mv_solve_nested(&o.so, s, o.p, o.nested, o.given_nested, &e)) ||
 	     (o.check ? check_jacobian(&o, s, &e)
-	              : mv_clisolve_stream(&o.so, s, o.p, &e) ||
+	              : mv_solve_stream(&o.so, s, o.p, &e) ||
 	                    mv_stream_write(s, stdout, mv_cli_cmdline(), &e));
 	mv_stream_free(s);
 	if (rc)

@@ -458,16 +458,16 @@ resolve_note(const options *o, const mv_stream *s, const mv_params *pf, mv_err *
 {
 	const mv_table *a = mv_stream_table(s, "vertices"), *b;
 	mv_stream *m = NULL;
-	mv_clisolve c;
+	mv_solve c;
 	double d = 0, dx, dy, dz;
 	long N, i;
 	int rc;
 
-	mv_clisolve_defaults(&c, 20, 0);
+	mv_solve_defaults(&c, 20, 0);
 	c.quiet = 1;
 	if (mv_meta_long(s, "N", &N, e) || mv_mesh_rebuild(s, N, pf, &m, e))
 		return 1;
-	if ((rc = mv_clisolve_stream(&c, m, o->p, e))) {
+	if ((rc = mv_solve_stream(&c, m, o->p, e))) {
 		mv_cli_note(o->quiet, "mv-mesh --params %s | mv-equilibrium: no solution (%s)",
 		            o->params_out, e->msg);
 		mv_stream_free(m);

@@ -18,7 +18,7 @@
 #include "design/sparse.h"
 #include "design/newton.h"
 #include "design/equil.h"
-#include "design/clisolve.h"
+#include "design/solve.h"
 #include "tune/tune.h"
 #include "tune/tunesrv.h"
 
@@ -193,7 +193,7 @@ main(int argc, char **argv)
 {
 	options o;
 	mv_tune_design d;
-	mv_clisolve so;
+	mv_solve so;
 	mv_tune *t = NULL;
 	mv_err e;
 	int rc;

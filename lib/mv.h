@@ -2,7 +2,8 @@
  *
  * Conventions: functions are mv_<module>_<verb>; they never exit or print
  * (except base/cli, which formats diagnostics for programs, and
- * design/clisolve, the solving programs' help and progress lines); on
+ * design/clisolve and design/solve, the solving programs' help and
+ * progress lines); on
  * failure they return non-zero and fill an mv_err.  Units are cgs.
  * Module headers below hold each module's declarations.
  */
@@ -50,6 +51,7 @@
 #include "design/equil.h"
 #include "design/relax.h"
 #include "design/nested.h"
+#include "design/solve.h"
 #include "design/clisolve.h"
 #include "design/constitute.h"
 #include "design/intersect.h"

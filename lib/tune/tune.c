@@ -16,7 +16,7 @@
 #include "design/newton.h"
 #include "design/equil.h"
 #include "design/uv.h"
-#include "design/clisolve.h"
+#include "design/solve.h"
 #include "design/nested.h"
 #include "design/constitute.h"
 #include "base/clock.h"
@@ -30,7 +30,7 @@ typedef struct {
 } entry;
 
 struct mv_tune {
-	mv_clisolve so;
+	mv_solve so;
 	mv_stream *ring;    /* the ring at the current N */
 	mv_stream *valve;   /* the current design, solved */
 	mv_sparse *J;       /* kept between solves at one N: one symbolic analysis */
@@ -82,7 +82,7 @@ matrix(mv_tune *t, long n, mv_err *e)
 	if (t->J && t->Jn == n)
 		return 0;
 	mv_sparse_free(t->J);
-	if (!(t->J = mv_clisolve_matrix(&t->so, n)))
+	if (!(t->J = mv_solve_matrix(&t->so, n)))
 		return mv_err_set(e, "out of memory");
 	t->Jn = n;
 	return 0;
@@ -332,9 +332,9 @@ install(mv_tune *t, mv_stream *m)
 }
 
 void
-mv_tune_defaults(mv_clisolve *so)
+mv_tune_defaults(mv_solve *so)
 {
-	mv_clisolve_defaults(so, 20, 0);
+	mv_solve_defaults(so, 20, 0);
 	so->nw.polish = 0;
 	so->nw.krylov = 20;
 	so->refine = 0;
@@ -374,7 +374,7 @@ first(mv_tune *t, const mv_tune_design *d, mv_err *e)
 }
 
 int
-mv_tune_new(mv_tune **out, const mv_tune_design *d, const mv_clisolve *so, mv_err *e)
+mv_tune_new(mv_tune **out, const mv_tune_design *d, const mv_solve *so, mv_err *e)
 {
 	mv_tune *t;
 
@@ -536,7 +536,7 @@ int
 mv_tune_unloaded(mv_tune *t, const mv_constitute_opts *o, mv_stream **out, mv_err *e)
 {
 	const entry *h = &t->hist[t->cur];
-	mv_clisolve so = t->so;
+	mv_solve so = t->so;
 	mv_stream *m = NULL;
 	mv_equil *q = NULL;
 	int rc;
@@ -551,7 +551,7 @@ mv_tune_unloaded(mv_tune *t, const mv_constitute_opts *o, mv_stream **out, mv_er
 	so.nw.maxcont = 6;
 	so.nw.p_easy = 10 * MV_MMHG;
 	rc = problem(t, &h->d, &m, &q, NULL, e) || store(q, h->x, &h->info, h->d.p, m, e) ||
-	     mv_constitute_assign(m, o, e) || mv_clisolve_stream(&so, m, 0, e) ||
+	     mv_constitute_assign(m, o, e) || mv_solve_stream(&so, m, 0, e) ||
 	     mv_constitute_strain(m, e);
 	mv_equil_free(q);
 	if (rc) {

@@ -21,7 +21,7 @@
 #include "design/sparse.h"
 #include "design/newton.h"
 #include "design/equil.h"
-#include "design/clisolve.h"
+#include "design/solve.h"
 #include "design/constitute.h"
 
 /* N of a design: a power of two in [32, MV_TUNE_MAXN] (256: about 3 s a
@@ -52,11 +52,11 @@ typedef struct mv_tune mv_tune;
  * iterations at most), no iterative refinement; 4 to 5 times faster at
  * N = 64 to 128 than the recipe, from the mesh or warm
  * (bench/results/tune.txt). */
-void mv_tune_defaults(mv_clisolve *so);
+void mv_tune_defaults(mv_solve *so);
 /* Checks d (N in range; the coefficients the mesh needs), solves it from
  * the mesh's own initial guess with the options so (its continuation in
  * pressure included; so->quiet is ignored: the session never prints). */
-int mv_tune_new(mv_tune **t, const mv_tune_design *d, const mv_clisolve *so, mv_err *e);
+int mv_tune_new(mv_tune **t, const mv_tune_design *d, const mv_solve *so, mv_err *e);
 void mv_tune_free(mv_tune *t);
 /* Solves d from the current solution: the whole change at once, and on
  * failure in steps from the current design toward d (every coefficient

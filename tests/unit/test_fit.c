@@ -58,16 +58,16 @@ main(void)
 	mv_fit_goals g;
 	mv_fit_opts o;
 	mv_fit *f = NULL;
-	mv_clisolve c;
+	mv_solve c;
 	mv_err e;
 	double one[4] = {1, 1, 1, 1}, ga[4], gf[4], phi, val[4], vec[16], worst = 0;
 	int i;
 
-	mv_clisolve_defaults(&c, 20, 0);
+	mv_solve_defaults(&c, 20, 0);
 	c.quiet = 1;
-	CHECK(s && !mv_clisolve_stream(&c, s, 100 * MV_MMHG, &e), "the default valve solved");
+	CHECK(s && !mv_solve_stream(&c, s, 100 * MV_MMHG, &e), "the default valve solved");
 	target = fx_design(32);
-	mv_clisolve_stream(&c, target, 100 * MV_MMHG, &e);
+	mv_solve_stream(&c, target, 100 * MV_MMHG, &e);
 	mv_params_defaults(&p0, &e);
 	mv_params_set(&p0, "alpha_ant=2", &e);
 	memset(&v, 0, sizeof v);

@@ -15,7 +15,7 @@
 #include "design/sparse.h"
 #include "design/newton.h"
 #include "design/equil.h"
-#include "design/clisolve.h"
+#include "design/solve.h"
 #include "stream/info.h"
 #include "design/intersect.h"
 #include "tune/judge.h"
@@ -27,12 +27,12 @@ static mv_stream *
 solved(long N)
 {
 	mv_stream *s = fx_design(N);
-	mv_clisolve c;
+	mv_solve c;
 	mv_err e;
 
-	mv_clisolve_defaults(&c, 20, 0);
+	mv_solve_defaults(&c, 20, 0);
 	c.quiet = 1;
-	if (s && mv_clisolve_stream(&c, s, 100 * MV_MMHG, &e))
+	if (s && mv_solve_stream(&c, s, 100 * MV_MMHG, &e))
 		fprintf(stderr, "solved: %s\n", e.msg);
 	return s;
 }

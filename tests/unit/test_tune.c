@@ -16,12 +16,12 @@
 #include "design/sparse.h"
 #include "design/newton.h"
 #include "design/equil.h"
-#include "design/clisolve.h"
+#include "design/solve.h"
 #include "design/constitute.h"
 #include "tune/tune.h"
 #include "t.h"
 
-static mv_clisolve so;
+static mv_solve so;
 
 /* The valve of d solved from the mesh's guess, as mv-equilibrium does. */
 static mv_stream *
@@ -29,14 +29,14 @@ cold(const mv_tune_design *d)
 {
 	mv_ring_opts ro;
 	mv_stream *ring = NULL, *s = NULL;
-	mv_clisolve c = so;
+	mv_solve c = so;
 	mv_err e;
 
 	mv_ring_defaults(&ro);
 	ro.N = d->N;
 	c.quiet = 1;
 	if (mv_ring_build(&ro, &ring, &e) || mv_mesh_build(ring, &d->par, &s, &e) ||
-	    mv_clisolve_stream(&c, s, d->p, &e))
+	    mv_solve_stream(&c, s, d->p, &e))
 		fprintf(stderr, "cold: %s\n", e.msg);
 	mv_stream_free(ring);
 	return s;
