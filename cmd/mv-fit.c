@@ -77,7 +77,7 @@ push(const char **list, int *n, const char *arg, const char *opt)
 static void
 target_weight(options *o, const char *arg)
 {
-	static const char *names[MV_FIT_NW] = {"anterior", "posterior", "chordae"};
+	static const char *names[MV_FIT_NW] = {MV_REGION_ANTERIOR, MV_REGION_POSTERIOR, MV_REGION_CHORDAE};
 	char key[32];
 	const char *val;
 	double w;

@@ -135,7 +135,7 @@ ring_usable(const opts *o, const mv_flux_ring *g, mv_err *e)
 		return 0;
 	return mv_err_set(e, "%s: ring area %g cm^2, mean radius %g cm: expected both finite and > 0 "
 	                  "(a degenerate ring has no Reynolds number)",
-	                  o->ring ? o->ring : "ring", g->area, g->rbar);
+	                  o->ring ? o->ring : MV_REGION_RING, g->area, g->rbar);
 }
 
 /* The ring geometry: default ring, a ring stream or the paper's formulas

@@ -47,7 +47,7 @@ pos(const mv_equil *q, const double *x, long v)
 static int
 is_fixed(const char *region)
 {
-	return !strcmp(region, "ring") || !strcmp(region, "papillary");
+	return !strcmp(region, MV_REGION_RING) || !strcmp(region, MV_REGION_PAPILLARY);
 }
 
 static int

@@ -23,11 +23,11 @@
 static const struct {
 	const char *name, *keys;
 } regions[] = {
-	{"anterior", "alpha_ant,a_ant,beta_ant,b_ant"},
-	{"posterior", "alpha_post,a_post,beta_post,b_post"},
+	{MV_REGION_ANTERIOR, "alpha_ant,a_ant,beta_ant,b_ant"},
+	{MV_REGION_POSTERIOR, "alpha_post,a_post,beta_post,b_post"},
 	{"hoops", "alpha_hoops,a_hoops,b_hoops"},
 	{"edge", "alpha_edge,a_edge,beta_edge,b_edge"},
-	{"chordae", "tree_scale,root_ratio,mult_ant,mult_comm,mult_post,leaf_length,root_div"},
+	{MV_REGION_CHORDAE, "tree_scale,root_ratio,mult_ant,mult_comm,mult_post,leaf_length,root_div"},
 };
 
 void

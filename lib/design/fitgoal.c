@@ -14,7 +14,7 @@
 static int
 region_weight(const mv_fit_goals *g, const char *region, double *w)
 {
-	static const char *names[MV_FIT_NW] = {"anterior", "posterior", "chordae"};
+	static const char *names[MV_FIT_NW] = {MV_REGION_ANTERIOR, MV_REGION_POSTERIOR, MV_REGION_CHORDAE};
 	int r;
 
 	for (r = 0; r < MV_FIT_NW; r++)
@@ -69,7 +69,7 @@ ring_spacing(const mv_table *v, const double *j)
 	long i;
 
 	for (i = 0; i < v->n; i++)
-		if (!strcmp(mv_col_str(reg, i), "ring") && (j[i] == 1 || j[i] == 2))
+		if (!strcmp(mv_col_str(reg, i), MV_REGION_RING) && (j[i] == 1 || j[i] == 2))
 			p[(int)j[i] - 1][0] = x[i], p[(int)j[i] - 1][1] = y[i];
 	return hypot(p[1][0] - p[0][0], p[1][1] - p[0][1]);
 }
@@ -82,7 +82,7 @@ coapt_setup(mv_fit *f, const mv_stream *s, const mv_fit_goals *g, mv_err *e)
 	const mv_table *v = mv_stream_table(s, "vertices");
 	const double *j = mv_table_num(v, "j"), *k = mv_table_num(v, "k");
 	const mv_col *reg = mv_table_word(v, "region");
-	int leaf[2] = {mv_col_find(reg, "anterior"), mv_col_find(reg, "posterior")}, sd;
+	int leaf[2] = {mv_col_find(reg, MV_REGION_ANTERIOR), mv_col_find(reg, MV_REGION_POSTERIOR)}, sd;
 	mv_layout L;
 	long i, u;
 

@@ -100,8 +100,10 @@ quad_side(const mv_col *region, const long c[4])
 
 	for (i = 0; i < 4; i++) {
 		const char *r = mv_col_str(region, c[i]);
-		int s = !strcmp(r, "anterior") ? SIDE_ANT : !strcmp(r, "posterior") ? SIDE_POST : -1;
-		if (!strcmp(r, "ring"))
+		int s = !strcmp(r, MV_REGION_ANTERIOR)    ? SIDE_ANT
+		        : !strcmp(r, MV_REGION_POSTERIOR) ? SIDE_POST
+		                                          : -1;
+		if (!strcmp(r, MV_REGION_RING))
 			continue;
 		if (s < 0 || (side != SIDE_NONE && s != side))
 			return SIDE_NONE;

@@ -291,11 +291,12 @@ place_leaflets(builder *b, const double *rx, const double *ry, const double *rz)
 
 	for (j = 1; j <= N; j++) {
 		double X[3] = {rx[j - 1], ry[j - 1], rz[j - 1]};
-		if (set_vertex(b, *at(b, j, kR), X, "ring", j, kR, 0, 0))
+		if (set_vertex(b, *at(b, j, kR), X, MV_REGION_RING, j, kR, 0, 0))
 			return 1;
 		for (k = kR - 1; k >= mv_layout_kmin(&b->L, j); k--) {
 			X[2] -= h;
-			if (set_vertex(b, *at(b, j, k), X, j <= N / 2 ? "anterior" : "posterior", j, k, 0, 0))
+			if (set_vertex(b, *at(b, j, k), X, j <= N / 2 ? MV_REGION_ANTERIOR : MV_REGION_POSTERIOR, j,
+			               k, 0, 0))
 				return 1;
 		}
 	}
@@ -331,7 +332,7 @@ place_trees(builder *b)
 		const mv_param *root;
 		snprintf(key, sizeof key, "root%d", t + 1);
 		root = mv_params_find(b->p, key);
-		if (set_vertex(b, tree_vertex(b, t, 0), root->v, "papillary", 0, 0, t + 1, 0))
+		if (set_vertex(b, tree_vertex(b, t, 0), root->v, MV_REGION_PAPILLARY, 0, 0, t + 1, 0))
 			return 1;
 		for (i = 1; i < tr->leaves; i++) {
 			long par = tree_vertex(b, t, i / 2 ? i / 2 : 0);
@@ -343,7 +344,7 @@ place_trees(builder *b)
 			X[0] = 0.5 * b->x[par] + 0.25 * b->x[vl] + 0.25 * b->x[vr];
 			X[1] = 0.5 * b->y[par] + 0.25 * b->y[vl] + 0.25 * b->y[vr];
 			X[2] = 0.5 * b->z[par] + 0.25 * b->z[vl] + 0.25 * b->z[vr];
-			if (set_vertex(b, tree_vertex(b, t, i), X, "chordae", 0, 0, t + 1, i))
+			if (set_vertex(b, tree_vertex(b, t, i), X, MV_REGION_CHORDAE, 0, 0, t + 1, i))
 				return 1;
 		}
 	}
@@ -517,7 +518,7 @@ check_inputs(const mv_stream *ring, const mv_params *p, const double **rx, const
 	if (vt->n != *N)
 		return mv_err_set(e, "ring stream has %ld vertices, but N = %ld", vt->n, *N);
 	for (i = 0; i < vt->n; i++)
-		if (!reg || strcmp(mv_col_str(reg, i), "ring")) {
+		if (!reg || strcmp(mv_col_str(reg, i), MV_REGION_RING)) {
 			char row[96];
 			return mv_err_set(e, "%s: region '%s', expected a ring stream (region ring)",
 			                  mv_table_row(vt, i, row, sizeof row), reg ? mv_col_str(reg, i) : "");

@@ -13,7 +13,7 @@
 #include "stream/stream.h"
 
 enum { NET_RING, NET_RAY, NET_GRID };
-static const char *const region_names[] = {"net_ring", "net_ray", "net_grid"};
+static const char *const region_names[] = {MV_REGION_NET_RING, MV_REGION_NET_RAY, MV_REGION_NET_GRID};
 
 typedef struct {
 	double (*p)[3];
@@ -97,7 +97,7 @@ find_ring(const mv_table *v, ring_view *r, mv_err *e)
 	if (!reg || !j || !k)
 		return mv_err_set(e, "partition: vertices need columns region, j and k");
 	for (i = 0, r->N = 0; i < v->n; i++)
-		if (!strcmp(mv_col_str(reg, i), "ring"))
+		if (!strcmp(mv_col_str(reg, i), MV_REGION_RING))
 			r->N++, kR = (long)k[i];
 	if (r->N < 3 || !(r->P = mv_alloc((size_t)r->N, sizeof *r->P)) ||
 	    !(r->Q = mv_alloc((size_t)r->N, sizeof *r->Q)))
@@ -108,7 +108,7 @@ find_ring(const mv_table *v, ring_view *r, mv_err *e)
 		long jj = (long)j[i] - 1;
 		if (jj < 0 || jj >= r->N)
 			continue;
-		if (!strcmp(mv_col_str(reg, i), "ring"))
+		if (!strcmp(mv_col_str(reg, i), MV_REGION_RING))
 			r->P[jj] = i;
 		else if ((long)k[i] == kR - 1 && (!mv_table_num(v, "layer") || mv_table_num(v, "layer")[i] == 0))
 			r->Q[jj] = i;

@@ -174,7 +174,7 @@ mv_remesh_split(mv_stream *s, double ds, mv_remesh_stats *stp, mv_err *e)
 	nv0 = v->n;
 	nl0 = l->n;
 	rc = count_pieces(s, ds, np, &st, e);
-	chordae = rc ? -1 : mv_col_intern(mv_table_word(v, "region"), "chordae");
+	chordae = rc ? -1 : mv_col_intern(mv_table_word(v, "region"), MV_REGION_CHORDAE);
 	if (!rc && (chordae < 0 || mv_table_resize(v, nv0 + st.added) ||
 	            mv_table_resize(l, nl0 + st.added)))
 		rc = mv_err_set(e, "out of memory");

@@ -95,7 +95,7 @@ mv_ring_build(const mv_ring_opts *o, mv_stream **out, mv_err *e)
 		y[j] = X[1];
 		z[j] = X[2];
 		jc[j] = (double)(j + 1);
-		if (mv_col_set(region, j, "ring"))
+		if (mv_col_set(region, j, MV_REGION_RING))
 			goto oom;
 	}
 	mv_meta_set(s, "N", "%ld", o->N);

@@ -30,7 +30,7 @@ mv_thicken_defaults(mv_thicken_opts *o)
 static int
 is_partition(const mv_col *region, long i)
 {
-	return !strncmp(mv_col_str(region, i), "net_", 4);
+	return mv_region_is_net(mv_col_str(region, i));
 }
 
 /* Adds to `to` the columns of `from` (same names and types). */
@@ -193,12 +193,12 @@ copy_links(mv_stream *out, const mv_stream *in, const mv_thicken_opts *o, double
 static int
 target_constants(const char *region, double tau, double N, double *k, double *eta)
 {
-	if (!strcmp(region, "papillary")) {
+	if (!strcmp(region, MV_REGION_PAPILLARY)) {
 		*k = 40.0 / 128 * tau;
 		*eta = 40.0 / 128 / 500 * tau;
 		return 1;
 	}
-	if (!strcmp(region, "ring") || !strncmp(region, "net_", 4)) {
+	if (!strcmp(region, MV_REGION_RING) || mv_region_is_net(region)) {
 		*k = 8 * 256 / (N * N) * tau;
 		*eta = 8 * 256 / (N * N) / 5000 * tau;
 		return 1;
@@ -276,7 +276,7 @@ add_motion(mv_stream *s, const mv_thicken_opts *o, mv_err *e)
 		return mv_err_set(e, "out of memory");
 	}
 	for (r = 0; r < t->n; r++)
-		tg.moving[r] = !strcmp(mv_col_str(region, (long)tv[r]), "papillary");
+		tg.moving[r] = !strcmp(mv_col_str(region, (long)tv[r]), MV_REGION_PAPILLARY);
 	rc = mv_force_targets_write_motion(&tg, s, e);
 	free(tg.moving);
 	mv_force_motion_free(&tg.motion);

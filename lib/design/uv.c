@@ -154,7 +154,7 @@ is_free(const mv_col *reg, long i)
 {
 	const char *r = mv_col_str(reg, i);
 
-	return strcmp(r, "ring") && strcmp(r, "papillary");
+	return strcmp(r, MV_REGION_RING) && strcmp(r, MV_REGION_PAPILLARY);
 }
 
 /* Vertex of (tree t, node i) in a stream's chordae, per tree a table of

@@ -563,7 +563,7 @@ mv_flux_ring_stream(const mv_stream *s, mv_flux_ring *g, mv_err *e)
 		return mv_err_set(e, "ring: out of memory");
 	}
 	for (i = 0; i < v->n; i++)
-		if (!strcmp(mv_col_str(region, i), "ring")) {
+		if (!strcmp(mv_col_str(region, i), MV_REGION_RING)) {
 			px[n] = x[i];
 			py[n++] = y[i];
 		}

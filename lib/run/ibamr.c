@@ -130,7 +130,7 @@ partition(model *m, const mv_stream *s, mv_err *e)
 	double L = 0;
 
 	for (i = 0; i < m->v->n; i++)
-		nring += region_is(m->vreg, i, "net_ring");
+		nring += region_is(m->vreg, i, MV_REGION_NET_RING);
 	if (!nring)
 		return mv_err_set(e, "the structure has no partition (vertices of region net_ring): the "
 		                  "chamber needs it around the ring; build it with mv-thicken --partition");
@@ -179,7 +179,7 @@ scene_motion(model *m, const mv_scene *sc, mv_err *e)
 		if (!(t->moving = mv_alloc((size_t)t->n + 1, sizeof *t->moving)))
 			return mv_err_set(e, "out of memory");
 		for (i = 0; i < t->n; i++)
-			t->moving[i] = region_is(m->vreg, t->v[i], "papillary");
+			t->moving[i] = region_is(m->vreg, t->v[i], MV_REGION_PAPILLARY);
 	}
 	return 0;
 }
@@ -323,11 +323,11 @@ spring_flag(const model *m, flags *fl, long r)
 		return every((long)fmax(m->j[a], m->j[b]), fl->sl);
 	if (layer_of(m, a) != 0)
 		return 0;
-	if (!strcmp(reg, "net_ring"))
+	if (!strcmp(reg, MV_REGION_NET_RING))
 		return every(fl->ring[a], fl->sm);
-	if (!strcmp(reg, "net_ray")) {
-		if (region_is(m->vreg, a, "ring") || region_is(m->vreg, b, "ring"))
-			fl->ray = (long)(region_is(m->vreg, a, "ring") ? m->j[a] : m->j[b]);
+	if (!strcmp(reg, MV_REGION_NET_RAY)) {
+		if (region_is(m->vreg, a, MV_REGION_RING) || region_is(m->vreg, b, MV_REGION_RING))
+			fl->ray = (long)(region_is(m->vreg, a, MV_REGION_RING) ? m->j[a] : m->j[b]);
 		return every(fl->ray, fl->sl);
 	}
 	return 0;
@@ -342,14 +342,14 @@ spring_kind(const model *m, long r)
 {
 	const char *reg = mv_col_str(m->lreg, r);
 
-	return !strcmp(reg, "net_ring") ? S_RING : !strcmp(reg, "net_ray") ? S_RAY
-	       : !strncmp(reg, "net_", 4) ? S_GRID : S_VALVE;
+	return !strcmp(reg, MV_REGION_NET_RING) ? S_RING : !strcmp(reg, MV_REGION_NET_RAY) ? S_RAY
+	       : mv_region_is_net(reg) ? S_GRID : S_VALVE;
 }
 
 static int
 on_partition(const model *m, long i)
 {
-	return !strncmp(mv_col_str(m->vreg, i), "net_", 4);
+	return mv_region_is_net(mv_col_str(m->vreg, i));
 }
 
 /* A tie belongs to its upper layer, as in the stream. */
@@ -454,7 +454,7 @@ write_spring(FILE *f, const model *m, mv_err *e)
 	}
 	fl.sl = fl.sl < 1 ? 1 : fl.sl, fl.sm = fl.sm < 1 ? 1 : fl.sm;
 	for (i = 0; i < m->v->n; i++)
-		if (region_is(m->vreg, i, "net_ring") && layer_of(m, i) == 0)
+		if (region_is(m->vreg, i, MV_REGION_NET_RING) && layer_of(m, i) == 0)
 			fl.ring[i] = q++ / m->N + 1;
 	fprintf(f, "%ld\n", m->l->n);
 	for (s = 0; s < m->l->n; s++) {
@@ -501,7 +501,7 @@ write_inst(FILE *f, const model *m)
 	for (c = 0; c < m->layers; c++) {
 		fprintf(f, "1 # num meters in file\nmeter_0 # name\n%ld # number of meter points\n", m->N);
 		for (i = 0, q = 0; i < m->v->n && q < m->N; i++)
-			if (layer_of(m, i) == c && region_is(m->vreg, i, "net_ring")) {
+			if (layer_of(m, i) == c && region_is(m->vreg, i, MV_REGION_NET_RING)) {
 				if (first < 0)
 					first = i;
 				fprintf(f, "%ld 0 %ld\n", i, q++);
@@ -546,7 +546,7 @@ write_papillary(FILE *f, const model *m, long *roots, mv_err *e)
 	fprintf(f, "%ld\n%.15g %.15g %.15g\n%.15g %.15g %.15g %.15g %.15g\n", *roots, shift[0], shift[1],
 	        shift[2], times[0], times[1], times[2], times[3], times[4]);
 	for (i = 0; i < m->tg.n; i++)
-		if (m->tg.moving ? m->tg.moving[i] : region_is(m->vreg, m->tg.v[i], "papillary"))
+		if (m->tg.moving ? m->tg.moving[i] : region_is(m->vreg, m->tg.v[i], MV_REGION_PAPILLARY))
 			fprintf(f, "%ld\t %.14f\t %.14f\t %.14f\n", m->tg.v[i], m->tg.X0[3 * i],
 			        m->tg.X0[3 * i + 1], m->tg.X0[3 * i + 2]);
 	return 0;

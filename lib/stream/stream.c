@@ -22,6 +22,12 @@
 #include "stream/streamimpl.h"
 
 int
+mv_region_is_net(const char *region)
+{
+	return !strncmp(region, MV_REGION_NET_PREFIX, sizeof MV_REGION_NET_PREFIX - 1);
+}
+
+int
 mv_word_ok(const char *w)
 {
 	if (!w || !(*w >= 'a' && *w <= 'z'))

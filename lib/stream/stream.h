@@ -49,6 +49,20 @@ typedef struct {
 	int ntab;
 } mv_stream;
 
+/* The regions a valve's vertices and links belong to (mv-format(5),
+ * the region column): the words the programs write and look for. */
+#define MV_REGION_RING "ring"
+#define MV_REGION_ANTERIOR "anterior"
+#define MV_REGION_POSTERIOR "posterior"
+#define MV_REGION_CHORDAE "chordae"
+#define MV_REGION_PAPILLARY "papillary"
+#define MV_REGION_NET_PREFIX "net_"   /* the partition's net: net_ring, net_ray, net_grid */
+#define MV_REGION_NET_RING "net_ring"
+#define MV_REGION_NET_RAY "net_ray"
+#define MV_REGION_NET_GRID "net_grid"
+/* 1 if region is one of the net's (MV_REGION_NET_PREFIX). */
+int mv_region_is_net(const char *region);
+
 /* The reader's bound on vertex positions, cm (10 km: any valve, and far
  * from overflow in a difference or a sum of squares). */
 #define MV_STREAM_MAXCOORD 1e6

@@ -39,10 +39,10 @@ verts_get(const mv_stream *s, verts *v, mv_err *e)
 		return mv_err_set(e, "vertices: expected columns x y z region j k");
 	if (mv_meta_long(s, "N", &v->N, e))
 		return 1;
-	v->ant = mv_col_find(v->reg, "anterior");
-	v->post = mv_col_find(v->reg, "posterior");
-	v->ring = mv_col_find(v->reg, "ring");
-	v->pap = mv_col_find(v->reg, "papillary");
+	v->ant = mv_col_find(v->reg, MV_REGION_ANTERIOR);
+	v->post = mv_col_find(v->reg, MV_REGION_POSTERIOR);
+	v->ring = mv_col_find(v->reg, MV_REGION_RING);
+	v->pap = mv_col_find(v->reg, MV_REGION_PAPILLARY);
 	return 0;
 }
 
