@@ -18,8 +18,12 @@ int mv_err_prefix(mv_err *e, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
 
 /* Allocation. */
-void *mv_alloc(size_t n, size_t size);            /* zeroed; NULL on fail */
-void *mv_grow(void *p, size_t n, size_t size);    /* realloc n*size */
+/* n elements of size bytes, zeroed; realloc of p to n*size.  NULL means
+ * out of memory (or n*size overflows) and nothing else: n = 0 gives a
+ * valid pointer to free, so callers ask for the count they need, never
+ * n + 1 to dodge an empty table. */
+void *mv_alloc(size_t n, size_t size);
+void *mv_grow(void *p, size_t n, size_t size);
 char *mv_strdup(const char *s);
 
 #endif

@@ -437,7 +437,7 @@ mv_equil_smooth(mv_equil *q, double *x, double p, int sweeps, double omega, doub
 {
 	long n = 3 * q->nu;
 	double *F = mv_alloc((size_t)n, sizeof *F), *D = mv_alloc(9 * (size_t)q->nu, sizeof *D);
-	double *Lmin = mv_alloc((size_t)q->nu + 1, sizeof *Lmin);
+	double *Lmin = mv_alloc((size_t)q->nu, sizeof *Lmin);
 	double *best = mv_alloc((size_t)n, sizeof *best), err, last = INFINITY;
 	int k, rc = 1;
 

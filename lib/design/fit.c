@@ -193,7 +193,7 @@ allocate(mv_fit *f, const mv_stream *s, const mv_stream *mesh, mv_err *e)
 	size_t n = (size_t)f->n, nl = (size_t)f->nl, m = (size_t)f->m;
 
 	f->tmax0 = mv_alloc(nl, sizeof *f->tmax0), f->ls0 = mv_alloc(nl, sizeof *f->ls0);
-	f->et = mv_alloc(nl * m + 1, sizeof *f->et), f->el = mv_alloc(nl * m + 1, sizeof *f->el);
+	f->et = mv_alloc(nl * m, sizeof *f->et), f->el = mv_alloc(nl * m, sizeof *f->el);
 	f->tok = mv_alloc(nl, sizeof *f->tok), f->lok = mv_alloc(nl, sizeof *f->lok);
 	f->tnew = mv_alloc(nl, sizeof *f->tnew), f->lnew = mv_alloc(nl, sizeof *f->lnew);
 	f->x = mv_alloc(n, sizeof *f->x), f->xok = mv_alloc(n, sizeof *f->xok);

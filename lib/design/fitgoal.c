@@ -45,7 +45,7 @@ target_setup(mv_fit *f, const mv_stream *s, const mv_fit_goals *g, mv_err *e)
 		return mv_err_set(e, "--target: %ld vertices, the stream has %ld (another valve?)", t->n,
 		                  v->n);
 	if (!(f->Y = mv_alloc((size_t)f->n, sizeof *f->Y)) ||
-	    !(f->wx = mv_alloc((size_t)f->n / 3 + 1, sizeof *f->wx)))
+	    !(f->wx = mv_alloc((size_t)f->n / 3, sizeof *f->wx)))
 		return mv_err_set(e, "out of memory");
 	for (i = 0; i < v->n; i++) {
 		if ((u = mv_equil_unknown(f->q, i)) < 0)

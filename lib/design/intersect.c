@@ -277,7 +277,7 @@ count_pairs(const double *X, const tris *ant, const tris *post, mv_intersect *re
 	int rc = 1;
 
 	memset(&b, 0, sizeof b);
-	if (!(seen = mv_alloc((size_t)post->n + 1, sizeof *seen)) || buckets_build(&b, X, post))
+	if (!(seen = mv_alloc((size_t)post->n, sizeof *seen)) || buckets_build(&b, X, post))
 		goto out;
 	for (r = 0; r < post->n; r++)
 		seen[r] = -1;
@@ -318,7 +318,7 @@ mv_intersect_leaflets(const mv_stream *s, mv_intersect *res, mv_err *e)
 	if (!v)
 		return mv_err_set(e, "no vertices section");
 	x = mv_table_num(v, "x"), y = mv_table_num(v, "y"), z = mv_table_num(v, "z");
-	if (!(X = mv_alloc(3 * (size_t)v->n + 1, sizeof *X)))
+	if (!(X = mv_alloc(3 * (size_t)v->n, sizeof *X)))
 		return mv_err_set(e, "out of memory");
 	for (i = 0; i < v->n; i++)
 		X[3 * i] = x[i], X[3 * i + 1] = y[i], X[3 * i + 2] = z[i];

@@ -32,8 +32,8 @@ unknowns(relax *q, mv_err *e)
 	const double *a = q->l ? mv_table_num(q->l, "a") : NULL, *b = q->l ? mv_table_num(q->l, "b") : NULL;
 	long i, n = q->l ? q->l->n : 0;
 
-	q->uid = mv_alloc((size_t)q->nv + 1, sizeof *q->uid);
-	q->vid = mv_alloc((size_t)q->nv + 1, sizeof *q->vid);
+	q->uid = mv_alloc((size_t)q->nv, sizeof *q->uid);
+	q->vid = mv_alloc((size_t)q->nv, sizeof *q->vid);
 	if (!q->uid || !q->vid)
 		return mv_err_set(e, "out of memory");
 	for (i = 0; i < n; i++)
@@ -243,9 +243,9 @@ mv_relax(const mv_table *l, const mv_law *w, long nv, const mv_targets *tg, doub
 	r->move_vertex = -1;
 	if (unknowns(&q, e))
 		goto out;
-	q.X = mv_alloc(3 * (size_t)nv + 1, sizeof *q.X);
-	q.F = mv_alloc(3 * (size_t)nv + 1, sizeof *q.F);
-	x = mv_alloc(3 * (size_t)q.nu + 1, sizeof *x);
+	q.X = mv_alloc(3 * (size_t)nv, sizeof *q.X);
+	q.F = mv_alloc(3 * (size_t)nv, sizeof *q.F);
+	x = mv_alloc(3 * (size_t)q.nu, sizeof *x);
 	if (!q.X || !q.F || !x) {
 		rc = mv_err_set(e, "out of memory");
 		goto out;

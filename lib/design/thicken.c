@@ -271,7 +271,7 @@ add_motion(mv_stream *s, const mv_thicken_opts *o, mv_err *e)
 		return mv_force_targets_write_motion(&tg, s, e);
 	if (mv_force_motion_paper(o->shift, o->times, &tg.motion, e))
 		return 1;
-	if (!(tg.moving = mv_alloc((size_t)t->n + 1, sizeof *tg.moving))) {
+	if (!(tg.moving = mv_alloc((size_t)t->n, sizeof *tg.moving))) {
 		mv_force_motion_free(&tg.motion);
 		return mv_err_set(e, "out of memory");
 	}

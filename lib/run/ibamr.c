@@ -176,7 +176,7 @@ scene_motion(model *m, const mv_scene *sc, mv_err *e)
 	mv_force_motion_free(&t->motion);
 	t->motion = mo;
 	if (!t->moving) {
-		if (!(t->moving = mv_alloc((size_t)t->n + 1, sizeof *t->moving)))
+		if (!(t->moving = mv_alloc((size_t)t->n, sizeof *t->moving)))
 			return mv_err_set(e, "out of memory");
 		for (i = 0; i < t->n; i++)
 			t->moving[i] = region_is(m->vreg, t->v[i], MV_REGION_PAPILLARY);
@@ -190,7 +190,7 @@ positions(model *m, mv_err *e)
 {
 	long n = m->v->n;
 
-	if (!(m->X = mv_alloc(3 * (size_t)n + 1, sizeof *m->X)))
+	if (!(m->X = mv_alloc(3 * (size_t)n, sizeof *m->X)))
 		return mv_err_set(e, "out of memory");
 	for (long i = 0; i < n; i++)
 		m->X[3 * i] = m->x[i], m->X[3 * i + 1] = m->y[i], m->X[3 * i + 2] = m->z[i];
@@ -204,7 +204,7 @@ static int
 balance(model *m, const mv_law *w, double t0, mv_err *e)
 {
 	long n = m->v->n, i;
-	double *F = mv_alloc(3 * (size_t)n + 1, sizeof *F), *ks = mv_alloc((size_t)n + 1, sizeof *ks);
+	double *F = mv_alloc(3 * (size_t)n, sizeof *F), *ks = mv_alloc((size_t)n, sizeof *ks);
 	double d0[3], u0[3];
 	int d, rc = 1;
 

@@ -78,7 +78,7 @@ mv_force_laws(const mv_stream *s, mv_law **out, mv_err *e)
 		return mv_err_set(e, "no links section");
 	if (!(law = mv_table_word(l, "law")))
 		return mv_err_set(e, "links: no law column");
-	if (!(w = mv_alloc((size_t)l->n + 1, sizeof *w)))
+	if (!(w = mv_alloc((size_t)l->n, sizeof *w)))
 		return mv_err_set(e, "out of memory");
 	for (r = 0; r < l->n; r++) {
 		const char *name = mv_col_str(law, r);
@@ -105,7 +105,7 @@ mv_force_links(const mv_stream *s, const mv_law *w, double *F, double *T, double
 {
 	const mv_table *v = mv_stream_table(s, "vertices"), *l = mv_stream_table(s, "links");
 	const double *x = mv_table_num(v, "x"), *y = mv_table_num(v, "y"), *z = mv_table_num(v, "z");
-	double *X = mv_alloc(3 * (size_t)v->n + 1, sizeof *X);
+	double *X = mv_alloc(3 * (size_t)v->n, sizeof *X);
 	long i;
 	int rc;
 
@@ -243,8 +243,8 @@ static int
 motion_alloc(mv_motion *m, long n)
 {
 	m->n = n;
-	m->t = mv_alloc((size_t)n + 1, sizeof *m->t);
-	m->d = mv_alloc(3 * (size_t)n + 1, sizeof *m->d);
+	m->t = mv_alloc((size_t)n, sizeof *m->t);
+	m->d = mv_alloc(3 * (size_t)n, sizeof *m->d);
 	return !m->t || !m->d;
 }
 
@@ -425,11 +425,11 @@ targets_read(const mv_stream *s, mv_targets *t, mv_err *e)
 		return mv_err_set(e, "targets: give all of tx ty tz (and vx vy vz) or none");
 	xyz[0] = mv_table_num(v, "x"), xyz[1] = mv_table_num(v, "y"), xyz[2] = mv_table_num(v, "z");
 	t->n = tt->n;
-	t->v = mv_alloc((size_t)t->n + 1, sizeof *t->v);
-	t->k = mv_alloc((size_t)t->n + 1, sizeof *t->k);
-	t->eta = mv_alloc((size_t)t->n + 1, sizeof *t->eta);
-	t->X0 = mv_alloc(3 * (size_t)t->n + 1, sizeof *t->X0);
-	t->V = mv_alloc(3 * (size_t)t->n + 1, sizeof *t->V);
+	t->v = mv_alloc((size_t)t->n, sizeof *t->v);
+	t->k = mv_alloc((size_t)t->n, sizeof *t->k);
+	t->eta = mv_alloc((size_t)t->n, sizeof *t->eta);
+	t->X0 = mv_alloc(3 * (size_t)t->n, sizeof *t->X0);
+	t->V = mv_alloc(3 * (size_t)t->n, sizeof *t->V);
 	if (!t->v || !t->k || !t->eta || !t->X0 || !t->V)
 		return mv_err_set(e, "targets: out of memory");
 	for (i = 0; i < t->n; i++) {

@@ -64,8 +64,8 @@ compute_cells(vtk_data *d, mv_err *e)
 	double *F;
 	long r;
 
-	d->len = mv_alloc((size_t)d->l->n + 1, sizeof *d->len);
-	F = mv_alloc(3 * (size_t)d->v->n + 1, sizeof *F);
+	d->len = mv_alloc((size_t)d->l->n, sizeof *d->len);
+	F = mv_alloc(3 * (size_t)d->v->n, sizeof *F);
 	if (!d->len || !F) {
 		free(F);
 		return mv_err_set(e, "out of memory");
@@ -73,14 +73,14 @@ compute_cells(vtk_data *d, mv_err *e)
 	for (r = 0; r < d->l->n; r++)
 		d->len[r] = mv_force_length(d->v, d->l, r);
 	if (!mv_force_laws(d->s, &w, &ignore) &&
-	    (d->tension = mv_alloc((size_t)d->l->n + 1, sizeof *d->tension)) &&
+	    (d->tension = mv_alloc((size_t)d->l->n, sizeof *d->tension)) &&
 	    mv_force_links(d->s, w, F, d->tension, NULL, &ignore)) {
 		free(d->tension);
 		d->tension = NULL;
 	}
 	free(w);
 	free(F);
-	if (rest && (d->strain = mv_alloc((size_t)d->l->n + 1, sizeof *d->strain)))
+	if (rest && (d->strain = mv_alloc((size_t)d->l->n, sizeof *d->strain)))
 		for (r = 0; r < d->l->n; r++)
 			d->strain[r] = rest[r] > 0 ? d->len[r] / rest[r] - 1 : 0;
 	return 0;
