@@ -54,9 +54,9 @@ set_tables(mv_interact *it, int d, int f, mv_err *e)
 	const mv_grid *g = it->g;
 	int len = table_len(it, d), i, j, m = d < g->dim ? (f ? g->u[d].m[d] : g->p.m[d]) : 1;
 
-	it->to[d][f] = malloc((size_t)len * sizeof(int));
-	it->sgn[d][f] = malloc((size_t)len * sizeof(double));
-	it->plain[d][f] = malloc((size_t)len);
+	it->to[d][f] = mv_alloc((size_t)len, sizeof(int));
+	it->sgn[d][f] = mv_alloc((size_t)len, sizeof(double));
+	it->plain[d][f] = mv_alloc((size_t)len, 1);
 	if (!it->to[d][f] || !it->sgn[d][f] || !it->plain[d][f])
 		return mv_err_set(e, "interact: out of memory");
 	for (i = 0; i < len; i++) {
@@ -85,7 +85,7 @@ map_table(mv_interact *it, int c, int d, mv_err *e)
 	const int *to = it->to[d][d == c];
 	int len = table_len(it, d), i;
 
-	if (!(it->map[c][d] = malloc((size_t)len * sizeof(int))))
+	if (!(it->map[c][d] = mv_alloc((size_t)len, sizeof(int))))
 		return mv_err_set(e, "interact: out of memory");
 	for (i = 0; i < len; i++)
 		it->map[c][d][i] = d < it->g->dim ? (int)(to[i] * s->st[d]) : 0;
@@ -115,7 +115,7 @@ mv_interact_init(mv_interact *it, const mv_grid *g, int kind, mv_err *e)
 		for (d = 0; d < 3; d++)
 			if (map_table(it, c, d, e))
 				return 1;
-	if (!(it->rowslot = malloc(((size_t)g->n[1] * (g->dim == 3 ? g->n[2] : 1) + 1) * sizeof *it->rowslot)))
+	if (!(it->rowslot = mv_alloc((size_t)g->n[1] * (g->dim == 3 ? g->n[2] : 1) + 1, sizeof *it->rowslot)))
 		return mv_err_set(e, "interact: out of memory");
 	return 0;
 }
@@ -136,11 +136,12 @@ mv_interact_free(mv_interact *it)
 	*it = (mv_interact){0};
 }
 
-/* Grows *p to n elements of size sz; 0 when out of memory (*p kept). */
+/* mv_grow of *p to n elements of size sz, storing the result; 0 when out
+ * of memory (*p kept, for mv_interact_free). */
 static int
 grow(void *p, size_t n, size_t sz)
 {
-	void *q = realloc(*(void **)p, n * sz);
+	void *q = mv_grow(*(void **)p, n, sz);
 
 	if (q)
 		*(void **)p = q;
