@@ -6,7 +6,6 @@
 
 #include "fluid/coupled.h"
 #include "base/err.h"
-#include "base/fft.h"
 #include "fluid/fluid.h"
 #include "fluid/grid.h"
 #include "fluid/grid_rows.h"
@@ -59,19 +58,19 @@ mv_fluid_free(mv_fluid *fl)
 	int c;
 
 	for (c = 0; c < 3; c++) {
-		mv_fft_free(fl->u[c]);
-		mv_fft_free(fl->f[c]);
-		mv_fft_free(fl->eold[c]);
-		mv_fft_free(fl->w[c]);
+		mv_grid_dealloc(fl->u[c]);
+		mv_grid_dealloc(fl->f[c]);
+		mv_grid_dealloc(fl->eold[c]);
+		mv_grid_dealloc(fl->w[c]);
 	}
 	for (c = 0; c < 6; c++) {
 		if (c < 3)
-			mv_fft_free(fl->cgp[c]);
-		mv_fft_free(fl->cgu[c]);
+			mv_grid_dealloc(fl->cgp[c]);
+		mv_grid_dealloc(fl->cgu[c]);
 	}
-	mv_fft_free(fl->p);
-	mv_fft_free(fl->div);
-	mv_fft_free(fl->phi);
+	mv_grid_dealloc(fl->p);
+	mv_grid_dealloc(fl->div);
+	mv_grid_dealloc(fl->phi);
 	mv_fluid_predict_free(fl);
 	mv_grid_free(&fl->g);
 	*fl = (mv_fluid){0};

@@ -191,6 +191,12 @@ mv_grid_alloc(const mv_stag *s)
 	return mv_fft_alloc(s->size);
 }
 
+void
+mv_grid_dealloc(double *a)
+{
+	mv_fft_free(a);
+}
+
 double
 mv_grid_coord(const mv_grid *g, const mv_stag *s, int d, int i)
 {

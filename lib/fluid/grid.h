@@ -50,8 +50,11 @@ typedef struct {
 int mv_grid_init(mv_grid *g, int dim, const int *n, const double *h, const double *lo,
                  const int *bc, mv_err *e);
 void mv_grid_free(mv_grid *g);
-/* A zeroed array for one staggering (mv_fft_alloc). */
+/* A zeroed array for one staggering (mv_fft_alloc), freed with
+ * mv_grid_dealloc. */
 double *mv_grid_alloc(const mv_stag *s);
+/* Frees an array of mv_grid_alloc (NULL: nothing). */
+void mv_grid_dealloc(double *a);
 /* The stored index *to and parity *sign of index t (any) along an axis
  * of n cells with boundary bc: face says whether the points are the
  * faces along it (0 .. n stored at a wall), par the parity across a wall

@@ -14,7 +14,6 @@
 
 #include "ib/dfib.h"
 #include "base/err.h"
-#include "base/fft.h"
 #include "fluid/grid.h"
 #include "ib/kernel.h"
 #include "fluid/stokes.h"
@@ -50,7 +49,7 @@ void
 mv_dfib_free(mv_dfib *df)
 {
 	free(df->first), free(df->w), free(df->dw);
-	mv_fft_free(df->psi), mv_fft_free(df->work);
+	mv_grid_dealloc(df->psi), mv_grid_dealloc(df->work);
 	*df = (mv_dfib){0};
 }
 

@@ -6,7 +6,6 @@
 #include "base/clock.h"
 #include "ib/dfib.h"
 #include "base/err.h"
-#include "base/fft.h"
 #include "fluid/fluid.h"
 #include "stream/force.h"
 #include "fluid/grid.h"
@@ -84,7 +83,7 @@ mv_ib_free(mv_ib *ib)
 	mv_force_targets_free(&ib->tg);
 	mv_interact_free(&ib->it);
 	for (int c = 0; c < 3; c++)
-		mv_fft_free(ib->um[c]);
+		mv_grid_dealloc(ib->um[c]);
 	if (ib->df)
 		mv_dfib_free(ib->df);
 	free(ib->df);
@@ -321,9 +320,9 @@ load_pressure(mv_ib *ib, const mv_grid *g)
 		ok = !mv_stokes_solve(g, &g->p, phi, 0, -1, &e);
 	}
 	for (c = 0; c < g->dim; c++)
-		mv_fft_free(f[c]);
+		mv_grid_dealloc(f[c]);
 	if (!ok) {
-		mv_fft_free(phi);
+		mv_grid_dealloc(phi);
 		return NULL;
 	}
 	return phi;
@@ -356,7 +355,7 @@ mv_ib_pressure_jump(mv_ib *ib, const mv_fluid *fl, double band)
 		else if (r > rmax + band)
 			out += pq, nout++;
 	}
-	mv_fft_free(phi);
+	mv_grid_dealloc(phi);
 	return nin && nout ? in / nin - out / nout : NAN;
 }
 

@@ -49,8 +49,8 @@ static void
 fields_free(fields *fd)
 {
 	for (int c = 0; c < 2; c++)
-		mv_fft_free(fd->u[c]), mv_fft_free(fd->f[c]);
-	mv_fft_free(fd->psi);
+		mv_grid_dealloc(fd->u[c]), mv_grid_dealloc(fd->f[c]);
+	mv_grid_dealloc(fd->psi);
 	mv_grid_free(&fd->g);
 }
 
@@ -137,7 +137,7 @@ adjoint_case(int kind)
 		div = fmax(div, fabs(d[q]));
 	CHECK(div < 1e-12 * fbig / fd.g.h[0] && fbig > 0,
 	      "%s: S F discretely divergence-free (|D S F| %.3g, |S F| %.3g)", mv_kernel_name(kind), div, fbig);
-	mv_fft_free(d);
+	mv_grid_dealloc(d);
 	mv_dfib_free(&df);
 	free(X), free(F), free(U);
 	fields_free(&fd);
@@ -195,7 +195,7 @@ decomposition_case(void)
 			still = fmax(still, fabs(V[3 * p + c] - mean[c]));
 	CHECK(still < 1e-14, "a uniform u is interpolated exactly (max error %.3g cm/s)", still);
 	for (int c = 0; c < 2; c++)
-		mv_fft_free(u2[c]);
+		mv_grid_dealloc(u2[c]);
 	mv_dfib_free(&df);
 	free(X), free(U), free(V);
 	fields_free(&fd);

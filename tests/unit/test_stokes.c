@@ -42,7 +42,7 @@ residual(const mv_grid *g, const mv_stag *s, double a, double b, uint64_t seed)
 			xmax = fmax(xmax, fabs(x[q]));
 		}
 	}
-	mv_fft_free(x), mv_fft_free(y), mv_fft_free(ly);
+	mv_grid_dealloc(x), mv_grid_dealloc(y), mv_grid_dealloc(ly);
 	return worst / xmax;
 }
 
