@@ -142,13 +142,6 @@ coapt(options *o, const char *arg)
 }
 
 static void
-positive(const char *opt, const char *arg, double *v, int zero_ok)
-{
-	if (mv_opt_double(arg, v) || !(zero_ok ? *v >= 0 : *v > 0))
-		mv_cli_opterr("%s %s: expected a number %s 0", opt, arg, zero_ok ? ">=" : ">");
-}
-
-static void
 optimizer_option(options *o, int c, const char *arg)
 {
 	switch (c) {
@@ -160,14 +153,14 @@ optimizer_option(options *o, int c, const char *arg)
 		if (o->fo.algorithm < 0)
 			mv_cli_opterr("--algorithm %s: expected slsqp, lbfgs or mma", arg);
 		break;
-	case O_XTOL: positive("--xtol", arg, &o->fo.xtol_rel, 0); break;
+	case O_XTOL: mv_cli_opt_positive("xtol", arg, NULL, &o->fo.xtol_rel); break;
 	case O_MAXEVAL:
 		mv_cli_opt_long("max-eval", arg, 1, 100000, &o->fo.maxeval);
 		break;
 	case O_SEED:
 		mv_cli_opt_long("seed", arg, 0, LONG_MAX, &o->seed);
 		break;
-	case O_FD: positive("--compare-fd", arg, &o->gradient_fd, 0); break;
+	case O_FD: mv_cli_opt_positive("compare-fd", arg, NULL, &o->gradient_fd); break;
 	default: mv_cli_badopt(c);
 	}
 }
@@ -191,14 +184,14 @@ one_option(void *ctx, int c, const char *arg)
 	case 'P': push(o->sets, &o->nsets, arg, "--param"); break;
 	case O_VARY: o->vary = arg; break;
 	case O_BOUND: push(o->bounds, &o->nbounds, arg, "--bound"); break;
-	case O_RANGE: positive("--range", arg, &o->range, 0); break;
+	case O_RANGE: mv_cli_opt_positive("range", arg, NULL, &o->range); break;
 	case O_TARGET: o->target = arg; break;
 	case O_TWEIGHT: target_weight(o, arg); break;
 	case O_COAPT: coapt(o, arg); break;
-	case O_CDIST: positive("--coapt-dist", arg, &o->g.coapt_dist, 0); break;
-	case O_CWEIGHT: positive("--coapt-weight", arg, &o->g.w_coapt, 1); break;
+	case O_CDIST: mv_cli_opt_positive("coapt-dist", arg, "cm", &o->g.coapt_dist); break;
+	case O_CWEIGHT: mv_cli_opt_nonneg("coapt-weight", arg, NULL, &o->g.w_coapt); break;
 	case O_TENSION: tension(o, arg); break;
-	case O_TENWEIGHT: positive("--tension-weight", arg, &o->g.w_tension, 1); break;
+	case O_TENWEIGHT: mv_cli_opt_nonneg("tension-weight", arg, NULL, &o->g.w_tension); break;
 	case O_POUT: o->params_out = arg; break;
 	case O_CHECK: o->check = 1; break;
 	default: optimizer_option(o, c, arg);

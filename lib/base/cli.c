@@ -197,11 +197,24 @@ mv_cli_close_stdout(void)
 	return 0;
 }
 
+static void
+opt_number(const char *opt, const char *arg, const char *unit, int zero_ok, double *v)
+{
+	if (mv_opt_double(arg, v) || !(zero_ok ? *v >= 0 : *v > 0))
+		mv_cli_opterr("--%s %s: expected a number %s 0%s%s%s", opt, arg, zero_ok ? ">=" : ">",
+		              unit ? " (" : "", unit ? unit : "", unit ? ")" : "");
+}
+
 void
 mv_cli_opt_positive(const char *opt, const char *arg, const char *unit, double *v)
 {
-	if (mv_opt_double(arg, v) || !(*v > 0))
-		mv_cli_opterr("--%s %s: expected a number > 0 (%s)", opt, arg, unit);
+	opt_number(opt, arg, unit, 0, v);
+}
+
+void
+mv_cli_opt_nonneg(const char *opt, const char *arg, const char *unit, double *v)
+{
+	opt_number(opt, arg, unit, 1, v);
 }
 
 int
@@ -215,8 +228,8 @@ mv_cli_opt_long(const char *opt, const char *arg, long lo, long hi, long *v)
 		return 0;
 	}
 	if (hi == LONG_MAX)
-		mv_cli_opterr("%s%s %s: expected an integer >= %ld", dashes, opt, arg, lo);
+		mv_cli_opterr("%s%s %s: expected a whole number >= %ld", dashes, opt, arg, lo);
 	else
-		mv_cli_opterr("%s%s %s: expected an integer in %ld..%ld", dashes, opt, arg, lo, hi);
+		mv_cli_opterr("%s%s %s: expected a whole number in %ld..%ld", dashes, opt, arg, lo, hi);
 	return 1;
 }

@@ -42,11 +42,14 @@ void mv_cli_note(int quiet, const char *fmt, ...) __attribute__((format(printf, 
  * pipeline is an error).  Returns 0 or 1 after a message. */
 int mv_cli_close_stdout(void);
 /* Parses the value arg of option --opt into *v, recording an option error
- * "--opt arg: expected a number > 0 (unit)" unless it is finite and > 0. */
+ * "--opt arg: expected a number > 0 (unit)" unless it is finite and > 0;
+ * unit NULL: a pure number, no "(unit)". */
 void mv_cli_opt_positive(const char *opt, const char *arg, const char *unit, double *v);
+/* The same for a number >= 0. */
+void mv_cli_opt_nonneg(const char *opt, const char *arg, const char *unit, double *v);
 /* Parses the value arg of option opt (its name without dashes; one
  * letter is a short option) into *v, recording an option error
- * "--opt arg: expected an integer in lo..hi" (">= lo" where hi is
+ * "--opt arg: expected a whole number in lo..hi" (">= lo" where hi is
  * LONG_MAX) unless it is a whole number in lo..hi.  Returns 0 if taken. */
 int mv_cli_opt_long(const char *opt, const char *arg, long lo, long hi, long *v);
 

@@ -11,14 +11,6 @@
 #include "design/sparse.h"
 
 static void
-opt_nonneg(const char *name, const char *arg, int zero_ok, double *v)
-{
-	if (mv_opt_double(arg, v) || *v < 0 || (!zero_ok && *v == 0))
-		mv_cli_opterr("--%s %s: expected a %s number", name, arg,
-		              zero_ok ? "non-negative" : "positive");
-}
-
-static void
 opt_word(const char *name, const char *arg, int code, int *v)
 {
 	if (code < 0)
@@ -33,10 +25,10 @@ mv_clisolve_option(mv_solve *c, int code, const char *arg)
 	long v = 0;
 
 	switch (code) {
-	case MV_SO_TOL: opt_nonneg("tol", arg, 0, &c->nw.tol); break;
-	case MV_SO_RTOL: opt_nonneg("rtol", arg, 1, &c->nw.rtol); break;
+	case MV_SO_TOL: mv_cli_opt_positive("tol", arg, "dyn", &c->nw.tol); break;
+	case MV_SO_RTOL: mv_cli_opt_nonneg("rtol", arg, NULL, &c->nw.rtol); break;
 	case MV_SO_POLISH: mv_cli_opt_long("polish", arg, 0, LONG_MAX, &c->nw.polish); break;
-	case MV_SO_STALL: opt_nonneg("stall", arg, 1, &c->nw.stall); break;
+	case MV_SO_STALL: mv_cli_opt_nonneg("stall", arg, NULL, &c->nw.stall); break;
 	case MV_SO_MAXIT: mv_cli_opt_long("max-iter", arg, 1, LONG_MAX, &c->nw.maxit); break;
 	case MV_SO_CONT: mv_cli_opt_long("max-continuations", arg, 0, LONG_MAX, &c->nw.maxcont); break;
 	case MV_SO_KRYLOV: mv_cli_opt_long("krylov", arg, 0, LONG_MAX, &c->nw.krylov); break;

@@ -302,7 +302,7 @@ check_count(reader *r, const struct section *sec, mv_table *t, long row, long nv
 	for (i = 0; sec->count[i]; i++) {
 		const double *col = mv_table_num(t, sec->count[i]);
 		if (col && (col[row] != floor(col[row]) || col[row] < 0 || col[row] > (double)nvert))
-			return rd_err(r, "column %s: expected an integer in 0..%ld (the vertex count), got %.17g",
+			return rd_err(r, "column %s: expected a whole number in 0..%ld (the vertex count), got %.17g",
 			              sec->count[i], nvert, col[row]);
 	}
 	return 0;

@@ -196,7 +196,7 @@ mv_meta_long(const mv_stream *s, const char *key, long *v, mv_err *e)
 	if (!val)
 		return mv_err_set(e, "metadata: missing '%s'", key);
 	if (mv_opt_long(val, v))
-		return mv_err_set(e, "metadata: %s: expected an integer, got '%s'", key, val);
+		return mv_err_set(e, "metadata: %s: expected a whole number, got '%s'", key, val);
 	return 0;
 }
 

@@ -80,7 +80,7 @@ grep -v '^pressure ' "$T/l32" >"$T/nop"
 expect_fail "a stream without the design pressure: not mv-equilibrium's (not blamed on --tangent)" 1 \
 	"^mv-constitute: expected the loaded valve of mv-equilibrium, which records its design pressure \(a stream of mv-mesh\?\): metadata: missing 'pressure'" \
 	"$M/mv-constitute" --tangent 1 "$T/nop"
-expect_fail "--tangent x refused" 2 "--tangent x: expected an integer >= 0$" "$M/mv-constitute" --tangent x "$T/l32"
+expect_fail "--tangent x refused" 2 "--tangent x: expected a whole number >= 0$" "$M/mv-constitute" --tangent x "$T/l32"
 
 # --no-relax: the loaded valve with the new law, positions untouched,
 # strain E0 on every link, and still an equilibrium at the design pressure

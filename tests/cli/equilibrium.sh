@@ -150,4 +150,7 @@ check "--refine 0: the recipe's solution (|dX| $dx <= 1e-12 cm)" small "$dx" 1e-
 "$M/mv-equilibrium" --recipe -q --refine 0 --krylov 20 "$T/m64" >"$T/e64k2"
 grep -v '^#' "$T/e64k" >"$T/e64k.data"
 check "--krylov: deterministic (bit for bit)" sh -c "grep -v '^#' '$T/e64k2' | cmp -s - '$T/e64k.data'"
-expect_fail "--krylov -1 refused" 2 "--krylov -1: expected an integer >= 0$" "$M/mv-equilibrium" --krylov -1 "$T/m32"
+expect_fail "--krylov -1 refused" 2 "--krylov -1: expected a whole number >= 0$" "$M/mv-equilibrium" --krylov -1 "$T/m32"
+expect_fail "--tol 0 refused, its unit named" 2 "^mv-equilibrium: --tol 0: expected a number > 0 \\(dyn\\)$" "$M/mv-equilibrium" --tol 0 "$T/m32"
+expect_fail "--rtol -1 refused" 2 "^mv-equilibrium: --rtol -1: expected a number >= 0$" "$M/mv-equilibrium" --rtol -1 "$T/m32"
+expect_fail "--max-eval 0 (mv-fit) refused" 2 "^mv-fit: --max-eval 0: expected a whole number in 1\\.\\.100000$" "$M/mv-fit" --max-eval 0 "$T/m32"

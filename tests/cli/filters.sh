@@ -99,7 +99,7 @@ expect_fail "a restart at or past t_end: a message and exit 1, not 0 steps in si
 	"$B/mv-ibsim" -q -j1 -s duct -S n=8,8,8 -S t_end=0.1 --restart "$T/d.ckpt"
 sed 's/^N 32$/N 32.5/' "$T/mesh.mv" >"$T/in"
 expect_fail "mv-equilibrium: metadata N 32.5 is the stream's fault, not --nested's (not given)" 1 \
-	"^mv-equilibrium: metadata: N: expected an integer, got '32\.5'$" "$B/mv-equilibrium" -q
+	"^mv-equilibrium: metadata: N: expected a whole number, got '32\.5'$" "$B/mv-equilibrium" -q
 expect_fail "... with --nested given, --nested is named" 1 "^mv-equilibrium: --nested: metadata: N" \
 	"$B/mv-equilibrium" -q --nested 32
 cp "$T/mesh.mv" "$T/in"

@@ -8,13 +8,13 @@ B=$MVBIN
 # --- 1. index columns are checked where they are read; remesh is bounded ---
 printf 'mv 1\nvertices 3 x y z region j k\n0 0 0 anterior 1 1\n0 0 0 anterior 4611686018427387904 1\n0 0 0 posterior 1 2\nend\n' >"$T/in"
 expect_fail "mv-info --intersections: j = 2^62 is refused at its line" 1 \
-	'^mv-info: <stdin>:4: vertices: column j: expected an integer in 0\.\.3' "$B/mv-info" --intersections
+	'^mv-info: <stdin>:4: vertices: column j: expected a whole number in 0\.\.3' "$B/mv-info" --intersections
 for col in k tree node layer; do
 	printf 'mv 1\nvertices 2 x y z region %s\n0 0 0 ring 1\n0 0 0 ring -1\nend\n' $col >"$T/in"
-	expect_fail "column $col = -1 is refused" 1 "^mv-info: <stdin>:4: vertices: column $col: expected an integer" "$B/mv-info"
+	expect_fail "column $col = -1 is refused" 1 "^mv-info: <stdin>:4: vertices: column $col: expected a whole number" "$B/mv-info"
 done
 printf 'mv 1\nvertices 2 x y z region j\n0 0 0 ring 0.5\n0 0 0 ring 1\nend\n' >"$T/in"
-expect_fail "column j = 0.5 is refused" 1 '^mv-info: <stdin>:3: vertices: column j: expected an integer' "$B/mv-info"
+expect_fail "column j = 0.5 is refused" 1 '^mv-info: <stdin>:3: vertices: column j: expected a whole number' "$B/mv-info"
 "$B/mv-ring" -N 32 | "$B/mv-mesh" | awk -f tests/cli/collagen.awk >"$T/c.mv"
 cp "$T/c.mv" "$T/in"
 expect_fail "mv-remesh --dx 1e-300 is refused, naming the link" 1 \

@@ -163,7 +163,7 @@ expect_fail "a range error in a scene file names its line and key" 1 "rho.scene:
 	$S --scene $T/rho.scene
 printf 'dim 2\nn 64 64 64\n' >$T/n3.scene
 expect_fail "a scene line n 64 64 64 in 2D: refused" 1 "n3.scene: n: 3 values for a 2D box" $S --scene $T/n3.scene
-expect_fail "mv-ring -N 100000000: the cap is named" 2 "^mv-ring: -N 100000000: expected an integer in 4\.\.16777216$" \
+expect_fail "mv-ring -N 100000000: the cap is named" 2 "^mv-ring: -N 100000000: expected a whole number in 4\.\.16777216$" \
 	$MVBIN/mv-ring -N 100000000
 $MVBIN/mv-ibsim --scene taylor-green --foo >$T/o 2>$T/e
 check "a bad option: one line naming it, then the hint" \

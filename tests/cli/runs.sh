@@ -7,7 +7,7 @@
 B=$(cd "$MVBIN" && pwd)
 
 # --- bounds: -j, generated structures, mv-flux --slices ---
-expect_fail "-j 100000 is refused (libgomp crashed on it)" 2 "^mv-ibsim: --threads 100000: expected an integer in 1\.\.1024$" \
+expect_fail "-j 100000 is refused (libgomp crashed on it)" 2 "^mv-ibsim: --threads 100000: expected a whole number in 1\.\.1024$" \
 	$B/mv-ibsim -s duct -S n=8,8,8 -j 100000 --steps 1 -q
 expect_fail "membrane2d ds=1e-5 (6 GB of stream) is refused before any work" 1 \
 	"^mv-ibsim: structure: ds 1e-05 cells makes 1.01e\+07 points .* more than 1e\+06" \

@@ -33,7 +33,7 @@ expect_fail "no ds and no --spacing" 1 '^mv-thicken: no --spacing and no ds from
 cp "$T/t.mv" "$T/in"
 expect_fail "thickening twice" 1 'already thickened' "$MVBIN/mv-thicken"
 rm -f "$T/in"
-expect_fail "--layers 0" 2 'mv-thicken: --layers 0: expected an integer in 1..1000' "$MVBIN/mv-thicken" --layers 0
+expect_fail "--layers 0" 2 'mv-thicken: --layers 0: expected a whole number in 1..1000' "$MVBIN/mv-thicken" --layers 0
 expect_fail "--spacing x" 2 'mv-thicken: --spacing x: expected a number > 0' "$MVBIN/mv-thicken" --spacing x
 
 # --partition (mv-model(7) section 7.2): every partition point a target, the run's
