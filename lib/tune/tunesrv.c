@@ -232,7 +232,7 @@ field_into(mv_tunesrv *s, const field *f, mv_tune_design *d, answer *a)
 
 	if (!strcmp(f->key, "rev")) {
 		if (mv_opt_long(f->val, &v))
-			return fail(a, MHD_HTTP_BAD_REQUEST, "rev '%.40s' is not an integer", f->val);
+			return fail(a, MHD_HTTP_BAD_REQUEST, "rev '%.40s': expected a whole number", f->val);
 		if (v != mv_tune_rev(s->t))
 			return fail(a, MHD_HTTP_CONFLICT, "the valve changed since revision %ld (now %ld): "
 			            "reload", v, mv_tune_rev(s->t));
@@ -240,7 +240,7 @@ field_into(mv_tunesrv *s, const field *f, mv_tune_design *d, answer *a)
 	}
 	if (!strcmp(f->key, "N")) {
 		if (mv_opt_long(f->val, &d->N))
-			return fail(a, MHD_HTTP_BAD_REQUEST, "N '%.40s' is not an integer", f->val);
+			return fail(a, MHD_HTTP_BAD_REQUEST, "N '%.40s': expected a whole number", f->val);
 		return 0;
 	}
 	if (!strcmp(f->key, "pressure")) {
