@@ -18,7 +18,7 @@
 #include "design/sparse.h"
 #include "design/newton.h"
 #include "design/equil.h"
-#include "design/clisolve.h"
+#include "design/solve.h"
 #include "tune/tune.h"
 #include "tune/tunesrv.h"
 
@@ -89,8 +89,7 @@ parse(options *o, int argc, char **argv)
 				o->sets[o->nsets++] = optarg;
 			break;
 		case 'o':
-			if (mv_opt_long(optarg, &o->port) || o->port < 0 || o->port > 65535)
-				mv_cli_opterr("--port %s: expected an integer in [0, 65535]", optarg);
+			mv_cli_opt_long("port", optarg, 0, 65535, &o->port);
 			break;
 		case 'O': o->open = 1; break;
 		case 'q': o->quiet = 1; break;
@@ -194,7 +193,7 @@ main(int argc, char **argv)
 {
 	options o;
 	mv_tune_design d;
-	mv_clisolve so;
+	mv_solve so;
 	mv_tune *t = NULL;
 	mv_err e;
 	int rc;

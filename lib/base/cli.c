@@ -10,29 +10,12 @@
 
 #include "base/cli.h"
 #include "base/opt.h"
+#include "base/text.h"
 #include "base/version.h"
 
 static const char *prog = "mv";
 static char cmdline[4096];
 static int nopterr;
-
-/* src into dst (size > 0) with its control bytes as \xHH, cut short to
- * fit; returns the length written. */
-static size_t
-shown(char *dst, size_t size, const char *src)
-{
-	size_t n = 0;
-
-	for (; *src && n + 4 < size; src++) {
-		unsigned char ch = (unsigned char)*src;
-		if (ch < 0x20 || ch == 0x7f)
-			n += (size_t)snprintf(dst + n, size - n, "\\x%02X", ch);
-		else
-			dst[n++] = (char)ch;
-	}
-	dst[n] = 0;
-	return n;
-}
 
 void
 mv_cli_init(int argc, char **argv)
@@ -47,12 +30,12 @@ mv_cli_init(int argc, char **argv)
 		argv[0] = slash ? slash + 1 : argv[0];   /* getopt's messages name prog, not a path */
 	}
 	cmdline[0] = 0;
-	/* shown(): a newline in an argument (a path) would end the provenance
+	/* shown as \xHH: a newline in an argument (a path) would end the provenance
 	 * comment and put the rest of the line into the stream as data */
 	for (i = 0; i < argc && len + 2 < sizeof cmdline; i++) {
 		if (i)
 			cmdline[len++] = ' ';
-		len += shown(cmdline + len, sizeof cmdline - len, i ? argv[i] : prog);
+		len += mv_text_shown(cmdline + len, sizeof cmdline - len, i ? argv[i] : prog, 0);
 	}
 }
 
@@ -109,7 +92,7 @@ vsay(const char *fmt, va_list ap)
 	char msg[2048], out[4 * sizeof msg];
 
 	vsnprintf(msg, sizeof msg, fmt, ap);
-	shown(out, sizeof out, msg);
+	mv_text_shown(out, sizeof out, msg, 0);
 	fprintf(stderr, "%s: %s\n", prog, out);
 }
 
@@ -214,9 +197,39 @@ mv_cli_close_stdout(void)
 	return 0;
 }
 
+static void
+opt_number(const char *opt, const char *arg, const char *unit, int zero_ok, double *v)
+{
+	if (mv_opt_double(arg, v) || !(zero_ok ? *v >= 0 : *v > 0))
+		mv_cli_opterr("--%s %s: expected a number %s 0%s%s%s", opt, arg, zero_ok ? ">=" : ">",
+		              unit ? " (" : "", unit ? unit : "", unit ? ")" : "");
+}
+
 void
 mv_cli_opt_positive(const char *opt, const char *arg, const char *unit, double *v)
 {
-	if (mv_opt_double(arg, v) || !(*v > 0))
-		mv_cli_opterr("--%s %s: expected a number > 0 (%s)", opt, arg, unit);
+	opt_number(opt, arg, unit, 0, v);
+}
+
+void
+mv_cli_opt_nonneg(const char *opt, const char *arg, const char *unit, double *v)
+{
+	opt_number(opt, arg, unit, 1, v);
+}
+
+int
+mv_cli_opt_long(const char *opt, const char *arg, long lo, long hi, long *v)
+{
+	const char *dashes = opt[0] && !opt[1] ? "-" : "--";
+	long l;
+
+	if (!mv_opt_long(arg, &l) && l >= lo && l <= hi) {
+		*v = l;
+		return 0;
+	}
+	if (hi == LONG_MAX)
+		mv_cli_opterr("%s%s %s: expected a whole number >= %ld", dashes, opt, arg, lo);
+	else
+		mv_cli_opterr("%s%s %s: expected a whole number in %ld..%ld", dashes, opt, arg, lo, hi);
+	return 1;
 }

@@ -100,8 +100,10 @@ quad_side(const mv_col *region, const long c[4])
 
 	for (i = 0; i < 4; i++) {
 		const char *r = mv_col_str(region, c[i]);
-		int s = !strcmp(r, "anterior") ? SIDE_ANT : !strcmp(r, "posterior") ? SIDE_POST : -1;
-		if (!strcmp(r, "ring"))
+		int s = !strcmp(r, MV_REGION_ANTERIOR)    ? SIDE_ANT
+		        : !strcmp(r, MV_REGION_POSTERIOR) ? SIDE_POST
+		                                          : -1;
+		if (!strcmp(r, MV_REGION_RING))
 			continue;
 		if (s < 0 || (side != SIDE_NONE && s != side))
 			return SIDE_NONE;
@@ -275,7 +277,7 @@ count_pairs(const double *X, const tris *ant, const tris *post, mv_intersect *re
 	int rc = 1;
 
 	memset(&b, 0, sizeof b);
-	if (!(seen = mv_alloc((size_t)post->n + 1, sizeof *seen)) || buckets_build(&b, X, post))
+	if (!(seen = mv_alloc((size_t)post->n, sizeof *seen)) || buckets_build(&b, X, post))
 		goto out;
 	for (r = 0; r < post->n; r++)
 		seen[r] = -1;
@@ -316,7 +318,7 @@ mv_intersect_leaflets(const mv_stream *s, mv_intersect *res, mv_err *e)
 	if (!v)
 		return mv_err_set(e, "no vertices section");
 	x = mv_table_num(v, "x"), y = mv_table_num(v, "y"), z = mv_table_num(v, "z");
-	if (!(X = mv_alloc(3 * (size_t)v->n + 1, sizeof *X)))
+	if (!(X = mv_alloc(3 * (size_t)v->n, sizeof *X)))
 		return mv_err_set(e, "out of memory");
 	for (i = 0; i < v->n; i++)
 		X[3 * i] = x[i], X[3 * i + 1] = y[i], X[3 * i + 2] = z[i];
