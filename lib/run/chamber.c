@@ -83,7 +83,7 @@ check_box(const mv_scene *sc, const mv_stream *st, mv_err *e)
 int
 mv_chamber_check_structure(const mv_scene *sc, const mv_stream *st, mv_err *e)
 {
-	if (sc->need_partition && !has_region(mv_stream_table(st, "vertices"), "net_ring"))
+	if (sc->need_partition && !has_region(mv_stream_table(st, "vertices"), MV_REGION_NET_RING))
 		return mv_err_set(e, "%s: the structure has no partition (vertices of region net_ring): "
 		                  "without it the flow goes round the valve; build it with mv-thicken "
 		                  "--partition", sc->source);
@@ -104,7 +104,7 @@ mv_chamber_meter_find(mv_chamber_meter *m, const mv_ib *ib, const char *source, 
 	const mv_table *v = mv_stream_table(st, "vertices");
 	mv_col *reg = mv_table_word(v, "region");
 	const double *layer = mv_table_num(v, "layer");
-	int code = reg ? mv_col_find(reg, "net_ring") : -1;
+	int code = reg ? mv_col_find(reg, MV_REGION_NET_RING) : -1;
 	long N, i, k = 0;
 
 	if (code < 0 || mv_meta_long(st, "N", &N, e) || N < 3)
@@ -219,7 +219,7 @@ mv_chamber_motion(mv_ib *ib, const mv_scene *sc, int *replaced, mv_err *e)
 	mv_targets *tg = &ib->tg;
 	const mv_table *v = mv_stream_table(ib->s, "vertices");
 	mv_col *reg = mv_table_word(v, "region");
-	int root = reg ? mv_col_find(reg, "papillary") : -1;
+	int root = reg ? mv_col_find(reg, MV_REGION_PAPILLARY) : -1;
 	mv_motion m;
 	long i;
 

@@ -542,7 +542,7 @@ write_papillary(FILE *f, const model *m, long *roots, mv_err *e)
 		return mv_err_set(e, "motion: not the paper's papillary trapezoid (mv-thicken "
 		                  "--papillary-shift/--papillary-times): the .papillary file holds only it");
 	for (i = 0, *roots = 0; i < m->tg.n; i++)
-		*roots += m->tg.moving ? m->tg.moving[i] : region_is(m->vreg, m->tg.v[i], "papillary");
+		*roots += m->tg.moving ? m->tg.moving[i] : region_is(m->vreg, m->tg.v[i], MV_REGION_PAPILLARY);
 	fprintf(f, "%ld\n%.15g %.15g %.15g\n%.15g %.15g %.15g %.15g %.15g\n", *roots, shift[0], shift[1],
 	        shift[2], times[0], times[1], times[2], times[3], times[4]);
 	for (i = 0; i < m->tg.n; i++)
