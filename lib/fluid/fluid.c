@@ -203,7 +203,9 @@ norms_range(const double *v, long q0, long q1, double *sumsq, double *amax)
 {
 	double ss = 0, am = 0;
 
+#ifndef __clang__   /* clang cannot vectorize the select and says so (-Wpass-failed) */
 #pragma omp simd reduction(+ : ss) reduction(max : am)
+#endif
 	for (long q = q0; q < q1; q++) {
 		double a = fabs(v[q]);
 		ss += v[q] * v[q];
