@@ -8,7 +8,9 @@
 # 64").  Per point family: the same runs on the valve without its
 # partition (mv-thicken without --partition, the full valve's dt) give
 # the valve's cost; the partition's is the difference of the parts that
-# go with the points (force, weights, spread, interp).
+# go with the points (force, weights, spread, interp) and the wall.
+# Three builds: before, after (this build) and wall (this build with
+# --set partition=wall, the partition as a wall on the grid).
 #   BEFORE: the bin directory of the earlier build; unset, the build of
 #   commit BEFORE_COMMIT (default 885f10a, before issue 26's work), made
 #   in a scratch clone under the work directory.
@@ -53,8 +55,8 @@ valve() {
 			"$MVBIN/mv-thicken" -q <"$work/study-$1.mv.design" >"$work/study-$1-valve.mv"; }
 }
 # run BIN GRID THREADS STEPS FILE DT-OPTION...: one run from rest; prints
-# "wall-s ms/step force weights spread fluid interp meter straightener
-# output dt load cpu-s" (the cost line's ms per step; cpu: user + system
+# "wall-s ms/step force weights spread fluid interp wall meter
+# straightener output dt load cpu-s" (the cost line's ms per step; cpu: user + system
 # seconds of all threads) or fails
 run() {
 	bin=$1 g=$2 j=$3 n=$4 file=$5
@@ -65,13 +67,13 @@ run() {
 		"$file" >"$work/out" 2>"$work/log" || return 1
 	dt=$(awk '/^# structure/ { print $8; exit }' "$work/out")
 	awk -v dt="$dt" -v load="$load" 'BEGIN {
-		split("steps: force weights spread fluid interp meter straightener output", name)
-		for (i = 1; i <= 9; i++) at[name[i]] = i
+		split("steps: force weights spread fluid interp wall meter straightener output", name)
+		for (i = 1; i <= 10; i++) at[name[i]] = i
 	} /cost per step over/ {   # a part that took no time is left out of the line: 0
 		for (i = 3; i <= NF; i++) if (($i == "ms," || $i == "ms") && ($(i - 2) in at)) v[at[$(i - 2)]] = $(i - 1)
 	} /^wall/ { w = $2; c = $3 + $4 } END {
 		if (!(1 in v)) exit 1
-		printf "%s ", w; for (i = 1; i <= 9; i++) printf "%s ", v[i] + 0; printf "%s %s %s\n", dt, load, c }' "$work/log"
+		printf "%s ", w; for (i = 1; i <= 10; i++) printf "%s ", v[i] + 0; printf "%s %s %s\n", dt, load, c }' "$work/log"
 }
 # timed BIN GRID THREADS FILE DT-OPTION...: run's line with fields 1 and
 # 13 the wall and CPU ms per step of the steps alone: a STEPS run less a
@@ -84,23 +86,28 @@ timed() {
 	echo "$1 $2" | awk -v n="$steps" '{ m = NF / 2; printf "%.2f", 1000 * ($(m + 1) - $1) / (n - 1)
 		for (i = m + 2; i < NF; i++) printf " %s", $i; printf " %.2f\n", 1000 * ($NF - $m) / (n - 1) }'
 }
+# build_opts BUILD: the options of a build's runs (wall: this build with
+# the partition as a wall on the grid)
+build_opts() {
+	[ "$1" = wall ] && echo "--set partition=wall"
+}
 best() { # the row with the least wall ms/step of several
 	sort -g | head -1
 }
 # row BUILD THREADS FAMILY LINE ("-": a part not attributed)
 row() {
 	echo "$4" | awk -v b="$1" -v j="$2" -v f="$3" '{ printf "%-7s %-3s %-10s %-9.1f %-8.1f", b, j, f, $1, $2
-		for (i = 3; i <= 10; i++) if ($i == "-") printf " %-6s", "-"; else printf " %-6.2f", $i
-		printf " %-5s %s\n", $12, $13 }'
+		for (i = 3; i <= 11; i++) if ($i == "-") printf " %-6s", "-"; else printf " %-6.2f", $i
+		printf " %-5s %s\n", $13, $14 }'
 }
 # partition LINE-ALL LINE-VALVE: the parts that go with the points
-# (force, weights, spread, interp) of all less the valve's, their sum as
-# the wall and cost columns; the grid's parts (fluid, meter,
+# (force, weights, spread, interp) and the wall of all less the valve's,
+# their sum as the wall and cost columns; the grid's parts (fluid, meter,
 # straightener, output) are the same work in both runs: "-"
 partition() {
-	echo "$1 $2" | awk '{ m = NF / 2; split("3 4 5 7", k, " ")
+	echo "$1 $2" | awk '{ m = NF / 2; split("3 4 5 7 8", k, " ")
 		for (i in k) { d[k[i]] = $(k[i]) - $(m + k[i]); sum += d[k[i]] }
-		printf "%.3f %.3f %.3f %.3f %.3f - %.3f - - - %s - -\n", sum, sum, d[3], d[4], d[5], d[7], $11 }'
+		printf "%.3f %.3f %.3f %.3f %.3f - %.3f %.3f - - - %s - -\n", sum, sum, d[3], d[4], d[5], d[7], d[8], $12 }'
 }
 # agree GRID FILE DT-OPTION...: the two builds' series side by side
 agree() {
@@ -129,15 +136,15 @@ for_grid() {
 	[ "$reps" -gt 0 ] && for f in "$work"/rows-*; do rm -f "$f"; done
 	r=0
 	while [ $r -lt "$reps" ]; do
-		for b in before after; do
+		for b in before after wall; do
 			bin=$MVBIN; [ $b = before ] && bin=$BEFORE
 			for j in $threads; do
 				# shellcheck disable=SC2086
-				timed "$bin" "$g" $j "$full" $dtopt >>"$work/rows-$b-$j" ||
+				timed "$bin" "$g" $j "$full" $dtopt $(build_opts $b) >>"$work/rows-$b-$j" ||
 					echo "# $g $b -j$j failed: $(grep -v '^wall' "$work/log" | tail -1)"
 			done
-			if [ $r -lt "$fam" ]; then
-				dt=$(best <"$work/rows-$b-2" | awk '{ print $11 }')
+			if [ $r -lt "$fam" ] && [ $b != wall ]; then   # wall: its valve alone is after's
+				dt=$(best <"$work/rows-$b-2" | awk '{ print $12 }')
 				timed "$bin" "$g" 2 "$alone" --dt "$dt" --set need_partition=off --set meter_ring=off \
 					>>"$work/rows-$b-valve" || echo "# $g $b valve alone failed: $(grep -v '^wall' "$work/log" | tail -1)"
 			fi
@@ -145,17 +152,18 @@ for_grid() {
 		r=$((r + 1))
 	done
 	pts=$(awk '/^vertices/ { print $2; exit }' "$full") vpts=$(awk '/^vertices/ { print $2; exit }' "$alone")
-	dt=$(best <"$work/rows-after-2" | awk '{ print $11 }')
+	dt=$(best <"$work/rows-after-2" | awk '{ print $12 }')
 	echo "## $g x $g x $((2 * g)), N = $((4 * g)) study valve: $pts points (valve $vpts, partition $((pts - vpts))), dt $dt s, $steps steps from rest, best of $(grep -c . "$work/rows-after-2") interleaved (valve alone: of $(grep -c . "$work/rows-after-valve"))"
-	echo "# build  -j  family     wall[ms]  cost[ms] force  weights spread fluid  interp meter  straigh output load  cpu[ms]"
-	for b in before after; do
+	echo "# build  -j  family     wall[ms]  cost[ms] force  weights spread fluid  interp wall   meter  straigh output load  cpu[ms]"
+	for b in before after wall; do
 		for j in $threads; do row $b $j all "$(best <"$work/rows-$b-$j")"; done
-		a=$(best <"$work/rows-$b-2") v=$(best <"$work/rows-$b-valve")
+		vb=$b; [ $b = wall ] && vb=after
+		a=$(best <"$work/rows-$b-2") v=$(best <"$work/rows-$vb-valve")
 		row $b 2 valve "$v"
 		row $b 2 partition "$(partition "$a" "$v")"
 	done
-	for b in before after; do
-		set -- $(best <"$work/rows-$b-2"); two=$1 dt=${11}
+	for b in before after wall; do
+		set -- $(best <"$work/rows-$b-2"); two=$1 dt=${12}
 		one=""; [ "$threads" = "1 2" ] && { set -- $(best <"$work/rows-$b-1"); one=$1; }
 		awk -v b=$b -v a="$one" -v c="$two" -v dt="$dt" 'BEGIN {
 			printf "# %s: a beat (0.8 s, %d steps of %.4g s) %.1f min on 2 threads", b, 0.8 / dt, dt, 0.8 / dt * c / 60000
@@ -164,6 +172,7 @@ for_grid() {
 	done
 	set -- $(best <"$work/rows-before-2"); bt=$1
 	set -- $(best <"$work/rows-after-2"); echo "$bt $1" | awk '{ printf "# after against before, 2 threads: %.2f x faster\n", $1 / $2 }'
+	set -- $(best <"$work/rows-wall-2"); echo "$bt $1" | awk '{ printf "# wall against before, 2 threads: %.2f x faster\n", $1 / $2 }'
 	# shellcheck disable=SC2086
 	[ "$g" = "${GRIDS%% *}" ] && [ "$AGREE_STEPS" -gt 0 ] && [ "$reps" -gt 0 ] && agree "$g" "$full" $dtopt
 	echo "#"

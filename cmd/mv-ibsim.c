@@ -303,6 +303,22 @@ relax_report(const options *o, const mv_ibsim *s)
 	            r->iterations, r->res0, r->res, r->fmax, r->move, r->move_vertex, r->sec);
 }
 
+/* partition wall: what it replaced, for the run log. */
+static void
+wall_report(const options *o, const mv_ibsim *s)
+{
+	const mv_wall *w = s->ib ? &s->ib->wall : NULL;
+
+	if (!w || !w->n || o->quiet)
+		return;
+	if (s->wall_points)
+		mv_cli_note(0, "partition wall: %ld partition points and their %ld links replaced by %ld "
+		            "grid nodes", s->wall_points, s->wall_links, w->n);
+	mv_cli_note(0, "partition wall: %ld nodes, dt (eta + k dt/2)/rho up to %.3g (the tether "
+	            "implicit in its node's velocity), max |D| %.3g cm", w->n,
+	            mv_wall_stiffness(w, s->fl.dt, s->fl.rho), mv_wall_max_d(w));
+}
+
 static int
 setup(const options *o, mv_scene *sc, mv_ibsim *s, mv_err *e)
 {
@@ -317,6 +333,8 @@ setup(const options *o, mv_scene *sc, mv_ibsim *s, mv_err *e)
 	rc = mv_fft_setup((int)o->threads, o->measure, e) || mv_ibsim_init_structure(s, sc, st, e) ||
 	     (o->restart && mv_ibsim_restore(s, &ck, e));
 	relax_report(o, s);   /* on a failure too: the steps say why */
+	if (!rc)
+		wall_report(o, s);
 	if (!rc && o->restart && o->ckpt_every < 0 && !set_given(o, "checkpoint_every="))
 		s->sc.checkpoint_every = s->saved_checkpoint_every;
 	if (!rc && o->restart)

@@ -86,6 +86,7 @@
 #include "ib/interact.h"
 #include "ib/dfib.h"
 #include "ib/meter.h"
+#include "ib/wall.h"
 #include "ib/ib.h"
 /* run/: the run: scenes, checkpoints, snapshots, the valve in its chamber, the
  * time loop, IBAMR export */

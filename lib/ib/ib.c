@@ -53,6 +53,23 @@ mv_ib_init(mv_ib *ib, mv_stream *s, int dim, mv_err *e)
 	return 0;
 }
 
+/* The wall of the points given, else of the stream's table. */
+static int
+attach_wall(mv_ib *ib, const mv_grid *g, int kernel, mv_err *e)
+{
+	const mv_table *t = mv_stream_table(ib->s, MV_WALL_TABLE);
+	int rc = 0;
+
+	if (ib->wall_np)
+		rc = mv_wall_from_points(&ib->wall, g, kernel, ib->wall_np, ib->wall_X, ib->wall_k,
+		                         ib->wall_eta, e);
+	else if (t)
+		rc = mv_wall_from_table(&ib->wall, g, t, e);
+	mv_ib_wall_points(ib, 0, NULL, NULL, NULL);
+	mv_stream_remove_table(ib->s, MV_WALL_TABLE);   /* saved anew with each checkpoint */
+	return rc ? mv_err_prefix(e, "structure") : 0;
+}
+
 int
 mv_ib_attach(mv_ib *ib, const mv_grid *g, int kernel, double margin, mv_err *e)
 {
@@ -64,7 +81,20 @@ mv_ib_attach(mv_ib *ib, const mv_grid *g, int kernel, double margin, mv_err *e)
 	for (c = 0; c < g->dim; c++)
 		if (!(ib->um[c] = mv_grid_alloc(&g->u[c])))
 			return mv_err_set(e, "structure: out of memory for the mean velocity");
-	return 0;
+	return attach_wall(ib, g, kernel, e);
+}
+
+void
+mv_ib_wall_points(mv_ib *ib, long np, double *X, double *k, double *eta)
+{
+	free(ib->wall_X), free(ib->wall_k), free(ib->wall_eta);
+	ib->wall_np = np, ib->wall_X = X, ib->wall_k = k, ib->wall_eta = eta;
+}
+
+int
+mv_ib_wall_save(mv_ib *ib, mv_err *e)
+{
+	return ib->wall.n && mv_wall_save(&ib->wall, ib->s, e);
 }
 
 int
@@ -86,6 +116,8 @@ mv_ib_free(mv_ib *ib)
 		mv_grid_dealloc(ib->um[c]);
 	if (ib->df)
 		mv_dfib_free(ib->df);
+	mv_wall_free(&ib->wall);
+	mv_ib_wall_points(ib, 0, NULL, NULL, NULL);
 	free(ib->df);
 	free(ib->X), free(ib->U), free(ib->Xh), free(ib->F), free(ib->Ua), free(ib->T), free(ib->L);
 	*ib = (mv_ib){0};
@@ -192,10 +224,18 @@ mv_ib_step(mv_ib *ib, mv_fluid *fl, mv_err *e)
 	else if (mv_dfib_spread(ib->df, ib->F, fl->f, e))
 		return mv_err_prefix(e, "t = %.9g s", th);
 	lap(ib, MV_IB_COST_SPREAD, &t0);
+	if (ib->wall.n) {
+		mv_wall_force(&ib->wall, dt, fl->rho, fl->u, fl->f);
+		lap(ib, MV_IB_COST_WALL, &t0);
+	}
 	if (mv_fluid_step(fl, e))
 		return 1;
 	lap(ib, MV_IB_COST_FLUID, &t0);
 	mean_u(ib, fl);
+	if (ib->wall.n) {
+		mv_wall_move(&ib->wall, dt, ib->um);
+		lap(ib, MV_IB_COST_WALL, &t0);
+	}
 	if (velocity(ib, ib->um, ib->Ua, th, e))
 		return 1;
 #pragma omp parallel for simd schedule(static)

@@ -236,3 +236,104 @@ mv_chamber_motion(mv_ib *ib, const mv_scene *sc, int *replaced, mv_err *e)
 	}
 	return mv_force_targets_write_motion(tg, ib->s, e);
 }
+
+/* ---- the partition as a wall (partition wall) ----------------------- */
+
+/* keep[i] = 0 for the partition vertices that become the wall: every
+ * vertex of a net_* region except the first N of net_ring in each layer
+ * (ring 1, which holds the meter and meets the leaflet's ring). */
+static int
+wall_vertices(const mv_stream *st, unsigned char *keep, long *nwall, mv_err *e)
+{
+	const mv_table *v = mv_stream_table(st, "vertices");
+	mv_col *reg = mv_table_word(v, "region");
+	const double *layer = mv_table_num(v, "layer");
+	int ring = reg ? mv_col_find(reg, MV_REGION_NET_RING) : -1;
+	long N, i, seen[64] = {0};
+
+	if (ring < 0 || !layer || mv_meta_long(st, "N", &N, e) || N < 3)
+		return mv_err_set(e, "the structure has no layered partition (vertices of region net_ring, "
+		                  "column layer, metadata N): build it with mv-thicken --partition");
+	*nwall = 0;
+	for (i = 0; i < v->n; i++) {
+		int c = reg->code[i];
+		long l = (long)layer[i];
+		keep[i] = 1;
+		if (c < 0 || !mv_region_is_net(reg->dict[c]))
+			continue;
+		if (!(l >= 0 && l < 64 && layer[i] == (double)l))
+			return mv_err_set(e, "vertex %ld: layer %g: expected a whole number 0..63", i, layer[i]);
+		if (c == ring && seen[l] < N) {
+			seen[l]++;
+			continue;
+		}
+		keep[i] = 0, (*nwall)++;
+	}
+	return 0;
+}
+
+/* The anchors, k and eta of the wall's vertices (keep 0) from their
+ * targets: each must have one that does not move. */
+static int
+wall_anchors(const mv_stream *st, const unsigned char *keep, long nwall, mv_chamber_wall *w,
+             mv_err *e)
+{
+	mv_targets tg;
+	long j, n = 0, nv = mv_stream_table(st, "vertices")->n;
+	unsigned char *held = mv_alloc((size_t)nv + 1, 1);
+
+	w->X = mv_alloc(3 * (size_t)nwall + 1, sizeof *w->X);
+	w->k = mv_alloc((size_t)nwall + 1, sizeof *w->k);
+	w->eta = mv_alloc((size_t)nwall + 1, sizeof *w->eta);
+	if (!held || !w->X || !w->k || !w->eta) {
+		free(held);
+		return mv_err_set(e, "partition wall: out of memory");
+	}
+	if (mv_force_targets_read(st, &tg, e)) {
+		free(held);
+		return mv_err_prefix(e, "partition wall");
+	}
+	for (j = 0; j < tg.n && n < nwall; j++) {
+		long v = tg.v[j];
+		if (keep[v] || held[v])
+			continue;
+		if ((tg.moving && tg.moving[j]) || tg.V[3 * j] || tg.V[3 * j + 1] || tg.V[3 * j + 2]) {
+			mv_force_targets_free(&tg), free(held);
+			return mv_err_set(e, "partition wall: vertex %ld of the partition has a moving "
+			                  "target: only a static net can be a wall", v);
+		}
+		held[v] = 1;
+		memcpy(w->X + 3 * n, tg.X0 + 3 * j, 3 * sizeof *w->X);
+		w->k[n] = tg.k[j], w->eta[n++] = tg.eta[j];
+	}
+	mv_force_targets_free(&tg), free(held);
+	if (n < nwall)
+		return mv_err_set(e, "partition wall: %ld of the partition's %ld vertices have no "
+		                  "target: nothing would hold them", nwall - n, nwall);
+	w->n = n;
+	return 0;
+}
+
+int
+mv_chamber_wall_split(mv_stream *st, mv_chamber_wall *w, mv_err *e)
+{
+	const mv_table *v = mv_stream_table(st, "vertices");
+	unsigned char *keep;
+	long nwall;
+	int rc;
+
+	*w = (mv_chamber_wall){0};
+	if (!v || !(keep = mv_alloc((size_t)v->n + 1, 1)))
+		return mv_err_set(e, "partition wall: %s", v ? "out of memory" : "no vertices");
+	rc = wall_vertices(st, keep, &nwall, e) || wall_anchors(st, keep, nwall, w, e) ||
+	     mv_stream_keep_vertices(st, keep, &w->links_dropped, e);
+	free(keep);
+	return rc;
+}
+
+void
+mv_chamber_wall_free(mv_chamber_wall *w)
+{
+	free(w->X), free(w->k), free(w->eta);
+	*w = (mv_chamber_wall){0};
+}

@@ -44,4 +44,16 @@ int mv_chamber_relax(mv_ib *ib, const mv_scene *sc, mv_relax_result *r, mv_err *
  * back into its stream; *replaced: they differ from the stream's own. */
 int mv_chamber_motion(mv_ib *ib, const mv_scene *sc, int *replaced, mv_err *e);
 
+/* partition wall: the partition's vertices but ring 1 of each layer
+ * (mv_chamber_meter_find's ring and its copies) taken out of st with
+ * their links and targets; w gets their anchors, k and eta for
+ * mv_ib_wall_points. */
+typedef struct {
+	long n;                  /* vertices taken out */
+	double *X, *k, *eta;     /* their anchors (3 n, cm), target k (dyn/cm), eta (dyn s/cm) */
+	long links_dropped;      /* links with an end among them */
+} mv_chamber_wall;
+int mv_chamber_wall_split(mv_stream *st, mv_chamber_wall *w, mv_err *e);
+void mv_chamber_wall_free(mv_chamber_wall *w);
+
 #endif

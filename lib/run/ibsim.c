@@ -37,7 +37,7 @@ volatile sig_atomic_t mv_ibsim_interrupt;
 enum { COST_METER = MV_IB_NCOST, COST_STRAIGHT, COST_OUTPUT, NCOST };
 _Static_assert(NCOST == MV_IBSIM_NCOST, "ibsim.h's MV_IBSIM_NCOST counts these parts");
 static const char *const cost_names[NCOST] = {"force", "weights", "spread", "fluid", "interp",
-                                              "meter", "straightener", "output"};
+                                              "wall", "meter", "straightener", "output"};
 
 /* Box cross-section normal to axis a (cm^2, cm in 2D). */
 static double
@@ -268,11 +268,29 @@ structure_source(mv_ibsim *s, mv_stream **st, mv_err *e)
 	return 0;
 }
 
+/* partition wall: the partition's points out of st into s->wall, unless
+ * st is a checkpoint's, whose wall is its table. */
+static int
+structure_wall(mv_ibsim *s, mv_stream *st, mv_err *e)
+{
+	int saved = mv_stream_table(st, MV_WALL_TABLE) != NULL;
+
+	if (s->sc.partition != MV_PARTITION_WALL)
+		return saved ? mv_err_set(e, "%s: the structure holds a partition wall (table %s, a "
+		                          "checkpoint's): run it with partition wall", s->sc.source,
+		                          MV_WALL_TABLE) : 0;
+	if (saved)
+		return 0;
+	if (mv_chamber_wall_split(st, &s->wall, e))
+		return mv_err_prefix(e, "%s: partition wall", s->sc.source);
+	return 0;
+}
+
 /* The structure st (taken), checked against the scene, as s->ib. */
 static int
 structure_attach(mv_ibsim *s, mv_stream *st, mv_err *e)
 {
-	if (mv_chamber_check_structure(&s->sc, st, e)) {
+	if (mv_chamber_check_structure(&s->sc, st, e) || structure_wall(s, st, e)) {
 		mv_stream_free(st);
 		return 1;
 	}
@@ -280,7 +298,12 @@ structure_attach(mv_ibsim *s, mv_stream *st, mv_err *e)
 		mv_stream_free(st);
 		return mv_err_set(e, "out of memory");
 	}
-	return mv_ib_init(s->ib, st, s->sc.dim, e);
+	if (mv_ib_init(s->ib, st, s->sc.dim, e))
+		return 1;
+	mv_ib_wall_points(s->ib, s->wall.n, s->wall.X, s->wall.k, s->wall.eta);
+	s->wall_points = s->wall.n, s->wall_links = s->wall.links_dropped;
+	s->wall = (mv_chamber_wall){0};   /* taken */
+	return 0;
 }
 
 /* A generated structure come back as a stream keeps its diagnostics. */
@@ -430,6 +453,7 @@ mv_ibsim_free(mv_ibsim *s)
 		s->ib = NULL;
 	}
 	mv_chamber_meter_free(&s->ring);
+	mv_chamber_wall_free(&s->wall);
 	mv_pvd_free(&s->field_index);
 	mv_pvd_free(&s->valve_index);
 }
@@ -599,6 +623,8 @@ mv_ibsim_physics(const mv_ibsim *s, char *buf, size_t size)
 	                       sc->straightener, sc->straightener_at, sc->straightener_eta,
 	                       sc->straightener_flux, sc->meter_ring, sc->wall_margin,
 	                       s->ib ? s->ib->n : 0);
+	if (len < size && sc->partition == MV_PARTITION_WALL)   /* absent: points, as before the key */
+		len += (size_t)snprintf(buf + len, size - len, " partition=wall");
 	if (len < size)
 		generator_keys(sc, buf + len, size - len);
 }
@@ -659,11 +685,15 @@ mv_ibsim_checkpoint(mv_ibsim *s, const char *path, mv_err *e)
 	char run[1024];
 	double state[NSTATE] = {s->q_ring, (double)s->sc.checkpoint_every};
 	mv_stream *st = NULL;
+	int rc;
 
 	mv_ibsim_physics(s, run, sizeof run);
-	if (s->ib && mv_ibsim_structure(s, &st, e))
+	if (s->ib && (mv_ibsim_structure(s, &st, e) || mv_ib_wall_save(s->ib, e)))
 		return 1;
-	return mv_checkpoint_write(&s->fl, run, state, NSTATE, st, path, e);
+	rc = mv_checkpoint_write(&s->fl, run, state, NSTATE, st, path, e);
+	if (st)
+		mv_stream_remove_table(st, MV_WALL_TABLE);   /* the frames and output leave it out */
+	return rc;
 }
 
 int

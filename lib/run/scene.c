@@ -18,7 +18,7 @@
 #include "run/scene.h"
 
 enum { T_INT, T_LONG, T_NUM, T_STR, T_BC, T_ONOFF, T_VISC, T_INIT, T_AXIS, T_PLANE, T_PRES,
-       T_STRUCT, T_KERNEL, T_INTERP, T_STRAIGHT, T_START, T_NUMS };
+       T_STRUCT, T_KERNEL, T_INTERP, T_STRAIGHT, T_START, T_PARTITION, T_NUMS };
 
 /* Each key's facts: its type and place, how many values it takes (an
  * axis key one per axis of the box, so 2D takes two), and for a number
@@ -96,6 +96,7 @@ static const scene_key keys[] = {
 	K("papillary_times", T_NUMS, 5, papillary_times),
 	K("link_max", T_NUM, 1, link_max),
 	K("need_partition", T_ONOFF, 1, need_partition),
+	K("partition", T_PARTITION, 1, partition),
 	K("need_drive", T_ONOFF, 1, need_drive),
 };
 #define NKEYS (sizeof keys / sizeof keys[0])
@@ -113,6 +114,7 @@ static const char *const kernel_words[] = {"ib3", "ib4", "ib5", "ib6", NULL};
 static const char *const interp_words[] = {"standard", "divfree", NULL};
 static const char *const straight_words[] = {"mean", "ring", NULL};
 static const char *const start_words[] = {"released", "balanced", "relaxed", NULL};
+static const char *const partition_words[] = {"points", "wall", NULL};
 
 const char *
 mv_scene_start_name(int start)
@@ -136,6 +138,7 @@ words_of(int type)
 	case T_INTERP: return interp_words;
 	case T_STRAIGHT: return straight_words;
 	case T_START: return start_words;
+	case T_PARTITION: return partition_words;
 	default: return NULL;
 	}
 }

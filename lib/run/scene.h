@@ -65,6 +65,7 @@ typedef struct {
 	double papillary_times[5];  /* s; NAN: the stream's motion */
 	double link_max;         /* refuse links longer than this many cells (0: any) */
 	int need_partition;      /* on: refuse a structure without its partition */
+	int partition;           /* MV_PARTITION_*: the net's points as points, or as a wall */
 	int need_drive;          /* on: refuse a run without a drive */
 	unsigned char given[MV_SCENE_MAXKEYS];   /* values of each key's last setting */
 	int line[MV_SCENE_MAXKEYS];   /* where it was set: the file's line, -1 --set, 0 default */
@@ -80,6 +81,9 @@ enum { MV_STRAIGHT_MEAN, MV_STRAIGHT_RING };
  * springs (relaxed, relax.h): in the last two nothing moves until the
  * drive does. */
 enum { MV_START_RELEASED, MV_START_BALANCED, MV_START_RELAXED };
+/* partition points: the net's target points step as any; wall: all but
+ * ring 1 of each layer become a wall on the grid (ib/wall.h). */
+enum { MV_PARTITION_POINTS, MV_PARTITION_WALL };
 /* The word of a MV_START_* code ("released", ...). */
 const char *mv_scene_start_name(int start);
 

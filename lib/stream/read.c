@@ -31,6 +31,7 @@ static const struct section {
 	{"links", {"a", "b", "region", "law"}, {"a", "b"}, {"tree", "gen"}, {NULL}},
 	{"targets", {"vertex"}, {"vertex"}, {NULL}, {NULL}},
 	{"motion", {"t", "dx", "dy", "dz"}, {NULL}, {NULL}, {NULL}},
+	{"wall", {"c", "node", "k", "eta", "d"}, {NULL}, {NULL}, {NULL}},   /* ib/wall.h */
 };
 
 /* Columns that hold words in any section; other columns are typed by

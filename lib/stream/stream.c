@@ -641,3 +641,103 @@ mv_stream_write(const mv_stream *s, FILE *f, const char *provenance, mv_err *e)
 	free(b.p);
 	return rc;
 }
+
+/* Rows r with keep[r] moved down in order; the others dropped. */
+static void
+table_compact(mv_table *t, const unsigned char *keep)
+{
+	long r, j = 0;
+	int i;
+
+	for (r = 0; r < t->n; r++) {
+		if (!keep[r])
+			continue;
+		for (i = 0; i < t->ncol; i++) {
+			mv_col *c = &t->col[i];
+			if (c->is_word)
+				c->code[j] = c->code[r];
+			else
+				c->num[j] = c->num[r];
+		}
+		if (t->line)
+			t->line[j] = t->line[r];
+		j++;
+	}
+	t->n = j;
+}
+
+/* Row flags of table t whose vertex columns (names, n of them) all name
+ * kept vertices, the columns renumbered by map (new index, -1: dropped). */
+static int
+keep_rows(mv_table *t, const char *const *names, int n, const long *map, long nv,
+          unsigned char **keep, mv_err *e)
+{
+	double *col[2];
+	long r;
+	int i;
+
+	for (i = 0; i < n; i++)
+		if (!(col[i] = mv_table_num(t, names[i])))
+			return mv_err_set(e, "table %s: no column %s", t->name, names[i]);
+	if (!(*keep = mv_alloc((size_t)t->n + 1, 1)))
+		return mv_err_set(e, "out of memory");
+	for (r = 0; r < t->n; r++) {
+		(*keep)[r] = 1;
+		for (i = 0; i < n; i++) {
+			double v = col[i][r];
+			if (!(v >= 0 && v < (double)nv))
+				return mv_err_set(e, "table %s row %ld: %s %g: expected a vertex 0..%ld", t->name,
+				                  r + 1, names[i], v, nv - 1);
+			if (map[(long)v] < 0)
+				(*keep)[r] = 0;
+			else
+				col[i][r] = (double)map[(long)v];
+		}
+	}
+	return 0;
+}
+
+static int
+keep_referring(mv_stream *s, const char *table, const char *const *names, int n, const long *map,
+               long nv, long *dropped, mv_err *e)
+{
+	mv_table *t = mv_stream_table(s, table);
+	unsigned char *keep = NULL;
+	long before;
+
+	if (!t)
+		return 0;
+	before = t->n;
+	if (keep_rows(t, names, n, map, nv, &keep, e)) {
+		free(keep);
+		return 1;
+	}
+	table_compact(t, keep);
+	free(keep);
+	*dropped = before - t->n;
+	return 0;
+}
+
+int
+mv_stream_keep_vertices(mv_stream *s, const unsigned char *keep, long *dropped_links, mv_err *e)
+{
+	static const char *const link_ends[] = {"a", "b"}, *const target_vertex[] = {"vertex"};
+	mv_table *v = mv_stream_table(s, "vertices");
+	long i, n = 0, *map, nv, dropped_targets = 0;
+	int rc;
+
+	*dropped_links = 0;
+	if (!v)
+		return mv_err_set(e, "no vertices");
+	nv = v->n;
+	if (!(map = mv_alloc((size_t)nv + 1, sizeof *map)))
+		return mv_err_set(e, "out of memory");
+	for (i = 0; i < nv; i++)
+		map[i] = keep[i] ? n++ : -1;
+	rc = keep_referring(s, "links", link_ends, 2, map, nv, dropped_links, e) ||
+	     keep_referring(s, "targets", target_vertex, 1, map, nv, &dropped_targets, e);
+	free(map);
+	if (!rc)
+		table_compact(v, keep);
+	return rc;
+}

@@ -117,4 +117,9 @@ int mv_col_set(mv_col *c, long row, const char *w);
 /* 1 if w is a valid word: [a-z][a-z0-9_]*. */
 int mv_word_ok(const char *w);
 
+/* Keeps the vertices with keep[i] (in order) and the links and targets
+ * whose vertices all stay, renumbered; *dropped_links: links dropped. */
+int mv_stream_keep_vertices(mv_stream *s, const unsigned char *keep, long *dropped_links,
+                            mv_err *e);
+
 #endif

@@ -76,6 +76,37 @@ $S --drive $T/drive.txt --restart $T/b.ckpt --steps 20 --set diag_every=10 --che
 check "restart: the step-40 row equals the uninterrupted run's" test "$(grep '^40 ' $T/full)" = "$(grep '^40 ' $T/rest)"
 check "restart: the step-40 checkpoints are identical (fluid, structure, anchors, meter)" cmp -s $T/a.ckpt $T/b.ckpt
 check "restart: no second checkpoint file beside it" test ! -e $T/a.ckpt.mv
+# partition wall (ib/wall.h): the partition but its ring 1 as a wall on
+# the grid; at rest with no drive, restart bit for bit, a wall checkpoint
+# only under partition wall, and the valve still sealed from the drive
+W="--set partition=wall"
+$S $Z $still $W --steps 10 --set diag_every=10 $T/v.mv >$T/wrlx
+uw=$(val $T/wrlx umax_ib 10) umw=$(val $T/wrlx umax 10)
+check "partition wall, relaxed, no drive: max |U| $uw < 1e-8 cm/s after 10 steps" num_close "$uw" 0 1e-8
+check "partition wall, relaxed, no drive: max |u| $umw < 1e-8 cm/s after 10 steps" num_close "$umw" 0 1e-8
+$S $W --drive $T/drive.txt --steps 40 --set diag_every=10 --checkpoint-every 20 --checkpoint $T/wa.ckpt $T/v.mv >$T/wfull
+$S $W --drive $T/drive.txt --steps 20 --set diag_every=10 --checkpoint $T/wb.ckpt $T/v.mv >/dev/null
+$S $W --drive $T/drive.txt --restart $T/wb.ckpt --steps 20 --set diag_every=10 --checkpoint-every 20 >$T/wrest
+check "partition wall: the restart's step-40 row is the uninterrupted run's" \
+	test "$(grep '^40 ' $T/wfull)" = "$(grep '^40 ' $T/wrest)"
+check "partition wall: ... and so are the step-40 checkpoints (the wall's state in them)" \
+	sh -c "cmp -s $T/wa.ckpt $T/wb.ckpt && grep -aq '^wall [0-9]* c node k eta d' $T/wa.ckpt"
+expect_fail "partition wall: its checkpoint restarted as points is refused" 1 \
+	"holds a partition wall .*run it with partition wall" $S --drive $T/drive.txt --restart $T/wa.ckpt --steps 1
+$MVBIN/mv-ibsim -j1 --scene chamber --set n=16,16,32 $Z $still $W --steps 0 $T/v.mv >/dev/null 2>$T/w.log
+nw=$(sed -n 's/.*partition wall: \([0-9]*\) partition points and .* links replaced by \([0-9]*\) grid nodes.*/\1 \2/p' $T/w.log)
+np=$($MVBIN/mv-info $T/v.mv | awk '/^vertices/ { v = 1 } /^links/ { v = 0 } v && $1 ~ /^net_/ { n += $2 } END { print n }')
+check "partition wall: the log says what it replaced ($nw), all partition points but ring 1 of 3 layers ($np - 3 x 64)" \
+	test "${nw%% *}" = "$((np - 192))"
+# the leak around the valve (Q_plane - Q) over 0.3 s of the normal beat:
+# the wall seals at least as well as the points (here ten times better)
+maxleak() { awk -v c="$(col "$1" leak)" '!/^#/ { v = $c < 0 ? -$c : $c; if (v > m) m = v } END { print m + 0 }' "$1"; }
+for p in points wall; do
+	$S --drive $T/drive.txt --set partition=$p --set t_end=0.3 --set diag_every=100 $T/v.mv >$T/leak-$p
+done
+lp=$(maxleak $T/leak-points) lw=$(maxleak $T/leak-wall)
+check "partition wall: max |leak| over 0.3 s $lw ml/s, at most the points' $lp" \
+	awk -v w="$lw" -v p="$lp" 'BEGIN { exit !(w > 0 && w <= p) }'
 expect_fail "restart with a STRUCTURE operand: refused" 1 "takes the structure from its checkpoint" \
 	$S --drive $T/drive.txt --restart $T/a.ckpt $T/v.mv
 cp $T/a.ckpt $T/bad.ckpt
