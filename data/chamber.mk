@@ -12,6 +12,8 @@
 #                                                # the same without it (the unadjusted valve)
 #   make -f data/chamber.mk GRID=32 EDGES=paper OUT=chamber-32-edge
 #                                                # the edge change on another grid
+#   make -f data/chamber.mk GRID=64 PARTITION=points OUT=chamber-64-points
+#                                                # the partition as the paper's points
 #   make -f data/chamber.mk help                 # this text
 #
 # Variables:
@@ -33,6 +35,13 @@
 #              cm, GRID=64 here.  Default paper at GRID=64, none at the
 #              others (GRID=128 is the paper's fine grid, N = 512, without
 #              it).  The valve's history (mv-info) records the mv-mesh -P.
+#   PARTITION  wall or points: how the partition acts on the fluid
+#              (mv-scene(5) key partition).  wall (the default) keeps its
+#              target springs on the grid nodes they spread to, which
+#              makes a step about half as dear at GRID=64; points steps
+#              its points like the valve's, as the paper's run did.  The
+#              two are measured side by side in
+#              bench/results/chamber-partition.txt.
 #   SCENARIOS  the pressure scenarios (default normal low high
 #              no-atrial-systole; data/pressure/NAME.txt).
 #   BEATS      beats for every scenario; BEATS_NAME for one (BEATS_normal=4).
@@ -100,6 +109,7 @@ FRAMES     ?= 40
 MIDSYSTOLE ?= 0.65
 PERIOD     ?= 0.8
 EDGES      ?= $(if $(filter 64,$(GRID)),paper,none)
+PARTITION  ?= wall
 
 N_16 = 64
 N_32 = 128
@@ -121,6 +131,9 @@ $(foreach s,$(SCENARIOS),$(if $(wildcard data/pressure/$s.txt),,\
 ifeq ($(filter paper none,$(EDGES)),)
 $(error EDGES=$(EDGES): expected paper (the paper's coarse-grid edge connectors) or none)
 endif
+ifeq ($(filter wall points,$(PARTITION)),)
+$(error PARTITION=$(PARTITION): expected wall (the partition on the grid) or points (the paper's))
+endif
 ifeq ($(wildcard $(PARAMS)),)
 $(error PARAMS=$(PARAMS): no such file)
 endif
@@ -135,7 +148,7 @@ MESH_PARAM = $(strip $(EDGE_PARAM_$(EDGES)) $(PARAM))
 
 # beats NAME: BEATS_NAME, else BEATS, else 3 for normal and 2 for the others
 beats = $(or $(BEATS_$1),$(BEATS),$(if $(filter normal,$1),3,2))
-ibsim_opts = -S n=$(GRID),$(GRID),$(shell echo $$(($(GRID) * 2))) $(SET)
+ibsim_opts = -S n=$(GRID),$(GRID),$(shell echo $$(($(GRID) * 2))) -S partition=$(PARTITION) $(SET)
 
 # stamp FILE,TEXT: FILE holds TEXT, rewritten (so made newer) only when TEXT
 # changed.  Done as the make file is read, so that a second make (and make
@@ -149,7 +162,7 @@ stamp = $(if $(call changed,$1,$2),$(if $(dry),$(eval $1: FORCE ; @echo $1: a se
   printf '%s\n' $(call sq,$2) >$1.new && mv -f $1.new $1)))
 ifneq ($(if $(MAKECMDGOALS),$(filter-out help clean,$(MAKECMDGOALS)),all),)
 $(call stamp,$(OUT)/valve.opts,N=$(N) DX=$(DX) PARAMS=$(PARAMS) PARAM=$(MESH_PARAM))
-$(foreach s,$(SCENARIOS),$(call stamp,$(OUT)/$s/run.opts,BEATS=$(call beats,$s) PERIOD=$(PERIOD) FRAMES=$(FRAMES) GRID=$(GRID) SET=$(SET)))
+$(foreach s,$(SCENARIOS),$(call stamp,$(OUT)/$s/run.opts,BEATS=$(call beats,$s) PERIOD=$(PERIOD) FRAMES=$(FRAMES) GRID=$(GRID) PARTITION=$(PARTITION) SET=$(SET)))
 endif
 
 VALVE    = $(OUT)/valve.mv

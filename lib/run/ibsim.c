@@ -532,6 +532,9 @@ mv_ibsim_header(const mv_ibsim *s, FILE *f, const char *cmdline)
 		        s->ib->n, mv_kernel_name(s->sc.kernel), fl->dt, s->dt_estimate);
 	if (s->ib)
 		dt_limit_line(s, f);
+	if (s->ib && s->ib->wall.n)
+		fprintf(f, "# partition wall: %ld grid nodes hold the partition (its points but ring 1 of "
+		        "each layer, kept as points)\n", s->ib->wall.n);
 	if (s->ib && s->ib->df)
 		fprintf(f, "# interpolation divfree: the spread force is divergence-free; jump adds the "
 		           "structure's load L^-1 D S F to the fluid's pressure\n");

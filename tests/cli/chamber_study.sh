@@ -44,6 +44,9 @@ done
 n=$(grep -c ' all ' "$S/summary.txt")
 check "summary.txt: one row per scenario ($n)" test "$n" -eq 4
 
+check "the study's runs hold the partition as a wall (PARTITION=wall, the default)" \
+	sh -c "grep -q '^# partition wall: [0-9]* grid nodes' '$S/normal/flow.txt' && grep -q 'PARTITION=wall' '$S/normal/run.opts'"
+
 # A second make does nothing, and make -q agrees.
 touch "$T/mark"
 study >"$T/log" 2>&1
@@ -71,6 +74,11 @@ check "... and the four runs, not the drives (make -n)" \
 study -n BEATS_low=3 >"$T/log" 2>&1
 check "BEATS_low=3 reruns low only (make -n)" \
 	sh -c "[ \$(grep -c 'chamber-run.sh ' '$T/log') -eq 1 ] && grep -q 'chamber-run.sh $S/low ' '$T/log'"
+study -n PARTITION=points >"$T/log" 2>&1
+check "PARTITION=points reruns the four runs with partition points, not the valve (make -n)" \
+	sh -c "[ \$(grep -c 'chamber-run.sh ' '$T/log') -eq 4 ] && [ \$(grep -c -- '-S partition=points' '$T/log') -eq 4 ] && ! grep -q 'mv-ring' '$T/log'"
+study -n PARTITION=plates >"$T/log" 2>&1
+check "PARTITION=plates: refused, naming both" grep -q 'PARTITION=plates: expected wall .* or points' "$T/log"
 study -q
 check "make -n and -q leave the settings as they were" test $? -eq 0
 
