@@ -257,6 +257,9 @@ load(model *m, const mv_stream *s, const mv_scene *sc, mv_err *e)
 	memset(m, 0, sizeof *m);
 	if (sc->dim != 3)
 		return mv_err_set(e, "%s: dim %d: the IBAMR chamber is three-dimensional", sc->source, sc->dim);
+	if (sc->partition == MV_PARTITION_WALL)
+		return mv_err_set(e, "%s: partition wall has no IBAMR form: the files hold the partition as "
+		                  "the authors' target points (partition points)", sc->source);
 	return columns(m, s, e) || laws(m, s, e) || partition(m, s, e) || targets(m, s, e) ||
 	       mv_chamber_check_structure(sc, s, e) || scene_motion(m, sc, e) || positions(m, e) ||
 	       start(m, s, sc, e);

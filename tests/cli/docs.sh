@@ -59,4 +59,4 @@ check "no page or README names the first author D. M. or D. A. Kaiser" \
 	sh -c "! grep -n 'D\. [AM]\. Kaiser' man/*.[157] README"
 # the model's reference is in the project: nothing cites the developers' notes
 check "no source, page or data file cites MODEL.md or IB.md" \
-	sh -c "! grep -rlI 'MODEL\.md\|IB\.md' lib cmd man data tests scripts bench README | grep -v '^tests/cli/docs.sh$'"
+	sh -c "! grep -rlI --exclude-dir=work 'MODEL\.md\|IB\.md' lib cmd man data tests scripts bench README | grep -v '^tests/cli/docs.sh$'"

@@ -167,6 +167,8 @@ expect_fail "a stream without targets is refused" 1 'mv-ibamr: the structure has
 unloaded 32 | $B/mv-remesh -q --dx 0.375 | $B/mv-thicken -q >$T/nopart.mv
 expect_fail "a stream without the partition is refused" 1 'mv-ibamr: the structure has no partition.*--partition' \
 	$B/mv-ibamr $S $T/x2 $T/nopart.mv
+expect_fail "partition wall is refused: the files hold the authors' partition points" 1 \
+	'mv-ibamr: .*partition wall has no IBAMR form' $B/mv-ibamr $S --set partition=wall $T/x8 $T/v.mv
 sed 's/^\(links [0-9]* .*\) kappa rest /\1 k2 r2 /' $T/v.mv >$T/nokappa.mv
 expect_fail "a stream without the collagen columns is refused" 1 'mv-ibamr: links: no column kappa' \
 	$B/mv-ibamr $S $T/x3 $T/nokappa.mv
