@@ -32,7 +32,9 @@ out=${MV_BENCH_OUT:-bench/results/chamber-speed.txt}
 : "${OMP_WAIT_POLICY:=passive}"; export OMP_WAIT_POLICY
 work=${MV_BENCH_WORK:-bench/work/speed}
 mkdir -p "$work" bench/results
-MV_DATA=$PWD/data; export MV_DATA   # both builds read this tree's scenes
+# data_of BIN: the data directory (scenes) of a build's own tree, BIN/../data:
+# an earlier build reads the scene it knows, whose keys may be fewer
+data_of() { if [ -d "$1/../data/scenes" ]; then (cd "$1/../data" && pwd); else echo "$PWD/data"; fi; }
 if [ -z "$BEFORE" ]; then
 	src=$work/before-$BEFORE_COMMIT
 	if [ ! -x "$src/bin/mv-ibsim" ]; then
@@ -62,7 +64,7 @@ run() {
 	bin=$1 g=$2 j=$3 n=$4 file=$5
 	shift 5
 	load=$(cut -d' ' -f1 /proc/loadavg)
-	/usr/bin/time -f "wall %e %U %S" "$bin/mv-ibsim" -j"$j" --scene chamber --set n=$g,$g,$((2 * g)) \
+	MV_DATA=$(data_of "$bin") /usr/bin/time -f "wall %e %U %S" "$bin/mv-ibsim" -j"$j" --scene chamber --set n=$g,$g,$((2 * g)) \
 		"$@" --steps "$n" --drive "$work/drive.txt" --set checkpoint=none --set output=none \
 		"$file" >"$work/out" 2>"$work/log" || return 1
 	dt=$(awk '/^# structure/ { print $8; exit }' "$work/out")
@@ -115,7 +117,7 @@ agree() {
 	shift 2
 	for b in before after; do
 		bin=$MVBIN; [ $b = before ] && bin=$BEFORE
-		"$bin/mv-ibsim" -j2 --scene chamber --set n=$g,$g,$((2 * g)) "$@" --steps "$AGREE_STEPS" \
+		MV_DATA=$(data_of "$bin") "$bin/mv-ibsim" -j2 --scene chamber --set n=$g,$g,$((2 * g)) "$@" --steps "$AGREE_STEPS" \
 			--drive "$work/drive.txt" --set checkpoint=none --set output=none --set diag_every=10 \
 			"$file" >"$work/series-$b" 2>"$work/log" || { echo "# agreement: the $b run failed"; return; }
 	done

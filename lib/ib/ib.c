@@ -232,10 +232,6 @@ mv_ib_step(mv_ib *ib, mv_fluid *fl, mv_err *e)
 		return 1;
 	lap(ib, MV_IB_COST_FLUID, &t0);
 	mean_u(ib, fl);
-	if (ib->wall.n) {
-		mv_wall_move(&ib->wall, dt, ib->um);
-		lap(ib, MV_IB_COST_WALL, &t0);
-	}
 	if (velocity(ib, ib->um, ib->Ua, th, e))
 		return 1;
 #pragma omp parallel for simd schedule(static)
@@ -243,6 +239,10 @@ mv_ib_step(mv_ib *ib, mv_fluid *fl, mv_err *e)
 		ib->X[i] += dt * ib->Ua[i];
 	ib->time = mv_fluid_time(fl);
 	lap(ib, MV_IB_COST_INTERP, &t0);
+	if (ib->wall.n) {
+		mv_wall_move(&ib->wall, dt, ib->um);
+		lap(ib, MV_IB_COST_WALL, &t0);
+	}
 	if (prepare(ib, ib->X, ib->time, e))
 		return 1;
 	lap(ib, MV_IB_COST_WEIGHTS, &t0);

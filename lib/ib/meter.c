@@ -3,6 +3,7 @@
  * two nodes bracketing a point along an axis are found directly from the
  * boundary kind (no tables), so a call allocates nothing. */
 #include <math.h>
+#include <stdlib.h>
 
 #include "base/err.h"
 #include "fluid/grid.h"
@@ -252,14 +253,30 @@ int
 mv_meter_flux(const mv_grid *g, double *const *u, long n, const double *P, const double *UP,
               double *flux, double area[3], mv_err *e)
 {
-	double xc[3], A[3] = {0, 0, 0}, q = 0;
+	double xc[3], A[3] = {0, 0, 0}, q = 0, *qe, *Ae;
 	long m;
 	int nweb = 1, d;
 
 	if (check_ring(g, n, P, UP, e) || web_size(g, n, P, xc, &nweb, e))
 		return 1;
-	for (m = 0; m < n; m++)
-		q += edge_flux(g, u, P + 3 * m, P + 3 * ((m + 1) % n), xc, nweb, A);
+	qe = mv_alloc((size_t)n, sizeof *qe), Ae = mv_alloc(3 * (size_t)n, sizeof *Ae);
+	if (!qe || !Ae) {
+		free(qe), free(Ae);
+		return mv_err_set(e, "meter: out of memory");
+	}
+	/* the edges' webs in parallel, summed in edge order: the same flux
+	 * for any thread count */
+#pragma omp parallel for schedule(static)
+	for (m = 0; m < n; m++) {
+		Ae[3 * m] = Ae[3 * m + 1] = Ae[3 * m + 2] = 0;
+		qe[m] = edge_flux(g, u, P + 3 * m, P + 3 * ((m + 1) % n), xc, nweb, Ae + 3 * m);
+	}
+	for (m = 0; m < n; m++) {
+		q += qe[m];
+		for (d = 0; d < 3; d++)
+			A[d] += Ae[3 * m + d];
+	}
+	free(qe), free(Ae);
 	if (UP)
 		q -= swept_flux(n, P, UP, xc);
 	*flux = q;
