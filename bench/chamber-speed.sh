@@ -111,10 +111,12 @@ partition() {
 		for (i in k) { d[k[i]] = $(k[i]) - $(m + k[i]); sum += d[k[i]] }
 		printf "%.3f %.3f %.3f %.3f %.3f - %.3f %.3f - - - %s - -\n", sum, sum, d[3], d[4], d[5], d[7], d[8], $12 }'
 }
-# agree GRID FILE DT-OPTION...: the two builds' series side by side
+# agree GRID FILE DT-OPTION...: the two builds' series side by side, both
+# started balanced (a start the earlier build knows) at its dt
 agree() {
 	g=$1 file=$2
 	shift 2
+	set -- --set start=balanced --dt "$(best <"$work/rows-before-2" | awk '{ print $12 }')" "$@"
 	for b in before after; do
 		bin=$MVBIN; [ $b = before ] && bin=$BEFORE
 		MV_DATA=$(data_of "$bin") "$bin/mv-ibsim" -j2 --scene chamber --set n=$g,$g,$((2 * g)) "$@" --steps "$AGREE_STEPS" \
