@@ -22,9 +22,10 @@
 #              2 GRID of the box [-3,3]^2 x [-9,3] cm, h = 6/GRID; the valve
 #              has N = 4 GRID ring points (rounded up to a power of two, as
 #              mv-mesh needs: 256 for GRID=48) and is remeshed with
-#              mv-remesh --dx h.  A beat (0.8 s) takes about 9 minutes at 32
-#              on two cores, 2 h at 64 and 66 h at 128 with the paper's dt
-#              (bench/results/chamber-speed.txt).
+#              mv-remesh --dx h.  A beat (0.8 s) takes about 3 minutes at 32
+#              on two quiet cores, 34 minutes at 64 and 33 h at 128 with
+#              the paper's dt (PARTITION=points: 5 min, 61 min, 44 h;
+#              bench/results/chamber-speed.txt).
 #   EDGES      paper or none: the paper's coarse-grid change to the valve,
 #              or none.  paper is one edge-connector row at each
 #              commissure with alpha_edge = 0.25 (mv-mesh -P edge_rows=1
