@@ -1,4 +1,4 @@
-# beat-plot.sh OUT.png TITLE LABEL=FLOW ...: the flow Q(t) and the
+# beat-plot.sh OUT.png TITLE LABEL=FLOW ...: (TITLE without a single quote) the flow Q(t) and the
 # cumulative flow of the series FLOW (mv-ibsim's, columns by name) over
 # their first beat (0-0.8 s), one curve per LABEL, in one picture (gnuplot):
 # the convergence comparison of bench/results/chamber-64.txt.  Not a bench

@@ -49,8 +49,8 @@ simulate() {
 			"$st" >"$d/flow.txt" 2>"$d/log.txt"
 	fi || { echo "# $d: the run failed: $(tail -1 "$d/log.txt")"; return 1; }
 }
-# leak FLOW: per beat, the leak's integral over dp < 0 and its max |value|;
-# the closing transient: min Q (at t), Q at 0.55, 0.6, 0.7 s of the beat
+# leak FLOW: per whole beat, the leak's integral over dp < 0 and its max
+# |value|; the closing transient: min Q (at t), Q at 0.55, 0.6, 0.7 s of the beat
 leak_table() {
 	awk '/^# step/ { for (i = 2; i <= NF; i++) c[$i] = i - 1; next } /^#/ { next }
 	     { t = $c["t"]; b = int(t / 0.8 + 1e-9) + 1; tb = t - 0.8 * (b - 1)
@@ -58,9 +58,9 @@ leak_table() {
 	       v = $c["leak"] < 0 ? -$c["leak"] : $c["leak"]; if (v > M[b]) M[b] = v
 	       if (!(b in mq) || $c["Q"] < mq[b]) { mq[b] = $c["Q"]; mt[b] = tb }
 	       for (k = 1; k <= 3; k++) if (!((b, k) in at) && tb >= w[k] - 1e-9) { at[b, k] = 1; q[b, k] = $c["Q"] }
-	       tp = t; lk = $c["leak"]; n++; if (b > nb) nb = b }
+	       tp = t; lk = $c["leak"]; n++; if (b > nb) nb = b; if (tb > tm[b]) tm[b] = tb }
 	     BEGIN { w[1] = 0.55; w[2] = 0.6; w[3] = 0.7 }
-	     END { for (b = 1; b <= nb; b++) printf "%d %.4f %.3f %.1f %.3f %.2f %.2f %.2f\n", b, L[b], M[b], mq[b], mt[b], q[b, 1], q[b, 2], q[b, 3] }' "$1"
+	     END { for (b = 1; b <= nb; b++) if (tm[b] >= 0.79) printf "%d %.4f %.3f %.1f %.3f %.2f %.2f %.2f\n", b, L[b], M[b], mq[b], mt[b], q[b, 1], q[b, 2], q[b, 3] }' "$1"
 }
 closed_table() { # FLOW: mean and max |Q_plane| over 0.05-0.1 s, and mean Q
 	awk '/^# step/ { for (i = 2; i <= NF; i++) c[$i] = i - 1; next } /^#/ { next }

@@ -2,7 +2,8 @@
 # build against an earlier one, on the study's valve (mv-mesh -P
 # edge_rows=1 -P alpha_edge=0.25, N = 4 GRID, its partition) for each grid
 # of GRIDS (default "32 64 128"): GRID x GRID x 2 GRID, --dt auto (128:
-# the paper's dt 1.5e-6 s), STEPS steps from rest, REPEATS times
+# the paper's dt 1.5e-6 s, start released: the relaxed start's solve at N = 512
+# is long and a step costs the same), STEPS steps from rest, REPEATS times
 # interleaved build by build (the best of each kept: interference only
 # adds time), 2 threads, and 1 thread on the grids of ONE (default "32
 # 64").  Per point family: the same runs on the valve without its
@@ -133,7 +134,7 @@ for_grid() {
 	g=$1
 	valve "$g" || { echo "# the valves for the $g grid failed"; return; }
 	full=$work/study-$g.mv alone=$work/study-$g-valve.mv
-	dtopt=""; [ "$g" = 128 ] && dtopt="--dt 1.5e-6"
+	dtopt=""; [ "$g" = 128 ] && dtopt="--dt 1.5e-6 --set start=released"   # a step costs the same from any start
 	reps=$REPEATS fam=$REPEATS steps=$STEPS
 	[ "$g" = 128 ] && reps=$REPEATS_BIG fam=$FAMILY_BIG steps=$STEPS_BIG
 	threads=2; case " $ONE " in *" $g "*) threads="1 2" ;; esac
@@ -149,7 +150,7 @@ for_grid() {
 			done
 			if [ $r -lt "$fam" ] && [ $b != wall ]; then   # wall: its valve alone is after's
 				dt=$(best <"$work/rows-$b-2" | awk '{ print $12 }')
-				timed "$bin" "$g" 2 "$alone" --dt "$dt" --set need_partition=off --set meter_ring=off \
+				timed "$bin" "$g" 2 "$alone" $dtopt --dt "$dt" --set need_partition=off --set meter_ring=off \
 					>>"$work/rows-$b-valve" || echo "# $g $b valve alone failed: $(grep -v '^wall' "$work/log" | tail -1)"
 			fi
 		done

@@ -23,8 +23,8 @@
 #              has N = 4 GRID ring points (rounded up to a power of two, as
 #              mv-mesh needs: 256 for GRID=48) and is remeshed with
 #              mv-remesh --dx h.  A beat (0.8 s) takes about 3 minutes at 32
-#              on two quiet cores, 34 minutes at 64 and 33 h at 128 with
-#              the paper's dt (PARTITION=points: 5 min, 61 min, 44 h;
+#              on two quiet cores, 34 minutes at 64 and 35 h at 128 with
+#              the paper's dt (PARTITION=points: 5 min, 61 min, 46 h;
 #              bench/results/chamber-speed.txt).
 #   EDGES      paper or none: the paper's coarse-grid change to the valve,
 #              or none.  paper is one edge-connector row at each
