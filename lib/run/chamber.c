@@ -331,6 +331,24 @@ mv_chamber_wall_split(mv_stream *st, mv_chamber_wall *w, mv_err *e)
 	return rc;
 }
 
+int
+mv_chamber_wall_check(const mv_stream *st, mv_err *e)
+{
+	const mv_table *v = mv_stream_table(st, "vertices");
+	unsigned char *keep = v ? mv_alloc((size_t)v->n + 1, 1) : NULL;
+	long nwall = 0;
+	int rc;
+
+	if (!keep)
+		return mv_err_set(e, "%s", v ? "out of memory" : "no vertices");
+	rc = wall_vertices(st, keep, &nwall, e);
+	free(keep);
+	if (!rc && nwall)
+		return mv_err_set(e, "the structure has a saved wall (table wall) and %ld partition "
+		                  "vertices beyond ring 1: it would hold them twice", nwall);
+	return rc;
+}
+
 void
 mv_chamber_wall_free(mv_chamber_wall *w)
 {

@@ -54,6 +54,9 @@ typedef struct {
 	long links_dropped;      /* links with an end among them */
 } mv_chamber_wall;
 int mv_chamber_wall_split(mv_stream *st, mv_chamber_wall *w, mv_err *e);
+/* A stream with a saved wall (table wall, a checkpoint's) must hold no
+ * partition vertex but ring 1's: else the wall would hold them twice. */
+int mv_chamber_wall_check(const mv_stream *st, mv_err *e);
 void mv_chamber_wall_free(mv_chamber_wall *w);
 
 #endif

@@ -280,7 +280,7 @@ structure_wall(mv_ibsim *s, mv_stream *st, mv_err *e)
 		                          "checkpoint's): run it with partition wall", s->sc.source,
 		                          MV_WALL_TABLE) : 0;
 	if (saved)
-		return 0;
+		return mv_chamber_wall_check(st, e) ? mv_err_prefix(e, "%s: partition wall", s->sc.source) : 0;
 	if (mv_chamber_wall_split(st, &s->wall, e))
 		return mv_err_prefix(e, "%s: partition wall", s->sc.source);
 	return 0;

@@ -91,6 +91,10 @@ check "partition wall: the restart's step-40 row is the uninterrupted run's" \
 	test "$(grep '^40 ' $T/wfull)" = "$(grep '^40 ' $T/wrest)"
 check "partition wall: ... and so are the step-40 checkpoints (the wall's state in them)" \
 	sh -c "cmp -s $T/wa.ckpt $T/wb.ckpt && grep -aq '^wall [0-9]* c node k eta d' $T/wa.ckpt"
+awk '/^end$/ { print "wall 1 c node k eta d"; print "0 5 1 0 0" } { print }' $T/v.mv >$T/vwall.mv
+expect_fail "partition wall: a stream with both a saved wall and the partition's points is refused" 1 \
+	"partition wall: the structure has a saved wall .* 3672 partition vertices beyond ring 1" \
+	$S $W --drive $T/drive.txt --steps 1 $T/vwall.mv
 expect_fail "partition wall: its checkpoint restarted as points is refused" 1 \
 	"holds a partition wall .*run it with partition wall" $S --drive $T/drive.txt --restart $T/wa.ckpt --steps 1
 $MVBIN/mv-ibsim -j1 --scene chamber --set n=16,16,32 $Z $still $W --steps 0 $T/v.mv >/dev/null 2>$T/w.log
