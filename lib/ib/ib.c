@@ -58,14 +58,14 @@ static int
 attach_wall(mv_ib *ib, const mv_grid *g, int kernel, mv_err *e)
 {
 	const mv_table *t = mv_stream_table(ib->s, MV_WALL_TABLE);
+	const mv_wall_points *p = &ib->wall_points;
 	int rc = 0;
 
-	if (ib->wall_np)
-		rc = mv_wall_from_points(&ib->wall, g, kernel, ib->wall_np, ib->wall_X, ib->wall_k,
-		                         ib->wall_eta, e);
+	if (p->n)
+		rc = mv_wall_from_points(&ib->wall, g, kernel, p->n, p->X, p->k, p->eta, e);
 	else if (t)
 		rc = mv_wall_from_table(&ib->wall, g, t, e);
-	mv_ib_wall_points(ib, 0, NULL, NULL, NULL);
+	mv_wall_points_free(&ib->wall_points);
 	mv_stream_remove_table(ib->s, MV_WALL_TABLE);   /* saved anew with each checkpoint */
 	return rc ? mv_err_prefix(e, "structure") : 0;
 }
@@ -85,10 +85,11 @@ mv_ib_attach(mv_ib *ib, const mv_grid *g, int kernel, double margin, mv_err *e)
 }
 
 void
-mv_ib_wall_points(mv_ib *ib, long np, double *X, double *k, double *eta)
+mv_ib_wall_points(mv_ib *ib, mv_wall_points *p)
 {
-	free(ib->wall_X), free(ib->wall_k), free(ib->wall_eta);
-	ib->wall_np = np, ib->wall_X = X, ib->wall_k = k, ib->wall_eta = eta;
+	mv_wall_points_free(&ib->wall_points);
+	ib->wall_points = *p;
+	*p = (mv_wall_points){0};
 }
 
 int
@@ -117,7 +118,7 @@ mv_ib_free(mv_ib *ib)
 	if (ib->df)
 		mv_dfib_free(ib->df);
 	mv_wall_free(&ib->wall);
-	mv_ib_wall_points(ib, 0, NULL, NULL, NULL);
+	mv_wall_points_free(&ib->wall_points);
 	free(ib->df);
 	free(ib->X), free(ib->U), free(ib->Xh), free(ib->F), free(ib->Ua), free(ib->T), free(ib->L);
 	*ib = (mv_ib){0};

@@ -37,8 +37,7 @@ typedef struct mv_ib {
 	double *X, *U, *Xh, *F, *Ua, *T, *L;   /* 3n, except T, L: one per link */
 	double *um[3];             /* grid: u^n, then (u^n + u^{n+1})/2 (mv_ib_attach) */
 	mv_wall wall;              /* static target points kept on the grid (wall.h); n 0: none */
-	long wall_np;              /* until mv_ib_attach: the points it is made of */
-	double *wall_X, *wall_k, *wall_eta;
+	mv_wall_points wall_points;   /* until mv_ib_attach: the points it is made of */
 	double time;               /* of X and U (s) */
 	double cost[MV_IB_NCOST];  /* seconds spent in each part of the steps so far */
 } mv_ib;
@@ -49,12 +48,11 @@ int mv_ib_init(mv_ib *ib, mv_stream *s, int dim, mv_err *e);
 /* Couples it to grid g (kept by pointer) with kernel MV_KERNEL_*; margin:
  * cm points must keep from walls. */
 int mv_ib_attach(mv_ib *ib, const mv_grid *g, int kernel, double margin, mv_err *e);
-/* Before mv_ib_attach: np static target points (anchors X, 3 np cm; k
- * dyn/cm; eta dyn s/cm; all taken) that are not vertices of the
- * structure, to act as a wall on the grid (wall.h).  Without them
- * mv_ib_attach makes the wall of the stream's table MV_WALL_TABLE (a
- * checkpoint's), if it has one. */
-void mv_ib_wall_points(mv_ib *ib, long np, double *X, double *k, double *eta);
+/* Before mv_ib_attach: static target points that are not vertices of the
+ * structure, to act as a wall on the grid (wall.h); taken (*p emptied).
+ * Without them mv_ib_attach makes the wall of the stream's table
+ * MV_WALL_TABLE (a checkpoint's), if it has one. */
+void mv_ib_wall_points(mv_ib *ib, mv_wall_points *p);
 /* Puts the wall's state into the stream as table MV_WALL_TABLE (a
  * checkpoint's restart state; none: nothing). */
 int mv_ib_wall_save(mv_ib *ib, mv_err *e);

@@ -166,6 +166,13 @@ mv_wall_save(const mv_wall *w, mv_stream *s, mv_err *e)
 }
 
 void
+mv_wall_points_free(mv_wall_points *p)
+{
+	free(p->X), free(p->k), free(p->eta);
+	*p = (mv_wall_points){0};
+}
+
+void
 mv_wall_free(mv_wall *w)
 {
 	free(w->node), free(w->k), free(w->eta), free(w->d);

@@ -32,6 +32,14 @@ typedef struct {
 	double *d;           /* D (cm) */
 } mv_wall;
 
+/* Static target points to make a wall of: anchors X (3 n, cm), k
+ * (dyn/cm), eta (dyn s/cm); NULL arrays with n 0: none. */
+typedef struct {
+	long n;
+	double *X, *k, *eta;
+} mv_wall_points;
+void mv_wall_points_free(mv_wall_points *p);
+
 /* From np points X (3 np, cm) with stiffness k and damping eta (np
  * each; dyn/cm, dyn s/cm) spread with kernel MV_KERNEL_* on grid g at
  * rest (D = 0).  1 with e when a point cannot be spread (interact.h). */

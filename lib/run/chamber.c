@@ -275,7 +275,7 @@ wall_vertices(const mv_stream *st, unsigned char *keep, long *nwall, mv_err *e)
 /* The anchors, k and eta of the wall's vertices (keep 0) from their
  * targets: each must have one that does not move. */
 static int
-wall_anchors(const mv_stream *st, const unsigned char *keep, long nwall, mv_chamber_wall *w,
+wall_anchors(const mv_stream *st, const unsigned char *keep, long nwall, mv_wall_points *w,
              mv_err *e)
 {
 	mv_targets tg;
@@ -314,19 +314,28 @@ wall_anchors(const mv_stream *st, const unsigned char *keep, long nwall, mv_cham
 	return 0;
 }
 
-int
-mv_chamber_wall_split(mv_stream *st, mv_chamber_wall *w, mv_err *e)
+/* *keep (allocated) and *nwall of wall_vertices. */
+static int
+wall_mask(const mv_stream *st, unsigned char **keep, long *nwall, mv_err *e)
 {
 	const mv_table *v = mv_stream_table(st, "vertices");
+
+	*keep = v ? mv_alloc((size_t)v->n + 1, 1) : NULL;
+	if (!*keep)
+		return mv_err_set(e, "%s", v ? "out of memory" : "no vertices");
+	return wall_vertices(st, *keep, nwall, e);
+}
+
+int
+mv_chamber_wall_split(mv_stream *st, mv_wall_points *w, long *links_dropped, mv_err *e)
+{
 	unsigned char *keep;
 	long nwall;
 	int rc;
 
-	*w = (mv_chamber_wall){0};
-	if (!v || !(keep = mv_alloc((size_t)v->n + 1, 1)))
-		return mv_err_set(e, "partition wall: %s", v ? "out of memory" : "no vertices");
-	rc = wall_vertices(st, keep, &nwall, e) || wall_anchors(st, keep, nwall, w, e) ||
-	     mv_stream_keep_vertices(st, keep, &w->links_dropped, e);
+	*w = (mv_wall_points){0};
+	rc = wall_mask(st, &keep, &nwall, e) || wall_anchors(st, keep, nwall, w, e) ||
+	     mv_stream_keep_vertices(st, keep, links_dropped, e);
 	free(keep);
 	return rc;
 }
@@ -334,24 +343,13 @@ mv_chamber_wall_split(mv_stream *st, mv_chamber_wall *w, mv_err *e)
 int
 mv_chamber_wall_check(const mv_stream *st, mv_err *e)
 {
-	const mv_table *v = mv_stream_table(st, "vertices");
-	unsigned char *keep = v ? mv_alloc((size_t)v->n + 1, 1) : NULL;
+	unsigned char *keep;
 	long nwall = 0;
-	int rc;
+	int rc = wall_mask(st, &keep, &nwall, e);
 
-	if (!keep)
-		return mv_err_set(e, "%s", v ? "out of memory" : "no vertices");
-	rc = wall_vertices(st, keep, &nwall, e);
 	free(keep);
 	if (!rc && nwall)
 		return mv_err_set(e, "the structure has a saved wall (table wall) and %ld partition "
 		                  "vertices beyond ring 1: it would hold them twice", nwall);
 	return rc;
-}
-
-void
-mv_chamber_wall_free(mv_chamber_wall *w)
-{
-	free(w->X), free(w->k), free(w->eta);
-	*w = (mv_chamber_wall){0};
 }

@@ -46,17 +46,11 @@ int mv_chamber_motion(mv_ib *ib, const mv_scene *sc, int *replaced, mv_err *e);
 
 /* partition wall: the partition's vertices but ring 1 of each layer
  * (mv_chamber_meter_find's ring and its copies) taken out of st with
- * their links and targets; w gets their anchors, k and eta for
- * mv_ib_wall_points. */
-typedef struct {
-	long n;                  /* vertices taken out */
-	double *X, *k, *eta;     /* their anchors (3 n, cm), target k (dyn/cm), eta (dyn s/cm) */
-	long links_dropped;      /* links with an end among them */
-} mv_chamber_wall;
-int mv_chamber_wall_split(mv_stream *st, mv_chamber_wall *w, mv_err *e);
+ * their links and targets; *w gets their anchors, k and eta for
+ * mv_ib_wall_points, *links_dropped the links with an end among them. */
+int mv_chamber_wall_split(mv_stream *st, mv_wall_points *w, long *links_dropped, mv_err *e);
 /* A stream with a saved wall (table wall, a checkpoint's) must hold no
  * partition vertex but ring 1's: else the wall would hold them twice. */
 int mv_chamber_wall_check(const mv_stream *st, mv_err *e);
-void mv_chamber_wall_free(mv_chamber_wall *w);
 
 #endif

@@ -268,10 +268,10 @@ structure_source(mv_ibsim *s, mv_stream **st, mv_err *e)
 	return 0;
 }
 
-/* partition wall: the partition's points out of st into s->wall, unless
- * st is a checkpoint's, whose wall is its table. */
+/* partition wall: the partition's points out of st into *w, unless st
+ * is a checkpoint's, whose wall is its table. */
 static int
-structure_wall(mv_ibsim *s, mv_stream *st, mv_err *e)
+structure_wall(mv_ibsim *s, mv_stream *st, mv_wall_points *w, mv_err *e)
 {
 	int saved = mv_stream_table(st, MV_WALL_TABLE) != NULL;
 
@@ -281,7 +281,7 @@ structure_wall(mv_ibsim *s, mv_stream *st, mv_err *e)
 		                          MV_WALL_TABLE) : 0;
 	if (saved)
 		return mv_chamber_wall_check(st, e) ? mv_err_prefix(e, "%s: partition wall", s->sc.source) : 0;
-	if (mv_chamber_wall_split(st, &s->wall, e))
+	if (mv_chamber_wall_split(st, w, &s->wall_links, e))
 		return mv_err_prefix(e, "%s: partition wall", s->sc.source);
 	return 0;
 }
@@ -290,19 +290,22 @@ structure_wall(mv_ibsim *s, mv_stream *st, mv_err *e)
 static int
 structure_attach(mv_ibsim *s, mv_stream *st, mv_err *e)
 {
-	if (mv_chamber_check_structure(&s->sc, st, e) || structure_wall(s, st, e)) {
+	mv_wall_points w = {0};
+	int rc = mv_chamber_check_structure(&s->sc, st, e) || structure_wall(s, st, &w, e);
+
+	if (!rc && !(s->ib = mv_alloc(1, sizeof *s->ib)))
+		rc = mv_err_set(e, "out of memory");
+	if (rc) {
 		mv_stream_free(st);
+		mv_wall_points_free(&w);
 		return 1;
 	}
-	if (!(s->ib = mv_alloc(1, sizeof *s->ib))) {
-		mv_stream_free(st);
-		return mv_err_set(e, "out of memory");
-	}
-	if (mv_ib_init(s->ib, st, s->sc.dim, e))
+	s->wall_points = w.n;
+	if (mv_ib_init(s->ib, st, s->sc.dim, e)) {
+		mv_wall_points_free(&w);
 		return 1;
-	mv_ib_wall_points(s->ib, s->wall.n, s->wall.X, s->wall.k, s->wall.eta);
-	s->wall_points = s->wall.n, s->wall_links = s->wall.links_dropped;
-	s->wall = (mv_chamber_wall){0};   /* taken */
+	}
+	mv_ib_wall_points(s->ib, &w);
 	return 0;
 }
 
@@ -453,7 +456,6 @@ mv_ibsim_free(mv_ibsim *s)
 		s->ib = NULL;
 	}
 	mv_chamber_meter_free(&s->ring);
-	mv_chamber_wall_free(&s->wall);
 	mv_pvd_free(&s->field_index);
 	mv_pvd_free(&s->valve_index);
 }

@@ -42,7 +42,6 @@ typedef struct {
 	int relaxed;               /* start relaxed was solved: relax holds its report */
 	mv_relax_result relax;
 	mv_chamber_meter ring;     /* the valve ring meter (meter_ring on) */
-	mv_chamber_wall wall;      /* partition wall: its points until the structure takes them */
 	long wall_points, wall_links;   /* partition wall: the points and links it replaced */
 	double q_ring;             /* Q after the last step (ml/s, forward > 0): the
 	                              next step's straightener keeps it */
