@@ -5,7 +5,8 @@
 #   make -f data/chamber.mk                      # everything, GRID=32 into chamber-32/
 #   make chamber GRID=64 OUT=study64             # the same through the top Makefile
 #   make -f data/chamber.mk normal               # one scenario's outputs
-#   make -f data/chamber.mk -j4 THREADS=1        # the four runs side by side
+#   make -f data/chamber.mk -j4 THREADS=1        # the four runs side by side (on a
+#                                                # 2-core machine one at a time is faster)
 #   make -f data/chamber.mk PARAM=tree_scale=1.0 # a design coefficient changed
 #   make -f data/chamber.mk GRID=64              # the paper's coarse grid, its edge change
 #   make -f data/chamber.mk GRID=64 EDGES=none OUT=chamber-64-none
