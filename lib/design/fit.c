@@ -525,7 +525,7 @@ mv_fit_grad_fd(mv_fit *f, const double *s, double h, double *grad, mv_err *e)
 int
 mv_fit_hessian(mv_fit *f, double *H, mv_err *e)
 {
-	double *S = mv_alloc((size_t)f->n * (size_t)f->m + 1, sizeof *S);
+	double *S = mv_alloc((size_t)f->n * (size_t)f->m, sizeof *S);
 	long l, k;
 	int i, j;
 

@@ -245,7 +245,7 @@ buckets_build(buckets *b, const double *X, const tris *t)
 	}
 	for (r = 2; r <= ncell + 1; r++)
 		b->start[r] += b->start[r - 1];
-	if (!(b->item = mv_alloc((size_t)b->start[ncell + 1] + 1, sizeof *b->item)))
+	if (!(b->item = mv_alloc((size_t)b->start[ncell + 1], sizeof *b->item)))
 		return 1;
 	for (r = 0; r < t->n; r++) {
 		tri_box(X, t->v[r], lo, hi);

@@ -169,7 +169,7 @@ mv_remesh_split(mv_stream *s, double ds, mv_remesh_stats *stp, mv_err *e)
 		return mv_err_set(e, "ds %g: expected > 0", ds);
 	if (!mv_table_word(v, "region") || !mv_table_word(l, "law"))
 		return mv_err_set(e, "expected columns region (vertices) and law (links)");
-	if (!(np = mv_alloc((size_t)l->n + 1, sizeof *np)))
+	if (!(np = mv_alloc((size_t)l->n, sizeof *np)))
 		return mv_err_set(e, "out of memory");
 	nv0 = v->n;
 	nl0 = l->n;

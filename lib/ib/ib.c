@@ -451,9 +451,9 @@ dt_limit(const mv_ib *ib, long v, double K, mv_ib_dt_limit *lim)
 double
 mv_ib_dt_estimate(const mv_ib *ib, double rho, double h, int dim, mv_ib_dt_limit *lim)
 {
-	double *K = mv_alloc((size_t)ib->n + 1, sizeof *K), *ds = mv_alloc((size_t)ib->n + 1, sizeof *ds);
+	double *K = mv_alloc((size_t)ib->n, sizeof *K), *ds = mv_alloc((size_t)ib->n, sizeof *ds);
 	double best = INFINITY, L;
-	long *deg = mv_alloc((size_t)ib->n + 1, sizeof *deg), r, i, at = -1;
+	long *deg = mv_alloc((size_t)ib->n, sizeof *deg), r, i, at = -1;
 
 	if (!K || !ds || !deg) {
 		free(K), free(ds), free(deg);

@@ -29,7 +29,7 @@ spread_fields(const mv_grid *g, int kernel, long np, const double *X, const doub
               const double *eta, double *K[3], double *H[3], mv_err *e)
 {
 	mv_interact it;
-	double *F = mv_alloc(3 * (size_t)np + 1, sizeof *F);
+	double *F = mv_alloc(3 * (size_t)np, sizeof *F);
 	long p;
 	int c, rc;
 

@@ -165,7 +165,7 @@ int
 mv_chamber_balance(mv_ib *ib, double t_start, mv_err *e)
 {
 	mv_targets *tg = &ib->tg;
-	double *ksum = mv_alloc((size_t)ib->n + 1, sizeof *ksum), d0[3], v0[3];
+	double *ksum = mv_alloc((size_t)ib->n, sizeof *ksum), d0[3], v0[3];
 	long i;
 	int d;
 
@@ -229,7 +229,7 @@ mv_chamber_motion(mv_ib *ib, const mv_scene *sc, int *replaced, mv_err *e)
 	mv_force_motion_free(&tg->motion);
 	tg->motion = m;
 	if (!tg->moving) {
-		if (root < 0 || !(tg->moving = mv_alloc((size_t)tg->n + 1, sizeof *tg->moving)))
+		if (root < 0 || !(tg->moving = mv_alloc((size_t)tg->n, sizeof *tg->moving)))
 			return mv_err_set(e, "no papillary roots (vertices of region papillary) to move");
 		for (i = 0; i < tg->n; i++)
 			tg->moving[i] = reg->code[tg->v[i]] == root;
@@ -280,11 +280,11 @@ wall_anchors(const mv_stream *st, const unsigned char *keep, long nwall, mv_wall
 {
 	mv_targets tg;
 	long j, n = 0, nv = mv_stream_table(st, "vertices")->n;
-	unsigned char *held = mv_alloc((size_t)nv + 1, 1);
+	unsigned char *held = mv_alloc((size_t)nv, 1);
 
-	w->X = mv_alloc(3 * (size_t)nwall + 1, sizeof *w->X);
-	w->k = mv_alloc((size_t)nwall + 1, sizeof *w->k);
-	w->eta = mv_alloc((size_t)nwall + 1, sizeof *w->eta);
+	w->X = mv_alloc(3 * (size_t)nwall, sizeof *w->X);
+	w->k = mv_alloc((size_t)nwall, sizeof *w->k);
+	w->eta = mv_alloc((size_t)nwall, sizeof *w->eta);
 	if (!held || !w->X || !w->k || !w->eta) {
 		free(held);
 		return mv_err_set(e, "partition wall: out of memory");
@@ -320,7 +320,7 @@ wall_mask(const mv_stream *st, unsigned char **keep, long *nwall, mv_err *e)
 {
 	const mv_table *v = mv_stream_table(st, "vertices");
 
-	*keep = v ? mv_alloc((size_t)v->n + 1, 1) : NULL;
+	*keep = v ? mv_alloc((size_t)v->n, 1) : NULL;
 	if (!*keep)
 		return mv_err_set(e, "%s", v ? "out of memory" : "no vertices");
 	return wall_vertices(st, *keep, nwall, e);

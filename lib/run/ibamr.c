@@ -407,8 +407,8 @@ take_rays(sorter *t, long c)
 static int
 spring_order(const model *m, long *order, mv_err *e)
 {
-	sorter t = {m, order, 0, mv_alloc((size_t)m->v->n + 1, sizeof *t.next),
-	            mv_alloc((size_t)m->l->n + 1, 1), mv_alloc((size_t)m->l->n + 1, 1)};
+	sorter t = {m, order, 0, mv_alloc((size_t)m->v->n, sizeof *t.next),
+	            mv_alloc((size_t)m->l->n, 1), mv_alloc((size_t)m->l->n, 1)};
 	long r, c, i;
 
 	if (!t.next || !t.kind || !t.done) {
@@ -448,8 +448,8 @@ file_kappa(const model *m, long r)
 static int
 write_spring(FILE *f, const model *m, mv_err *e)
 {
-	flags fl = {mv_alloc((size_t)m->v->n + 1, sizeof *fl.ring), 0, m->N / 128, m->N / 32};
-	long *order = mv_alloc((size_t)m->l->n + 1, sizeof *order), s, i, q = 0;
+	flags fl = {mv_alloc((size_t)m->v->n, sizeof *fl.ring), 0, m->N / 128, m->N / 32};
+	long *order = mv_alloc((size_t)m->l->n, sizeof *order), s, i, q = 0;
 
 	if (!fl.ring || !order || spring_order(m, order, e)) {
 		free(fl.ring), free(order);

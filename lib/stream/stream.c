@@ -679,7 +679,7 @@ keep_rows(mv_table *t, const char *const *names, int n, const long *map, long nv
 	for (i = 0; i < n; i++)
 		if (!(col[i] = mv_table_num(t, names[i])))
 			return mv_err_set(e, "table %s: no column %s", t->name, names[i]);
-	if (!(*keep = mv_alloc((size_t)t->n + 1, 1)))
+	if (!(*keep = mv_alloc((size_t)t->n, 1)))
 		return mv_err_set(e, "out of memory");
 	for (r = 0; r < t->n; r++) {
 		(*keep)[r] = 1;
@@ -730,7 +730,7 @@ mv_stream_keep_vertices(mv_stream *s, const unsigned char *keep, long *dropped_l
 	if (!v)
 		return mv_err_set(e, "no vertices");
 	nv = v->n;
-	if (!(map = mv_alloc((size_t)nv + 1, sizeof *map)))
+	if (!(map = mv_alloc((size_t)nv, sizeof *map)))
 		return mv_err_set(e, "out of memory");
 	for (i = 0; i < nv; i++)
 		map[i] = keep[i] ? n++ : -1;
