@@ -1,19 +1,20 @@
-# beat-plot.sh OUT.png TITLE LABEL=FLOW[@BEAT] ...: (TITLE without a single
-# quote) the flow Q(t) and the cumulative flow of the series FLOW (mv-ibsim's,
-# columns by name) over its beat BEAT (default 1; beats of 0.8 s), on the
-# beat's own clock 0-0.8 s, one curve per LABEL, in one picture (gnuplot):
+# beat-plot.sh OUT.png TITLE LABEL=FLOW[@BEAT] ...: the flow Q(t) and the
+# cumulative flow of the series FLOW (mv-ibsim's, columns by name) over its
+# beat BEAT (default 1; beats of 0.8 s), on the beat's own clock 0-0.8 s, one curve per LABEL, in one picture (gnuplot):
 # the convergence comparisons of bench/results/chamber-64.txt.  Not a bench
 # of its own (bench/run runs *.sh: this one is called by hand).
 usage="usage: beat-plot.sh OUT.png TITLE LABEL=FLOW[@BEAT] ..."
 [ $# -ge 3 ] || { echo "$usage" >&2; exit 2; }
-out=$1 title=$2
+# gq TEXT: TEXT as the inside of a gnuplot single-quoted string (' doubled)
+gq() { printf '%s' "$1" | sed "s/'/''/g"; }
+out=$1 title=$(gq "$2")
 shift 2
 tmp=${TMPDIR:-/tmp}/beat-plot.$$
 mkdir -p "$tmp" || exit 1
 trap 'rm -rf "$tmp"' EXIT
 plots= cums= i=0
 for a in "$@"; do
-	i=$((i + 1)) label=${a%%=*} f=${a#*=} beat=1
+	i=$((i + 1)) label=$(gq "${a%%=*}") f=${a#*=} beat=1
 	case $f in *@*) beat=${f##*@} f=${f%@*} ;; esac
 	case $beat in '' | *[!0-9]* | 0) echo "beat-plot: '$a': BEAT must be a whole number >= 1" >&2; exit 2 ;; esac
 	# the rows from t0 = 0.8 (BEAT - 1) to t0 + 0.8, time from t0
