@@ -1,7 +1,8 @@
 # beat-plot.sh OUT.png TITLE LABEL=FLOW[@BEAT] ...: the flow Q(t) and the
 # cumulative flow of the series FLOW (mv-ibsim's, columns by name) over its
-# beat BEAT (default 1; beats of 0.8 s), on the beat's own clock 0-0.8 s, one curve per LABEL, in one picture (gnuplot):
-# the convergence comparisons of bench/results/chamber-64.txt.  Not a bench
+# beat BEAT (default 1; beats of 0.8 s), on the beat's own clock 0-0.8 s,
+# one curve per LABEL, in one picture (gnuplot): the convergence
+# comparisons of bench/results/chamber-64.txt.  Not a bench
 # of its own (bench/run runs *.sh: this one is called by hand).
 usage="usage: beat-plot.sh OUT.png TITLE LABEL=FLOW[@BEAT] ..."
 [ $# -ge 3 ] || { echo "$usage" >&2; exit 2; }
