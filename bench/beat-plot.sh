@@ -19,8 +19,8 @@ for a in "$@"; do
 	case $f in *@*) beat=${f##*@} f=${f%@*} ;; esac
 	case $beat in '' | *[!0-9]* | 0) echo "beat-plot: '$a': BEAT must be a whole number >= 1" >&2; exit 2 ;; esac
 	# the rows from t0 = 0.8 (BEAT - 1) to t0 + 0.8, time from t0
-	awk -v t0="$(awk -v b="$beat" 'BEGIN { print 0.8 * (b - 1) }')" \
-	    '/^# step/ { for (k = 2; k <= NF; k++) c[$k] = k - 1; next } /^#/ { next }
+	awk -v b="$beat" 'BEGIN { t0 = 0.8 * (b - 1) }
+	     /^# step/ { for (k = 2; k <= NF; k++) c[$k] = k - 1; next } /^#/ { next }
 	     $c["t"] >= t0 - 1e-9 && $c["t"] <= t0 + 0.8 + 1e-9 {
 		t = $c["t"] - t0; q = $c["Q"]; if (n++) v += 0.5 * (q + qp) * (t - tp); print t, q, v; tp = t; qp = q }
 	     END { if (n < 2) { print "beat-plot: " FILENAME ": no rows in the beat" > "/dev/stderr"; exit 1 } }' \

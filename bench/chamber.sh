@@ -25,13 +25,10 @@ t1=$(date +%s)
 		p["normal"] = "68.87 74.96 -6.09 -1.81"; p["low"] = "71.00 76.49 -5.49 -2.58"
 		p["high"] = "65.63 73.38 -7.75 -2.17"; p["no-atrial-systole"] = "57.71 64.35 -6.64 -2.29" }
 	     /^#/ { next }
-	     { split(p[$1], q, " "); printf "%-18s %8.2f %8.2f %8.2f %8.2f | %s | %.3f %.3f\n", $1, $5, $6, $7, $8, p[$1], $5 / q[1], $6 / q[2]
-	       total[$1] = $5 }
-	     END { order = ""; n = 0
-		for (s in total) name[++n] = s
-		for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (total[name[j]] > total[name[i]]) { t = name[i]; name[i] = name[j]; name[j] = t }
-		for (i = 1; i <= n; i++) order = order (i > 1 ? " > " : "") name[i]
-		print "# the order of the totals here: " order }' "$dir/summary.txt"
+	     { split(p[$1], q, " "); printf "%-18s %8.2f %8.2f %8.2f %8.2f | %s | %.3f %.3f\n", $1, $5, $6, $7, $8, p[$1], $5 / q[1], $6 / q[2] }' \
+		"$dir/summary.txt"
+	echo "# the order of the totals here: $(awk '!/^#/ { print $5, $1 }' "$dir/summary.txt" | sort -gr |
+		awk '{ printf "%s%s", (NR > 1 ? " > " : ""), $2 }')"
 	echo "# the order of the totals in the paper: low > normal > high > no-atrial-systole"
 } >"$out"
 cat "$out"
