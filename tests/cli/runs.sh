@@ -23,7 +23,12 @@ i=0
 while [ "$(cat /proc/$pid/environ 2>/dev/null | tr '\0' '\n' | grep -c '^OMP_WAIT_POLICY=passive')" = 0 ] && [ $i -lt 100 ]; do
 	sleep 0.05; i=$((i + 1))
 done
-name=$(cat /proc/$pid/comm)
+# The new image sets its name a moment after its environment shows: wait
+# (bounded) for it to settle, so a slow machine is not read mid-exec.
+name=$(cat /proc/$pid/comm 2>/dev/null)
+while [ "$name" = exe ] && [ $i -lt 200 ]; do
+	sleep 0.05; i=$((i + 1)); name=$(cat /proc/$pid/comm 2>/dev/null)
+done
 kill -TERM $pid; wait $pid
 check "after the re-exec for OMP_WAIT_POLICY the process is named mv-ibsim ($name), not exe" test "$name" = mv-ibsim
 
