@@ -19,16 +19,14 @@ expect_fail "mv-flux --slices 1e-9 is refused before the series is read" 2 \
 env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT $B/mv-ibsim -q -s duct -S n=8,8,8 --steps 100000000 \
 	-S checkpoint=$T/name.ckpt >/dev/null 2>&1 &
 pid=$!
+# Wait (bounded, 10 s) for the new image: its environment has the policy
+# and it has set its name again, a moment after the exec (CI read it between).
 i=0
-while [ "$(cat /proc/$pid/environ 2>/dev/null | tr '\0' '\n' | grep -c '^OMP_WAIT_POLICY=passive')" = 0 ] && [ $i -lt 100 ]; do
+while { [ "$(cat /proc/$pid/environ 2>/dev/null | tr '\0' '\n' | grep -c '^OMP_WAIT_POLICY=passive')" = 0 ] ||
+	[ "$(cat /proc/$pid/comm 2>/dev/null)" = exe ]; } && [ $i -lt 200 ]; do
 	sleep 0.05; i=$((i + 1))
 done
-# The new image sets its name a moment after its environment shows: wait
-# (bounded) for it to settle, so a slow machine is not read mid-exec.
 name=$(cat /proc/$pid/comm 2>/dev/null)
-while [ "$name" = exe ] && [ $i -lt 200 ]; do
-	sleep 0.05; i=$((i + 1)); name=$(cat /proc/$pid/comm 2>/dev/null)
-done
 kill -TERM $pid; wait $pid
 check "after the re-exec for OMP_WAIT_POLICY the process is named mv-ibsim ($name), not exe" test "$name" = mv-ibsim
 
